@@ -1,0 +1,46 @@
+//! Command-line parsing and dispatch. Each subcommand lives in its own module.
+
+mod demos;
+mod generate;
+mod plan;
+
+use clap::{Parser, Subcommand};
+use std::process::ExitCode;
+
+/// SIL-RRT* and its baselines: plan, generate problem sets, make demonstrations.
+#[derive(Parser, Debug)]
+#[command(name = "silrrt", version, about)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Plan on one scene file.
+    Plan(plan::PlanArgs),
+    /// Generate a problem set (PROTOCOL §2).
+    Generate(generate::GenerateArgs),
+    /// Run RRT* demonstrations on a train set (resumable).
+    Demos(demos::DemosArgs),
+    /// Validate scene files and report the first problem in each.
+    Check(plan::CheckArgs),
+}
+
+/// Parses the arguments, runs the command, and reports errors on stderr.
+pub fn run() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Plan(a) => plan::run(a),
+        Command::Generate(a) => generate::run(a),
+        Command::Demos(a) => demos::run(a),
+        Command::Check(a) => plan::check(a),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            ExitCode::FAILURE
+        }
+    }
+}

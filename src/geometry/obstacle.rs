@@ -1,0 +1,99 @@
+//! Obstacles and workspace bounds, as validated from a scene file.
+
+use serde::{Deserialize, Serialize};
+
+/// An axis-aligned workspace box in 2 or 3 dimensions.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Bounds {
+    /// Lower corner; only the first `dims` entries are used.
+    pub min: [f64; 3],
+    /// Upper corner; only the first `dims` entries are used.
+    pub max: [f64; 3],
+    /// 2 or 3.
+    pub dims: usize,
+}
+
+impl Bounds {
+    /// Builds bounds from slices of equal length 2 or 3 (checked by the scene loader).
+    pub fn new(min: &[f64], max: &[f64]) -> Self {
+        let mut b = Bounds {
+            min: [0.0; 3],
+            max: [0.0; 3],
+            dims: min.len(),
+        };
+        b.min[..min.len()].copy_from_slice(min);
+        b.max[..max.len()].copy_from_slice(max);
+        b
+    }
+
+    /// The cube `[lo, hi]^dims`.
+    pub fn cube(dims: usize, lo: f64, hi: f64) -> Self {
+        Bounds {
+            min: [lo; 3],
+            max: [hi; 3],
+            dims,
+        }
+    }
+
+    /// Whether the point (of `dims` coordinates) lies inside, boundary included.
+    pub fn contains(&self, p: &[f64]) -> bool {
+        (0..self.dims).all(|i| p[i] >= self.min[i] && p[i] <= self.max[i])
+    }
+
+    /// Whether a 2D point lies inside, boundary included.
+    pub fn contains2(&self, x: f64, y: f64) -> bool {
+        x >= self.min[0] && x <= self.max[0] && y >= self.min[1] && y <= self.max[1]
+    }
+
+    /// The side length along axis `i`.
+    pub fn extent(&self, i: usize) -> f64 {
+        self.max[i] - self.min[i]
+    }
+}
+
+/// A box or ball obstacle. Boxes rotate about their centre.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Obstacle {
+    /// A rectangle rotated by `angle` radians.
+    Box2d {
+        /// Centre.
+        center: [f64; 2],
+        /// Half side lengths, each > 0.
+        half_extents: [f64; 2],
+        /// Rotation about the centre, radians.
+        angle: f64,
+    },
+    /// A disc.
+    Ball2d {
+        /// Centre.
+        center: [f64; 2],
+        /// Radius, > 0.
+        radius: f64,
+    },
+    /// A cuboid rotated by XYZ Euler angles.
+    Box3d {
+        /// Centre.
+        center: [f64; 3],
+        /// Half side lengths, each > 0.
+        half_extents: [f64; 3],
+        /// XYZ Euler angles in radians (glam's `EulerRot::XYZ`).
+        rotation: [f64; 3],
+    },
+    /// A sphere.
+    Ball3d {
+        /// Centre.
+        center: [f64; 3],
+        /// Radius, > 0.
+        radius: f64,
+    },
+}
+
+impl Obstacle {
+    /// The workspace dimension this obstacle lives in.
+    pub fn dims(&self) -> usize {
+        match self {
+            Obstacle::Box2d { .. } | Obstacle::Ball2d { .. } => 2,
+            Obstacle::Box3d { .. } | Obstacle::Ball3d { .. } => 3,
+        }
+    }
+}

@@ -1,0 +1,297 @@
+//! The collision world: every obstacle of a scene as parry shapes, built once.
+//!
+//! Two query paths exist on purpose:
+//! - the *fast* path (`*_free`) goes through one parry [`Compound`], whose BVH
+//!   prunes obstacles, and is what planners call;
+//! - the *audit* path (`first_hit_*`) tests obstacles one by one with a
+//!   different parry query, and is what the path validator and the scene
+//!   loader's diagnostics call. Keeping them apart lets the validator catch a
+//!   bug in the fast path.
+
+use super::obstacle::Obstacle;
+use parry2d::shape::{Compound as Compound2, SharedShape as Shared2};
+use parry3d::shape::{Compound as Compound3, SharedShape as Shared3};
+
+/// A 2D pose (translation and angle), in parry's f64 types.
+pub type Pose2 = parry2d::math::Pose;
+/// A 3D pose, in parry's f64 types.
+pub type Pose3 = parry3d::math::Pose;
+/// A 2D vector.
+pub type Vec2 = parry2d::math::Vector;
+/// A 3D vector.
+pub type Vec3 = parry3d::math::Vector;
+
+/// Obstacles as parry shapes, with a BVH-backed compound for fast queries.
+pub enum CollisionWorld {
+    /// A 2D workspace.
+    Planar {
+        /// All obstacles in one compound; `None` when there are none.
+        compound: Option<Compound2>,
+        /// Each obstacle with its pose, in scene order.
+        parts: Vec<(Pose2, Shared2)>,
+    },
+    /// A 3D workspace.
+    Spatial {
+        /// All obstacles in one compound; `None` when there are none.
+        compound: Option<Compound3>,
+        /// Each obstacle with its pose, in scene order.
+        parts: Vec<(Pose3, Shared3)>,
+    },
+}
+
+impl CollisionWorld {
+    /// Builds the world for obstacles of one dimension (`dims` is 2 or 3).
+    ///
+    /// The caller (the scene loader) has checked that every obstacle has that
+    /// dimension and positive sizes.
+    pub fn build(dims: usize, obstacles: &[Obstacle]) -> Self {
+        if dims == 2 {
+            let parts: Vec<(Pose2, Shared2)> = obstacles.iter().filter_map(part2).collect();
+            let compound = (!parts.is_empty()).then(|| Compound2::new(parts.clone()));
+            CollisionWorld::Planar { compound, parts }
+        } else {
+            let parts: Vec<(Pose3, Shared3)> = obstacles.iter().filter_map(part3).collect();
+            let compound = (!parts.is_empty()).then(|| Compound3::new(parts.clone()));
+            CollisionWorld::Spatial { compound, parts }
+        }
+    }
+
+    /// The number of obstacles.
+    pub fn len(&self) -> usize {
+        match self {
+            CollisionWorld::Planar { parts, .. } => parts.len(),
+            CollisionWorld::Spatial { parts, .. } => parts.len(),
+        }
+    }
+
+    /// Whether there are no obstacles.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    fn planar(&self) -> (Option<&Compound2>, &[(Pose2, Shared2)]) {
+        match self {
+            CollisionWorld::Planar { compound, parts } => (compound.as_ref(), parts),
+            CollisionWorld::Spatial { .. } => (None, &[]),
+        }
+    }
+
+    fn spatial(&self) -> (Option<&Compound3>, &[(Pose3, Shared3)]) {
+        match self {
+            CollisionWorld::Spatial { compound, parts } => (compound.as_ref(), parts),
+            CollisionWorld::Planar { .. } => (None, &[]),
+        }
+    }
+
+    // ---- fast path -------------------------------------------------------
+
+    /// Whether a 2D point touches no obstacle.
+    pub fn point2_free(&self, p: Vec2) -> bool {
+        use parry2d::query::PointQuery;
+        match self.planar().0 {
+            Some(c) => !c.contains_point(&Pose2::identity(), p),
+            None => true,
+        }
+    }
+
+    /// Whether the 2D segment `a`–`b` touches no obstacle (exact test).
+    pub fn segment2_free(&self, a: Vec2, b: Vec2) -> bool {
+        use parry2d::query::{Ray, RayCast};
+        match self.planar().0 {
+            Some(c) => {
+                let ray = Ray::new(a, b - a);
+                !c.intersects_ray(&Pose2::identity(), &ray, 1.0)
+            }
+            None => true,
+        }
+    }
+
+    /// Whether a rectangle of half extents `half` at `pose` touches no obstacle.
+    pub fn cuboid2_free(&self, pose: &Pose2, half: Vec2) -> bool {
+        let Some(c) = self.planar().0 else {
+            return true;
+        };
+        let cuboid = parry2d::shape::Cuboid::new(half);
+        !parry2d::query::intersection_test(&Pose2::identity(), c, pose, &cuboid)
+            .map(|r| r.intersecting)
+            .unwrap_or(true)
+    }
+
+    /// Whether a 3D point touches no obstacle.
+    pub fn point3_free(&self, p: Vec3) -> bool {
+        use parry3d::query::PointQuery;
+        match self.spatial().0 {
+            Some(c) => !c.contains_point(&Pose3::identity(), p),
+            None => true,
+        }
+    }
+
+    /// Whether the 3D segment `a`–`b` touches no obstacle (exact test).
+    pub fn segment3_free(&self, a: Vec3, b: Vec3) -> bool {
+        use parry3d::query::{Ray, RayCast};
+        match self.spatial().0 {
+            Some(c) => {
+                let ray = Ray::new(a, b - a);
+                !c.intersects_ray(&Pose3::identity(), &ray, 1.0)
+            }
+            None => true,
+        }
+    }
+
+    // ---- audit path ------------------------------------------------------
+
+    /// The first obstacle (scene index) that contains the 2D point.
+    pub fn first_hit_point2(&self, p: Vec2) -> Option<usize> {
+        let probe = parry2d::shape::Ball::new(0.0);
+        self.first_hit2(&Pose2::from_translation(p), &probe)
+    }
+
+    /// The first obstacle that the 2D segment `a`–`b` touches.
+    pub fn first_hit_segment2(&self, a: Vec2, b: Vec2) -> Option<usize> {
+        let seg = parry2d::shape::Segment::new(a, b);
+        self.first_hit2(&Pose2::identity(), &seg)
+    }
+
+    /// The first obstacle that a rectangle at `pose` touches.
+    pub fn first_hit_cuboid2(&self, pose: &Pose2, half: Vec2) -> Option<usize> {
+        self.first_hit2(pose, &parry2d::shape::Cuboid::new(half))
+    }
+
+    /// The first obstacle that contains the 3D point.
+    pub fn first_hit_point3(&self, p: Vec3) -> Option<usize> {
+        let probe = parry3d::shape::Ball::new(0.0);
+        self.first_hit3(&Pose3::from_translation(p), &probe)
+    }
+
+    /// The first obstacle that the 3D segment `a`–`b` touches.
+    pub fn first_hit_segment3(&self, a: Vec3, b: Vec3) -> Option<usize> {
+        let seg = parry3d::shape::Segment::new(a, b);
+        self.first_hit3(&Pose3::identity(), &seg)
+    }
+
+    fn first_hit2(&self, pose: &Pose2, shape: &dyn parry2d::shape::Shape) -> Option<usize> {
+        self.planar().1.iter().position(|(p, s)| {
+            parry2d::query::intersection_test(pose, shape, p, s.as_ref())
+                .map(|r| r.intersecting)
+                .unwrap_or(true)
+        })
+    }
+
+    fn first_hit3(&self, pose: &Pose3, shape: &dyn parry3d::shape::Shape) -> Option<usize> {
+        self.spatial().1.iter().position(|(p, s)| {
+            parry3d::query::intersection_test(pose, shape, p, s.as_ref())
+                .map(|r| r.intersecting)
+                .unwrap_or(true)
+        })
+    }
+}
+
+fn part2(o: &Obstacle) -> Option<(Pose2, Shared2)> {
+    match *o {
+        Obstacle::Box2d {
+            center,
+            half_extents,
+            angle,
+        } => Some((
+            Pose2::new(Vec2::new(center[0], center[1]), angle),
+            Shared2::cuboid(half_extents[0], half_extents[1]),
+        )),
+        Obstacle::Ball2d { center, radius } => Some((
+            Pose2::translation(center[0], center[1]),
+            Shared2::ball(radius),
+        )),
+        _ => None,
+    }
+}
+
+fn part3(o: &Obstacle) -> Option<(Pose3, Shared3)> {
+    match *o {
+        Obstacle::Box3d {
+            center,
+            half_extents,
+            rotation,
+        } => {
+            let q =
+                glam::DQuat::from_euler(glam::EulerRot::XYZ, rotation[0], rotation[1], rotation[2]);
+            Some((
+                Pose3::from_parts(Vec3::new(center[0], center[1], center[2]), q),
+                Shared3::cuboid(half_extents[0], half_extents[1], half_extents[2]),
+            ))
+        }
+        Obstacle::Ball3d { center, radius } => Some((
+            Pose3::translation(center[0], center[1], center[2]),
+            Shared3::ball(radius),
+        )),
+        _ => None,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn world2() -> CollisionWorld {
+        CollisionWorld::build(
+            2,
+            &[
+                Obstacle::Box2d {
+                    center: [10.0, 10.0],
+                    half_extents: [2.0, 1.0],
+                    angle: std::f64::consts::FRAC_PI_2,
+                },
+                Obstacle::Ball2d {
+                    center: [20.0, 5.0],
+                    radius: 1.5,
+                },
+            ],
+        )
+    }
+
+    #[test]
+    fn fast_and_audit_paths_agree_on_points() {
+        let w = world2();
+        // The box is rotated a quarter turn: it spans y in [8, 12], x in [9, 11].
+        for (p, hit) in [
+            ((10.0, 11.5), Some(0)),
+            ((11.5, 10.0), None),
+            ((20.0, 6.0), Some(1)),
+            ((0.0, 0.0), None),
+        ] {
+            let v = Vec2::new(p.0, p.1);
+            assert_eq!(w.first_hit_point2(v), hit, "{p:?}");
+            assert_eq!(w.point2_free(v), hit.is_none(), "{p:?}");
+        }
+    }
+
+    #[test]
+    fn segments_are_exact() {
+        let w = world2();
+        let a = Vec2::new(0.0, 10.0);
+        let b = Vec2::new(30.0, 10.0);
+        assert!(!w.segment2_free(a, b));
+        assert_eq!(w.first_hit_segment2(a, b), Some(0));
+        // Passing just above the ball's top (y = 6.5).
+        let a = Vec2::new(15.0, 6.51);
+        let b = Vec2::new(25.0, 6.51);
+        assert!(w.segment2_free(a, b));
+        assert_eq!(w.first_hit_segment2(a, b), None);
+        // Starting inside an obstacle is a hit.
+        assert!(!w.segment2_free(Vec2::new(20.0, 5.0), Vec2::new(30.0, 30.0)));
+    }
+
+    #[test]
+    fn rotated_3d_box() {
+        let w = CollisionWorld::build(
+            3,
+            &[Obstacle::Box3d {
+                center: [5.0, 5.0, 5.0],
+                half_extents: [3.0, 0.5, 0.5],
+                rotation: [0.0, 0.0, std::f64::consts::FRAC_PI_2],
+            }],
+        );
+        assert!(!w.point3_free(Vec3::new(5.0, 7.5, 5.0)));
+        assert!(w.point3_free(Vec3::new(7.5, 5.0, 5.0)));
+        assert_eq!(w.first_hit_point3(Vec3::new(5.0, 7.5, 5.0)), Some(0));
+        assert!(!w.segment3_free(Vec3::new(0.0, 6.0, 5.0), Vec3::new(10.0, 6.0, 5.0)));
+    }
+}

@@ -1,0 +1,17 @@
+//! silrrt: SIL-RRT* and its baselines, in Rust.
+//!
+//! The planning core (this crate's `config`, `geometry`, `robot`, `scene`,
+//! `planner`, `generate` and `demos` modules) knows nothing of GPUs, windows
+//! or recording; later layers (models, rendering, the workbench) build on it.
+
+pub mod config;
+pub mod demos;
+pub mod generate;
+pub mod geometry;
+pub mod io;
+pub mod planner;
+pub mod robot;
+pub mod scene;
+
+pub use config::Config;
+pub use scene::Scene;

@@ -1,0 +1,7 @@
+//! The `silrrt` command line: a thin shell over the library.
+
+mod cli;
+
+fn main() -> std::process::ExitCode {
+    cli::run()
+}

@@ -1,0 +1,141 @@
+//! Sampling-based planners behind one [`Planner`] trait, with samples drawn
+//! through a [`Sampler`].
+//!
+//! - [`single`]: RRT (goal bias) and RRT* (k-nearest rewiring), one tree.
+//! - [`bidir`]: BiRRT* and RRT-Connect, two trees with alternating expansion
+//!   and a greedy connection attempt after each extension.
+//!
+//! A *sample* is one draw from the sampler (PROTOCOL §3); the cap bounds draws.
+
+pub mod bidir;
+pub mod events;
+pub mod nn;
+pub mod sampler;
+mod search;
+pub mod single;
+pub mod tree;
+pub mod validate;
+
+use crate::config::Config;
+use crate::scene::Scene;
+pub use events::{EventLog, Gaussian, SearchEvent, TreeSide};
+pub use sampler::{PlanRng, Sample, SampleRequest, Sampler, UniformSampler};
+use serde::Serialize;
+
+/// Settings shared by every planner (defaults from PROTOCOL §3).
+#[derive(Clone, Debug, PartialEq)]
+pub struct PlanSettings {
+    /// Largest extension, in the metric `d`.
+    pub step_size: f64,
+    /// Probability of sampling the goal (RRT and RRT* only).
+    pub goal_bias: f64,
+    /// The sample cap.
+    pub max_samples: usize,
+    /// Keep refining until the cap instead of stopping at the first solution.
+    pub anytime: bool,
+    /// Seed of the plan's random generator.
+    pub seed: u64,
+    /// Whether to keep the event log.
+    pub record_events: bool,
+}
+
+impl Default for PlanSettings {
+    fn default() -> Self {
+        PlanSettings {
+            step_size: 2.0,
+            goal_bias: 0.05,
+            max_samples: 200,
+            anytime: false,
+            seed: 0,
+            record_events: false,
+        }
+    }
+}
+
+/// What a plan returns.
+#[derive(Clone, Debug, Default, Serialize)]
+pub struct PlanOutcome {
+    /// The planner's name.
+    pub planner: String,
+    /// Whether a path was found.
+    pub solved: bool,
+    /// From the start to a configuration within the goal radius; empty when unsolved.
+    pub path: Vec<Config>,
+    /// The path's cost (sum of `d`), when solved.
+    pub cost: Option<f64>,
+    /// Samples drawn.
+    pub samples: usize,
+    /// Collision checks made.
+    pub collision_checks: u64,
+    /// Nodes in all trees.
+    pub nodes: usize,
+    /// Wall time of the whole plan, sampler set-up included.
+    pub time_ms: f64,
+    /// The search, when recording was asked for.
+    #[serde(skip)]
+    pub events: Vec<SearchEvent>,
+}
+
+/// A planner. Implementations are stateless; all per-plan state lives in the call.
+pub trait Planner: Send + Sync {
+    /// The name used on the command line.
+    fn name(&self) -> &'static str;
+
+    /// Plans on `scene`, drawing samples from `sampler`.
+    fn plan(
+        &self,
+        scene: &Scene,
+        sampler: &mut dyn Sampler,
+        settings: &PlanSettings,
+    ) -> PlanOutcome;
+}
+
+/// The planners with a uniform sampler, as named on the command line.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum PlannerKind {
+    /// RRT with goal bias.
+    Rrt,
+    /// RRT* with k-nearest rewiring.
+    RrtStar,
+    /// Bidirectional RRT*.
+    BirrtStar,
+    /// RRT-Connect.
+    RrtConnect,
+}
+
+impl PlannerKind {
+    /// The planner implementation.
+    pub fn planner(self) -> Box<dyn Planner> {
+        match self {
+            PlannerKind::Rrt => Box::new(single::Rrt),
+            PlannerKind::RrtStar => Box::new(single::RrtStar),
+            PlannerKind::BirrtStar => Box::new(bidir::BiRrtStar),
+            PlannerKind::RrtConnect => Box::new(bidir::RrtConnect),
+        }
+    }
+
+    /// Every kind.
+    pub const ALL: [PlannerKind; 4] = [
+        PlannerKind::Rrt,
+        PlannerKind::RrtStar,
+        PlannerKind::BirrtStar,
+        PlannerKind::RrtConnect,
+    ];
+}
+
+/// Plans with a uniform sampler.
+pub fn plan_uniform(scene: &Scene, kind: PlannerKind, settings: &PlanSettings) -> PlanOutcome {
+    kind.planner().plan(scene, &mut UniformSampler, settings)
+}
+
+/// The cost of a path: the sum of `d` over consecutive waypoints.
+pub fn path_cost(robot: &crate::robot::Robot, path: &[Config]) -> f64 {
+    path.windows(2).map(|w| robot.distance(&w[0], &w[1])).sum()
+}
+
+/// OMPL's k-nearest rule: `ceil(e · (1 + 1/dims) · ln n)`, at least 1.
+pub fn rewire_k(n: usize, dims: usize) -> usize {
+    let k = std::f64::consts::E * (1.0 + 1.0 / dims as f64) * (n.max(1) as f64).ln();
+    (k.ceil() as usize).max(1)
+}

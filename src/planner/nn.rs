@@ -1,0 +1,295 @@
+//! Nearest-neighbour search over configurations: an incremental k-d tree
+//! that understands the project's metric (weighted coordinates, and a heading
+//! that wraps around the circle).
+//!
+//! No crate on the allowed list offers a k-d tree with a circular coordinate,
+//! so this one is written here. Queries are sub-linear on trees of random
+//! samples; the search uses an explicit stack and reusable buffers, so after
+//! warm-up neither insertion nor queries allocate.
+
+use crate::config::{Config, MAX_DIMS};
+use crate::geometry::angle::shortest_diff;
+use crate::robot::{CoordKind, coord_delta};
+use std::f64::consts::PI;
+
+const NONE: u32 = u32::MAX;
+
+/// An incremental k-d tree; point `i` is the `i`-th inserted.
+#[derive(Clone, Debug)]
+pub struct KdTree {
+    kinds: [CoordKind; MAX_DIMS],
+    dims: usize,
+    points: Vec<Config>,
+    left: Vec<u32>,
+    right: Vec<u32>,
+    axis: Vec<u8>,
+    stack: Vec<Frame>,
+}
+
+#[derive(Clone, Copy, Debug)]
+struct Frame {
+    node: u32,
+    lo: [f64; MAX_DIMS],
+    hi: [f64; MAX_DIMS],
+}
+
+impl KdTree {
+    /// An empty tree for configurations of `dims` coordinates of these kinds,
+    /// with room for `capacity` points before it reallocates.
+    pub fn new(kinds: [CoordKind; MAX_DIMS], dims: usize, capacity: usize) -> Self {
+        KdTree {
+            kinds,
+            dims,
+            points: Vec::with_capacity(capacity),
+            left: Vec::with_capacity(capacity),
+            right: Vec::with_capacity(capacity),
+            axis: Vec::with_capacity(capacity),
+            stack: Vec::with_capacity(64),
+        }
+    }
+
+    /// The number of points.
+    pub fn len(&self) -> usize {
+        self.points.len()
+    }
+
+    /// Whether the tree is empty.
+    pub fn is_empty(&self) -> bool {
+        self.points.is_empty()
+    }
+
+    /// Point `i`.
+    pub fn point(&self, i: u32) -> &Config {
+        &self.points[i as usize]
+    }
+
+    /// Squared metric distance.
+    pub fn distance_sq(&self, a: &Config, b: &Config) -> f64 {
+        let mut s = 0.0;
+        for i in 0..self.dims {
+            let d = coord_delta(self.kinds[i], a[i], b[i]);
+            s += d * d;
+        }
+        s
+    }
+
+    /// Inserts a point and returns its index. Circular coordinates must be
+    /// wrapped to `[-pi, pi)` already.
+    pub fn insert(&mut self, q: Config) -> u32 {
+        let id = self.points.len() as u32;
+        self.points.push(q);
+        self.left.push(NONE);
+        self.right.push(NONE);
+        if id == 0 {
+            self.axis.push(0);
+            return id;
+        }
+        let mut node = 0usize;
+        loop {
+            let a = self.axis[node] as usize;
+            let slot = if q[a] < self.points[node][a] {
+                &mut self.left[node]
+            } else {
+                &mut self.right[node]
+            };
+            if *slot == NONE {
+                *slot = id;
+                let next_axis = (a + 1) % self.dims;
+                self.axis.push(next_axis as u8);
+                return id;
+            }
+            node = *slot as usize;
+        }
+    }
+
+    /// The index and squared distance of the nearest point; `None` when empty.
+    pub fn nearest(&mut self, q: &Config) -> Option<(u32, f64)> {
+        let mut best = [(f64::INFINITY, NONE)];
+        let mut len = 0;
+        self.search(q, &mut best, &mut len);
+        (len == 1).then_some((best[0].1, best[0].0))
+    }
+
+    /// The `k` nearest points as `(squared distance, index)`, closest first,
+    /// written into `out` (cleared first).
+    pub fn k_nearest(&mut self, q: &Config, k: usize, out: &mut Vec<(f64, u32)>) {
+        out.clear();
+        if k == 0 {
+            return;
+        }
+        out.resize(k.min(self.points.len()), (f64::INFINITY, NONE));
+        let mut len = 0;
+        let cap = out.len();
+        self.search(q, &mut out[..cap], &mut len);
+        out.truncate(len);
+    }
+
+    /// Branch-and-bound search filling `best` (sorted, `len` used entries).
+    fn search(&mut self, q: &Config, best: &mut [(f64, u32)], len: &mut usize) {
+        if self.points.is_empty() || best.is_empty() {
+            return;
+        }
+        let mut lo = [f64::NEG_INFINITY; MAX_DIMS];
+        let mut hi = [f64::INFINITY; MAX_DIMS];
+        for i in 0..self.dims {
+            if let CoordKind::Circular(_) = self.kinds[i] {
+                lo[i] = -PI;
+                hi[i] = PI;
+            }
+        }
+        let mut stack = std::mem::take(&mut self.stack);
+        stack.clear();
+        stack.push(Frame { node: 0, lo, hi });
+        while let Some(f) = stack.pop() {
+            let worst = if *len < best.len() {
+                f64::INFINITY
+            } else {
+                best[best.len() - 1].0
+            };
+            if self.region_distance_sq(q, &f.lo, &f.hi) >= worst {
+                continue;
+            }
+            let n = f.node as usize;
+            let d = self.distance_sq(q, &self.points[n]);
+            offer(best, len, d, f.node);
+            let a = self.axis[n] as usize;
+            let split = self.points[n][a];
+            let (mut near_hi, mut far_lo) = (f.hi, f.lo);
+            near_hi[a] = split;
+            far_lo[a] = split;
+            let left = Frame {
+                node: self.left[n],
+                lo: f.lo,
+                hi: near_hi,
+            };
+            let right = Frame {
+                node: self.right[n],
+                lo: far_lo,
+                hi: f.hi,
+            };
+            let (near, far) = if q[a] < split {
+                (left, right)
+            } else {
+                (right, left)
+            };
+            // Push far first so the near side is explored first.
+            if far.node != NONE {
+                stack.push(far);
+            }
+            if near.node != NONE {
+                stack.push(near);
+            }
+        }
+        self.stack = stack;
+    }
+
+    /// A lower bound on the squared distance from `q` to any point in the box.
+    fn region_distance_sq(&self, q: &Config, lo: &[f64; MAX_DIMS], hi: &[f64; MAX_DIMS]) -> f64 {
+        let mut s = 0.0;
+        for i in 0..self.dims {
+            let x = q[i];
+            let g = match self.kinds[i] {
+                CoordKind::Linear => (lo[i] - x).max(x - hi[i]).max(0.0),
+                CoordKind::Joint(w) => w * (lo[i] - x).max(x - hi[i]).max(0.0),
+                CoordKind::Circular(w) => {
+                    if x >= lo[i] && x <= hi[i] {
+                        0.0
+                    } else {
+                        w * shortest_diff(x, lo[i])
+                            .abs()
+                            .min(shortest_diff(x, hi[i]).abs())
+                    }
+                }
+            };
+            s += g * g;
+        }
+        s
+    }
+}
+
+/// Inserts `(d, id)` into the sorted `best[..len]`, keeping at most `best.len()`.
+fn offer(best: &mut [(f64, u32)], len: &mut usize, d: f64, id: u32) {
+    let cap = best.len();
+    if *len == cap && d >= best[cap - 1].0 {
+        return;
+    }
+    let mut i = if *len < cap { *len } else { cap - 1 };
+    if *len < cap {
+        *len += 1;
+    }
+    while i > 0 && best[i - 1].0 > d {
+        best[i] = best[i - 1];
+        i -= 1;
+    }
+    best[i] = (d, id);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::Bounds;
+    use crate::robot::{Rigid2d, Robot, Snake2d};
+    use proptest::prelude::*;
+    use rand::SeedableRng;
+
+    fn brute(robot: &Robot, pts: &[Config], q: &Config, k: usize) -> Vec<f64> {
+        let mut d: Vec<f64> = pts.iter().map(|p| robot.distance_sq(q, p)).collect();
+        d.sort_by(f64::total_cmp);
+        d.truncate(k);
+        d
+    }
+
+    fn check_against_brute(robot: Robot, n: usize, seed: u64, k: usize) {
+        let bounds = Bounds::cube(robot.workspace_dims(), 0.0, 32.0);
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+        let mut tree = KdTree::new(robot.coord_kinds(), robot.dims(), n);
+        let mut pts = Vec::new();
+        for _ in 0..n {
+            let p = robot.sample_uniform(&bounds, &mut rng);
+            tree.insert(p);
+            pts.push(p);
+        }
+        let mut out = Vec::new();
+        for _ in 0..20 {
+            let q = robot.sample_uniform(&bounds, &mut rng);
+            tree.k_nearest(&q, k, &mut out);
+            let got: Vec<f64> = out.iter().map(|x| x.0).collect();
+            let want = brute(&robot, &pts, &q, k);
+            assert_eq!(got.len(), want.len());
+            for (g, w) in got.iter().zip(&want) {
+                assert!((g - w).abs() < 1e-9, "{got:?} vs {want:?}");
+            }
+            let (i, d) = tree.nearest(&q).unwrap();
+            assert!((d - want[0]).abs() < 1e-9);
+            assert!((robot.distance_sq(&q, &pts[i as usize]) - d).abs() < 1e-9);
+        }
+    }
+
+    proptest! {
+        #[test]
+        fn matches_brute_force(n in 1usize..300, seed in 0u64..1000, k in 1usize..20, which in 0usize..4) {
+            let robot = [
+                Robot::Point2d,
+                Robot::Point3d,
+                Robot::Rigid2d(Rigid2d { half_extents: [1.0, 1.0], angle_weight: 3.0 }),
+                Robot::Snake2d(Snake2d::default()),
+            ][which];
+            check_against_brute(robot, n, seed, k);
+        }
+    }
+
+    #[test]
+    fn wraps_across_the_heading_seam() {
+        let robot = Robot::Rigid2d(Rigid2d {
+            half_extents: [1.0, 1.0],
+            angle_weight: 10.0,
+        });
+        let mut t = KdTree::new(robot.coord_kinds(), 3, 4);
+        let far_in_linear_terms = Config::from_slice(&[5.0, 5.0, 3.1]).unwrap();
+        let near_in_theta = Config::from_slice(&[5.0, 5.0, 0.0]).unwrap();
+        t.insert(near_in_theta);
+        t.insert(far_in_linear_terms);
+        let q = Config::from_slice(&[5.0, 5.0, -3.1]).unwrap();
+        assert_eq!(t.nearest(&q).unwrap().0, 1);
+    }
+}

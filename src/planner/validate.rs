@@ -1,0 +1,79 @@
+//! The path validator: re-checks a returned path with the independent audit
+//! (obstacle by obstacle, no BVH), at a resolution of the caller's choosing.
+
+use crate::config::Config;
+use crate::robot::audit::{self, Invalidity};
+use crate::scene::Scene;
+
+/// Why a path is invalid.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum PathError {
+    /// The path has no waypoints.
+    #[error("the path is empty")]
+    Empty,
+    /// The first waypoint is not the start.
+    #[error("the path starts at {got:?}, not at the start {start:?}")]
+    WrongStart {
+        /// The first waypoint.
+        got: Config,
+        /// The scene's start.
+        start: Config,
+    },
+    /// The last waypoint is outside the goal region.
+    #[error("the path ends {distance} from the goal, beyond the goal radius {radius}")]
+    MissesGoal {
+        /// Distance from the goal.
+        distance: f64,
+        /// The goal radius.
+        radius: f64,
+    },
+    /// An edge is invalid.
+    #[error("edge {edge} is invalid at t = {t}: {reason}")]
+    InvalidEdge {
+        /// The edge index (waypoint `edge` to `edge + 1`).
+        edge: usize,
+        /// Where along it.
+        t: f64,
+        /// Why.
+        reason: Invalidity,
+    },
+    /// A single-waypoint path whose waypoint is invalid.
+    #[error("waypoint 0 is invalid: {0}")]
+    InvalidWaypoint(Invalidity),
+}
+
+/// Checks that `path` starts at the start, ends in the goal region, and that
+/// every edge is valid when sampled at `resolution` (point robots: exact).
+pub fn validate_path(scene: &Scene, path: &[Config], resolution: f64) -> Result<(), PathError> {
+    let first = path.first().ok_or(PathError::Empty)?;
+    let robot = &scene.robot;
+    if robot.distance(first, &scene.start) > 1e-9 {
+        return Err(PathError::WrongStart {
+            got: *first,
+            start: scene.start,
+        });
+    }
+    let last = path.last().ok_or(PathError::Empty)?;
+    let distance = robot.distance(last, &scene.goal);
+    if distance > scene.goal_radius + 1e-9 {
+        return Err(PathError::MissesGoal {
+            distance,
+            radius: scene.goal_radius,
+        });
+    }
+    if path.len() == 1 {
+        return scene.diagnose(first).map_err(PathError::InvalidWaypoint);
+    }
+    for (edge, w) in path.windows(2).enumerate() {
+        audit::diagnose_edge(
+            robot,
+            &scene.bounds,
+            scene.world(),
+            &w[0],
+            &w[1],
+            resolution,
+        )
+        .map_err(|(t, reason)| PathError::InvalidEdge { edge, t, reason })?;
+    }
+    Ok(())
+}
