@@ -25,6 +25,39 @@ pub fn write_json_atomic<T: serde::Serialize>(path: &Path, value: &T) -> std::io
     write_atomic(path, &text)
 }
 
+/// The SHA-256 of a folder: every file's relative path (with `/`) and bytes,
+/// in sorted order. Used to pin generated sets and to name a data set in
+/// provenance records.
+pub fn dir_checksum(dir: &Path) -> std::io::Result<String> {
+    use sha2::{Digest, Sha256};
+    let mut files = Vec::new();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        for e in std::fs::read_dir(&d)? {
+            let p = e?.path();
+            if p.is_dir() {
+                stack.push(p);
+            } else {
+                let rel: Vec<String> = p
+                    .strip_prefix(dir)
+                    .map_err(std::io::Error::other)?
+                    .components()
+                    .map(|c| c.as_os_str().to_string_lossy().into_owned())
+                    .collect();
+                files.push((rel.join("/"), p));
+            }
+        }
+    }
+    files.sort();
+    let mut h = Sha256::new();
+    for (name, p) in files {
+        h.update(name.as_bytes());
+        h.update([0]);
+        h.update(std::fs::read(&p)?);
+    }
+    Ok(h.finalize().iter().map(|b| format!("{b:02x}")).collect())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -118,6 +118,24 @@ fn place3(center: [f64; 3], r: [f64; 3], p: [f64; 3]) -> [f64; 3] {
     [center[0] + x, center[1] + y, center[2] + z]
 }
 
+/// The point at arc length `t` along a rectangle's boundary, walking bottom,
+/// right, top, left from the corner `(-hx, -hy)`.
+fn perimeter_point(hx: f64, hy: f64, mut t: f64) -> (f64, f64) {
+    if t < 2.0 * hx {
+        return (-hx + t, -hy);
+    }
+    t -= 2.0 * hx;
+    if t < 2.0 * hy {
+        return (hx, -hy + t);
+    }
+    t -= 2.0 * hy;
+    if t < 2.0 * hx {
+        return (hx - t, hy);
+    }
+    t -= 2.0 * hx;
+    (-hx, hy - t)
+}
+
 fn surface_point(o: &Obstacle, rng: &mut ChaCha8Rng) -> [f64; 3] {
     let mut u = || rng.random::<f64>();
     match *o {
@@ -126,24 +144,7 @@ fn surface_point(o: &Obstacle, rng: &mut ChaCha8Rng) -> [f64; 3] {
             half_extents: [hx, hy],
             angle,
         } => {
-            // Walk the perimeter: bottom, right, top, left.
-            let mut t = u() * 4.0 * (hx + hy);
-            let (x, y) = if t < 2.0 * hx {
-                (-hx + t, -hy)
-            } else if {
-                t -= 2.0 * hx;
-                t < 2.0 * hy
-            } {
-                (hx, -hy + t)
-            } else if {
-                t -= 2.0 * hy;
-                t < 2.0 * hx
-            } {
-                (hx - t, hy)
-            } else {
-                t -= 2.0 * hx;
-                (-hx, hy - t)
-            };
+            let (x, y) = perimeter_point(hx, hy, u() * 4.0 * (hx + hy));
             place2(center, angle, x, y)
         }
         Obstacle::Ball2d { center, radius } => {
@@ -285,8 +286,8 @@ mod tests {
         let got = place3([0.0; 3], r, p);
         let q = glam::DQuat::from_euler(glam::EulerRot::XYZ, r[0], r[1], r[2]);
         let want = q * glam::DVec3::from_array(p);
-        for i in 0..3 {
-            assert!((got[i] - want.to_array()[i]).abs() < 1e-12);
+        for (g, w) in got.iter().zip(want.to_array()) {
+            assert!((g - w).abs() < 1e-12);
         }
     }
 }

@@ -87,7 +87,7 @@ fn grow_both(
     let mut joins: Vec<Join> = Vec::new();
     let mut best = f64::INFINITY;
     while s.samples < settings.max_samples {
-        let side = if s.samples % 2 == 0 {
+        let side = if s.samples.is_multiple_of(2) {
             TreeSide::Forward
         } else {
             TreeSide::Backward

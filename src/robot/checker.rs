@@ -6,6 +6,17 @@ use crate::config::Config;
 use crate::geometry::world::{Vec2, Vec3};
 use crate::geometry::{Bounds, CollisionWorld};
 
+/// How much finer than the scene's `collision_resolution` planners sample a
+/// rigid or snake motion.
+///
+/// PROTOCOL §1 asks that poses at steps of *at most* the resolution be valid;
+/// the path validator re-checks every path at half the resolution. Sampling
+/// at the resolution itself let a body corner clip an obstacle between two
+/// checked poses: 1 of the first 20 random rigid/snake problems of the
+/// property test in `tests/planners.rs` failed the half-resolution audit. At
+/// half the resolution the planner's poses include all of the audit's.
+pub const MOTION_SUBDIVISION: f64 = 2.0;
+
 /// Checks configurations and motions for one plan, counting every check.
 ///
 /// One *check* is one configuration tested (all links of a snake count as
@@ -88,7 +99,8 @@ impl<'a> CollisionChecker<'a> {
     /// are valid configurations already (the tree loop has checked them).
     ///
     /// Point robots: one exact segment test. Rigid and snake: every pose
-    /// interpolated at steps of at most the scene's collision resolution.
+    /// interpolated at steps of at most the scene's collision resolution
+    /// divided by [`MOTION_SUBDIVISION`].
     pub fn motion_valid(&mut self, a: &Config, b: &Config) -> bool {
         match self.robot {
             Robot::Point2d => {
@@ -104,7 +116,8 @@ impl<'a> CollisionChecker<'a> {
             Robot::Rigid2d(_) | Robot::Snake2d(_) => {
                 let robot = *self.robot;
                 let d = robot.distance(a, b);
-                let steps = (d / self.resolution).ceil().max(1.0) as usize;
+                let step = self.resolution / MOTION_SUBDIVISION;
+                let steps = (d / step).ceil().max(1.0) as usize;
                 (1..steps).all(|i| {
                     let q = robot.interpolate(a, b, i as f64 / steps as f64);
                     self.config_valid(&q)
@@ -180,8 +193,8 @@ mod tests {
         let w = wall();
         let r = Robot::Rigid2d(Rigid2d::default());
         let mut ch = CollisionChecker::new(&r, &b, &w, 0.1);
-        let a = c(&[14.0, 16.0, 0.0]);
-        let z = c(&[18.0, 16.0, 0.0]);
+        let a = c(&[13.0, 16.0, 0.0]);
+        let z = c(&[19.0, 16.0, 0.0]);
         assert!(ch.config_valid(&a) && ch.config_valid(&z));
         assert!(!ch.motion_valid(&a, &z));
     }
@@ -197,8 +210,8 @@ mod tests {
         let r = Robot::Snake2d(folded);
         let mut ch = CollisionChecker::new(&r, &b, &w, 0.1);
         assert!(ch.config_valid(&c(&[10.0, 10.0, 0.0, 0.5, 0.5])));
-        // Folding both joints by ~100 degrees brings link 3 back across link 1.
-        assert!(!ch.config_valid(&c(&[10.0, 10.0, 0.0, 1.8, 1.8])));
+        // Folding both joints by 2.5 rad brings link 3 back across link 1.
+        assert!(!ch.config_valid(&c(&[10.0, 10.0, 0.0, 2.5, 2.5])));
         let r = Robot::Snake2d(Snake2d::default());
         let mut ch = CollisionChecker::new(&r, &b, &w, 0.1);
         assert!(!ch.config_valid(&c(&[10.0, 10.0, 0.0, 0.9, 0.0])));

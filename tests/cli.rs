@@ -1,0 +1,171 @@
+//! The `silrrt` binary as a user runs it.
+
+use std::process::Command;
+
+fn silrrt() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_silrrt"))
+}
+
+fn root(p: &str) -> String {
+    format!("{}/{p}", env!("CARGO_MANIFEST_DIR"))
+}
+
+#[test]
+fn plan_json_prints_exactly_one_object_with_the_documented_keys() {
+    for planner in ["rrt", "rrt-star", "birrt-star", "rrt-connect"] {
+        let out = silrrt()
+            .args([
+                "plan",
+                "--scene",
+                &root("scenes/2d-forest.json"),
+                "--planner",
+                planner,
+            ])
+            .args(["--seed", "3", "--max-samples", "5000", "--json"])
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let text = String::from_utf8(out.stdout).unwrap();
+        assert_eq!(text.trim().lines().count(), 1);
+        let v: serde_json::Value = serde_json::from_str(text.trim()).unwrap();
+        let mut keys: Vec<&str> = v.as_object().unwrap().keys().map(|k| k.as_str()).collect();
+        keys.sort();
+        assert_eq!(
+            keys,
+            [
+                "collision_checks",
+                "cost",
+                "nodes",
+                "path",
+                "planner",
+                "samples",
+                "solved",
+                "time_ms"
+            ]
+        );
+        assert_eq!(v["planner"], planner);
+        assert_eq!(v["solved"], true);
+        assert_eq!(v["path"][0], serde_json::json!([2.0, 2.0]));
+    }
+}
+
+#[test]
+fn unsolved_is_a_success_with_solved_false() {
+    let out = silrrt()
+        .args([
+            "plan",
+            "--scene",
+            &root("tests/data/unsolvable-2d.json"),
+            "--json",
+        ])
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["solved"], false);
+    assert_eq!(v["cost"], serde_json::Value::Null);
+    assert_eq!(v["samples"], 200, "PROTOCOL §3 cap for 2D");
+}
+
+#[test]
+fn bad_input_exits_non_zero_with_the_error_on_stderr() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = dir.path().join("bad.json");
+    std::fs::write(
+        &p,
+        r#"{"version":1,"name":"x","robot":{"kind":"point2d"},"bounds":{"min":[0,0],"max":[32,32]},
+           "obstacles":[{"ball":{"center":[2,2],"radius":1}}],"start":[2,2],"goal":[30,30]}"#,
+    )
+    .unwrap();
+    let out = silrrt()
+        .args(["plan", "--scene"])
+        .arg(&p)
+        .arg("--json")
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    assert!(out.stdout.is_empty());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("bad.json: start: in collision with obstacles[0]"),
+        "{err}"
+    );
+    let out = silrrt()
+        .args(["plan", "--scene", "missing.json"])
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("missing.json"));
+}
+
+#[test]
+fn events_file_is_written() {
+    let dir = tempfile::tempdir().unwrap();
+    let ev = dir.path().join("events.json");
+    let out = silrrt()
+        .args([
+            "plan",
+            "--scene",
+            &root("scenes/snake-garden.json"),
+            "--planner",
+            "birrt-star",
+        ])
+        .args(["--max-samples", "5000", "--events"])
+        .arg(&ev)
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let v: Vec<serde_json::Value> = serde_json::from_slice(&std::fs::read(&ev).unwrap()).unwrap();
+    assert!(v.iter().any(|e| e["event"] == "connected"));
+    assert!(v.iter().any(|e| e["event"] == "node_added"));
+}
+
+#[test]
+fn generate_then_demos_from_the_command_line() {
+    let dir = tempfile::tempdir().unwrap();
+    let set = dir.path().join("train");
+    let out = silrrt()
+        .args([
+            "generate",
+            "--env",
+            "3d",
+            "--set",
+            "train",
+            "--workspaces",
+            "2",
+            "--scenarios",
+            "2",
+            "--out",
+        ])
+        .arg(&set)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(set.join("ws-0001/scene-01.json").is_file());
+    let out = silrrt()
+        .args(["demos", "--samples", "300", "--set"])
+        .arg(&set)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(set.join("ws-0001/demos.json").is_file());
+    let out = silrrt()
+        .args(["demos", "--set"])
+        .arg(dir.path())
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("manifest.json"));
+}

@@ -1,0 +1,239 @@
+//! End-to-end planner tests: every planner on every shipped scene, random
+//! generated problems re-checked by the independent validator, unsolvable
+//! scenes, anytime refinement, determinism and the event log.
+
+use proptest::prelude::*;
+use proptest::test_runner::RngSeed;
+use silrrt::Scene;
+use silrrt::generate::{Env, SetKind, SetSpec, generate_workspace};
+use silrrt::planner::validate::validate_path;
+use silrrt::planner::{PlanSettings, PlannerKind, SearchEvent, TreeSide, plan_uniform};
+
+fn scenes() -> Vec<(String, Scene)> {
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes");
+    let mut v: Vec<_> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| {
+            let p = e.unwrap().path();
+            (p.display().to_string(), Scene::load(&p).unwrap())
+        })
+        .collect();
+    v.sort_by(|a, b| a.0.cmp(&b.0));
+    v
+}
+
+/// The validator's resolution: half the scene's for rigid and snake.
+fn audit(scene: &Scene, path: &[silrrt::Config]) {
+    validate_path(scene, path, scene.collision_resolution / 2.0)
+        .unwrap_or_else(|e| panic!("{}: invalid path: {e}", scene.name));
+}
+
+#[test]
+fn every_planner_solves_every_shipped_scene() {
+    for (file, scene) in scenes() {
+        for kind in PlannerKind::ALL {
+            let settings = PlanSettings {
+                max_samples: 20_000,
+                ..PlanSettings::default()
+            };
+            let out = plan_uniform(&scene, kind, &settings);
+            assert!(out.solved, "{kind:?} failed on {file}");
+            audit(&scene, &out.path);
+            let cost = out.cost.unwrap();
+            let recomputed = silrrt::planner::path_cost(&scene.robot, &out.path);
+            assert!((cost - recomputed).abs() < 1e-9);
+            assert!(out.samples <= settings.max_samples);
+            assert!(out.collision_checks > 0 && out.nodes >= 2);
+        }
+    }
+}
+
+#[test]
+fn unsolvable_scene_exhausts_its_cap() {
+    let scene = Scene::load(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/unsolvable-2d.json"
+    ))
+    .unwrap();
+    for kind in PlannerKind::ALL {
+        let settings = PlanSettings {
+            max_samples: 300,
+            ..PlanSettings::default()
+        };
+        let out = plan_uniform(&scene, kind, &settings);
+        assert!(!out.solved, "{kind:?}");
+        assert!(out.path.is_empty() && out.cost.is_none());
+        assert_eq!(out.samples, 300, "{kind:?}");
+    }
+}
+
+#[test]
+fn anytime_refines_the_first_solution() {
+    let (_, scene) = scenes()
+        .into_iter()
+        .find(|(f, _)| f.ends_with("2d-forest.json"))
+        .unwrap();
+    for kind in [PlannerKind::RrtStar, PlannerKind::BirrtStar] {
+        let first = plan_uniform(
+            &scene,
+            kind,
+            &PlanSettings {
+                max_samples: 3000,
+                ..Default::default()
+            },
+        );
+        let any = plan_uniform(
+            &scene,
+            kind,
+            &PlanSettings {
+                max_samples: 3000,
+                anytime: true,
+                ..Default::default()
+            },
+        );
+        assert!(first.solved && any.solved);
+        assert_eq!(any.samples, 3000);
+        assert!(any.cost.unwrap() <= first.cost.unwrap() + 1e-9, "{kind:?}");
+        assert!(
+            any.cost.unwrap() < first.cost.unwrap(),
+            "{kind:?}: no refinement in 3000 samples"
+        );
+        audit(&scene, &any.path);
+    }
+}
+
+#[test]
+fn same_seed_same_plan_other_seed_other_plan() {
+    let (_, scene) = scenes()
+        .into_iter()
+        .find(|(f, _)| f.ends_with("rigid-warehouse.json"))
+        .unwrap();
+    let s0 = PlanSettings {
+        max_samples: 2000,
+        ..Default::default()
+    };
+    let a = plan_uniform(&scene, PlannerKind::BirrtStar, &s0);
+    let b = plan_uniform(&scene, PlannerKind::BirrtStar, &s0);
+    assert_eq!(a.path, b.path);
+    assert_eq!(a.collision_checks, b.collision_checks);
+    let c = plan_uniform(
+        &scene,
+        PlannerKind::BirrtStar,
+        &PlanSettings { seed: 9, ..s0 },
+    );
+    assert_ne!(a.path, c.path);
+}
+
+#[test]
+fn event_log_replays_the_search() {
+    for (file, scene) in scenes() {
+        for kind in PlannerKind::ALL {
+            let settings = PlanSettings {
+                max_samples: 20_000,
+                record_events: true,
+                ..Default::default()
+            };
+            let out = plan_uniform(&scene, kind, &settings);
+            let ev = &out.events;
+            let samples = ev
+                .iter()
+                .filter(|e| matches!(e, SearchEvent::Sample { .. }))
+                .count();
+            assert_eq!(samples, out.samples, "{kind:?} {file}");
+            // Rebuild both trees' parent links from the log.
+            let roots = if matches!(kind, PlannerKind::Rrt | PlannerKind::RrtStar) {
+                1
+            } else {
+                2
+            };
+            let mut parents: [Vec<u32>; 2] = [vec![u32::MAX], vec![u32::MAX]];
+            let mut configs = [vec![scene.start], vec![scene.goal]];
+            let mut accepted = 0;
+            for e in ev {
+                match e {
+                    SearchEvent::NodeAdded {
+                        tree,
+                        node,
+                        parent,
+                        config,
+                        ..
+                    } => {
+                        let t = (*tree == TreeSide::Backward) as usize;
+                        assert_eq!(*node as usize, parents[t].len());
+                        parents[t].push(*parent);
+                        configs[t].push(*config);
+                    }
+                    SearchEvent::Rewired {
+                        tree,
+                        node,
+                        new_parent,
+                        ..
+                    } => {
+                        let t = (*tree == TreeSide::Backward) as usize;
+                        parents[t][*node as usize] = *new_parent;
+                    }
+                    SearchEvent::Sample { accepted: true, .. } => accepted += 1,
+                    _ => {}
+                }
+            }
+            assert_eq!(
+                parents[0].len() + if roots == 2 { parents[1].len() } else { 0 },
+                out.nodes
+            );
+            assert!(accepted >= 1, "{kind:?} {file}");
+            assert!(
+                ev.iter().any(|e| matches!(e, SearchEvent::Solution { .. })),
+                "{kind:?} {file}"
+            );
+            // The path's start-side prefix follows the replayed forward tree.
+            let last_fwd = out
+                .path
+                .iter()
+                .rposition(|q| configs[0].contains(q))
+                .expect("path touches the forward tree");
+            let mut n = configs[0]
+                .iter()
+                .position(|q| *q == out.path[last_fwd])
+                .unwrap() as u32;
+            let mut back = vec![];
+            while n != u32::MAX {
+                back.push(configs[0][n as usize]);
+                n = parents[0][n as usize];
+            }
+            back.reverse();
+            assert_eq!(&back[..], &out.path[..=last_fwd], "{kind:?} {file}");
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig {
+        cases: 400,
+        rng_seed: RngSeed::Fixed(20261212),
+        failure_persistence: None,
+        ..ProptestConfig::default()
+    })]
+
+    /// No planner ever returns an invalid path on random generated problems.
+    #[test]
+    fn random_generated_problems_give_valid_paths(
+        env in prop::sample::select(Env::ALL.to_vec()),
+        base_seed in 0u64..1_000_000,
+        workspace in 0usize..100,
+        complex in any::<bool>(),
+        seed in 0u64..1000,
+    ) {
+        let spec = SetSpec { workspaces: 100, scenarios: 1, obstacles: if complex { 15 } else { 10 }, base_seed };
+        let ws = generate_workspace(env, SetKind::Test, &spec, workspace).unwrap();
+        let scene = &ws.scenes[0];
+        for kind in PlannerKind::ALL {
+            let settings = PlanSettings { max_samples: 500, seed, ..PlanSettings::default() };
+            let out = plan_uniform(scene, kind, &settings);
+            prop_assert!(out.samples <= 500);
+            if out.solved {
+                let r = validate_path(scene, &out.path, scene.collision_resolution / 2.0);
+                prop_assert!(r.is_ok(), "{:?} on {}: {:?}", kind, scene.name, r);
+            }
+        }
+    }
+}
