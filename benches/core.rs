@@ -1,1 +1,112 @@
-fn main() {}
+//! Planning-core micro-benchmarks: collision checks per robot, nearest
+//! neighbour query + insert, and time to first solution of RRT-Connect and
+//! RRT* on a 2D and a 3D shipped scene. Run with `cargo bench --bench core`.
+
+use criterion::{BatchSize, Criterion, Throughput, criterion_group, criterion_main};
+use rand::SeedableRng;
+use silrrt::Scene;
+use silrrt::generate::{Env, SetKind, generate_workspace};
+use silrrt::planner::nn::KdTree;
+use silrrt::planner::{PlanSettings, PlannerKind, plan_uniform};
+use std::hint::black_box;
+
+fn scene(name: &str) -> Scene {
+    Scene::load(format!("{}/scenes/{name}", env!("CARGO_MANIFEST_DIR"))).expect("shipped scene")
+}
+
+fn collision_checks(c: &mut Criterion) {
+    let mut g = c.benchmark_group("collision_check");
+    const N: usize = 1000;
+    g.throughput(Throughput::Elements(N as u64));
+    for env in Env::ALL {
+        let ws =
+            generate_workspace(env, SetKind::Test, &SetKind::Test.spec(), 0).expect("workspace");
+        let scene = &ws.scenes[0];
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
+        let configs: Vec<_> = (0..N)
+            .map(|_| scene.robot.sample_uniform(&scene.bounds, &mut rng))
+            .collect();
+        g.bench_function(env.name(), |b| {
+            b.iter(|| {
+                let mut checker = scene.checker();
+                let mut free = 0;
+                for q in &configs {
+                    free += checker.config_valid(black_box(q)) as usize;
+                }
+                free
+            })
+        });
+    }
+    g.finish();
+}
+
+fn nearest_neighbour(c: &mut Criterion) {
+    let mut g = c.benchmark_group("nearest_plus_insert");
+    const BATCH: usize = 100;
+    g.throughput(Throughput::Elements(BATCH as u64));
+    for (env, size) in [
+        (Env::TwoD, 1000),
+        (Env::TwoD, 10_000),
+        (Env::Snake, 1000),
+        (Env::Snake, 10_000),
+    ] {
+        let robot = env.robot();
+        let bounds = silrrt::generate::workspace_bounds(robot.workspace_dims());
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(2);
+        let mut tree = KdTree::new(robot.coord_kinds(), robot.dims(), size + BATCH);
+        for _ in 0..size {
+            tree.insert(robot.sample_uniform(&bounds, &mut rng));
+        }
+        let queries: Vec<_> = (0..BATCH)
+            .map(|_| robot.sample_uniform(&bounds, &mut rng))
+            .collect();
+        g.bench_function(format!("{}/{size}", env.name()), |b| {
+            b.iter_batched(
+                || tree.clone(),
+                |mut t| {
+                    for q in &queries {
+                        black_box(t.nearest(q));
+                        t.insert(*q);
+                    }
+                    t
+                },
+                BatchSize::LargeInput,
+            )
+        });
+    }
+    g.finish();
+}
+
+fn first_solution(c: &mut Criterion) {
+    let mut g = c.benchmark_group("first_solution");
+    for file in ["2d-forest.json", "3d-clutter.json"] {
+        let scene = scene(file);
+        for kind in [PlannerKind::RrtConnect, PlannerKind::RrtStar] {
+            let mut seed = 0;
+            g.bench_function(
+                format!(
+                    "{}/{}",
+                    kind.planner().name(),
+                    file.trim_end_matches(".json")
+                ),
+                |b| {
+                    b.iter(|| {
+                        seed += 1;
+                        let settings = PlanSettings {
+                            max_samples: 100_000,
+                            seed,
+                            ..PlanSettings::default()
+                        };
+                        let out = plan_uniform(&scene, kind, &settings);
+                        assert!(out.solved);
+                        out
+                    })
+                },
+            );
+        }
+    }
+    g.finish();
+}
+
+criterion_group!(benches, collision_checks, nearest_neighbour, first_solution);
+criterion_main!(benches);

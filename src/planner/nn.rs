@@ -24,14 +24,20 @@ pub struct KdTree {
     right: Vec<u32>,
     axis: Vec<u8>,
     stack: Vec<Frame>,
+    scan: Vec<(f64, u32)>,
 }
 
 #[derive(Clone, Copy, Debug)]
 struct Frame {
     node: u32,
+    /// A lower bound on the squared distance from the query to the region.
+    bound: f64,
     lo: [f64; MAX_DIMS],
     hi: [f64; MAX_DIMS],
 }
+
+/// Below this many points a linear scan beats the tree walk.
+const LINEAR_SCAN_BELOW: usize = 96;
 
 impl KdTree {
     /// An empty tree for configurations of `dims` coordinates of these kinds,
@@ -45,6 +51,7 @@ impl KdTree {
             right: Vec::with_capacity(capacity),
             axis: Vec::with_capacity(capacity),
             stack: Vec::with_capacity(64),
+            scan: Vec::with_capacity(LINEAR_SCAN_BELOW),
         }
     }
 
@@ -129,6 +136,25 @@ impl KdTree {
         if self.points.is_empty() || best.is_empty() {
             return;
         }
+        if self.points.len() < LINEAR_SCAN_BELOW {
+            let mut all = std::mem::take(&mut self.scan);
+            all.clear();
+            all.extend(
+                self.points
+                    .iter()
+                    .enumerate()
+                    .map(|(i, p)| (self.distance_sq(q, p), i as u32)),
+            );
+            let k = best.len().min(all.len());
+            if k < all.len() {
+                all.select_nth_unstable_by(k - 1, |a, b| a.0.total_cmp(&b.0));
+            }
+            all[..k].sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
+            best[..k].copy_from_slice(&all[..k]);
+            *len = k;
+            self.scan = all;
+            return;
+        }
         let mut lo = [f64::NEG_INFINITY; MAX_DIMS];
         let mut hi = [f64::INFINITY; MAX_DIMS];
         for i in 0..self.dims {
@@ -139,14 +165,19 @@ impl KdTree {
         }
         let mut stack = std::mem::take(&mut self.stack);
         stack.clear();
-        stack.push(Frame { node: 0, lo, hi });
+        stack.push(Frame {
+            node: 0,
+            bound: 0.0,
+            lo,
+            hi,
+        });
         while let Some(f) = stack.pop() {
             let worst = if *len < best.len() {
                 f64::INFINITY
             } else {
                 best[best.len() - 1].0
             };
-            if self.region_distance_sq(q, &f.lo, &f.hi) >= worst {
+            if f.bound >= worst {
                 continue;
             }
             let n = f.node as usize;
@@ -154,17 +185,23 @@ impl KdTree {
             offer(best, len, d, f.node);
             let a = self.axis[n] as usize;
             let split = self.points[n][a];
-            let (mut near_hi, mut far_lo) = (f.hi, f.lo);
-            near_hi[a] = split;
-            far_lo[a] = split;
+            let kind = self.kinds[a];
+            let (mut left_hi, mut right_lo) = (f.hi, f.lo);
+            left_hi[a] = split;
+            right_lo[a] = split;
+            let before = axis_gap(kind, q[a], f.lo[a], f.hi[a]);
+            let left_gap = axis_gap(kind, q[a], f.lo[a], split);
+            let right_gap = axis_gap(kind, q[a], split, f.hi[a]);
             let left = Frame {
                 node: self.left[n],
+                bound: f.bound - before * before + left_gap * left_gap,
                 lo: f.lo,
-                hi: near_hi,
+                hi: left_hi,
             };
             let right = Frame {
                 node: self.right[n],
-                lo: far_lo,
+                bound: f.bound - before * before + right_gap * right_gap,
+                lo: right_lo,
                 hi: f.hi,
             };
             let (near, far) = if q[a] < split {
@@ -173,7 +210,7 @@ impl KdTree {
                 (right, left)
             };
             // Push far first so the near side is explored first.
-            if far.node != NONE {
+            if far.node != NONE && far.bound < worst {
                 stack.push(far);
             }
             if near.node != NONE {
@@ -182,28 +219,21 @@ impl KdTree {
         }
         self.stack = stack;
     }
+}
 
-    /// A lower bound on the squared distance from `q` to any point in the box.
-    fn region_distance_sq(&self, q: &Config, lo: &[f64; MAX_DIMS], hi: &[f64; MAX_DIMS]) -> f64 {
-        let mut s = 0.0;
-        for i in 0..self.dims {
-            let x = q[i];
-            let g = match self.kinds[i] {
-                CoordKind::Linear => (lo[i] - x).max(x - hi[i]).max(0.0),
-                CoordKind::Joint(w) => w * (lo[i] - x).max(x - hi[i]).max(0.0),
-                CoordKind::Circular(w) => {
-                    if x >= lo[i] && x <= hi[i] {
-                        0.0
-                    } else {
-                        w * shortest_diff(x, lo[i])
-                            .abs()
-                            .min(shortest_diff(x, hi[i]).abs())
-                    }
-                }
-            };
-            s += g * g;
+/// The weighted distance from `x` to the interval `[lo, hi]` along one axis
+/// (0 inside; along the circle for a heading).
+fn axis_gap(kind: CoordKind, x: f64, lo: f64, hi: f64) -> f64 {
+    match kind {
+        CoordKind::Linear => (lo - x).max(x - hi).max(0.0),
+        CoordKind::Joint(w) => w * (lo - x).max(x - hi).max(0.0),
+        CoordKind::Circular(w) => {
+            if x >= lo && x <= hi {
+                0.0
+            } else {
+                w * shortest_diff(x, lo).abs().min(shortest_diff(x, hi).abs())
+            }
         }
-        s
     }
 }
 
