@@ -4,14 +4,17 @@
 //! `planner`, `generate` and `demos` modules) knows nothing of GPUs, windows
 //! or recording; later layers (models, rendering, the workbench) build on it.
 
+pub mod bench;
 pub mod config;
 pub mod demos;
 pub mod generate;
 pub mod geometry;
 pub mod io;
+pub mod model;
 pub mod planner;
 pub mod robot;
 pub mod scene;
+pub mod train;
 
 pub use config::Config;
 pub use scene::Scene;

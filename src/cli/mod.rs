@@ -1,8 +1,10 @@
 //! Command-line parsing and dispatch. Each subcommand lives in its own module.
 
 mod demos;
+mod evaluate;
 mod generate;
 mod plan;
+mod train;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -25,6 +27,10 @@ enum Command {
     Demos(demos::DemosArgs),
     /// Validate scene files and report the first problem in each.
     Check(plan::CheckArgs),
+    /// Train the sampler and the estimator on demonstrations.
+    Train(train::TrainArgs),
+    /// Evaluate a model on a test set against RRT* and BiRRT*.
+    Evaluate(evaluate::EvaluateArgs),
 }
 
 /// Parses the arguments, runs the command, and reports errors on stderr.
@@ -35,6 +41,8 @@ pub fn run() -> ExitCode {
         Command::Generate(a) => generate::run(a),
         Command::Demos(a) => demos::run(a),
         Command::Check(a) => plan::check(a),
+        Command::Train(a) => train::run(a),
+        Command::Evaluate(a) => evaluate::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

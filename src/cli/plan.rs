@@ -1,9 +1,71 @@
 //! `silrrt plan` and `silrrt check`.
 
 use anyhow::{Context, Result};
-use silrrt::planner::{PlanSettings, PlannerKind, plan_uniform};
+use silrrt::generate::Env;
+use silrrt::model::learned_sampler::{DEFAULT_UNIFORM_MIX, plan_sil_rrt_star};
+use silrrt::model::{BackendKind, Models};
+use silrrt::planner::{PlanOutcome, PlanSettings, PlannerKind, plan_uniform};
 use silrrt::scene::Scene;
 use std::path::PathBuf;
+
+/// Every planner the command line offers.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum PlannerArg {
+    /// RRT with goal bias.
+    Rrt,
+    /// RRT* with k-nearest rewiring.
+    RrtStar,
+    /// Bidirectional RRT*.
+    BirrtStar,
+    /// RRT-Connect.
+    RrtConnect,
+    /// BiRRT* with the learned sampler (needs a model).
+    SilRrtStar,
+}
+
+impl PlannerArg {
+    fn uniform(self) -> Option<PlannerKind> {
+        match self {
+            PlannerArg::Rrt => Some(PlannerKind::Rrt),
+            PlannerArg::RrtStar => Some(PlannerKind::RrtStar),
+            PlannerArg::BirrtStar => Some(PlannerKind::BirrtStar),
+            PlannerArg::RrtConnect => Some(PlannerKind::RrtConnect),
+            PlannerArg::SilRrtStar => None,
+        }
+    }
+}
+
+/// The options that pick and load a learned model.
+#[derive(clap::Args, Debug, Clone)]
+pub struct ModelArgs {
+    /// Model folder (default: assets/models/<env of the scene>).
+    #[arg(long)]
+    pub model: Option<PathBuf>,
+    /// Backend that runs the model.
+    #[arg(long, value_enum, default_value = "cpu")]
+    pub backend: BackendKind,
+    /// Probability of a uniform draw instead of a learned one.
+    #[arg(long, default_value_t = DEFAULT_UNIFORM_MIX)]
+    pub uniform_mix: f64,
+}
+
+impl ModelArgs {
+    /// Loads the model for a robot and checks that it fits.
+    pub fn load(&self, robot: &silrrt::robot::Robot) -> Result<Models> {
+        let dir = self
+            .model
+            .clone()
+            .unwrap_or_else(|| PathBuf::from("assets/models").join(Env::of_robot(robot).name()));
+        let models = Models::load(&dir, &self.backend.device())?;
+        models.check_env(robot)?;
+        anyhow::ensure!(
+            (0.0..=1.0).contains(&self.uniform_mix),
+            "--uniform-mix must be in [0, 1], got {}",
+            self.uniform_mix
+        );
+        Ok(models)
+    }
+}
 
 /// Arguments of `silrrt plan`.
 #[derive(clap::Args, Debug)]
@@ -13,7 +75,9 @@ pub struct PlanArgs {
     scene: PathBuf,
     /// The planner.
     #[arg(long, value_enum, default_value = "birrt-star")]
-    planner: PlannerKind,
+    planner: PlannerArg,
+    #[command(flatten)]
+    model: ModelArgs,
     /// Seed of the plan's random generator.
     #[arg(long, default_value_t = 0)]
     seed: u64,
@@ -38,11 +102,11 @@ pub struct PlanArgs {
 }
 
 /// The sample caps of PROTOCOL §3.
-pub fn default_cap(robot: &silrrt::robot::Robot, planner: PlannerKind) -> usize {
+pub fn default_cap(robot: &silrrt::robot::Robot, planner: PlannerArg) -> usize {
     use silrrt::robot::Robot;
     match robot {
         Robot::Snake2d(_) => 500,
-        Robot::Point3d if planner == PlannerKind::RrtStar => 400,
+        Robot::Point3d if planner == PlannerArg::RrtStar => 400,
         _ => 200,
     }
 }
@@ -69,7 +133,23 @@ pub fn run(a: PlanArgs) -> Result<()> {
         seed: a.seed,
         record_events: a.events.is_some(),
     };
-    let out = plan_uniform(&scene, a.planner, &settings);
+    let out: PlanOutcome = match a.planner.uniform() {
+        Some(kind) => plan_uniform(&scene, kind, &settings),
+        None => {
+            let models = a.model.load(&scene.robot)?;
+            let device = a.model.backend.device();
+            let ctx = models.meta.sampler.context_nodes;
+            plan_sil_rrt_star(
+                &scene,
+                &models.sampler,
+                ctx,
+                &device,
+                a.model.uniform_mix,
+                &settings,
+            )
+            .0
+        }
+    };
     if let Some(path) = &a.events {
         silrrt::io::write_json_atomic(path, &out.events)
             .with_context(|| format!("writing the event log to {}", path.display()))?;

@@ -18,6 +18,27 @@ use crate::scene::Scene;
 #[derive(Clone, Copy, Debug, Default)]
 pub struct BiRrtStar;
 
+/// SIL-RRT*: BiRRT* whose trees draw from a learned sampler (the forward
+/// tree conditioned on the goal, the backward tree on the start). The
+/// sampler is passed in; this type only gives the plan its name.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct SilRrtStar;
+
+impl Planner for SilRrtStar {
+    fn name(&self) -> &'static str {
+        "sil-rrt-star"
+    }
+
+    fn plan(
+        &self,
+        scene: &Scene,
+        sampler: &mut dyn Sampler,
+        settings: &PlanSettings,
+    ) -> PlanOutcome {
+        grow_both(self.name(), scene, sampler, settings, true)
+    }
+}
+
 /// RRT-Connect: a fast feasibility reference.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct RrtConnect;

@@ -91,7 +91,7 @@ pub trait Planner: Send + Sync {
 }
 
 /// The planners with a uniform sampler, as named on the command line.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum, Serialize, serde::Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum PlannerKind {
     /// RRT with goal bias.

@@ -1,0 +1,277 @@
+//! Running planners over a problem set and summarising the results in the
+//! paper's layout (PROTOCOL §3): success rate; samples, path length and time
+//! as mean ± std over successful plans, with median and p90; collision checks.
+
+use crate::generate::ProblemSet;
+use crate::generate::set::{SetError, progress_bar};
+use crate::model::Models;
+use crate::model::learned_sampler::plan_sil_rrt_star;
+use crate::planner::{PlanSettings, PlannerKind, plan_uniform};
+use crate::robot::Robot;
+use burn::tensor::Device;
+use indicatif::ParallelProgressIterator;
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+
+/// A planner to benchmark.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum BenchPlanner {
+    /// A planner with uniform sampling.
+    Uniform(PlannerKind),
+    /// SIL-RRT* with the loaded model.
+    SilRrtStar,
+}
+
+impl BenchPlanner {
+    /// The name in tables and files.
+    pub fn name(self) -> &'static str {
+        match self {
+            BenchPlanner::Uniform(k) => k.planner().name(),
+            BenchPlanner::SilRrtStar => "sil-rrt-star",
+        }
+    }
+}
+
+/// The sample caps of PROTOCOL §3: 200 in 2D and rigid; in 3D 400 for RRT*
+/// and 200 for the others; 500 for every planner on the snake.
+pub fn protocol_cap(robot: &Robot, planner: BenchPlanner) -> usize {
+    match robot {
+        Robot::Snake2d(_) => 500,
+        Robot::Point3d if planner == BenchPlanner::Uniform(PlannerKind::RrtStar) => 400,
+        _ => 200,
+    }
+}
+
+/// One plan's result: one CSV row.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PlanRecord {
+    /// The planner.
+    pub planner: String,
+    /// Workspace index.
+    pub workspace: usize,
+    /// Scenario index.
+    pub scenario: usize,
+    /// Plan seed.
+    pub seed: u64,
+    /// Whether it solved.
+    pub solved: bool,
+    /// Samples drawn.
+    pub samples: usize,
+    /// Path cost (NaN when unsolved).
+    pub cost: f64,
+    /// Wall time, ms.
+    pub time_ms: f64,
+    /// Collision checks.
+    pub collision_checks: u64,
+    /// Nodes in all trees.
+    pub nodes: usize,
+    /// Encoder time, ms (learned planners).
+    pub encode_ms: f64,
+    /// Decoder time in all, ms (learned planners).
+    pub decode_ms: f64,
+    /// Decoder calls.
+    pub decodes: u32,
+}
+
+/// Runs every planner on every scenario of `set` with each seed, plans in
+/// parallel over the cores, each plan single-threaded. `workspaces` limits the
+/// run to the first N workspaces present.
+pub fn run_plans(
+    set: &ProblemSet,
+    planners: &[BenchPlanner],
+    seeds: &[u64],
+    models: Option<(&Models, &Device, f64)>,
+    workspaces: Option<usize>,
+) -> Result<Vec<PlanRecord>, SetError> {
+    let mut present = set.present_workspaces();
+    if let Some(n) = workspaces {
+        present.truncate(n);
+    }
+    let mut jobs = Vec::new();
+    for &w in &present {
+        for s in 0..set.manifest.spec.scenarios {
+            for &p in planners {
+                for &seed in seeds {
+                    jobs.push((w, s, p, seed));
+                }
+            }
+        }
+    }
+    let bar = progress_bar(jobs.len(), "plans");
+    jobs.par_iter()
+        .progress_with(bar)
+        .map(|&(w, s, planner, seed)| {
+            let scene = set.scene(w, s)?;
+            let settings = PlanSettings {
+                max_samples: protocol_cap(&scene.robot, planner),
+                seed,
+                ..PlanSettings::default()
+            };
+            let (out, timing) = match (planner, models) {
+                (BenchPlanner::Uniform(k), _) => {
+                    (plan_uniform(&scene, k, &settings), Default::default())
+                }
+                (BenchPlanner::SilRrtStar, Some((m, device, mix))) => plan_sil_rrt_star(
+                    &scene,
+                    &m.sampler,
+                    m.meta.sampler.context_nodes,
+                    device,
+                    mix,
+                    &settings,
+                ),
+                (BenchPlanner::SilRrtStar, None) => {
+                    return Err(SetError::Format {
+                        path: set.dir.display().to_string(),
+                        message: "sil-rrt-star needs a model".into(),
+                    });
+                }
+            };
+            Ok(PlanRecord {
+                planner: planner.name().to_string(),
+                workspace: w,
+                scenario: s,
+                seed,
+                solved: out.solved,
+                samples: out.samples,
+                cost: out.cost.unwrap_or(f64::NAN),
+                time_ms: out.time_ms,
+                collision_checks: out.collision_checks,
+                nodes: out.nodes,
+                encode_ms: timing.encode.as_secs_f64() * 1e3,
+                decode_ms: timing.decode.as_secs_f64() * 1e3,
+                decodes: timing.decodes,
+            })
+        })
+        .collect()
+}
+
+/// Mean, std, median and p90 of some values.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Stats {
+    /// Mean.
+    pub mean: f64,
+    /// Population standard deviation.
+    pub std: f64,
+    /// Median.
+    pub median: f64,
+    /// 90th percentile (nearest rank).
+    pub p90: f64,
+}
+
+impl Stats {
+    /// Statistics of `v` (all zeros when empty).
+    pub fn of(v: &[f64]) -> Stats {
+        if v.is_empty() {
+            return Stats::default();
+        }
+        let n = v.len() as f64;
+        let mean = v.iter().sum::<f64>() / n;
+        let std = (v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / n).sqrt();
+        let mut s = v.to_vec();
+        s.sort_by(f64::total_cmp);
+        let rank = |q: f64| s[((q * n).ceil() as usize).clamp(1, s.len()) - 1];
+        Stats {
+            mean,
+            std,
+            median: rank(0.5),
+            p90: rank(0.9),
+        }
+    }
+}
+
+/// One planner's row of the table.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Summary {
+    /// The planner.
+    pub planner: String,
+    /// Plans run.
+    pub plans: usize,
+    /// Fraction solved.
+    pub success: f64,
+    /// Samples to the first solution (successful plans).
+    pub samples: Stats,
+    /// Path length (successful plans).
+    pub cost: Stats,
+    /// Time per plan, ms (successful plans).
+    pub time_ms: Stats,
+    /// Collision checks per plan (all plans).
+    pub collision_checks: f64,
+    /// Encoder time per plan, ms (learned planners).
+    pub encode_ms: f64,
+    /// Decoder time per call, ms (learned planners).
+    pub decode_ms_per_call: f64,
+}
+
+/// Summarises records per planner, in first-seen order.
+pub fn summarize(records: &[PlanRecord]) -> Vec<Summary> {
+    let mut names: Vec<&str> = Vec::new();
+    for r in records {
+        if !names.contains(&r.planner.as_str()) {
+            names.push(&r.planner);
+        }
+    }
+    names
+        .into_iter()
+        .map(|name| {
+            let all: Vec<&PlanRecord> = records.iter().filter(|r| r.planner == name).collect();
+            let ok: Vec<&PlanRecord> = all.iter().copied().filter(|r| r.solved).collect();
+            let f = |g: fn(&PlanRecord) -> f64| ok.iter().map(|r| g(r)).collect::<Vec<f64>>();
+            let decodes: u32 = all.iter().map(|r| r.decodes).sum();
+            Summary {
+                planner: name.to_string(),
+                plans: all.len(),
+                success: ok.len() as f64 / all.len().max(1) as f64,
+                samples: Stats::of(&f(|r| r.samples as f64)),
+                cost: Stats::of(&f(|r| r.cost)),
+                time_ms: Stats::of(&f(|r| r.time_ms)),
+                collision_checks: all.iter().map(|r| r.collision_checks as f64).sum::<f64>()
+                    / all.len().max(1) as f64,
+                encode_ms: all.iter().map(|r| r.encode_ms).sum::<f64>() / all.len().max(1) as f64,
+                decode_ms_per_call: all.iter().map(|r| r.decode_ms).sum::<f64>()
+                    / decodes.max(1) as f64,
+            }
+        })
+        .collect()
+}
+
+/// The summaries as a Markdown table.
+pub fn markdown_table(rows: &[Summary]) -> String {
+    let mut s = String::from(
+        "| planner | plans | success | samples (mean ± std, median, p90) | path length (mean ± std) | time ms (mean ± std, median, p90) | collision checks |\n|---|---|---|---|---|---|---|\n",
+    );
+    for r in rows {
+        s.push_str(&format!(
+            "| {} | {} | {:.2}% | {:.2} ± {:.2}, {:.0}, {:.0} | {:.2} ± {:.2} | {:.3} ± {:.3}, {:.3}, {:.3} | {:.0} |\n",
+            r.planner,
+            r.plans,
+            100.0 * r.success,
+            r.samples.mean,
+            r.samples.std,
+            r.samples.median,
+            r.samples.p90,
+            r.cost.mean,
+            r.cost.std,
+            r.time_ms.mean,
+            r.time_ms.std,
+            r.time_ms.median,
+            r.time_ms.p90,
+            r.collision_checks
+        ));
+    }
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn stats_by_hand() {
+        let s = Stats::of(&[1.0, 2.0, 3.0, 4.0, 10.0]);
+        assert_eq!(s.mean, 4.0);
+        assert_eq!(s.median, 3.0);
+        assert_eq!(s.p90, 10.0);
+        assert!((s.std - 10f64.sqrt()).abs() < 1e-12);
+        assert_eq!(Stats::of(&[]), Stats::default());
+    }
+}

@@ -1,0 +1,77 @@
+//! `silrrt evaluate`: a model's test-set numbers against RRT* and BiRRT*
+//! under PROTOCOL §3, printed as a table and written into its provenance.
+
+use super::plan::ModelArgs;
+use anyhow::{Context, Result};
+use silrrt::bench::{BenchPlanner, markdown_table, run_plans, summarize};
+use silrrt::generate::ProblemSet;
+use silrrt::planner::PlannerKind;
+use std::path::PathBuf;
+
+/// Arguments of `silrrt evaluate`.
+#[derive(clap::Args, Debug)]
+pub struct EvaluateArgs {
+    /// A test set folder (`silrrt generate --set test`).
+    #[arg(long)]
+    set: PathBuf,
+    #[command(flatten)]
+    model: ModelArgs,
+    /// Seeds per problem (PROTOCOL §3: 3, seeds 0, 1, 2).
+    #[arg(long, default_value_t = 3)]
+    trials: u64,
+    /// Only the first N workspaces (a quick look).
+    #[arg(long)]
+    workspaces: Option<usize>,
+    /// Write the numbers into the model's provenance.json.
+    #[arg(long)]
+    update_provenance: bool,
+}
+
+pub fn run(a: EvaluateArgs) -> Result<()> {
+    let set = ProblemSet::open(&a.set)?;
+    let robot = set.manifest.env.robot();
+    let models = a.model.load(&robot)?;
+    let device = a.model.backend.device();
+    let seeds: Vec<u64> = (0..a.trials).collect();
+    let planners = [
+        BenchPlanner::SilRrtStar,
+        BenchPlanner::Uniform(PlannerKind::RrtStar),
+        BenchPlanner::Uniform(PlannerKind::BirrtStar),
+    ];
+    let records = run_plans(
+        &set,
+        &planners,
+        &seeds,
+        Some((&models, &device, a.model.uniform_mix)),
+        a.workspaces,
+    )?;
+    let rows = summarize(&records);
+    let table = markdown_table(&rows);
+    println!("{table}");
+    for r in rows.iter().filter(|r| r.planner == "sil-rrt-star") {
+        println!(
+            "sil-rrt-star: encoder {:.3} ms per plan, decoder {:.3} ms per call",
+            r.encode_ms, r.decode_ms_per_call
+        );
+    }
+    if a.update_provenance {
+        let p = models.dir.join("provenance.json");
+        let text =
+            std::fs::read_to_string(&p).with_context(|| format!("reading {}", p.display()))?;
+        let mut v: serde_json::Value =
+            serde_json::from_str(&text).with_context(|| format!("parsing {}", p.display()))?;
+        v["test"] = serde_json::json!({
+            "set": a.set.display().to_string(),
+            "set_kind": set.manifest.set,
+            "trials": a.trials,
+            "workspaces": a.workspaces,
+            "uniform_mix": a.model.uniform_mix,
+            "backend": a.model.backend.name(),
+            "summaries": rows,
+            "table": table,
+        });
+        silrrt::io::write_json_atomic(&p, &v)?;
+        eprintln!("updated {}", p.display());
+    }
+    Ok(())
+}

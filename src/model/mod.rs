@@ -1,0 +1,22 @@
+//! Learned models in burn: the SIL-RRT* sampler (a Perceiver encoder over
+//! obstacle surface points and a causal Perceiver-IO decoder over the tree's
+//! recent nodes, giving a Gaussian) and the path-length estimator.
+//!
+//! A model folder holds `model.json` (environment and both configs),
+//! `sampler.bpk`, `estimator.bpk` (burnpack records) and `provenance.json`.
+
+pub mod backend;
+pub mod blocks;
+pub mod encoder;
+pub mod estimator_net;
+pub mod features;
+pub mod learned_sampler;
+pub mod sampler_net;
+pub mod store;
+
+pub use backend::BackendKind;
+pub use estimator_net::{EstimatorConfig, EstimatorNet};
+pub use features::Features;
+pub use learned_sampler::LearnedSampler;
+pub use sampler_net::{SamplerConfig, SamplerNet};
+pub use store::{ModelError, ModelMeta, Models};

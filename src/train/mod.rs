@@ -1,0 +1,299 @@
+//! Supervised training of the sampler (NLL of the next demonstration
+//! waypoint) and the estimator (½ squared cost error), in our own loop:
+//! burn's `train` feature does not build here. Checkpoints let a killed run
+//! resume where it stopped.
+
+pub mod data;
+
+use crate::generate::ProblemSet;
+use crate::generate::set::SetError;
+use crate::model::sampler_net::gaussian_nll;
+use crate::model::store::{ModelError, load_module, save_module};
+use crate::model::{BackendKind, ModelMeta, Models};
+use burn::optim::{AdamConfig, GradientsParams};
+use burn::tensor::{Bytes, Device, Int, Tensor, TensorData};
+use data::TrainingData;
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+/// Options of a training run (defaults from PROTOCOL §5).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct TrainOptions {
+    /// Iterations (one sampler and one estimator step each).
+    pub iterations: usize,
+    /// Seed of weights and batches.
+    pub seed: u64,
+    /// Batch size.
+    pub batch: usize,
+    /// Distinct workspaces per batch: each cloud is encoded once and shared
+    /// by `batch / clouds` queries, which cuts encoder work by that factor.
+    pub clouds_per_batch: usize,
+    /// Adam learning rate.
+    pub learning_rate: f64,
+    /// Save a checkpoint every this many iterations.
+    pub checkpoint_every: usize,
+    /// The backend.
+    pub backend: BackendKind,
+}
+
+impl Default for TrainOptions {
+    fn default() -> Self {
+        TrainOptions {
+            iterations: 5000,
+            seed: 0,
+            batch: 64,
+            clouds_per_batch: 8,
+            learning_rate: 3e-4,
+            checkpoint_every: 250,
+            backend: BackendKind::Cpu,
+        }
+    }
+}
+
+/// Why training failed.
+#[derive(Debug, thiserror::Error)]
+pub enum TrainError {
+    /// The data set could not be read.
+    #[error(transparent)]
+    Data(#[from] SetError),
+    /// A model or checkpoint file could not be written or read.
+    #[error(transparent)]
+    Model(#[from] ModelError),
+    /// I/O on the output folder failed.
+    #[error("{path}: {source}")]
+    Io {
+        /// The file.
+        path: String,
+        /// The error.
+        source: std::io::Error,
+    },
+    /// The data set is for another environment than asked.
+    #[error("{path}: the set is for `{found}`, --env says `{wanted}`")]
+    WrongEnv {
+        /// The set folder.
+        path: String,
+        /// The set's environment.
+        found: &'static str,
+        /// The requested one.
+        wanted: &'static str,
+    },
+}
+
+/// The checkpoint's bookkeeping (`checkpoint/state.json`).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+struct CheckpointState {
+    iteration: usize,
+    rng_word_pos: String,
+    options: TrainOptions,
+    data_checksum: String,
+    elapsed_s: f64,
+    sampler_loss: f64,
+    estimator_loss: f64,
+}
+
+/// What a finished run reports (and writes into the provenance).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct TrainReport {
+    /// Iterations done in all (including before a resume).
+    pub iterations: usize,
+    /// Mean sampler NLL over the last 100 iterations.
+    pub sampler_loss: f64,
+    /// Mean estimator loss over the last 100 iterations.
+    pub estimator_loss: f64,
+    /// Wall time in all (including before a resume), seconds.
+    pub wall_time_s: f64,
+    /// Wall time per 1000 iterations, seconds.
+    pub seconds_per_1000_iterations: f64,
+    /// Whether the run continued from a checkpoint.
+    pub resumed: bool,
+}
+
+fn io_err(path: &Path) -> impl FnOnce(std::io::Error) -> TrainError + '_ {
+    move |source| TrainError::Io {
+        path: path.display().to_string(),
+        source,
+    }
+}
+
+fn cloud_tensor(data: &[f32], count: usize, pd: usize, device: &Device) -> Tensor<3> {
+    let n = data.len() / (count * pd).max(1);
+    Tensor::from_data(TensorData::new(data.to_vec(), [count, n, pd]), device)
+}
+
+fn index_tensor(idx: &[i64], device: &Device) -> Tensor<1, Int> {
+    Tensor::from_data(TensorData::new(idx.to_vec(), [idx.len()]), device)
+}
+
+/// Called after every iteration with (iteration, sampler loss, estimator loss).
+pub type Progress<'a> = &'a mut dyn FnMut(usize, f64, f64);
+
+/// Trains both networks on the demonstrations of `set`, writing the model
+/// folder `out`; resumes from `out/checkpoint` when it holds a compatible run.
+pub fn train(
+    set: &ProblemSet,
+    out: &Path,
+    opts: &TrainOptions,
+    progress: Progress<'_>,
+) -> Result<TrainReport, TrainError> {
+    let data = TrainingData::load(set)?;
+    let checksum = crate::io::dir_checksum(&set.dir).map_err(io_err(&set.dir))?;
+    let env = data.env;
+    let meta = ModelMeta::for_env(env);
+    let device = opts.backend.device();
+    device.seed(opts.seed);
+    let device = device.autodiff();
+    let mut models = Models::init(meta.clone(), &device);
+    let mut sampler_opt = AdamConfig::new().init();
+    let mut estimator_opt = AdamConfig::new().init();
+    let mut rng = ChaCha8Rng::seed_from_u64(opts.seed);
+    let ckpt = out.join("checkpoint");
+    let mut start = 0;
+    let mut elapsed_before = 0.0;
+    let mut resumed = false;
+    if let Ok(text) = std::fs::read_to_string(ckpt.join("state.json"))
+        && let Ok(state) = serde_json::from_str::<CheckpointState>(&text)
+        && state.options == *opts
+        && state.data_checksum == checksum
+    {
+        models.sampler = load_module(models.sampler, &ckpt.join("sampler.bpk"), "sampler")?;
+        models.estimator = load_module(models.estimator, &ckpt.join("estimator.bpk"), "estimator")?;
+        sampler_opt = load_optimizer(sampler_opt, &ckpt.join("sampler-adam.bpk"))?;
+        estimator_opt = load_optimizer(estimator_opt, &ckpt.join("estimator-adam.bpk"))?;
+        if let Ok(pos) = state.rng_word_pos.parse::<u128>() {
+            rng.set_word_pos(pos);
+        }
+        start = state.iteration;
+        elapsed_before = state.elapsed_s;
+        resumed = true;
+    }
+    let pd = meta.sampler.point_dim;
+    let td = meta.sampler.token_dim;
+    let t = meta.sampler.context_nodes + 1;
+    let out_dim = meta.sampler.out_dim;
+    let started = Instant::now();
+    let mut recent: Vec<(f64, f64)> = Vec::new();
+    for it in start..opts.iterations {
+        // Sampler: NLL of the next waypoint's offset.
+        let b = data.sampler_batch(
+            &mut rng,
+            opts.batch,
+            opts.clouds_per_batch,
+            meta.sampler.context_nodes,
+        );
+        let n = b.cloud_index.len();
+        let latents = models
+            .sampler
+            .encode(cloud_tensor(&b.clouds, b.cloud_count, pd, &device))
+            .select(0, index_tensor(&b.cloud_index, &device));
+        let tokens = Tensor::<3>::from_data(TensorData::new(b.tokens, [n, t, td]), &device);
+        let readout = Tensor::<3>::from_data(TensorData::new(b.readout, [n, t, 1]), &device);
+        let target = Tensor::<2>::from_data(TensorData::new(b.target, [n, out_dim]), &device);
+        let (mean, log_std) = models.sampler.decode(latents, tokens, readout);
+        let nll = gaussian_nll(mean, log_std, target).mean();
+        let nll_value = scalar(&nll);
+        let grads = GradientsParams::from_grads(nll.backward(), &models.sampler);
+        models.sampler = sampler_opt.step(opts.learning_rate, models.sampler, grads);
+
+        // Estimator: ½ (C_real − C_est)².
+        let e = data.estimator_batch(&mut rng, opts.batch, opts.clouds_per_batch);
+        let n = e.cloud_index.len();
+        let latents = models
+            .estimator
+            .encode(cloud_tensor(&e.clouds, e.cloud_count, pd, &device))
+            .select(0, index_tensor(&e.cloud_index, &device));
+        let tokens = Tensor::<3>::from_data(TensorData::new(e.tokens, [n, 2, td]), &device);
+        let cost = Tensor::<1>::from_data(TensorData::new(e.cost, [n]), &device);
+        let pred = models.estimator.predict(latents, tokens);
+        let mse = (cost - pred).powf_scalar(2.0).mul_scalar(0.5).mean();
+        let mse_value = scalar(&mse);
+        let grads = GradientsParams::from_grads(mse.backward(), &models.estimator);
+        models.estimator = estimator_opt.step(opts.learning_rate, models.estimator, grads);
+
+        recent.push((nll_value, mse_value));
+        if recent.len() > 100 {
+            recent.remove(0);
+        }
+        progress(it + 1, nll_value, mse_value);
+        let done = it + 1;
+        if done % opts.checkpoint_every == 0 && done < opts.iterations {
+            let state = CheckpointState {
+                iteration: done,
+                rng_word_pos: rng.get_word_pos().to_string(),
+                options: opts.clone(),
+                data_checksum: checksum.clone(),
+                elapsed_s: elapsed_before + started.elapsed().as_secs_f64(),
+                sampler_loss: nll_value,
+                estimator_loss: mse_value,
+            };
+            save_checkpoint(&ckpt, &models, &sampler_opt, &estimator_opt, &state)?;
+        }
+    }
+    let wall = elapsed_before + started.elapsed().as_secs_f64();
+    models.save(out)?;
+    let mean =
+        |f: fn(&(f64, f64)) -> f64| recent.iter().map(f).sum::<f64>() / recent.len().max(1) as f64;
+    let report = TrainReport {
+        iterations: opts.iterations,
+        sampler_loss: mean(|r| r.0),
+        estimator_loss: mean(|r| r.1),
+        wall_time_s: wall,
+        seconds_per_1000_iterations: wall / opts.iterations.max(1) as f64 * 1000.0,
+        resumed,
+    };
+    let _ = std::fs::remove_dir_all(&ckpt);
+    Ok(report)
+}
+
+fn scalar(t: &Tensor<1>) -> f64 {
+    t.clone()
+        .into_data()
+        .try_to_vec::<f32>()
+        .ok()
+        .and_then(|v| v.first().copied())
+        .map_or(f64::NAN, f64::from)
+}
+
+fn load_optimizer(
+    opt: burn::optim::ModuleOptimizer,
+    path: &Path,
+) -> Result<burn::optim::ModuleOptimizer, TrainError> {
+    let bytes = std::fs::read(path).map_err(io_err(path))?;
+    opt.from_bytes(Bytes::from_bytes_vec(bytes)).map_err(|e| {
+        TrainError::Model(ModelError::Weights {
+            path: path.display().to_string(),
+            what: "optimizer",
+            message: e.to_string(),
+        })
+    })
+}
+
+fn save_checkpoint(
+    dir: &Path,
+    models: &Models,
+    sampler_opt: &burn::optim::ModuleOptimizer,
+    estimator_opt: &burn::optim::ModuleOptimizer,
+    state: &CheckpointState,
+) -> Result<(), TrainError> {
+    save_module(models.sampler.clone(), &dir.join("sampler.bpk"))?;
+    save_module(models.estimator.clone(), &dir.join("estimator.bpk"))?;
+    for (opt, name) in [
+        (sampler_opt, "sampler-adam.bpk"),
+        (estimator_opt, "estimator-adam.bpk"),
+    ] {
+        let p: PathBuf = dir.join(name);
+        let bytes = opt.into_bytes().map_err(|e| {
+            TrainError::Model(ModelError::Weights {
+                path: p.display().to_string(),
+                what: "optimizer",
+                message: e.to_string(),
+            })
+        })?;
+        crate::io::write_atomic(&p, &bytes).map_err(io_err(&p))?;
+    }
+    // The state goes last: it is what marks the checkpoint complete.
+    let p = dir.join("state.json");
+    crate::io::write_json_atomic(&p, state).map_err(io_err(&p))
+}

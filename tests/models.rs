@@ -1,0 +1,247 @@
+//! The learned models: shapes, learning on a tiny set, save/load, bad model
+//! files, the CPU and wgpu backends agreeing, and SIL-RRT* paths.
+
+use burn::optim::{AdamConfig, GradientsParams};
+use burn::tensor::{Device, Tensor, TensorData};
+use silrrt::Scene;
+use silrrt::generate::Env;
+use silrrt::model::learned_sampler::plan_sil_rrt_star;
+use silrrt::model::sampler_net::gaussian_nll;
+use silrrt::model::store::{ModelError, load_module, save_module};
+use silrrt::model::{ModelMeta, Models};
+use silrrt::planner::PlanSettings;
+use silrrt::planner::validate::validate_path;
+
+fn cpu() -> Device {
+    let d = Device::flex();
+    d.seed(7);
+    d
+}
+
+fn ramp(shape: &[usize], device: &Device) -> Vec<f32> {
+    let _ = device;
+    let n: usize = shape.iter().product();
+    (0..n)
+        .map(|i| ((i * 37 % 101) as f32 / 50.0) - 1.0)
+        .collect()
+}
+
+fn t3(shape: [usize; 3], device: &Device) -> Tensor<3> {
+    Tensor::from_data(TensorData::new(ramp(&shape, device), shape), device)
+}
+
+fn readout(b: usize, t: usize, at: usize, device: &Device) -> Tensor<3> {
+    let v: Vec<f32> = (0..b * t)
+        .map(|i| if i % t == at { 1.0 } else { 0.0 })
+        .collect();
+    Tensor::from_data(TensorData::new(v, [b, t, 1]), device)
+}
+
+fn to_vec<const D: usize>(t: Tensor<D>) -> Vec<f32> {
+    t.into_data().try_to_vec().unwrap()
+}
+
+#[test]
+fn output_shapes() {
+    let dev = cpu();
+    for env in Env::ALL {
+        let meta = ModelMeta::for_env(env);
+        let m = Models::init(meta.clone(), &dev);
+        let pd = meta.sampler.point_dim;
+        let td = meta.sampler.token_dim;
+        let t = meta.sampler.context_nodes + 1;
+        let lat = m.sampler.encode(t3([2, 50, pd], &dev));
+        assert_eq!(lat.dims(), [2, 32, 64]);
+        let lat3 = lat.select(
+            0,
+            Tensor::from_data(TensorData::new(vec![0i64, 1, 1], [3]), &dev),
+        );
+        let (mean, log_std) = m
+            .sampler
+            .decode(lat3, t3([3, t, td], &dev), readout(3, t, 2, &dev));
+        assert_eq!(mean.dims(), [3, meta.sampler.out_dim]);
+        assert_eq!(log_std.dims(), [3, meta.sampler.out_dim]);
+        let elat = m.estimator.encode(t3([3, 50, pd], &dev));
+        assert_eq!(m.estimator.predict(elat, t3([3, 2, td], &dev)).dims(), [3]);
+    }
+}
+
+#[test]
+fn causal_decoder_ignores_tokens_after_the_readout() {
+    let dev = cpu();
+    let meta = ModelMeta::for_env(Env::TwoD);
+    let m = Models::init(meta, &dev);
+    let lat = m.sampler.encode(t3([1, 30, 2], &dev));
+    let a = t3([1, 6, 2], &dev);
+    let mut v = to_vec(a.clone());
+    for x in &mut v[3 * 2..] {
+        *x += 5.0; // change the tokens after position 2
+    }
+    let b = Tensor::<3>::from_data(TensorData::new(v, [1, 6, 2]), &dev);
+    let (ma, _) = m.sampler.decode(lat.clone(), a, readout(1, 6, 2, &dev));
+    let (mb, _) = m.sampler.decode(lat, b, readout(1, 6, 2, &dev));
+    for (x, y) in to_vec(ma).iter().zip(to_vec(mb)) {
+        assert!((x - y).abs() < 1e-5);
+    }
+}
+
+#[test]
+fn nll_falls_by_half_on_a_tiny_set() {
+    let dev = cpu().autodiff();
+    let meta = ModelMeta::for_env(Env::TwoD);
+    let mut m = Models::init(meta, &dev);
+    let mut opt = AdamConfig::new().init();
+    let target = Tensor::<2>::from_data(
+        TensorData::new(vec![0.1f32, -0.2, 0.3, 0.05, -0.1, 0.2, 0.0, 0.15], [4, 2]),
+        &dev,
+    );
+    let points = t3([1, 40, 2], &dev);
+    let tokens = t3([4, 6, 2], &dev);
+    let ro = readout(4, 6, 1, &dev);
+    let idx = || Tensor::from_data(TensorData::new(vec![0i64; 4], [4]), &dev);
+    let loss = |m: &Models| {
+        let lat = m.sampler.encode(points.clone()).select(0, idx());
+        let (mean, ls) = m.sampler.decode(lat, tokens.clone(), ro.clone());
+        gaussian_nll(mean, ls, target.clone()).mean()
+    };
+    let first: f32 = to_vec(loss(&m))[0];
+    for _ in 0..300 {
+        let l = loss(&m);
+        let g = GradientsParams::from_grads(l.backward(), &m.sampler);
+        m.sampler = opt.step(1e-3, m.sampler, g);
+    }
+    let last: f32 = to_vec(loss(&m))[0];
+    assert!(first > 0.0, "initial NLL {first}");
+    assert!(last <= first / 2.0, "NLL {first} -> {last}");
+}
+
+#[test]
+fn save_and_load_give_the_same_outputs() {
+    let dev = cpu();
+    let m = Models::init(ModelMeta::for_env(Env::Rigid), &dev);
+    let dir = tempfile::tempdir().unwrap();
+    m.save(dir.path()).unwrap();
+    let back = Models::load(dir.path(), &dev).unwrap();
+    let x = t3([1, 30, 2], &dev);
+    let tok = t3([1, 6, 4], &dev);
+    let (a, _) = m.sampler.decode(
+        m.sampler.encode(x.clone()),
+        tok.clone(),
+        readout(1, 6, 3, &dev),
+    );
+    let (b, _) = back
+        .sampler
+        .decode(back.sampler.encode(x.clone()), tok, readout(1, 6, 3, &dev));
+    assert_eq!(to_vec(a), to_vec(b));
+    let et = t3([1, 2, 4], &dev);
+    let ea = m
+        .estimator
+        .predict(m.estimator.encode(x.clone()), et.clone());
+    let eb = back.estimator.predict(back.estimator.encode(x), et);
+    assert_eq!(to_vec(ea), to_vec(eb));
+}
+
+#[test]
+fn bad_model_files_give_clear_errors() {
+    let dev = cpu();
+    let dir = tempfile::tempdir().unwrap();
+    let m = Models::init(ModelMeta::for_env(Env::TwoD), &dev);
+    m.save(dir.path()).unwrap();
+    let weights = dir.path().join("sampler.bpk");
+    let good = std::fs::read(&weights).unwrap();
+
+    // Truncated.
+    std::fs::write(&weights, &good[..good.len() / 2]).unwrap();
+    let e = Models::load(dir.path(), &dev).unwrap_err();
+    assert!(matches!(e, ModelError::Weights { .. }), "{e}");
+    assert!(e.to_string().contains("sampler.bpk"), "{e}");
+
+    // Garbage.
+    std::fs::write(&weights, b"definitely not a burnpack file").unwrap();
+    let e = Models::load(dir.path(), &dev).unwrap_err();
+    assert!(e.to_string().contains("sampler.bpk"), "{e}");
+
+    // Weights of another environment's network (other input sizes).
+    let other = Models::init(ModelMeta::for_env(Env::Snake), &dev);
+    save_module(other.sampler, &weights).unwrap();
+    let e = Models::load(dir.path(), &dev).unwrap_err();
+    assert!(matches!(e, ModelError::Weights { .. }), "{e}");
+    std::fs::write(&weights, &good).unwrap();
+
+    // A malformed model.json names the field.
+    let meta = dir.path().join("model.json");
+    let text = std::fs::read_to_string(&meta)
+        .unwrap()
+        .replace("\"2d\"", "\"4d\"");
+    std::fs::write(&meta, text).unwrap();
+    let e = Models::load(dir.path(), &dev).unwrap_err();
+    assert!(e.to_string().contains("model.json: env"), "{e}");
+
+    // A 2D model on a snake scene.
+    m.save(dir.path()).unwrap();
+    let loaded = Models::load(dir.path(), &dev).unwrap();
+    let e = loaded.check_env(&Env::Snake.robot()).unwrap_err();
+    assert!(
+        e.to_string()
+            .contains("the model is for the `2d` environment"),
+        "{e}"
+    );
+
+    // Loading into a module also reports a missing file by name.
+    let e = load_module(m.sampler.clone(), &dir.path().join("nope.bpk"), "sampler").unwrap_err();
+    assert!(e.to_string().contains("nope.bpk"));
+}
+
+/// The wgpu backend (a real GPU, or Mesa lavapipe in CI) computes the same
+/// forward pass as the CPU backend. Set SILRRT_SKIP_WGPU=1 to skip it on a
+/// machine without any Vulkan driver.
+#[test]
+fn wgpu_matches_cpu() {
+    if std::env::var_os("SILRRT_SKIP_WGPU").is_some() {
+        eprintln!("skipped: SILRRT_SKIP_WGPU is set");
+        return;
+    }
+    let cpu = cpu();
+    let gpu = silrrt::model::BackendKind::Wgpu.device();
+    let m = Models::init(ModelMeta::for_env(Env::Snake), &cpu);
+    let dir = tempfile::tempdir().unwrap();
+    m.save(dir.path()).unwrap();
+    let g = Models::load(dir.path(), &gpu).unwrap();
+    let run = |m: &Models, d: &Device| {
+        let lat = m.sampler.encode(t3([1, 200, 2], d));
+        let (mean, ls) = m.sampler.decode(lat, t3([1, 6, 8], d), readout(1, 6, 4, d));
+        let c = m
+            .estimator
+            .predict(m.estimator.encode(t3([1, 200, 2], d)), t3([1, 2, 8], d));
+        [to_vec(mean), to_vec(ls), to_vec(c)].concat()
+    };
+    let a = run(&m, &cpu);
+    let b = run(&g, &gpu);
+    assert_eq!(a.len(), b.len());
+    for (x, y) in a.iter().zip(&b) {
+        assert!(
+            (x - y).abs() <= 1e-3 * (1.0 + x.abs()),
+            "cpu {x} vs wgpu {y}"
+        );
+    }
+}
+
+#[test]
+fn sil_rrt_star_paths_are_valid_on_shipped_scenes() {
+    let dev = cpu();
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes");
+    for entry in std::fs::read_dir(dir).unwrap() {
+        let scene = Scene::load(entry.unwrap().path()).unwrap();
+        // An untrained network still yields valid paths: validity is the planner's.
+        let m = Models::init(ModelMeta::for_env(Env::of_robot(&scene.robot)), &dev);
+        let settings = PlanSettings {
+            max_samples: 20_000,
+            ..PlanSettings::default()
+        };
+        let (out, timing) = plan_sil_rrt_star(&scene, &m.sampler, 5, &dev, 0.1, &settings);
+        assert!(out.solved, "{}", scene.name);
+        assert_eq!(out.planner, "sil-rrt-star");
+        validate_path(&scene, &out.path, scene.collision_resolution / 2.0).unwrap();
+        assert!(timing.decodes > 0);
+    }
+}
