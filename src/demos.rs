@@ -114,9 +114,9 @@ pub fn run_demos(set: &ProblemSet, opts: DemoOptions) -> Result<DemoSummary, Set
             let replaced = d.demos.iter().filter(|d| d.attempt > 0).count();
             let n = d.demos.len();
             let p = demos_path(set, i);
-            write_json_atomic(&p, &d).map_err(|source| SetError::Io {
+            write_json_atomic(&p, &d).map_err(|error| SetError::Io {
                 path: p.display().to_string(),
-                source,
+                error,
             })?;
             Ok((true, n, replaced))
         })

@@ -71,12 +71,12 @@ impl std::str::FromStr for Shard {
 #[derive(Debug, thiserror::Error)]
 pub enum SetError {
     /// File I/O failed.
-    #[error("{path}: {source}")]
+    #[error("{path}: {error}")]
     Io {
         /// The file.
         path: String,
         /// The error.
-        source: std::io::Error,
+        error: std::io::Error,
     },
     /// A JSON file is malformed.
     #[error("{path}: {message}")]
@@ -95,9 +95,9 @@ pub enum SetError {
 }
 
 fn io_err(path: &Path) -> impl FnOnce(std::io::Error) -> SetError + '_ {
-    move |source| SetError::Io {
+    move |error| SetError::Io {
         path: path.display().to_string(),
-        source,
+        error,
     }
 }
 

@@ -124,7 +124,7 @@ impl SamplerNet {
         readout: Tensor<3>,
     ) -> (Tensor<2>, Tensor<2>) {
         let [b, t, _] = tokens.dims();
-        let pos = self.position.val().slice([0..t]).unsqueeze::<3>();
+        let pos = self.position.val().narrow(0, 0, t).unsqueeze::<3>();
         let mut x = self.token_embed.forward(tokens) + pos;
         x = self.cross.forward(x, latents);
         let mask = generate_autoregressive_mask(b, t, &x.device());

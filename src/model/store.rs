@@ -48,12 +48,12 @@ impl ModelMeta {
 #[derive(Debug, thiserror::Error)]
 pub enum ModelError {
     /// Reading or writing failed.
-    #[error("{path}: {source}")]
+    #[error("{path}: {error}")]
     Io {
         /// The file.
         path: String,
         /// The error.
-        source: std::io::Error,
+        error: std::io::Error,
     },
     /// `model.json` is malformed.
     #[error("{path}: {message}")]
@@ -101,9 +101,9 @@ pub struct Models {
 }
 
 fn io(path: &Path) -> impl FnOnce(std::io::Error) -> ModelError + '_ {
-    move |source| ModelError::Io {
+    move |error| ModelError::Io {
         path: path.display().to_string(),
-        source,
+        error,
     }
 }
 

@@ -162,9 +162,9 @@ impl Scene {
     pub fn load(path: impl AsRef<Path>) -> Result<Scene, SceneError> {
         let path = path.as_ref();
         let file = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|source| SceneError::Io {
+        let text = std::fs::read_to_string(path).map_err(|error| SceneError::Io {
             file: file.clone(),
-            source,
+            error,
         })?;
         Scene::from_json(&file, &text)
     }
@@ -191,9 +191,9 @@ impl Scene {
     /// Saves the scene atomically (temporary file, then rename).
     pub fn save(&self, path: impl AsRef<Path>) -> Result<(), SceneError> {
         let path = path.as_ref();
-        crate::io::write_atomic(path, self.to_json().as_bytes()).map_err(|source| SceneError::Io {
+        crate::io::write_atomic(path, self.to_json().as_bytes()).map_err(|error| SceneError::Io {
             file: path.display().to_string(),
-            source,
+            error,
         })
     }
 

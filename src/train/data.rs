@@ -132,7 +132,7 @@ impl TrainingData {
         (chosen, clouds)
     }
 
-    fn pick_path<'a>(&'a self, rng: &mut ChaCha8Rng, ws: usize) -> (Vec<Config>, f64) {
+    fn pick_path(&self, rng: &mut ChaCha8Rng, ws: usize) -> (Vec<Config>, f64) {
         let paths = &self.workspaces[ws].paths;
         let j = ((rng.random::<f64>() * paths.len() as f64) as usize).min(paths.len() - 1);
         let (path, cost) = &paths[j];

@@ -63,12 +63,12 @@ pub enum TrainError {
     #[error(transparent)]
     Model(#[from] ModelError),
     /// I/O on the output folder failed.
-    #[error("{path}: {source}")]
+    #[error("{path}: {error}")]
     Io {
         /// The file.
         path: String,
         /// The error.
-        source: std::io::Error,
+        error: std::io::Error,
     },
     /// The data set is for another environment than asked.
     #[error("{path}: the set is for `{found}`, --env says `{wanted}`")]
@@ -112,9 +112,9 @@ pub struct TrainReport {
 }
 
 fn io_err(path: &Path) -> impl FnOnce(std::io::Error) -> TrainError + '_ {
-    move |source| TrainError::Io {
+    move |error| TrainError::Io {
         path: path.display().to_string(),
-        source,
+        error,
     }
 }
 
