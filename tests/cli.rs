@@ -6,6 +6,14 @@ fn silrrt() -> Command {
     Command::new(env!("CARGO_BIN_EXE_silrrt"))
 }
 
+fn expect_success(out: &std::process::Output) {
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
 fn root(p: &str) -> String {
     format!("{}/{p}", env!("CARGO_MANIFEST_DIR"))
 }
@@ -24,11 +32,7 @@ fn plan_json_prints_exactly_one_object_with_the_documented_keys() {
             .args(["--seed", "3", "--max-samples", "5000", "--json"])
             .output()
             .unwrap();
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
+        expect_success(&out);
         let text = String::from_utf8(out.stdout).unwrap();
         assert_eq!(text.trim().lines().count(), 1);
         let v: serde_json::Value = serde_json::from_str(text.trim()).unwrap();
@@ -144,22 +148,14 @@ fn generate_then_demos_from_the_command_line() {
         .arg(&set)
         .output()
         .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    expect_success(&out);
     assert!(set.join("ws-0001/scene-01.json").is_file());
     let out = silrrt()
         .args(["demos", "--samples", "300", "--set"])
         .arg(&set)
         .output()
         .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    expect_success(&out);
     assert!(set.join("ws-0001/demos.json").is_file());
     let out = silrrt()
         .args(["demos", "--set"])
