@@ -1,0 +1,69 @@
+//! Learned-model benchmarks on the CPU backend (`flex`): loading a shipped
+//! model, the encoder once per plan, the decoder once per sample, and a whole
+//! SIL-RRT* plan. Run with `cargo bench --bench models`.
+
+use burn::tensor::{Device, Tensor, TensorData};
+use criterion::{Criterion, criterion_group, criterion_main};
+use silrrt::Scene;
+use silrrt::model::Models;
+use silrrt::model::learned_sampler::{DEFAULT_UNIFORM_MIX, plan_sil_rrt_star};
+use silrrt::planner::PlanSettings;
+use std::hint::black_box;
+
+fn root(p: &str) -> String {
+    format!("{}/{p}", env!("CARGO_MANIFEST_DIR"))
+}
+
+fn models(c: &mut Criterion) {
+    let device = Device::flex();
+    let dir = root("assets/models/2d");
+    let mut g = c.benchmark_group("model_2d_cpu");
+    g.bench_function("load", |b| {
+        b.iter(|| Models::load(&dir, &device).expect("shipped model"))
+    });
+    let m = Models::load(&dir, &device).expect("shipped model");
+    let points: Vec<f32> = (0..2000)
+        .map(|i| ((i * 37 % 101) as f32 / 50.0) - 1.0)
+        .collect();
+    let cloud = || Tensor::<3>::from_data(TensorData::new(points.clone(), [1, 1000, 2]), &device);
+    g.bench_function("encoder_per_plan", |b| {
+        b.iter(|| black_box(m.sampler.encode(cloud())).into_data())
+    });
+    let latents = m.sampler.encode(cloud());
+    let tokens: Vec<f32> = (0..12).map(|i| i as f32 / 12.0).collect();
+    g.bench_function("decoder_per_sample", |b| {
+        b.iter(|| {
+            let t = Tensor::<3>::from_data(TensorData::new(tokens.clone(), [1, 6, 2]), &device);
+            let r = Tensor::<3>::from_data(
+                TensorData::new(vec![0f32, 0.0, 1.0, 0.0, 0.0, 0.0], [1, 6, 1]),
+                &device,
+            );
+            let (mean, log_std) = m.sampler.decode(latents.clone(), t, r);
+            (mean.into_data(), log_std.into_data())
+        })
+    });
+    let scene = Scene::load(root("scenes/2d-forest.json")).expect("shipped scene");
+    let mut seed = 0;
+    g.bench_function("sil_rrt_star_plan/2d-forest", |b| {
+        b.iter(|| {
+            seed += 1;
+            let settings = PlanSettings {
+                max_samples: 200,
+                seed,
+                ..PlanSettings::default()
+            };
+            plan_sil_rrt_star(
+                &scene,
+                &m.sampler,
+                5,
+                &device,
+                DEFAULT_UNIFORM_MIX,
+                &settings,
+            )
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(benches, models);
+criterion_main!(benches);
