@@ -49,6 +49,21 @@ fn every_planner_solves_every_shipped_scene() {
 }
 
 #[test]
+fn a_huge_sample_cap_is_not_preallocated() {
+    let (_, scene) = scenes()
+        .into_iter()
+        .find(|(f, _)| f.ends_with("2d-forest.json"))
+        .unwrap();
+    for kind in PlannerKind::ALL {
+        let settings = PlanSettings {
+            max_samples: usize::MAX,
+            ..PlanSettings::default()
+        };
+        assert!(plan_uniform(&scene, kind, &settings).solved, "{kind:?}");
+    }
+}
+
+#[test]
 fn unsolvable_scene_exhausts_its_cap() {
     let scene = Scene::load(concat!(
         env!("CARGO_MANIFEST_DIR"),

@@ -11,6 +11,9 @@ use crate::scene::Scene;
 use rand::SeedableRng;
 use std::time::Instant;
 
+/// Trees reserve room for at most this many nodes up front.
+const MAX_PREALLOCATED_NODES: usize = 1 << 16;
+
 /// Per-plan state: checker, generator, log, counters and scratch buffers.
 pub(crate) struct Search<'s> {
     pub scene: &'s Scene,
@@ -43,9 +46,15 @@ impl<'s> Search<'s> {
         }
     }
 
-    /// A tree rooted at `root`, sized for the sample cap.
+    /// A tree rooted at `root`, sized for the sample cap (up to a bound, so
+    /// that a huge cap does not reserve memory it may never use).
     pub fn tree(&self, root: Config) -> Tree {
-        Tree::new(&self.robot, root, self.settings.max_samples * 2 + 16)
+        let capacity = self
+            .settings
+            .max_samples
+            .saturating_mul(2)
+            .saturating_add(16);
+        Tree::new(&self.robot, root, capacity.min(MAX_PREALLOCATED_NODES))
     }
 
     /// Draws one sample for `tree`, counting it and logging it.
