@@ -245,3 +245,63 @@ fn sil_rrt_star_paths_are_valid_on_shipped_scenes() {
         assert!(timing.decodes > 0);
     }
 }
+
+#[test]
+fn training_resumes_from_its_checkpoint_and_writes_a_loadable_model() {
+    use silrrt::demos::{DemoOptions, run_demos};
+    use silrrt::generate::set::generate_set;
+    use silrrt::generate::{ProblemSet, SetKind, SetSpec, Shard};
+    use silrrt::train::{TrainOptions, train};
+    let dir = tempfile::tempdir().unwrap();
+    let data = dir.path().join("train");
+    let spec = SetSpec {
+        workspaces: 2,
+        scenarios: 3,
+        ..SetKind::Train.spec()
+    };
+    generate_set(&data, Env::TwoD, SetKind::Train, spec, Shard::ALL).unwrap();
+    let set = ProblemSet::open(&data).unwrap();
+    run_demos(
+        &set,
+        DemoOptions {
+            samples: 300,
+            ..DemoOptions::default()
+        },
+    )
+    .unwrap();
+    let out = dir.path().join("model");
+    let opts = TrainOptions {
+        iterations: 4,
+        batch: 8,
+        clouds_per_batch: 2,
+        checkpoint_every: 2,
+        ..TrainOptions::default()
+    };
+    // A run killed after its first checkpoint (at iteration 2).
+    let killed = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+        let mut stop = |it: usize, _: f64, _: f64| {
+            if it == 3 {
+                panic!("simulated kill");
+            }
+        };
+        train(&set, &out, &opts, &mut stop)
+    }));
+    assert!(killed.is_err());
+    assert!(out.join("checkpoint/state.json").is_file());
+    let mut seen = Vec::new();
+    let mut log = |it: usize, nll: f64, mse: f64| {
+        assert!(nll.is_finite() && mse.is_finite());
+        seen.push(it);
+    };
+    let report = train(&set, &out, &opts, &mut log).unwrap();
+    assert!(report.resumed);
+    assert_eq!(
+        seen,
+        vec![3, 4],
+        "the resumed run starts after the checkpoint"
+    );
+    assert_eq!(report.data_paths, 6);
+    assert!(!out.join("checkpoint").exists());
+    let m = Models::load(&out, &cpu()).unwrap();
+    assert_eq!(m.meta.env, Env::TwoD);
+}

@@ -75,7 +75,6 @@ pub fn run(a: TrainArgs) -> Result<()> {
     }
     let report = train(&set, &a.out, &opts, &mut on_step)?;
     bar.finish();
-    let checksum = silrrt::io::dir_checksum(&set.dir)?;
     let provenance = serde_json::json!({
         "command": std::iter::once("silrrt".to_string())
             .chain(std::env::args().skip(1))
@@ -84,8 +83,8 @@ pub fn run(a: TrainArgs) -> Result<()> {
         "env": a.env.name(),
         "seed": a.seed,
         "data": a.data.display().to_string(),
-        "data_checksum_sha256": checksum,
-        "data_paths": silrrt::train::data::TrainingData::load(&set).map(|d| d.path_count()).unwrap_or(0),
+        "data_checksum_sha256": report.data_checksum_sha256,
+        "data_paths": report.data_paths,
         "options": opts,
         "report": report,
         "silrrt_version": env!("CARGO_PKG_VERSION"),

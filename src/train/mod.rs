@@ -109,6 +109,10 @@ pub struct TrainReport {
     pub seconds_per_1000_iterations: f64,
     /// Whether the run continued from a checkpoint.
     pub resumed: bool,
+    /// Demonstrations trained on.
+    pub data_paths: usize,
+    /// SHA-256 of the data set folder (see `io::dir_checksum`).
+    pub data_checksum_sha256: String,
 }
 
 fn io_err(path: &Path) -> impl FnOnce(std::io::Error) -> TrainError + '_ {
@@ -242,6 +246,8 @@ pub fn train(
         wall_time_s: wall,
         seconds_per_1000_iterations: wall / opts.iterations.max(1) as f64 * 1000.0,
         resumed,
+        data_paths: data.path_count(),
+        data_checksum_sha256: checksum,
     };
     let _ = std::fs::remove_dir_all(&ckpt);
     Ok(report)
