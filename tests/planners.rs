@@ -22,6 +22,14 @@ fn scenes() -> Vec<(String, Scene)> {
     v
 }
 
+fn scene_named(file: &str) -> Scene {
+    scenes()
+        .into_iter()
+        .find(|(f, _)| f.ends_with(file))
+        .map(|(_, s)| s)
+        .unwrap_or_else(|| panic!("no shipped scene {file}"))
+}
+
 /// The validator's resolution: half the scene's for rigid and snake.
 fn audit(scene: &Scene, path: &[silrrt::Config]) {
     validate_path(scene, path, scene.collision_resolution / 2.0)
@@ -50,10 +58,7 @@ fn every_planner_solves_every_shipped_scene() {
 
 #[test]
 fn a_huge_sample_cap_is_not_preallocated() {
-    let (_, scene) = scenes()
-        .into_iter()
-        .find(|(f, _)| f.ends_with("2d-forest.json"))
-        .unwrap();
+    let scene = scene_named("2d-forest.json");
     for kind in PlannerKind::ALL {
         let settings = PlanSettings {
             max_samples: usize::MAX,
@@ -84,10 +89,7 @@ fn unsolvable_scene_exhausts_its_cap() {
 
 #[test]
 fn anytime_refines_the_first_solution() {
-    let (_, scene) = scenes()
-        .into_iter()
-        .find(|(f, _)| f.ends_with("2d-forest.json"))
-        .unwrap();
+    let scene = scene_named("2d-forest.json");
     for kind in [PlannerKind::RrtStar, PlannerKind::BirrtStar] {
         let first = plan_uniform(
             &scene,
@@ -119,10 +121,7 @@ fn anytime_refines_the_first_solution() {
 
 #[test]
 fn same_seed_same_plan_other_seed_other_plan() {
-    let (_, scene) = scenes()
-        .into_iter()
-        .find(|(f, _)| f.ends_with("rigid-warehouse.json"))
-        .unwrap();
+    let scene = scene_named("rigid-warehouse.json");
     let s0 = PlanSettings {
         max_samples: 2000,
         ..Default::default()

@@ -1,6 +1,7 @@
 //! `silrrt plan` and `silrrt check`.
 
 use anyhow::{Context, Result};
+use silrrt::bench::{BenchPlanner, protocol_cap};
 use silrrt::generate::Env;
 use silrrt::model::learned_sampler::{DEFAULT_UNIFORM_MIX, plan_sil_rrt_star};
 use silrrt::model::{BackendKind, Models};
@@ -32,6 +33,11 @@ impl PlannerArg {
             PlannerArg::RrtConnect => Some(PlannerKind::RrtConnect),
             PlannerArg::SilRrtStar => None,
         }
+    }
+
+    fn bench(self) -> BenchPlanner {
+        self.uniform()
+            .map_or(BenchPlanner::SilRrtStar, BenchPlanner::Uniform)
     }
 }
 
@@ -101,16 +107,6 @@ pub struct PlanArgs {
     events: Option<PathBuf>,
 }
 
-/// The sample caps of PROTOCOL §3.
-pub fn default_cap(robot: &silrrt::robot::Robot, planner: PlannerArg) -> usize {
-    use silrrt::robot::Robot;
-    match robot {
-        Robot::Snake2d(_) => 500,
-        Robot::Point3d if planner == PlannerArg::RrtStar => 400,
-        _ => 200,
-    }
-}
-
 pub fn run(a: PlanArgs) -> Result<()> {
     let scene = Scene::load(&a.scene)?;
     anyhow::ensure!(
@@ -128,7 +124,7 @@ pub fn run(a: PlanArgs) -> Result<()> {
         goal_bias: a.goal_bias,
         max_samples: a
             .max_samples
-            .unwrap_or_else(|| default_cap(&scene.robot, a.planner)),
+            .unwrap_or_else(|| protocol_cap(&scene.robot, a.planner.bench())),
         anytime: a.anytime,
         seed: a.seed,
         record_events: a.events.is_some(),

@@ -69,11 +69,13 @@ impl Planner for RrtConnect {
         sampler: &mut dyn Sampler,
         settings: &PlanSettings,
     ) -> PlanOutcome {
-        let first_only = PlanSettings {
-            anytime: false,
-            ..settings.clone()
-        };
-        grow_both(self.name(), scene, sampler, &first_only, false)
+        grow_both(
+            self.name(),
+            scene,
+            sampler,
+            &settings.first_solution_only(),
+            false,
+        )
     }
 }
 

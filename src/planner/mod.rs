@@ -39,6 +39,17 @@ pub struct PlanSettings {
     pub record_events: bool,
 }
 
+impl PlanSettings {
+    /// The same settings with anytime refinement off, for planners that
+    /// always stop at their first solution (RRT, RRT-Connect).
+    pub fn first_solution_only(&self) -> PlanSettings {
+        PlanSettings {
+            anytime: false,
+            ..self.clone()
+        }
+    }
+}
+
 impl Default for PlanSettings {
     fn default() -> Self {
         PlanSettings {

@@ -27,11 +27,13 @@ impl Planner for Rrt {
         sampler: &mut dyn Sampler,
         settings: &PlanSettings,
     ) -> PlanOutcome {
-        let first_only = PlanSettings {
-            anytime: false,
-            ..settings.clone()
-        };
-        grow(self.name(), scene, sampler, &first_only, false)
+        grow(
+            self.name(),
+            scene,
+            sampler,
+            &settings.first_solution_only(),
+            false,
+        )
     }
 }
 
