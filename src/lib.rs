@@ -2,7 +2,8 @@
 //!
 //! The planning core (this crate's `config`, `geometry`, `robot`, `scene`,
 //! `planner`, `generate` and `demos` modules) knows nothing of GPUs, windows
-//! or recording; later layers (models, rendering, the workbench) build on it.
+//! or recording; later layers build on it: `model` and `train` (burn),
+//! `render` (wgpu), `record` (Rerun), and the binary's commands.
 
 pub mod bench;
 pub mod config;
@@ -12,6 +13,8 @@ pub mod geometry;
 pub mod io;
 pub mod model;
 pub mod planner;
+pub mod record;
+pub mod render;
 pub mod robot;
 pub mod scene;
 pub mod train;

@@ -13,13 +13,18 @@ use indicatif::ParallelProgressIterator;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
+pub mod budget;
+pub mod csv;
+
 /// A planner to benchmark.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub enum BenchPlanner {
     /// A planner with uniform sampling.
     Uniform(PlannerKind),
-    /// SIL-RRT* with the loaded model.
+    /// SIL-RRT* with the pretrained model.
     SilRrtStar,
+    /// SIL-RRT* with the WSIL-tuned model.
+    SilRrtStarWsil,
 }
 
 impl BenchPlanner {
@@ -28,8 +33,77 @@ impl BenchPlanner {
         match self {
             BenchPlanner::Uniform(k) => k.planner().name(),
             BenchPlanner::SilRrtStar => "sil-rrt-star",
+            BenchPlanner::SilRrtStarWsil => "sil-rrt-star-wsil",
         }
     }
+
+    /// The planner of a name (`rrt-star`, `sil-rrt-star-wsil`, ...).
+    pub fn from_name(name: &str) -> Option<BenchPlanner> {
+        match name {
+            "sil-rrt-star" => Some(BenchPlanner::SilRrtStar),
+            "sil-rrt-star-wsil" => Some(BenchPlanner::SilRrtStarWsil),
+            _ => PlannerKind::ALL
+                .into_iter()
+                .find(|k| k.planner().name() == name)
+                .map(BenchPlanner::Uniform),
+        }
+    }
+}
+
+/// The learned models a benchmark may use.
+#[derive(Clone, Copy)]
+pub struct Learned<'a> {
+    /// The pretrained model (for `sil-rrt-star`).
+    pub pretrained: Option<&'a Models>,
+    /// The WSIL-tuned model (for `sil-rrt-star-wsil`).
+    pub wsil: Option<&'a Models>,
+    /// The device they run on.
+    pub device: &'a Device,
+    /// Probability of a uniform draw.
+    pub uniform_mix: f64,
+}
+
+/// One plan to run.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Job {
+    /// Workspace index.
+    pub workspace: usize,
+    /// Scenario index.
+    pub scenario: usize,
+    /// The planner.
+    pub planner: BenchPlanner,
+    /// Plan seed.
+    pub seed: u64,
+}
+
+/// Every (workspace, scenario, planner, seed) of `set`, workspace-major;
+/// `workspaces` limits them to the first N workspaces present.
+pub fn jobs(
+    set: &ProblemSet,
+    planners: &[BenchPlanner],
+    seeds: &[u64],
+    workspaces: Option<usize>,
+) -> Vec<Job> {
+    let mut present = set.present_workspaces();
+    if let Some(n) = workspaces {
+        present.truncate(n);
+    }
+    let mut out = Vec::new();
+    for &workspace in &present {
+        for scenario in 0..set.manifest.spec.scenarios {
+            for &planner in planners {
+                for &seed in seeds {
+                    out.push(Job {
+                        workspace,
+                        scenario,
+                        planner,
+                        seed,
+                    });
+                }
+            }
+        }
+    }
+    out
 }
 
 /// The sample caps of PROTOCOL §3: 200 in 2D and rigid; in 3D 400 for RRT*
@@ -73,76 +147,76 @@ pub struct PlanRecord {
     pub decodes: u32,
 }
 
-/// Runs every planner on every scenario of `set` with each seed, plans in
-/// parallel over the cores, each plan single-threaded. `workspaces` limits the
-/// run to the first N workspaces present.
+/// Runs every planner on every scenario of `set` with each seed (see
+/// [`run_jobs`]).
 pub fn run_plans(
     set: &ProblemSet,
     planners: &[BenchPlanner],
     seeds: &[u64],
-    models: Option<(&Models, &Device, f64)>,
+    learned: Option<&Learned>,
     workspaces: Option<usize>,
 ) -> Result<Vec<PlanRecord>, SetError> {
-    let mut present = set.present_workspaces();
-    if let Some(n) = workspaces {
-        present.truncate(n);
-    }
-    let mut jobs = Vec::new();
-    for &w in &present {
-        for s in 0..set.manifest.spec.scenarios {
-            for &p in planners {
-                for &seed in seeds {
-                    jobs.push((w, s, p, seed));
-                }
-            }
-        }
-    }
+    run_jobs(set, &jobs(set, planners, seeds, workspaces), learned)
+}
+
+/// Runs `jobs` in parallel over the cores, each plan single-threaded, with a
+/// progress bar; records come back in the jobs' order.
+pub fn run_jobs(
+    set: &ProblemSet,
+    jobs: &[Job],
+    learned: Option<&Learned>,
+) -> Result<Vec<PlanRecord>, SetError> {
     let bar = progress_bar(jobs.len(), "plans");
     jobs.par_iter()
         .progress_with(bar)
-        .map(|&(w, s, planner, seed)| {
-            let scene = set.scene(w, s)?;
-            let settings = PlanSettings {
-                max_samples: protocol_cap(&scene.robot, planner),
-                seed,
-                ..PlanSettings::default()
-            };
-            let (out, timing) = match (planner, models) {
-                (BenchPlanner::Uniform(k), _) => {
-                    (plan_uniform(&scene, k, &settings), Default::default())
-                }
-                (BenchPlanner::SilRrtStar, Some((m, device, mix))) => plan_sil_rrt_star(
-                    &scene,
-                    &m.sampler,
-                    m.meta.sampler.context_nodes,
-                    device,
-                    mix,
-                    &settings,
-                ),
-                (BenchPlanner::SilRrtStar, None) => {
-                    return Err(SetError::Format {
-                        path: set.dir.display().to_string(),
-                        message: "sil-rrt-star needs a model".into(),
-                    });
-                }
-            };
-            Ok(PlanRecord {
-                planner: planner.name().to_string(),
-                workspace: w,
-                scenario: s,
-                seed,
-                solved: out.solved,
-                samples: out.samples,
-                cost: out.cost.unwrap_or(f64::NAN),
-                time_ms: out.time_ms,
-                collision_checks: out.collision_checks,
-                nodes: out.nodes,
-                encode_ms: timing.encode.as_secs_f64() * 1e3,
-                decode_ms: timing.decode.as_secs_f64() * 1e3,
-                decodes: timing.decodes,
-            })
-        })
+        .map(|job| run_job(set, job, learned))
         .collect()
+}
+
+fn run_job(set: &ProblemSet, job: &Job, learned: Option<&Learned>) -> Result<PlanRecord, SetError> {
+    let scene = set.scene(job.workspace, job.scenario)?;
+    let settings = PlanSettings {
+        max_samples: protocol_cap(&scene.robot, job.planner),
+        seed: job.seed,
+        ..PlanSettings::default()
+    };
+    let model = match job.planner {
+        BenchPlanner::Uniform(_) => None,
+        BenchPlanner::SilRrtStar => learned.and_then(|l| l.pretrained.map(|m| (m, l))),
+        BenchPlanner::SilRrtStarWsil => learned.and_then(|l| l.wsil.map(|m| (m, l))),
+    };
+    let (out, timing) = match (job.planner, model) {
+        (BenchPlanner::Uniform(k), _) => (plan_uniform(&scene, k, &settings), Default::default()),
+        (_, Some((m, l))) => plan_sil_rrt_star(
+            &scene,
+            &m.sampler,
+            m.meta.sampler.context_nodes,
+            l.device,
+            l.uniform_mix,
+            &settings,
+        ),
+        (p, None) => {
+            return Err(SetError::Format {
+                path: set.dir.display().to_string(),
+                message: format!("{} needs a model", p.name()),
+            });
+        }
+    };
+    Ok(PlanRecord {
+        planner: job.planner.name().to_string(),
+        workspace: job.workspace,
+        scenario: job.scenario,
+        seed: job.seed,
+        solved: out.solved,
+        samples: out.samples,
+        cost: out.cost.unwrap_or(f64::NAN),
+        time_ms: out.time_ms,
+        collision_checks: out.collision_checks,
+        nodes: out.nodes,
+        encode_ms: timing.encode.as_secs_f64() * 1e3,
+        decode_ms: timing.decode.as_secs_f64() * 1e3,
+        decodes: timing.decodes,
+    })
 }
 
 /// Mean, std, median and p90 of some values.

@@ -25,6 +25,10 @@ pub struct EvaluateArgs {
     /// Write the numbers into the model's provenance.json.
     #[arg(long)]
     update_provenance: bool,
+    /// Also write every plan's record (planner, workspace, scenario, seed,
+    /// solved, samples, ...) as JSON to this file, e.g. to study failures.
+    #[arg(long)]
+    records: Option<PathBuf>,
 }
 
 pub fn run(a: EvaluateArgs) -> Result<()> {
@@ -42,9 +46,18 @@ pub fn run(a: EvaluateArgs) -> Result<()> {
         &set,
         &planners,
         &seeds,
-        Some((&models, &device, a.model.uniform_mix)),
+        Some(&silrrt::bench::Learned {
+            pretrained: Some(&models),
+            wsil: None,
+            device: &device,
+            uniform_mix: a.model.uniform_mix,
+        }),
         a.workspaces,
     )?;
+    if let Some(p) = &a.records {
+        silrrt::io::write_json_atomic(p, &records)
+            .with_context(|| format!("writing {}", p.display()))?;
+    }
     let rows = summarize(&records);
     let table = markdown_table(&rows);
     println!("{table}");
@@ -66,7 +79,7 @@ pub fn run(a: EvaluateArgs) -> Result<()> {
             "trials": a.trials,
             "workspaces": a.workspaces,
             "uniform_mix": a.model.uniform_mix,
-            "backend": a.model.backend.name(),
+            "backend": a.model.backend.resolve().name(),
             "summaries": rows,
             "table": table,
         });

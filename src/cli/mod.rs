@@ -1,10 +1,14 @@
 //! Command-line parsing and dispatch. Each subcommand lives in its own module.
 
+mod bench;
 mod demos;
 mod evaluate;
+mod figure;
 mod generate;
 mod plan;
+mod record;
 mod train;
+mod wsil;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -31,6 +35,14 @@ enum Command {
     Train(train::TrainArgs),
     /// Evaluate a model on a test set against RRT* and BiRRT*.
     Evaluate(evaluate::EvaluateArgs),
+    /// Plan, then render the search every N samples into a Rerun `.rrd` (and a PNG).
+    Record(record::RecordArgs),
+    /// Draw the trajectory grid (the paper's Fig. 4) as a PNG.
+    Figure(figure::FigureArgs),
+    /// Fine-tune a model by weighted self-imitation learning (WSIL).
+    Wsil(wsil::WsilArgs),
+    /// Benchmark planners on the test sets (PROTOCOL §3): CSV, table, figure.
+    Bench(bench::BenchArgs),
 }
 
 /// Parses the arguments, runs the command, and reports errors on stderr.
@@ -43,6 +55,10 @@ pub fn run() -> ExitCode {
         Command::Check(a) => plan::check(a),
         Command::Train(a) => train::run(a),
         Command::Evaluate(a) => evaluate::run(a),
+        Command::Record(a) => record::run(a),
+        Command::Figure(a) => figure::run(a),
+        Command::Wsil(a) => wsil::run(a),
+        Command::Bench(a) => bench::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

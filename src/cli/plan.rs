@@ -35,7 +35,8 @@ impl PlannerArg {
         }
     }
 
-    fn bench(self) -> BenchPlanner {
+    /// The benchmark's name for this planner (for its sample cap).
+    pub fn bench(self) -> BenchPlanner {
         self.uniform()
             .map_or(BenchPlanner::SilRrtStar, BenchPlanner::Uniform)
     }
@@ -48,7 +49,7 @@ pub struct ModelArgs {
     #[arg(long)]
     pub model: Option<PathBuf>,
     /// Backend that runs the model.
-    #[arg(long, value_enum, default_value = "cpu")]
+    #[arg(long, value_enum, default_value = "auto")]
     pub backend: BackendKind,
     /// Probability of a uniform draw instead of a learned one.
     #[arg(long, default_value_t = DEFAULT_UNIFORM_MIX)]
@@ -71,6 +72,32 @@ impl ModelArgs {
         );
         Ok(models)
     }
+}
+
+/// Plans on `scene` with `planner`, loading the model when it needs one.
+pub fn run_planner(
+    scene: &Scene,
+    planner: PlannerArg,
+    model: &ModelArgs,
+    settings: &PlanSettings,
+) -> Result<PlanOutcome> {
+    Ok(match planner.uniform() {
+        Some(kind) => plan_uniform(scene, kind, settings),
+        None => {
+            let models = model.load(&scene.robot)?;
+            let device = model.backend.device();
+            let ctx = models.meta.sampler.context_nodes;
+            plan_sil_rrt_star(
+                scene,
+                &models.sampler,
+                ctx,
+                &device,
+                model.uniform_mix,
+                settings,
+            )
+            .0
+        }
+    })
 }
 
 /// Arguments of `silrrt plan`.
@@ -129,23 +156,7 @@ pub fn run(a: PlanArgs) -> Result<()> {
         seed: a.seed,
         record_events: a.events.is_some(),
     };
-    let out: PlanOutcome = match a.planner.uniform() {
-        Some(kind) => plan_uniform(&scene, kind, &settings),
-        None => {
-            let models = a.model.load(&scene.robot)?;
-            let device = a.model.backend.device();
-            let ctx = models.meta.sampler.context_nodes;
-            plan_sil_rrt_star(
-                &scene,
-                &models.sampler,
-                ctx,
-                &device,
-                a.model.uniform_mix,
-                &settings,
-            )
-            .0
-        }
-    };
+    let out = run_planner(&scene, a.planner, &a.model, &settings)?;
     if let Some(path) = &a.events {
         silrrt::io::write_json_atomic(path, &out.events)
             .with_context(|| format!("writing the event log to {}", path.display()))?;

@@ -3,6 +3,7 @@
 use anyhow::{Context, Result};
 use silrrt::generate::{Env, ProblemSet};
 use silrrt::model::BackendKind;
+use silrrt::record::{Recorder, RerunArgs, paths};
 use silrrt::train::{TrainOptions, train};
 use std::path::PathBuf;
 
@@ -25,7 +26,7 @@ pub struct TrainArgs {
     #[arg(long, default_value_t = 0)]
     seed: u64,
     /// Backend.
-    #[arg(long, value_enum, default_value = "cpu")]
+    #[arg(long, value_enum, default_value = "auto")]
     backend: BackendKind,
     /// Batch size.
     #[arg(long, default_value_t = 64)]
@@ -39,6 +40,9 @@ pub struct TrainArgs {
     /// Checkpoint every N iterations.
     #[arg(long, default_value_t = 250)]
     checkpoint_every: usize,
+    /// Log the losses to Rerun.
+    #[command(flatten)]
+    rerun: RerunArgs,
 }
 
 pub fn run(a: TrainArgs) -> Result<()> {
@@ -61,12 +65,16 @@ pub fn run(a: TrainArgs) -> Result<()> {
         clouds_per_batch: a.clouds_per_batch.max(1),
         learning_rate: a.learning_rate,
         checkpoint_every: a.checkpoint_every,
-        backend: a.backend,
+        backend: a.backend.resolve(),
     };
     let bar = silrrt::generate::set::progress_bar(a.iterations, "train");
+    let rec = Recorder::open("silrrt-train", a.rerun.sink().as_ref())?;
     let mut on_step = |it: usize, nll: f64, mse: f64| {
         bar.set_position(it as u64);
         bar.set_message(format!("nll {nll:.3}  mse {mse:.3}"));
+        rec.set_step("iteration", it as u64);
+        rec.scalar(&format!("{}/sampler_nll", paths::TRAIN_LOSS), nll);
+        rec.scalar(&format!("{}/estimator_mse", paths::TRAIN_LOSS), mse);
     };
     if let Ok(style) = indicatif::ProgressStyle::with_template(
         "train [{elapsed_precise}] {bar:30} {pos}/{len} {msg} (eta {eta})",
@@ -75,6 +83,9 @@ pub fn run(a: TrainArgs) -> Result<()> {
     }
     let report = train(&set, &a.out, &opts, &mut on_step)?;
     bar.finish();
+    if let Some(p) = rec.finish()? {
+        eprintln!("losses logged to {}", p.display());
+    }
     let provenance = serde_json::json!({
         "command": std::iter::once("silrrt".to_string())
             .chain(std::env::args().skip(1))

@@ -1,7 +1,9 @@
 //! Which burn backend runs a model: `flex` on the CPU, or wgpu (a real GPU,
-//! or Mesa lavapipe on a CPU-only machine).
+//! or Mesa lavapipe on a CPU-only machine), or `auto`, which picks wgpu only
+//! when a hardware adapter exists.
 
 use burn::tensor::{Device, DeviceKind};
+use std::sync::OnceLock;
 
 /// The `--backend` choice.
 #[derive(
@@ -9,28 +11,64 @@ use burn::tensor::{Device, DeviceKind};
 )]
 #[serde(rename_all = "lowercase")]
 pub enum BackendKind {
-    /// burn's pure-Rust CPU backend (`flex`). The default: on these machines
-    /// the only wgpu adapter is a software one, about 270× slower for models
-    /// this small (STACK.md).
+    /// wgpu when there is a hardware GPU adapter, else `cpu`: a software
+    /// adapter (lavapipe) is about 270× slower than `flex` for models this
+    /// small (STACK.md).
+    Auto,
+    /// burn's pure-Rust CPU backend (`flex`).
     Cpu,
     /// burn-wgpu on the default adapter.
     Wgpu,
 }
 
+/// Whether any wgpu adapter is a hardware one (probed once per process).
+pub fn hardware_adapter_present() -> bool {
+    static PRESENT: OnceLock<bool> = OnceLock::new();
+    *PRESENT.get_or_init(|| {
+        let instance = crate::render::gpu::headless_instance();
+        pollster::block_on(instance.enumerate_adapters(wgpu::Backends::all()))
+            .iter()
+            .any(|a| a.get_info().device_type != wgpu::DeviceType::Cpu)
+    })
+}
+
 impl BackendKind {
+    /// `Cpu` or `Wgpu`: `Auto` resolved by probing the adapters.
+    pub fn resolve(self) -> BackendKind {
+        match self {
+            BackendKind::Auto if hardware_adapter_present() => BackendKind::Wgpu,
+            BackendKind::Auto => BackendKind::Cpu,
+            k => k,
+        }
+    }
+
     /// The burn device (without autodiff).
     pub fn device(self) -> Device {
-        match self {
-            BackendKind::Cpu => Device::flex(),
+        match self.resolve() {
             BackendKind::Wgpu => Device::wgpu(DeviceKind::DefaultDevice),
+            _ => Device::flex(),
         }
     }
 
     /// The name used on the command line.
     pub fn name(self) -> &'static str {
         match self {
+            BackendKind::Auto => "auto",
             BackendKind::Cpu => "cpu",
             BackendKind::Wgpu => "wgpu",
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn explicit_choices_are_kept_and_auto_resolves_to_one_of_them() {
+        assert_eq!(BackendKind::Cpu.resolve(), BackendKind::Cpu);
+        assert_eq!(BackendKind::Wgpu.resolve(), BackendKind::Wgpu);
+        let auto = BackendKind::Auto.resolve();
+        assert_eq!(auto == BackendKind::Wgpu, hardware_adapter_present());
     }
 }

@@ -42,7 +42,16 @@ pub struct LearnedSampler<'m> {
     latents: Option<Tensor<3>>,
     /// Network time of the current plan.
     pub timing: NetTiming,
+    /// Factor by which the std grows per consecutive draw that left the
+    /// tree's newest node unchanged (1 = off); see [`DEFAULT_STALL_GROWTH`].
+    pub stall_growth: f64,
+    /// Per tree: the newest node at the last draw, and how many draws in a
+    /// row found it unchanged.
+    stall: [(Option<Config>, u32); 2],
 }
+
+/// The default [`LearnedSampler::stall_growth`].
+pub const DEFAULT_STALL_GROWTH: f64 = 1.0;
 
 impl<'m> LearnedSampler<'m> {
     /// A sampler running `net` on `device`.
@@ -60,6 +69,11 @@ impl<'m> LearnedSampler<'m> {
             features: None,
             latents: None,
             timing: NetTiming::default(),
+            stall_growth: std::env::var("SILRRT_STALL_GROWTH")
+                .ok()
+                .and_then(|v| v.parse().ok())
+                .unwrap_or(DEFAULT_STALL_GROWTH),
+            stall: [(None, 0), (None, 0)],
         }
     }
 
@@ -104,6 +118,7 @@ pub fn decoder_inputs(
 impl Sampler for LearnedSampler<'_> {
     fn begin(&mut self, scene: &Scene) {
         self.timing = NetTiming::default();
+        self.stall = [(None, 0), (None, 0)];
         let features = Features::new(scene.robot, scene.bounds);
         self.features = Some(features);
         let cloud = scene_cloud(scene);
@@ -131,7 +146,21 @@ impl Sampler for LearnedSampler<'_> {
         let (Some(features), Some(latents)) = (self.features, self.latents.clone()) else {
             return Self::uniform(scene, rng);
         };
-        if rng.random::<f64>() < self.uniform_mix || request.branch.is_empty() {
+        if request.branch.is_empty() {
+            return Self::uniform(scene, rng);
+        }
+        // A draw whose tree still has the same newest node means the last
+        // extension of this tree added nothing: the tree is stalled.
+        let newest = request.branch[request.branch.len() - 1];
+        let stall = &mut self.stall[(request.side == crate::planner::TreeSide::Backward) as usize];
+        stall.1 = if stall.0 == Some(newest) {
+            stall.1 + 1
+        } else {
+            0
+        };
+        stall.0 = Some(newest);
+        let widen = self.stall_growth.powi(stall.1.min(30) as i32);
+        if rng.random::<f64>() < self.uniform_mix {
             return Self::uniform(scene, rng);
         }
         let started = Instant::now();
@@ -158,11 +187,10 @@ impl Sampler for LearnedSampler<'_> {
         if mean.len() != dims || log_std.len() != dims {
             return Self::uniform(scene, rng);
         }
-        let newest = request.branch[request.branch.len() - 1];
         let mut offset = vec![0f32; dims];
         let mut std = Config::zeros(dims);
         for i in 0..dims {
-            let s = (log_std[i] as f64).exp();
+            let s = (log_std[i] as f64).exp() * widen;
             offset[i] = (mean[i] as f64 + s * standard_normal(rng)) as f32;
             std[i] = s * features.offset_scale(i);
         }

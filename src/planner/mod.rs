@@ -10,6 +10,7 @@
 pub mod bidir;
 pub mod events;
 pub mod nn;
+pub mod replay;
 pub mod sampler;
 mod search;
 pub mod single;
@@ -102,7 +103,9 @@ pub trait Planner: Send + Sync {
 }
 
 /// The planners with a uniform sampler, as named on the command line.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum, Serialize, serde::Deserialize)]
+#[derive(
+    Clone, Copy, Debug, PartialEq, Eq, Hash, clap::ValueEnum, Serialize, serde::Deserialize,
+)]
 #[serde(rename_all = "kebab-case")]
 pub enum PlannerKind {
     /// RRT with goal bias.

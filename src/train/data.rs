@@ -1,6 +1,7 @@
 //! Training data: the demonstrations and surface clouds a problem set holds,
 //! and batches drawn from them (PROTOCOL §5).
 
+use super::buffer::{BufferedPath, PathBuffer};
 use crate::config::Config;
 use crate::demos::load_demos;
 use crate::generate::set::SetError;
@@ -10,16 +11,8 @@ use crate::model::learned_sampler::decoder_inputs;
 use rand::RngExt;
 use rand_chacha::ChaCha8Rng;
 
-/// One workspace's training material.
-#[derive(Clone, Debug)]
-struct WorkspaceData {
-    /// Normalised surface points, flat.
-    cloud: Vec<f32>,
-    /// Demonstration paths with their costs.
-    paths: Vec<(Vec<Config>, f64)>,
-}
-
-/// Demonstrations and clouds of a set, in memory.
+/// Clouds and paths of a set, in memory: every workspace's normalised
+/// surface cloud, and a [`PathBuffer`] of paths found in them.
 #[derive(Clone, Debug)]
 pub struct TrainingData {
     /// The environment.
@@ -28,7 +21,12 @@ pub struct TrainingData {
     pub features: Features,
     /// Points per cloud.
     pub points: usize,
-    workspaces: Vec<WorkspaceData>,
+    /// Normalised surface points of each workspace, flat.
+    clouds: Vec<Vec<f32>>,
+    /// The set's workspace index of each cloud.
+    set_index: Vec<usize>,
+    /// The paths batches are drawn from.
+    pub buffer: PathBuffer,
 }
 
 /// A sampler batch: `W` clouds and `B` queries that index into them.
@@ -46,6 +44,11 @@ pub struct SamplerBatch {
     pub readout: Vec<f32>,
     /// `[B, out_dim]`: the scaled offset to the next waypoint.
     pub target: Vec<f32>,
+    /// `[B, 2, token_dim]`: the start and goal of each query's whole path
+    /// (as oriented for this query), for the WSIL weights.
+    pub ends: Vec<f32>,
+    /// `[B]`: the cost of each query's whole path.
+    pub cost: Vec<f32>,
 }
 
 /// An estimator batch.
@@ -64,12 +67,24 @@ pub struct EstimatorBatch {
 }
 
 impl TrainingData {
-    /// Loads every workspace of `set` that has demonstrations.
+    /// Loads every workspace of `set` that has demonstrations, with a
+    /// buffer just big enough to hold them all.
     pub fn load(set: &ProblemSet) -> Result<TrainingData, SetError> {
+        Self::load_with_capacity(set, None)
+    }
+
+    /// Like [`load`](Self::load), with a buffer of `capacity` paths (the
+    /// newest demonstrations are kept when they do not all fit).
+    pub fn load_with_capacity(
+        set: &ProblemSet,
+        capacity: Option<usize>,
+    ) -> Result<TrainingData, SetError> {
         let env = set.manifest.env;
         let robot = env.robot();
         let features = Features::new(robot, workspace_bounds(robot.workspace_dims()));
-        let mut workspaces = Vec::new();
+        let mut clouds = Vec::new();
+        let mut set_index = Vec::new();
+        let mut paths = Vec::new();
         let mut points = 0;
         for i in set.present_workspaces() {
             let Ok(demos) = load_demos(set, i) else {
@@ -81,66 +96,92 @@ impl TrainingData {
             for p in cloud.surface.chunks(cloud.dims) {
                 features.push_point(p, &mut flat);
             }
-            let paths: Vec<_> = demos
+            let ws_paths: Vec<_> = demos
                 .demos
                 .into_iter()
                 .filter(|d| d.path.len() >= 2)
-                .map(|d| (d.path, d.cost))
+                .map(|d| BufferedPath {
+                    workspace: clouds.len(),
+                    path: d.path,
+                    cost: d.cost,
+                })
                 .collect();
-            if !paths.is_empty() && !flat.is_empty() {
-                workspaces.push(WorkspaceData { cloud: flat, paths });
+            if !ws_paths.is_empty() && !flat.is_empty() {
+                paths.extend(ws_paths);
+                clouds.push(flat);
+                set_index.push(i);
             }
         }
-        if workspaces.is_empty() {
+        if clouds.is_empty() {
             return Err(SetError::Format {
                 path: set.dir.display().to_string(),
                 message: "no workspace has demonstrations: run `silrrt demos --set` first".into(),
             });
         }
+        let mut buffer = PathBuffer::new(capacity.unwrap_or(paths.len()), clouds.len());
+        for p in paths {
+            buffer.push(p);
+        }
         Ok(TrainingData {
             env,
             features,
             points,
-            workspaces,
+            clouds,
+            set_index,
+            buffer,
         })
     }
 
-    /// Workspaces with demonstrations.
+    /// Workspaces with a cloud.
     pub fn workspace_count(&self) -> usize {
-        self.workspaces.len()
+        self.clouds.len()
     }
 
-    /// Demonstrations in all.
+    /// The normalised surface cloud of workspace `ws`, flat.
+    pub fn cloud(&self, ws: usize) -> &[f32] {
+        &self.clouds[ws]
+    }
+
+    /// The set's workspace index of cloud `ws`.
+    pub fn set_workspace(&self, ws: usize) -> usize {
+        self.set_index[ws]
+    }
+
+    /// Paths in the buffer.
     pub fn path_count(&self) -> usize {
-        self.workspaces.iter().map(|w| w.paths.len()).sum()
+        self.buffer.len()
     }
 
     fn pick_clouds(&self, rng: &mut ChaCha8Rng, count: usize) -> (Vec<usize>, Vec<f32>) {
-        let count = count.min(self.workspaces.len()).max(1);
+        let active = self.buffer.active_workspaces();
+        let count = count.min(active.len()).max(1);
         let mut chosen = Vec::with_capacity(count);
         while chosen.len() < count {
-            let i = (rng.random::<f64>() * self.workspaces.len() as f64) as usize;
-            let i = i.min(self.workspaces.len() - 1);
+            let i = (rng.random::<f64>() * active.len() as f64) as usize;
+            let i = active[i.min(active.len() - 1)];
             if !chosen.contains(&i) {
                 chosen.push(i);
             }
         }
         let mut clouds = Vec::new();
         for &i in &chosen {
-            clouds.extend_from_slice(&self.workspaces[i].cloud);
+            clouds.extend_from_slice(&self.clouds[i]);
         }
         (chosen, clouds)
     }
 
     fn pick_path(&self, rng: &mut ChaCha8Rng, ws: usize) -> (Vec<Config>, f64) {
-        let paths = &self.workspaces[ws].paths;
-        let j = ((rng.random::<f64>() * paths.len() as f64) as usize).min(paths.len() - 1);
-        let (path, cost) = &paths[j];
-        let mut path = path.clone();
+        let n = self.buffer.count_in(ws);
+        let j = ((rng.random::<f64>() * n as f64) as usize).min(n.saturating_sub(1));
+        let (mut path, cost) = self
+            .buffer
+            .get(ws, j)
+            .map(|e| (e.path.clone(), e.cost))
+            .unwrap_or_default();
         if rng.random::<f64>() < 0.5 {
             path.reverse();
         }
-        (path, *cost)
+        (path, cost)
     }
 
     /// A sampler batch of `batch` queries over `clouds` workspaces.
@@ -161,10 +202,12 @@ impl TrainingData {
             tokens: Vec::with_capacity(batch * (context_nodes + 1) * td),
             readout: Vec::with_capacity(batch * (context_nodes + 1)),
             target: Vec::with_capacity(batch * robot.dims()),
+            ends: Vec::with_capacity(batch * 2 * td),
+            cost: Vec::with_capacity(batch),
         };
         for k in 0..batch {
             let c = k % chosen.len();
-            let (path, _) = self.pick_path(rng, chosen[c]);
+            let (path, cost) = self.pick_path(rng, chosen[c]);
             let t =
                 1 + ((rng.random::<f64>() * (path.len() - 1) as f64) as usize).min(path.len() - 2);
             let from = t.saturating_sub(context_nodes);
@@ -181,6 +224,9 @@ impl TrainingData {
             b.target
                 .extend(self.features.offset(&path[t - 1], &path[t]));
             b.cloud_index.push(c as i64);
+            self.features.push_token(&path[0], &mut b.ends);
+            self.features.push_token(&goal, &mut b.ends);
+            b.cost.push(cost as f32);
         }
         b
     }

@@ -3,7 +3,9 @@
 //! burn's `train` feature does not build here. Checkpoints let a killed run
 //! resume where it stopped.
 
+pub mod buffer;
 pub mod data;
+pub mod wsil;
 
 use crate::generate::ProblemSet;
 use crate::generate::set::SetError;
@@ -16,7 +18,7 @@ use data::TrainingData;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::time::Instant;
 
 /// Options of a training run (defaults from PROTOCOL §5).
@@ -69,6 +71,16 @@ pub enum TrainError {
         path: String,
         /// The error.
         error: std::io::Error,
+    },
+    /// The model to fine-tune is for another environment than the data.
+    #[error("{path}: the model is for `{model}`, the data set for `{data}`")]
+    ModelEnv {
+        /// The model folder.
+        path: String,
+        /// The model's environment.
+        model: &'static str,
+        /// The data's environment.
+        data: &'static str,
     },
     /// The data set is for another environment than asked.
     #[error("{path}: the set is for `{found}`, --env says `{wanted}`")]
@@ -276,6 +288,18 @@ fn load_optimizer(
     })
 }
 
+/// Writes an optimiser's state (Adam moments) atomically.
+fn save_optimizer(opt: &burn::optim::ModuleOptimizer, p: &Path) -> Result<(), TrainError> {
+    let bytes = opt.into_bytes().map_err(|e| {
+        TrainError::Model(ModelError::Weights {
+            path: p.display().to_string(),
+            what: "optimizer",
+            message: e.to_string(),
+        })
+    })?;
+    crate::io::write_atomic(p, &bytes).map_err(io_err(p))
+}
+
 fn save_checkpoint(
     dir: &Path,
     models: &Models,
@@ -289,15 +313,7 @@ fn save_checkpoint(
         (sampler_opt, "sampler-adam.bpk"),
         (estimator_opt, "estimator-adam.bpk"),
     ] {
-        let p: PathBuf = dir.join(name);
-        let bytes = opt.into_bytes().map_err(|e| {
-            TrainError::Model(ModelError::Weights {
-                path: p.display().to_string(),
-                what: "optimizer",
-                message: e.to_string(),
-            })
-        })?;
-        crate::io::write_atomic(&p, &bytes).map_err(io_err(&p))?;
+        save_optimizer(opt, &dir.join(name))?;
     }
     // The state goes last: it is what marks the checkpoint complete.
     let p = dir.join("state.json");

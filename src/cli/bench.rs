@@ -1,0 +1,306 @@
+//! `silrrt bench`: PROTOCOL §3 over the test sets, for several planners and
+//! environments. Per-plan records go to CSV after every chunk of plans, so a
+//! killed run resumes where it stopped; the summary is a Markdown table in
+//! the paper's layout and a PNG of success rate against sample budget.
+
+use anyhow::{Context, Result};
+use silrrt::bench::budget::success_curve;
+use silrrt::bench::csv::{from_csv, to_csv};
+use silrrt::bench::{
+    BenchPlanner, Job, Learned, PlanRecord, jobs, markdown_table, protocol_cap, run_jobs, summarize,
+};
+use silrrt::generate::set::generate_set;
+use silrrt::generate::{Env, ProblemSet, SetKind, Shard};
+use silrrt::model::learned_sampler::DEFAULT_UNIFORM_MIX;
+use silrrt::model::{BackendKind, Models};
+use silrrt::render::chart::{Panel, Series, line_chart};
+use std::collections::HashSet;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+/// `--env`: one environment or all four.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum EnvChoice {
+    /// point2d
+    #[value(name = "2d")]
+    TwoD,
+    /// rigid2d
+    Rigid,
+    /// point3d
+    #[value(name = "3d")]
+    ThreeD,
+    /// snake2d
+    Snake,
+    /// All four.
+    All,
+}
+
+impl EnvChoice {
+    fn envs(self) -> Vec<Env> {
+        match self {
+            EnvChoice::TwoD => vec![Env::TwoD],
+            EnvChoice::Rigid => vec![Env::Rigid],
+            EnvChoice::ThreeD => vec![Env::ThreeD],
+            EnvChoice::Snake => vec![Env::Snake],
+            EnvChoice::All => Env::ALL.to_vec(),
+        }
+    }
+}
+
+/// Arguments of `silrrt bench`.
+#[derive(clap::Args, Debug)]
+pub struct BenchArgs {
+    /// Environment(s).
+    #[arg(long, value_enum, default_value = "all")]
+    env: EnvChoice,
+    /// Which test set (PROTOCOL §2).
+    #[arg(long, value_enum, default_value = "test")]
+    set: SetKind,
+    /// Planners, comma-separated.
+    #[arg(
+        long,
+        value_delimiter = ',',
+        default_value = "rrt-star,birrt-star,sil-rrt-star,sil-rrt-star-wsil,mpnet-nr"
+    )]
+    planners: Vec<String>,
+    /// Seeds per problem (0, 1, ...).
+    #[arg(long, default_value_t = 3)]
+    trials: u64,
+    /// Output folder (records.csv, table.md and a PNG per run).
+    #[arg(long, default_value = "results/latest")]
+    out: PathBuf,
+    /// Where problem sets are read from, or generated into when missing.
+    #[arg(long, default_value = "data/sets")]
+    sets: PathBuf,
+    /// Only the first 5 workspaces of each set: a table in minutes.
+    #[arg(long)]
+    quick: bool,
+    /// Only the first N workspaces of each set.
+    #[arg(long)]
+    workspaces: Option<usize>,
+    /// Backend that runs the models.
+    #[arg(long, value_enum, default_value = "auto")]
+    backend: BackendKind,
+    /// Probability of a uniform draw in SIL-RRT*.
+    #[arg(long, default_value_t = DEFAULT_UNIFORM_MIX)]
+    uniform_mix: f64,
+    /// Plans between two writes of records.csv.
+    #[arg(long, default_value_t = 2000)]
+    chunk: usize,
+}
+
+/// A planner that will not run, and why.
+struct Absent {
+    name: String,
+    why: String,
+}
+
+fn open_or_generate(dir: &Path, env: Env, kind: SetKind) -> Result<ProblemSet> {
+    if !dir.join("manifest.json").is_file() {
+        eprintln!("generating {} ...", dir.display());
+        generate_set(dir, env, kind, kind.spec(), Shard::ALL)?;
+    }
+    Ok(ProblemSet::open(dir)?)
+}
+
+fn key(r: &PlanRecord) -> (String, usize, usize, u64) {
+    (r.planner.clone(), r.workspace, r.scenario, r.seed)
+}
+
+fn job_key(j: &Job) -> (String, usize, usize, u64) {
+    (
+        j.planner.name().to_string(),
+        j.workspace,
+        j.scenario,
+        j.seed,
+    )
+}
+
+pub fn run(a: BenchArgs) -> Result<()> {
+    anyhow::ensure!(a.trials > 0, "--trials must be at least 1");
+    anyhow::ensure!(
+        (0.0..=1.0).contains(&a.uniform_mix),
+        "--uniform-mix must be in [0, 1]"
+    );
+    let started = Instant::now();
+    let workspaces = if a.quick { Some(5) } else { a.workspaces };
+    let seeds: Vec<u64> = (0..a.trials).collect();
+    let device = a.backend.device();
+    let set_name = match a.set {
+        SetKind::Train => "train",
+        SetKind::Test => "test",
+        SetKind::TestComplex => "test-complex",
+    };
+    let mut report = String::new();
+    let mut panels = Vec::new();
+    for env in a.env.envs() {
+        let set = open_or_generate(
+            &a.sets.join(format!("{}-{set_name}", env.name())),
+            env,
+            a.set,
+        )?;
+        let load = |dir: PathBuf| -> Result<Option<Models>, String> {
+            if !dir.join("model.json").is_file() {
+                return Err(format!("no model at {}", dir.display()));
+            }
+            Models::load(&dir, &device)
+                .map(Some)
+                .map_err(|e| e.to_string())
+        };
+        let mut planners = Vec::new();
+        let mut absent = Vec::new();
+        let (mut pretrained, mut wsil) = (None, None);
+        for name in &a.planners {
+            let Some(p) = BenchPlanner::from_name(name) else {
+                absent.push(Absent {
+                    name: name.clone(),
+                    why: if name == "mpnet-nr" {
+                        "not implemented yet".into()
+                    } else {
+                        "unknown planner".into()
+                    },
+                });
+                continue;
+            };
+            let slot = match p {
+                BenchPlanner::SilRrtStar => Some((&mut pretrained, env.name().to_string())),
+                BenchPlanner::SilRrtStarWsil => Some((&mut wsil, format!("{}-wsil", env.name()))),
+                BenchPlanner::Uniform(_) => None,
+            };
+            if let Some((slot, dir)) = slot {
+                match load(PathBuf::from("assets/models").join(dir)) {
+                    Ok(m) => *slot = m,
+                    Err(why) => {
+                        absent.push(Absent {
+                            name: name.clone(),
+                            why,
+                        });
+                        continue;
+                    }
+                }
+            }
+            planners.push(p);
+        }
+        let learned = Learned {
+            pretrained: pretrained.as_ref(),
+            wsil: wsil.as_ref(),
+            device: &device,
+            uniform_mix: a.uniform_mix,
+        };
+        let env_dir = a.out.join(env.name());
+        let csv_path = env_dir.join("records.csv");
+        let (mut records, bad) = match std::fs::read_to_string(&csv_path) {
+            Ok(text) => from_csv(&text),
+            Err(_) => (Vec::new(), 0),
+        };
+        if bad > 0 {
+            eprintln!("{}: ignored {bad} unreadable line(s)", csv_path.display());
+        }
+        let wanted = jobs(&set, &planners, &seeds, workspaces);
+        let done: HashSet<_> = records.iter().map(key).collect();
+        let todo: Vec<Job> = wanted
+            .iter()
+            .copied()
+            .filter(|j| !done.contains(&job_key(j)))
+            .collect();
+        eprintln!(
+            "{}: {} plans, {} already done",
+            env.name(),
+            wanted.len(),
+            wanted.len() - todo.len()
+        );
+        for chunk in todo.chunks(a.chunk.max(1)) {
+            records.extend(run_jobs(&set, chunk, Some(&learned))?);
+            silrrt::io::write_atomic(&csv_path, to_csv(&records).as_bytes())
+                .with_context(|| format!("writing {}", csv_path.display()))?;
+        }
+        // Summarise exactly the requested plans, in the requested order.
+        let wanted_keys: HashSet<_> = wanted.iter().map(job_key).collect();
+        let mut mine: Vec<PlanRecord> = records
+            .iter()
+            .filter(|r| wanted_keys.contains(&key(r)))
+            .cloned()
+            .collect();
+        mine.sort_by_key(|r| {
+            planners
+                .iter()
+                .position(|p| p.name() == r.planner)
+                .unwrap_or(usize::MAX)
+        });
+        let table = markdown_table(&summarize(&mine));
+        report.push_str(&format!(
+            "## {} ({set_name} set, {} problems × {} seeds)\n\n{table}",
+            env.name(),
+            mine.iter()
+                .filter(|r| planners.first().is_some_and(|p| p.name() == r.planner))
+                .count()
+                / seeds.len(),
+            seeds.len()
+        ));
+        for ab in &absent {
+            report.push_str(&format!("| {} | absent: {} | | | | | |\n", ab.name, ab.why));
+        }
+        report.push('\n');
+        let robot = env.robot();
+        let cap = planners
+            .iter()
+            .map(|&p| protocol_cap(&robot, p))
+            .max()
+            .unwrap_or(200);
+        panels.push(Panel {
+            title: env.name().to_uppercase(),
+            series: planners
+                .iter()
+                .map(|p| {
+                    // Each curve runs to its own cap; hold its last value to the panel's.
+                    let mut values = success_curve(&mine, p.name(), protocol_cap(&robot, *p));
+                    let last = values.last().copied().unwrap_or(0.0);
+                    values.resize(cap + 1, last);
+                    Series {
+                        name: p.name().replace("-star", "*").to_uppercase(),
+                        values,
+                    }
+                })
+                .collect(),
+        });
+    }
+    let wall = started.elapsed().as_secs_f64();
+    let header = format!(
+        "# silrrt bench\n\n`{}`\n\nwall time {:.1} s; {}\n\n",
+        std::iter::once("silrrt".to_string())
+            .chain(std::env::args().skip(1))
+            .collect::<Vec<_>>()
+            .join(" "),
+        wall,
+        machine()
+    );
+    let table_path = a.out.join("table.md");
+    silrrt::io::write_atomic(&table_path, format!("{header}{report}").as_bytes())
+        .with_context(|| format!("writing {}", table_path.display()))?;
+    let png = a.out.join("success-vs-budget.png");
+    silrrt::render::save_png(&line_chart(&panels, "SAMPLE BUDGET"), &png)
+        .with_context(|| format!("writing {}", png.display()))?;
+    println!("{report}");
+    eprintln!(
+        "wrote {}, {} and per-env records.csv in {:.1} s",
+        table_path.display(),
+        png.display(),
+        wall
+    );
+    Ok(())
+}
+
+/// The machine in words: cores and CPU model.
+fn machine() -> String {
+    let cpu = std::fs::read_to_string("/proc/cpuinfo")
+        .ok()
+        .and_then(|t| {
+            t.lines()
+                .find(|l| l.starts_with("model name"))
+                .and_then(|l| l.split(':').nth(1))
+                .map(|s| s.trim().to_string())
+        })
+        .unwrap_or_else(|| "unknown CPU".into());
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    format!("{cores} cores, {cpu}")
+}

@@ -1,0 +1,180 @@
+//! `silrrt wsil`: weighted self-imitation fine-tuning of a pretrained model.
+
+use anyhow::{Context, Result};
+use silrrt::generate::{Env, ProblemSet};
+use silrrt::model::BackendKind;
+use silrrt::record::{Recorder, RerunArgs};
+use silrrt::train::wsil::{WsilOptions, wsil};
+use std::path::PathBuf;
+
+/// Arguments of `silrrt wsil`; every hyperparameter has PROTOCOL §5's default.
+#[derive(clap::Args, Debug)]
+pub struct WsilArgs {
+    /// The environment (must match the model and the data set).
+    #[arg(long, value_enum)]
+    env: Env,
+    /// The pretrained model folder, e.g. assets/models/2d.
+    #[arg(long)]
+    model: PathBuf,
+    /// A train set with demonstrations (fills the buffer first; its
+    /// scenarios are where episodes are collected).
+    #[arg(long)]
+    data: PathBuf,
+    /// Output model folder, e.g. assets/models/2d-wsil.
+    #[arg(long)]
+    out: PathBuf,
+    /// Iterations.
+    #[arg(long, default_value_t = 5000)]
+    iterations: usize,
+    /// Seed of episodes and batches.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// Backend.
+    #[arg(long, value_enum, default_value = "auto")]
+    backend: BackendKind,
+    /// Batch size.
+    #[arg(long, default_value_t = 64)]
+    batch: usize,
+    /// Distinct workspaces per batch.
+    #[arg(long, default_value_t = 8)]
+    clouds_per_batch: usize,
+    /// Adam learning rate.
+    #[arg(long, default_value_t = 3e-4)]
+    learning_rate: f64,
+    /// Buffer capacity, in paths.
+    #[arg(long, default_value_t = 5000)]
+    buffer: usize,
+    /// ε (probability of collecting with plain RRT) at the start ...
+    #[arg(long, default_value_t = 1.0)]
+    epsilon_start: f64,
+    /// ... and after annealing.
+    #[arg(long, default_value_t = 0.1)]
+    epsilon_end: f64,
+    /// Fraction of the run over which ε falls linearly.
+    #[arg(long, default_value_t = 0.5)]
+    epsilon_anneal_fraction: f64,
+    /// K at the start of the run.
+    #[arg(long, default_value_t = 8.0)]
+    k_start: f64,
+    /// μ: K is divided by this ...
+    #[arg(long, default_value_t = 2.0)]
+    k_divisor: f64,
+    /// ... every this many iterations.
+    #[arg(long, default_value_t = 1000)]
+    k_every: usize,
+    /// λ, the weight of the entropy bonus.
+    #[arg(long, default_value_t = 0.01)]
+    entropy_weight: f64,
+    /// Probability of a uniform draw in the collecting SIL-RRT*.
+    #[arg(long, default_value_t = silrrt::model::learned_sampler::DEFAULT_UNIFORM_MIX)]
+    uniform_mix: f64,
+    /// Collect with SIL-RRT* stopping at its first solution, instead of
+    /// refining until the sample cap.
+    #[arg(long)]
+    collect_first_solution: bool,
+    /// Checkpoint every N iterations.
+    #[arg(long, default_value_t = 250)]
+    checkpoint_every: usize,
+    /// Draw every Nth episode in full in Rerun.
+    #[arg(long, default_value_t = 50)]
+    log_episode_every: usize,
+    /// Stream to Rerun.
+    #[command(flatten)]
+    rerun: RerunArgs,
+}
+
+pub fn run(a: WsilArgs) -> Result<()> {
+    let set = ProblemSet::open(&a.data)?;
+    anyhow::ensure!(
+        set.manifest.env == a.env,
+        "{}: the set is for `{}`, --env says `{}`",
+        a.data.display(),
+        set.manifest.env.name(),
+        a.env.name()
+    );
+    anyhow::ensure!(
+        a.iterations > 0 && a.batch > 0 && a.buffer > 0 && a.k_every > 0,
+        "iterations, batch, buffer and --k-every must be positive"
+    );
+    anyhow::ensure!(
+        (0.0..=1.0).contains(&a.epsilon_start)
+            && (0.0..=1.0).contains(&a.epsilon_end)
+            && (0.0..=1.0).contains(&a.uniform_mix),
+        "ε and --uniform-mix must be in [0, 1]"
+    );
+    anyhow::ensure!(
+        a.k_divisor > 0.0 && a.k_start.is_finite() && a.entropy_weight.is_finite(),
+        "--k-divisor must be positive and K, λ finite"
+    );
+    let opts = WsilOptions {
+        iterations: a.iterations,
+        seed: a.seed,
+        batch: a.batch,
+        clouds_per_batch: a.clouds_per_batch.max(1),
+        learning_rate: a.learning_rate,
+        buffer: a.buffer,
+        epsilon_start: a.epsilon_start,
+        epsilon_end: a.epsilon_end,
+        epsilon_anneal_fraction: a.epsilon_anneal_fraction,
+        k_start: a.k_start,
+        k_divisor: a.k_divisor,
+        k_every: a.k_every,
+        entropy_weight: a.entropy_weight,
+        uniform_mix: a.uniform_mix,
+        collect_anytime: !a.collect_first_solution,
+        checkpoint_every: a.checkpoint_every.max(1),
+        log_episode_every: a.log_episode_every.max(1),
+        backend: a.backend.resolve(),
+    };
+    let rec = Recorder::open("silrrt-wsil", a.rerun.sink().as_ref())?;
+    let bar = silrrt::generate::set::progress_bar(a.iterations, "wsil");
+    if let Ok(style) = indicatif::ProgressStyle::with_template(
+        "wsil [{elapsed_precise}] {bar:30} {pos}/{len} {msg} (eta {eta})",
+    ) {
+        bar.set_style(style);
+    }
+    let mut on_step = |it: usize, loss: f64, mse: f64| {
+        bar.set_position(it as u64);
+        bar.set_message(format!("sampler {loss:.3}  estimator {mse:.3}"));
+    };
+    let report = wsil(&set, &a.model, &a.out, &opts, &rec, &mut on_step)?;
+    bar.finish();
+    if let Some(p) = rec.finish()? {
+        eprintln!("Rerun stream written to {}", p.display());
+    }
+    let base_provenance = std::fs::read_to_string(a.model.join("provenance.json"))
+        .ok()
+        .and_then(|t| serde_json::from_str::<serde_json::Value>(&t).ok());
+    let provenance = serde_json::json!({
+        "command": std::iter::once("silrrt".to_string())
+            .chain(std::env::args().skip(1))
+            .collect::<Vec<_>>()
+            .join(" "),
+        "env": a.env.name(),
+        "seed": a.seed,
+        "base_model": a.model.display().to_string(),
+        "base_model_command": base_provenance.as_ref().and_then(|v| v.get("command")).cloned(),
+        "data": a.data.display().to_string(),
+        "data_checksum_sha256": report.data_checksum_sha256,
+        "options": opts,
+        "report": report,
+        "silrrt_version": env!("CARGO_PKG_VERSION"),
+        "test": serde_json::Value::Null,
+    });
+    let p = a.out.join("provenance.json");
+    silrrt::io::write_json_atomic(&p, &provenance)
+        .with_context(|| format!("writing {}", p.display()))?;
+    eprintln!(
+        "WSIL: {} iterations in {:.1} s ({:.1} s per 1000); episodes RRT {}/{} SIL-RRT* {}/{} solved; mean weight {:.3}; wrote {}",
+        report.iterations,
+        report.wall_time_s,
+        report.seconds_per_1000_iterations,
+        report.episodes.rrt_solved,
+        report.episodes.rrt,
+        report.episodes.sil_solved,
+        report.episodes.sil,
+        report.mean_weight,
+        a.out.display()
+    );
+    Ok(())
+}

@@ -1,0 +1,179 @@
+//! Cameras: a 2D view that fits the workspace bounds into the frame, and an
+//! orbit camera for 3D.
+
+use crate::geometry::obstacle::Bounds;
+use glam::camera::rh::proj::directx;
+use glam::camera::rh::view::look_at_mat4;
+use glam::{Mat4, Vec2, Vec3};
+
+/// Fraction of the workspace's larger side left as margin around it.
+const MARGIN: f32 = 0.04;
+
+/// An orthographic view of the 2D workspace, letterboxed to the frame.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct View2 {
+    /// World coordinates of the frame's lower-left corner.
+    pub min: Vec2,
+    /// World coordinates of the frame's upper-right corner.
+    pub max: Vec2,
+    /// Frame size in pixels.
+    pub size_px: [u32; 2],
+}
+
+impl View2 {
+    /// The view that shows all of `bounds` with a margin, in a frame of `size_px`.
+    pub fn fit(bounds: &Bounds, size_px: [u32; 2]) -> Self {
+        let lo = Vec2::new(bounds.min[0] as f32, bounds.min[1] as f32);
+        let hi = Vec2::new(bounds.max[0] as f32, bounds.max[1] as f32);
+        let centre = (lo + hi) * 0.5;
+        let ext = (hi - lo) * (1.0 + 2.0 * MARGIN);
+        let aspect = size_px[0].max(1) as f32 / size_px[1].max(1) as f32;
+        // Grow whichever side is short for the frame's aspect ratio.
+        let half = if ext.x / ext.y > aspect {
+            Vec2::new(ext.x, ext.x / aspect) * 0.5
+        } else {
+            Vec2::new(ext.y * aspect, ext.y) * 0.5
+        };
+        View2 {
+            min: centre - half,
+            max: centre + half,
+            size_px,
+        }
+    }
+
+    /// World units per pixel.
+    pub fn world_per_px(&self) -> f32 {
+        (self.max.x - self.min.x) / self.size_px[0].max(1) as f32
+    }
+
+    /// Clip space from world space.
+    pub fn clip_from_world(&self) -> Mat4 {
+        directx::orthographic(self.min.x, self.max.x, self.min.y, self.max.y, -1.0, 1.0)
+    }
+
+    /// The pixel (column, row from the top) that shows world point `p`.
+    pub fn pixel_of(&self, p: Vec2) -> (u32, u32) {
+        let u = (p - self.min) / (self.max - self.min);
+        let x = (u.x * self.size_px[0] as f32).floor();
+        let y = ((1.0 - u.y) * self.size_px[1] as f32).floor();
+        (
+            x.clamp(0.0, self.size_px[0].saturating_sub(1) as f32) as u32,
+            y.clamp(0.0, self.size_px[1].saturating_sub(1) as f32) as u32,
+        )
+    }
+}
+
+/// A camera orbiting the workspace's centre, Z up.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct OrbitCamera {
+    /// Angle about Z, radians.
+    pub yaw: f32,
+    /// Elevation above the XY plane, radians.
+    pub pitch: f32,
+    /// Distance as a multiple of the workspace's diagonal.
+    pub distance: f32,
+    /// Vertical field of view, radians.
+    pub fov_y: f32,
+}
+
+impl Default for OrbitCamera {
+    fn default() -> Self {
+        OrbitCamera {
+            yaw: -0.9,
+            pitch: 0.55,
+            distance: 1.35,
+            fov_y: 40f32.to_radians(),
+        }
+    }
+}
+
+/// An orbit camera placed for particular bounds and frame size.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct View3 {
+    /// Eye position.
+    pub eye: Vec3,
+    /// The point looked at.
+    pub target: Vec3,
+    /// Clip from world.
+    pub clip_from_world: Mat4,
+    /// World units per pixel at the target's distance.
+    pub world_per_px: f32,
+    /// Frame size in pixels.
+    pub size_px: [u32; 2],
+}
+
+impl View3 {
+    /// Places `cam` around `bounds`.
+    pub fn new(cam: &OrbitCamera, bounds: &Bounds, size_px: [u32; 2]) -> Self {
+        let lo = Vec3::new(
+            bounds.min[0] as f32,
+            bounds.min[1] as f32,
+            bounds.min[2] as f32,
+        );
+        let hi = Vec3::new(
+            bounds.max[0] as f32,
+            bounds.max[1] as f32,
+            bounds.max[2] as f32,
+        );
+        let target = (lo + hi) * 0.5;
+        let dist = (hi - lo).length() * cam.distance.max(0.1);
+        let (sp, cp) = cam.pitch.sin_cos();
+        let (sy, cy) = cam.yaw.sin_cos();
+        let eye = target + Vec3::new(cp * cy, cp * sy, sp) * dist;
+        let aspect = size_px[0].max(1) as f32 / size_px[1].max(1) as f32;
+        let near = dist * 0.02;
+        let far = dist * 4.0;
+        let clip_from_world =
+            directx::perspective(cam.fov_y, aspect, near, far) * look_at_mat4(eye, target, Vec3::Z);
+        let world_per_px = 2.0 * dist * (cam.fov_y * 0.5).tan() / size_px[1].max(1) as f32;
+        View3 {
+            eye,
+            target,
+            clip_from_world,
+            world_per_px,
+            size_px,
+        }
+    }
+
+    /// The pixel that shows world point `p`, if it is in front of the camera.
+    pub fn pixel_of(&self, p: Vec3) -> Option<(u32, u32)> {
+        let c = self.clip_from_world * p.extend(1.0);
+        if c.w <= 0.0 {
+            return None;
+        }
+        let ndc = c.truncate() / c.w;
+        if ndc.x.abs() > 1.0 || ndc.y.abs() > 1.0 {
+            return None;
+        }
+        let x = ((ndc.x + 1.0) * 0.5 * self.size_px[0] as f32) as u32;
+        let y = ((1.0 - ndc.y) * 0.5 * self.size_px[1] as f32) as u32;
+        Some((
+            x.min(self.size_px[0].saturating_sub(1)),
+            y.min(self.size_px[1].saturating_sub(1)),
+        ))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fit_keeps_the_bounds_in_view_and_square_pixels() {
+        let b = Bounds::new(&[0.0, 0.0], &[40.0, 20.0]);
+        let v = View2::fit(&b, [300, 300]);
+        assert!(v.min.x < 0.0 && v.max.x > 40.0 && v.min.y < 0.0 && v.max.y > 20.0);
+        let px_x = (v.max.x - v.min.x) / 300.0;
+        let px_y = (v.max.y - v.min.y) / 300.0;
+        assert!((px_x - px_y).abs() < 1e-5);
+        assert_eq!(v.pixel_of(Vec2::new(20.0, 10.0)), (150, 150));
+    }
+
+    #[test]
+    fn orbit_camera_sees_the_centre_in_the_middle() {
+        let b = Bounds::new(&[0.0, 0.0, 0.0], &[20.0, 20.0, 20.0]);
+        let v = View3::new(&OrbitCamera::default(), &b, [200, 100]);
+        let (x, y) = v.pixel_of(Vec3::splat(10.0)).unwrap();
+        assert!((x as i32 - 100).abs() <= 1 && (y as i32 - 50).abs() <= 1);
+    }
+}

@@ -1,0 +1,171 @@
+//! `silrrt wsil` end to end: a short run on a tiny set writes a loadable
+//! model, its provenance and a Rerun stream with the documented entities on
+//! the `iteration` timeline, and resumes after a kill.
+
+use silrrt::demos::{DemoOptions, run_demos};
+use silrrt::generate::set::generate_set;
+use silrrt::generate::{Env, ProblemSet, SetKind, SetSpec, Shard};
+use silrrt::model::Models;
+use silrrt::train::{TrainOptions, train};
+use std::process::Command;
+
+fn tiny_set_and_model(dir: &std::path::Path) -> (std::path::PathBuf, std::path::PathBuf) {
+    let data = dir.join("train");
+    let spec = SetSpec {
+        workspaces: 2,
+        scenarios: 3,
+        ..SetKind::Train.spec()
+    };
+    generate_set(&data, Env::TwoD, SetKind::Train, spec, Shard::ALL).unwrap();
+    let set = ProblemSet::open(&data).unwrap();
+    run_demos(
+        &set,
+        DemoOptions {
+            samples: 300,
+            ..DemoOptions::default()
+        },
+    )
+    .unwrap();
+    let base = dir.join("base");
+    let opts = TrainOptions {
+        iterations: 2,
+        batch: 8,
+        clouds_per_batch: 2,
+        ..TrainOptions::default()
+    };
+    train(&set, &base, &opts, &mut |_, _, _| {}).unwrap();
+    (data, base)
+}
+
+#[test]
+fn a_short_wsil_run_writes_a_model_and_a_rerun_stream() {
+    let dir = tempfile::tempdir().unwrap();
+    let (data, base) = tiny_set_and_model(dir.path());
+    let out = dir.path().join("tuned");
+    let rrd = dir.path().join("wsil.rrd");
+    let run = Command::new(env!("CARGO_BIN_EXE_silrrt"))
+        .args(["wsil", "--env", "2d", "--backend", "cpu"])
+        .arg("--model")
+        .arg(&base)
+        .arg("--data")
+        .arg(&data)
+        .arg("--out")
+        .arg(&out)
+        .args([
+            "--iterations",
+            "6",
+            "--batch",
+            "8",
+            "--clouds-per-batch",
+            "2",
+        ])
+        .args([
+            "--k-every",
+            "2",
+            "--log-episode-every",
+            "2",
+            "--buffer",
+            "8",
+        ])
+        .arg("--record")
+        .arg(&rrd)
+        .output()
+        .unwrap();
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let m = Models::load(&out, &burn::tensor::Device::flex()).unwrap();
+    assert_eq!(m.meta.env, Env::TwoD);
+    let prov: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("provenance.json")).unwrap())
+            .unwrap();
+    assert_eq!(prov["options"]["k_start"], 8.0);
+    assert_eq!(prov["report"]["iterations"], 6);
+    let stats = silrrt::record::readback::read_rrd(&rrd).unwrap();
+    let all: Vec<i64> = (0..6).collect();
+    for path in [
+        "wsil/loss/sampler",
+        "wsil/loss/estimator",
+        "wsil/epsilon",
+        "wsil/k",
+    ] {
+        assert_eq!(stats.times_of(path, "iteration"), all, "{path}: {stats:?}");
+    }
+    assert_eq!(stats.times_of("wsil/weights", "iteration"), all);
+    assert_eq!(
+        stats.times_of("wsil/buffer/cost_real_vs_est", "iteration"),
+        vec![0]
+    );
+    // Episodes 0, 2 and 4 are drawn in full.
+    let drawn = stats.times_of("wsil/episode/scene/obstacles/boxes", "iteration");
+    assert_eq!(drawn, vec![0, 2, 4], "{stats:?}");
+    assert!(stats.has("wsil/episode/search/forward_tree"));
+}
+
+#[test]
+fn wsil_refuses_a_model_of_another_environment() {
+    let dir = tempfile::tempdir().unwrap();
+    let (data, _) = tiny_set_and_model(dir.path());
+    let run = Command::new(env!("CARGO_BIN_EXE_silrrt"))
+        .args(["wsil", "--env", "2d", "--backend", "cpu"])
+        .arg("--model")
+        .arg(concat!(env!("CARGO_MANIFEST_DIR"), "/assets/models/3d"))
+        .arg("--data")
+        .arg(&data)
+        .arg("--out")
+        .arg(dir.path().join("x"))
+        .args(["--iterations", "2"])
+        .output()
+        .unwrap();
+    assert!(!run.status.success());
+    let err = String::from_utf8_lossy(&run.stderr);
+    assert!(
+        err.contains("assets/models/3d") && err.contains("3d"),
+        "{err}"
+    );
+}
+
+#[test]
+fn wsil_resumes_from_its_checkpoint() {
+    use silrrt::record::Recorder;
+    use silrrt::train::wsil::{WsilOptions, wsil};
+    let dir = tempfile::tempdir().unwrap();
+    let (data, base) = tiny_set_and_model(dir.path());
+    let set = ProblemSet::open(&data).unwrap();
+    let out = dir.path().join("tuned");
+    let opts = WsilOptions {
+        iterations: 4,
+        batch: 8,
+        clouds_per_batch: 2,
+        checkpoint_every: 2,
+        buffer: 10,
+        ..WsilOptions::default()
+    };
+    let killed = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+        let mut stop = |it: usize, _: f64, _: f64| {
+            if it == 3 {
+                panic!("simulated kill");
+            }
+        };
+        wsil(&set, &base, &out, &opts, &Recorder::disabled(), &mut stop)
+    }));
+    assert!(killed.is_err());
+    assert!(out.join("checkpoint/buffer.json").is_file());
+    let mut seen = Vec::new();
+    let mut log = |it: usize, l: f64, e: f64| {
+        assert!(l.is_finite() && e.is_finite());
+        seen.push(it);
+    };
+    let report = wsil(&set, &base, &out, &opts, &Recorder::disabled(), &mut log).unwrap();
+    assert!(report.resumed);
+    assert_eq!(seen, vec![3, 4]);
+    let episodes = report.episodes;
+    assert_eq!(
+        episodes.rrt + episodes.sil,
+        4,
+        "episodes survive the resume"
+    );
+    assert!(!out.join("checkpoint").exists());
+}
