@@ -1,6 +1,8 @@
 //! The learned models: shapes, learning on a tiny set, save/load, bad model
 //! files, the CPU and wgpu backends agreeing, and SIL-RRT* paths.
 
+mod common;
+
 use burn::optim::{AdamConfig, GradientsParams};
 use burn::tensor::{Device, Tensor, TensorData};
 use silrrt::Scene;
@@ -248,27 +250,9 @@ fn sil_rrt_star_paths_are_valid_on_shipped_scenes() {
 
 #[test]
 fn training_resumes_from_its_checkpoint_and_writes_a_loadable_model() {
-    use silrrt::demos::{DemoOptions, run_demos};
-    use silrrt::generate::set::generate_set;
-    use silrrt::generate::{ProblemSet, SetKind, SetSpec, Shard};
     use silrrt::train::{TrainOptions, train};
     let dir = tempfile::tempdir().unwrap();
-    let data = dir.path().join("train");
-    let spec = SetSpec {
-        workspaces: 2,
-        scenarios: 3,
-        ..SetKind::Train.spec()
-    };
-    generate_set(&data, Env::TwoD, SetKind::Train, spec, Shard::ALL).unwrap();
-    let set = ProblemSet::open(&data).unwrap();
-    run_demos(
-        &set,
-        DemoOptions {
-            samples: 300,
-            ..DemoOptions::default()
-        },
-    )
-    .unwrap();
+    let set = common::tiny_train_set(dir.path());
     let out = dir.path().join("model");
     let opts = TrainOptions {
         iterations: 4,

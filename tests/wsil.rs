@@ -2,30 +2,16 @@
 //! model, its provenance and a Rerun stream with the documented entities on
 //! the `iteration` timeline, and resumes after a kill.
 
-use silrrt::demos::{DemoOptions, run_demos};
-use silrrt::generate::set::generate_set;
-use silrrt::generate::{Env, ProblemSet, SetKind, SetSpec, Shard};
+mod common;
+
+use silrrt::generate::{Env, ProblemSet};
 use silrrt::model::Models;
 use silrrt::train::{TrainOptions, train};
 use std::process::Command;
 
 fn tiny_set_and_model(dir: &std::path::Path) -> (std::path::PathBuf, std::path::PathBuf) {
-    let data = dir.join("train");
-    let spec = SetSpec {
-        workspaces: 2,
-        scenarios: 3,
-        ..SetKind::Train.spec()
-    };
-    generate_set(&data, Env::TwoD, SetKind::Train, spec, Shard::ALL).unwrap();
-    let set = ProblemSet::open(&data).unwrap();
-    run_demos(
-        &set,
-        DemoOptions {
-            samples: 300,
-            ..DemoOptions::default()
-        },
-    )
-    .unwrap();
+    let set = common::tiny_train_set(dir);
+    let data = set.dir.clone();
     let base = dir.join("base");
     let opts = TrainOptions {
         iterations: 2,

@@ -25,6 +25,8 @@ pub enum BenchPlanner {
     SilRrtStar,
     /// SIL-RRT* with the WSIL-tuned model.
     SilRrtStarWsil,
+    /// MPNet with neural replanning.
+    MpnetNr,
 }
 
 impl BenchPlanner {
@@ -34,6 +36,7 @@ impl BenchPlanner {
             BenchPlanner::Uniform(k) => k.planner().name(),
             BenchPlanner::SilRrtStar => "sil-rrt-star",
             BenchPlanner::SilRrtStarWsil => "sil-rrt-star-wsil",
+            BenchPlanner::MpnetNr => "mpnet-nr",
         }
     }
 
@@ -42,6 +45,7 @@ impl BenchPlanner {
         match name {
             "sil-rrt-star" => Some(BenchPlanner::SilRrtStar),
             "sil-rrt-star-wsil" => Some(BenchPlanner::SilRrtStarWsil),
+            "mpnet-nr" => Some(BenchPlanner::MpnetNr),
             _ => PlannerKind::ALL
                 .into_iter()
                 .find(|k| k.planner().name() == name)
@@ -57,6 +61,8 @@ pub struct Learned<'a> {
     pub pretrained: Option<&'a Models>,
     /// The WSIL-tuned model (for `sil-rrt-star-wsil`).
     pub wsil: Option<&'a Models>,
+    /// The MPNet model (for `mpnet-nr`).
+    pub mpnet: Option<&'a crate::model::mpnet::Mpnet>,
     /// The device they run on.
     pub device: &'a Device,
     /// Probability of a uniform draw.
@@ -180,8 +186,22 @@ fn run_job(set: &ProblemSet, job: &Job, learned: Option<&Learned>) -> Result<Pla
         seed: job.seed,
         ..PlanSettings::default()
     };
+    if job.planner == BenchPlanner::MpnetNr {
+        let Some((m, l)) = learned.and_then(|l| l.mpnet.map(|m| (m, l))) else {
+            return Err(SetError::Format {
+                path: set.dir.display().to_string(),
+                message: "mpnet-nr needs an MPNet model".into(),
+            });
+        };
+        let s = crate::model::mpnet_planner::MpnetSettings {
+            seed: job.seed,
+            ..Default::default()
+        };
+        let out = crate::model::mpnet_planner::plan_mpnet_nr(&scene, m, l.device, &s);
+        return Ok(PlanRecord::of(job, &out, Default::default()));
+    }
     let model = match job.planner {
-        BenchPlanner::Uniform(_) => None,
+        BenchPlanner::Uniform(_) | BenchPlanner::MpnetNr => None,
         BenchPlanner::SilRrtStar => learned.and_then(|l| l.pretrained.map(|m| (m, l))),
         BenchPlanner::SilRrtStarWsil => learned.and_then(|l| l.wsil.map(|m| (m, l))),
     };
@@ -202,21 +222,32 @@ fn run_job(set: &ProblemSet, job: &Job, learned: Option<&Learned>) -> Result<Pla
             });
         }
     };
-    Ok(PlanRecord {
-        planner: job.planner.name().to_string(),
-        workspace: job.workspace,
-        scenario: job.scenario,
-        seed: job.seed,
-        solved: out.solved,
-        samples: out.samples,
-        cost: out.cost.unwrap_or(f64::NAN),
-        time_ms: out.time_ms,
-        collision_checks: out.collision_checks,
-        nodes: out.nodes,
-        encode_ms: timing.encode.as_secs_f64() * 1e3,
-        decode_ms: timing.decode.as_secs_f64() * 1e3,
-        decodes: timing.decodes,
-    })
+    Ok(PlanRecord::of(job, &out, timing))
+}
+
+impl PlanRecord {
+    /// The record of `job`'s outcome.
+    pub fn of(
+        job: &Job,
+        out: &crate::planner::PlanOutcome,
+        timing: crate::model::learned_sampler::NetTiming,
+    ) -> PlanRecord {
+        PlanRecord {
+            planner: job.planner.name().to_string(),
+            workspace: job.workspace,
+            scenario: job.scenario,
+            seed: job.seed,
+            solved: out.solved,
+            samples: out.samples,
+            cost: out.cost.unwrap_or(f64::NAN),
+            time_ms: out.time_ms,
+            collision_checks: out.collision_checks,
+            nodes: out.nodes,
+            encode_ms: timing.encode.as_secs_f64() * 1e3,
+            decode_ms: timing.decode.as_secs_f64() * 1e3,
+            decodes: timing.decodes,
+        }
+    }
 }
 
 /// Mean, std, median and p90 of some values.

@@ -149,23 +149,32 @@ pub fn run(a: BenchArgs) -> Result<()> {
         };
         let mut planners = Vec::new();
         let mut absent = Vec::new();
-        let (mut pretrained, mut wsil) = (None, None);
+        let (mut pretrained, mut wsil, mut mpnet) = (None, None, None);
         for name in &a.planners {
             let Some(p) = BenchPlanner::from_name(name) else {
                 absent.push(Absent {
                     name: name.clone(),
-                    why: if name == "mpnet-nr" {
-                        "not implemented yet".into()
-                    } else {
-                        "unknown planner".into()
-                    },
+                    why: "unknown planner".into(),
                 });
                 continue;
             };
+            if p == BenchPlanner::MpnetNr {
+                let dir = PathBuf::from("assets/models").join(format!("{}-mpnet", env.name()));
+                match silrrt::model::mpnet::Mpnet::load(&dir, &device) {
+                    Ok(m) => mpnet = Some(m),
+                    Err(e) => {
+                        absent.push(Absent {
+                            name: name.clone(),
+                            why: format!("no MPNet model ({e})"),
+                        });
+                        continue;
+                    }
+                }
+            }
             let slot = match p {
                 BenchPlanner::SilRrtStar => Some((&mut pretrained, env.name().to_string())),
                 BenchPlanner::SilRrtStarWsil => Some((&mut wsil, format!("{}-wsil", env.name()))),
-                BenchPlanner::Uniform(_) => None,
+                BenchPlanner::Uniform(_) | BenchPlanner::MpnetNr => None,
             };
             if let Some((slot, dir)) = slot {
                 match load(PathBuf::from("assets/models").join(dir)) {
@@ -184,6 +193,7 @@ pub fn run(a: BenchArgs) -> Result<()> {
         let learned = Learned {
             pretrained: pretrained.as_ref(),
             wsil: wsil.as_ref(),
+            mpnet: mpnet.as_ref(),
             device: &device,
             uniform_mix: a.uniform_mix,
         };
@@ -267,10 +277,7 @@ pub fn run(a: BenchArgs) -> Result<()> {
     let wall = started.elapsed().as_secs_f64();
     let header = format!(
         "# silrrt bench\n\n`{}`\n\nwall time {:.1} s; {}\n\n",
-        std::iter::once("silrrt".to_string())
-            .chain(std::env::args().skip(1))
-            .collect::<Vec<_>>()
-            .join(" "),
+        super::common::command_line(),
         wall,
         machine()
     );

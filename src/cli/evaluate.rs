@@ -49,6 +49,7 @@ pub fn run(a: EvaluateArgs) -> Result<()> {
         Some(&silrrt::bench::Learned {
             pretrained: Some(&models),
             wsil: None,
+            mpnet: None,
             device: &device,
             uniform_mix: a.model.uniform_mix,
         }),
@@ -79,6 +80,7 @@ pub fn run(a: EvaluateArgs) -> Result<()> {
             "trials": a.trials,
             "workspaces": a.workspaces,
             "uniform_mix": a.model.uniform_mix,
+            "stall_growth": silrrt::model::learned_sampler::DEFAULT_STALL_GROWTH,
             "backend": a.model.backend.resolve().name(),
             "summaries": rows,
             "table": table,

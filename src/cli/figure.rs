@@ -8,6 +8,7 @@ use silrrt::bench::protocol_cap;
 use silrrt::generate::Env;
 use silrrt::model::BackendKind;
 use silrrt::model::learned_sampler::DEFAULT_UNIFORM_MIX;
+use silrrt::model::mpnet_planner::MpnetSettings;
 use silrrt::planner::PlanSettings;
 use silrrt::planner::replay::SearchSnapshot;
 use silrrt::render::Offscreen;
@@ -62,7 +63,7 @@ fn parse_column(name: &str) -> Result<Column> {
     let planner = PlannerArg::from_str(base, true).map_err(|_| {
         anyhow::anyhow!(
             "--planners: unknown planner `{name}` (rrt, rrt-star, birrt-star, rrt-connect, \
-             sil-rrt-star, sil-rrt-star-wsil)"
+             sil-rrt-star, sil-rrt-star-wsil, mpnet-nr)"
         )
     })?;
     if wsil && planner != PlannerArg::SilRrtStar {
@@ -119,9 +120,11 @@ pub fn run(a: FigureArgs) -> Result<()> {
                 );
             }
             let model = ModelArgs {
-                model: Some(model_dir),
+                model: (col.planner != PlannerArg::MpnetNr).then_some(model_dir),
                 backend: a.backend,
                 uniform_mix: a.uniform_mix,
+                step_limit: MpnetSettings::default().step_limit,
+                replan_limit: MpnetSettings::default().replan_limit,
             };
             let settings = PlanSettings {
                 max_samples: protocol_cap(&scene.robot, col.planner.bench()),

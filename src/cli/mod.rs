@@ -1,6 +1,7 @@
 //! Command-line parsing and dispatch. Each subcommand lives in its own module.
 
 mod bench;
+mod common;
 mod demos;
 mod evaluate;
 mod figure;
@@ -8,6 +9,7 @@ mod generate;
 mod plan;
 mod record;
 mod train;
+mod train_mpnet;
 mod wsil;
 
 use clap::{Parser, Subcommand};
@@ -43,6 +45,8 @@ enum Command {
     Wsil(wsil::WsilArgs),
     /// Benchmark planners on the test sets (PROTOCOL §3): CSV, table, figure.
     Bench(bench::BenchArgs),
+    /// Train the MPNet baseline (contractive autoencoder and planning network).
+    TrainMpnet(train_mpnet::TrainMpnetArgs),
 }
 
 /// Parses the arguments, runs the command, and reports errors on stderr.
@@ -59,6 +63,7 @@ pub fn run() -> ExitCode {
         Command::Figure(a) => figure::run(a),
         Command::Wsil(a) => wsil::run(a),
         Command::Bench(a) => bench::run(a),
+        Command::TrainMpnet(a) => train_mpnet::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -4,6 +4,8 @@ use anyhow::{Context, Result};
 use silrrt::bench::{BenchPlanner, protocol_cap};
 use silrrt::generate::Env;
 use silrrt::model::learned_sampler::{DEFAULT_UNIFORM_MIX, plan_sil_rrt_star};
+use silrrt::model::mpnet::Mpnet;
+use silrrt::model::mpnet_planner::{MpnetSettings, plan_mpnet_nr};
 use silrrt::model::{BackendKind, Models};
 use silrrt::planner::{PlanOutcome, PlanSettings, PlannerKind, plan_uniform};
 use silrrt::scene::Scene;
@@ -22,6 +24,8 @@ pub enum PlannerArg {
     RrtConnect,
     /// BiRRT* with the learned sampler (needs a model).
     SilRrtStar,
+    /// MPNet with neural replanning (needs an MPNet model).
+    MpnetNr,
 }
 
 impl PlannerArg {
@@ -31,21 +35,26 @@ impl PlannerArg {
             PlannerArg::RrtStar => Some(PlannerKind::RrtStar),
             PlannerArg::BirrtStar => Some(PlannerKind::BirrtStar),
             PlannerArg::RrtConnect => Some(PlannerKind::RrtConnect),
-            PlannerArg::SilRrtStar => None,
+            PlannerArg::SilRrtStar | PlannerArg::MpnetNr => None,
         }
     }
 
     /// The benchmark's name for this planner (for its sample cap).
     pub fn bench(self) -> BenchPlanner {
-        self.uniform()
-            .map_or(BenchPlanner::SilRrtStar, BenchPlanner::Uniform)
+        match self {
+            PlannerArg::MpnetNr => BenchPlanner::MpnetNr,
+            p => p
+                .uniform()
+                .map_or(BenchPlanner::SilRrtStar, BenchPlanner::Uniform),
+        }
     }
 }
 
 /// The options that pick and load a learned model.
 #[derive(clap::Args, Debug, Clone)]
 pub struct ModelArgs {
-    /// Model folder (default: assets/models/<env of the scene>).
+    /// Model folder (default: assets/models/<env of the scene>, and
+    /// assets/models/<env>-mpnet for mpnet-nr).
     #[arg(long)]
     pub model: Option<PathBuf>,
     /// Backend that runs the model.
@@ -54,6 +63,12 @@ pub struct ModelArgs {
     /// Probability of a uniform draw instead of a learned one.
     #[arg(long, default_value_t = DEFAULT_UNIFORM_MIX)]
     pub uniform_mix: f64,
+    /// MPNetNR: network steps per bidirectional planning call.
+    #[arg(long, default_value_t = MpnetSettings::default().step_limit)]
+    pub step_limit: usize,
+    /// MPNetNR: rounds of replanning infeasible segments.
+    #[arg(long, default_value_t = MpnetSettings::default().replan_limit)]
+    pub replan_limit: usize,
 }
 
 impl ModelArgs {
@@ -81,6 +96,27 @@ pub fn run_planner(
     model: &ModelArgs,
     settings: &PlanSettings,
 ) -> Result<PlanOutcome> {
+    if planner == PlannerArg::MpnetNr {
+        let dir = model.model.clone().unwrap_or_else(|| {
+            PathBuf::from("assets/models")
+                .join(format!("{}-mpnet", Env::of_robot(&scene.robot).name()))
+        });
+        let device = model.backend.device();
+        let m = Mpnet::load(&dir, &device)?;
+        anyhow::ensure!(
+            m.meta.env == Env::of_robot(&scene.robot),
+            "{}: the MPNet model is for `{}`, the scene's robot is `{}`",
+            dir.display(),
+            m.meta.env.name(),
+            Env::of_robot(&scene.robot).name()
+        );
+        let s = MpnetSettings {
+            step_limit: model.step_limit,
+            replan_limit: model.replan_limit,
+            seed: settings.seed,
+        };
+        return Ok(plan_mpnet_nr(scene, &m, &device, &s));
+    }
     Ok(match planner.uniform() {
         Some(kind) => plan_uniform(scene, kind, settings),
         None => {

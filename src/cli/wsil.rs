@@ -1,8 +1,8 @@
 //! `silrrt wsil`: weighted self-imitation fine-tuning of a pretrained model.
 
-use anyhow::{Context, Result};
-use silrrt::generate::{Env, ProblemSet};
-use silrrt::model::BackendKind;
+use super::common::{LoopArgs, open_set, training_bar, write_provenance};
+use anyhow::Result;
+use silrrt::generate::Env;
 use silrrt::record::{Recorder, RerunArgs};
 use silrrt::train::wsil::{WsilOptions, wsil};
 use std::path::PathBuf;
@@ -23,24 +23,8 @@ pub struct WsilArgs {
     /// Output model folder, e.g. assets/models/2d-wsil.
     #[arg(long)]
     out: PathBuf,
-    /// Iterations.
-    #[arg(long, default_value_t = 5000)]
-    iterations: usize,
-    /// Seed of episodes and batches.
-    #[arg(long, default_value_t = 0)]
-    seed: u64,
-    /// Backend.
-    #[arg(long, value_enum, default_value = "auto")]
-    backend: BackendKind,
-    /// Batch size.
-    #[arg(long, default_value_t = 64)]
-    batch: usize,
-    /// Distinct workspaces per batch.
-    #[arg(long, default_value_t = 8)]
-    clouds_per_batch: usize,
-    /// Adam learning rate.
-    #[arg(long, default_value_t = 3e-4)]
-    learning_rate: f64,
+    #[command(flatten)]
+    looping: LoopArgs,
     /// Buffer capacity, in paths.
     #[arg(long, default_value_t = 5000)]
     buffer: usize,
@@ -72,9 +56,6 @@ pub struct WsilArgs {
     /// refining until the sample cap.
     #[arg(long)]
     collect_first_solution: bool,
-    /// Checkpoint every N iterations.
-    #[arg(long, default_value_t = 250)]
-    checkpoint_every: usize,
     /// Draw every Nth episode in full in Rerun.
     #[arg(long, default_value_t = 50)]
     log_episode_every: usize,
@@ -84,17 +65,12 @@ pub struct WsilArgs {
 }
 
 pub fn run(a: WsilArgs) -> Result<()> {
-    let set = ProblemSet::open(&a.data)?;
+    let set = open_set(&a.data, a.env)?;
+    let l = &a.looping;
+    l.check()?;
     anyhow::ensure!(
-        set.manifest.env == a.env,
-        "{}: the set is for `{}`, --env says `{}`",
-        a.data.display(),
-        set.manifest.env.name(),
-        a.env.name()
-    );
-    anyhow::ensure!(
-        a.iterations > 0 && a.batch > 0 && a.buffer > 0 && a.k_every > 0,
-        "iterations, batch, buffer and --k-every must be positive"
+        a.buffer > 0 && a.k_every > 0,
+        "--buffer and --k-every must be positive"
     );
     anyhow::ensure!(
         (0.0..=1.0).contains(&a.epsilon_start)
@@ -107,11 +83,11 @@ pub fn run(a: WsilArgs) -> Result<()> {
         "--k-divisor must be positive and K, λ finite"
     );
     let opts = WsilOptions {
-        iterations: a.iterations,
-        seed: a.seed,
-        batch: a.batch,
-        clouds_per_batch: a.clouds_per_batch.max(1),
-        learning_rate: a.learning_rate,
+        iterations: l.iterations,
+        seed: l.seed,
+        batch: l.batch,
+        clouds_per_batch: l.clouds_per_batch.max(1),
+        learning_rate: l.learning_rate,
         buffer: a.buffer,
         epsilon_start: a.epsilon_start,
         epsilon_end: a.epsilon_end,
@@ -122,17 +98,12 @@ pub fn run(a: WsilArgs) -> Result<()> {
         entropy_weight: a.entropy_weight,
         uniform_mix: a.uniform_mix,
         collect_anytime: !a.collect_first_solution,
-        checkpoint_every: a.checkpoint_every.max(1),
+        checkpoint_every: l.checkpoint_every,
         log_episode_every: a.log_episode_every.max(1),
-        backend: a.backend.resolve(),
+        backend: l.backend.resolve(),
     };
     let rec = Recorder::open("silrrt-wsil", a.rerun.sink().as_ref())?;
-    let bar = silrrt::generate::set::progress_bar(a.iterations, "wsil");
-    if let Ok(style) = indicatif::ProgressStyle::with_template(
-        "wsil [{elapsed_precise}] {bar:30} {pos}/{len} {msg} (eta {eta})",
-    ) {
-        bar.set_style(style);
-    }
+    let bar = training_bar(l.iterations, "wsil");
     let mut on_step = |it: usize, loss: f64, mse: f64| {
         bar.set_position(it as u64);
         bar.set_message(format!("sampler {loss:.3}  estimator {mse:.3}"));
@@ -145,25 +116,19 @@ pub fn run(a: WsilArgs) -> Result<()> {
     let base_provenance = std::fs::read_to_string(a.model.join("provenance.json"))
         .ok()
         .and_then(|t| serde_json::from_str::<serde_json::Value>(&t).ok());
-    let provenance = serde_json::json!({
-        "command": std::iter::once("silrrt".to_string())
-            .chain(std::env::args().skip(1))
-            .collect::<Vec<_>>()
-            .join(" "),
-        "env": a.env.name(),
-        "seed": a.seed,
-        "base_model": a.model.display().to_string(),
-        "base_model_command": base_provenance.as_ref().and_then(|v| v.get("command")).cloned(),
-        "data": a.data.display().to_string(),
-        "data_checksum_sha256": report.data_checksum_sha256,
-        "options": opts,
-        "report": report,
-        "silrrt_version": env!("CARGO_PKG_VERSION"),
-        "test": serde_json::Value::Null,
-    });
-    let p = a.out.join("provenance.json");
-    silrrt::io::write_json_atomic(&p, &provenance)
-        .with_context(|| format!("writing {}", p.display()))?;
+    write_provenance(
+        &a.out,
+        serde_json::json!({
+            "env": a.env.name(),
+            "seed": l.seed,
+            "base_model": a.model.display().to_string(),
+            "base_model_command": base_provenance.as_ref().and_then(|v| v.get("command")).cloned(),
+            "data": a.data.display().to_string(),
+            "data_checksum_sha256": report.data_checksum_sha256,
+            "options": opts,
+            "report": report,
+        }),
+    )?;
     eprintln!(
         "WSIL: {} iterations in {:.1} s ({:.1} s per 1000); episodes RRT {}/{} SIL-RRT* {}/{} solved; mean weight {:.3}; wrote {}",
         report.iterations,

@@ -88,6 +88,26 @@ pub enum Obstacle {
     },
 }
 
+/// The orientation of a 3D box from its XYZ Euler angles (glam's
+/// `EulerRot::XYZ`), as the collision world and the renderers use it.
+pub fn box3d_rotation(euler: [f64; 3]) -> glam::DQuat {
+    glam::DQuat::from_euler(glam::EulerRot::XYZ, euler[0], euler[1], euler[2])
+}
+
+/// The corners of a rectangle (centre, half extents, heading), counter-clockwise.
+pub fn rect_corners(center: [f64; 2], half: [f64; 2], angle: f64) -> [[f64; 2]; 4] {
+    let (s, c) = angle.sin_cos();
+    let (ux, uy) = (c * half[0], s * half[0]);
+    let (vx, vy) = (-s * half[1], c * half[1]);
+    let [cx, cy] = center;
+    [
+        [cx - ux - vx, cy - uy - vy],
+        [cx + ux - vx, cy + uy - vy],
+        [cx + ux + vx, cy + uy + vy],
+        [cx - ux + vx, cy - uy + vy],
+    ]
+}
+
 impl Obstacle {
     /// The workspace dimension this obstacle lives in.
     pub fn dims(&self) -> usize {

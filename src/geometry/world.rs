@@ -211,8 +211,7 @@ fn part3(o: &Obstacle) -> Option<(Pose3, Shared3)> {
             half_extents,
             rotation,
         } => {
-            let q =
-                glam::DQuat::from_euler(glam::EulerRot::XYZ, rotation[0], rotation[1], rotation[2]);
+            let q = super::obstacle::box3d_rotation(rotation);
             Some((
                 Pose3::from_parts(Vec3::new(center[0], center[1], center[2]), q),
                 Shared3::cuboid(half_extents[0], half_extents[1], half_extents[2]),

@@ -1,6 +1,7 @@
 //! Learned models in burn: the SIL-RRT* sampler (a Perceiver encoder over
 //! obstacle surface points and a causal Perceiver-IO decoder over the tree's
-//! recent nodes, giving a Gaussian) and the path-length estimator.
+//! recent nodes, giving a Gaussian) and the path-length estimator; and the
+//! MPNet baseline (`mpnet`, `mpnet_planner`).
 //!
 //! A model folder holds `model.json` (environment and both configs),
 //! `sampler.bpk`, `estimator.bpk` (burnpack records) and `provenance.json`.
@@ -11,6 +12,8 @@ pub mod encoder;
 pub mod estimator_net;
 pub mod features;
 pub mod learned_sampler;
+pub mod mpnet;
+pub mod mpnet_planner;
 pub mod sampler_net;
 pub mod store;
 

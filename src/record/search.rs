@@ -4,7 +4,7 @@
 
 use super::Recorder;
 use crate::config::Config;
-use crate::geometry::obstacle::Obstacle;
+use crate::geometry::obstacle::{Obstacle, box3d_rotation, rect_corners};
 use crate::planner::replay::{SearchSnapshot, TreeSnapshot};
 use crate::render::palette::{self, Rgba};
 use crate::scene::Scene;
@@ -71,14 +71,7 @@ pub fn log_scene(rec: &Recorder, base: &str, scene: &Scene, timeless: bool) {
                     half_extents,
                     angle,
                 } => {
-                    let r = crate::robot::body::Rect {
-                        cx: center[0],
-                        cy: center[1],
-                        angle,
-                        hx: half_extents[0],
-                        hy: half_extents[1],
-                    };
-                    let c = r.corners();
+                    let c = rect_corners(center, half_extents, angle);
                     Some(
                         [c[0], c[1], c[2], c[3], c[0]]
                             .iter()
@@ -137,13 +130,7 @@ fn log_scene_3d(log: &dyn Fn(&str, &dyn rerun::AsComponents), scene: &Scene) {
             } => {
                 centers.push(center.map(|v| v as f32));
                 halves.push(half_extents.map(|v| v as f32));
-                let q = glam::DQuat::from_euler(
-                    glam::EulerRot::XYZ,
-                    rotation[0],
-                    rotation[1],
-                    rotation[2],
-                )
-                .as_quat();
+                let q = box3d_rotation(rotation).as_quat();
                 quats.push(rerun::Quaternion::from_xyzw(q.to_array()));
             }
             Obstacle::Ball3d { center, radius } => {

@@ -6,7 +6,7 @@ use super::mesh::Mesh;
 use super::palette;
 use super::view::View2;
 use crate::config::Config;
-use crate::geometry::obstacle::Obstacle;
+use crate::geometry::obstacle::{Obstacle, rect_corners};
 use crate::planner::replay::TreeSnapshot;
 use crate::robot::Robot;
 use glam::Vec2;
@@ -64,14 +64,10 @@ pub fn mesh(frame: &Frame, view: &View2) -> Mesh {
                 half_extents,
                 angle,
             } => {
-                let r = crate::robot::body::Rect {
-                    cx: center[0],
-                    cy: center[1],
-                    angle,
-                    hx: half_extents[0],
-                    hy: half_extents[1],
-                };
-                m.quad2(r.corners().map(v2), palette::OBSTACLE);
+                m.quad2(
+                    rect_corners(center, half_extents, angle).map(v2),
+                    palette::OBSTACLE,
+                );
             }
             Obstacle::Ball2d { center, radius } => {
                 m.disc2(v2(center), radius as f32, palette::OBSTACLE)

@@ -7,10 +7,10 @@ use super::mesh::{Layer, Mesh};
 use super::palette;
 use super::view::View3;
 use crate::config::Config;
-use crate::geometry::obstacle::Obstacle;
+use crate::geometry::obstacle::{Obstacle, box3d_rotation};
 use crate::planner::replay::TreeSnapshot;
 use crate::robot::Robot;
-use glam::{DQuat, EulerRot, Vec3};
+use glam::Vec3;
 
 mod px {
     pub const BOUNDS: f32 = 1.2;
@@ -102,7 +102,7 @@ pub fn mesh(frame: &Frame, view: &View3) -> Mesh {
                 half_extents,
                 rotation,
             } => {
-                let q = DQuat::from_euler(EulerRot::XYZ, rotation[0], rotation[1], rotation[2]);
+                let q = box3d_rotation(rotation);
                 m.cuboid(
                     Vec3::from_array(center.map(|v| v as f32)),
                     Vec3::from_array(half_extents.map(|v| v as f32)),

@@ -22,15 +22,7 @@ pub struct Rect {
 impl Rect {
     /// The four corners, counter-clockwise.
     pub fn corners(&self) -> [[f64; 2]; 4] {
-        let (s, c) = self.angle.sin_cos();
-        let (ux, uy) = (c * self.hx, s * self.hx);
-        let (vx, vy) = (-s * self.hy, c * self.hy);
-        [
-            [self.cx - ux - vx, self.cy - uy - vy],
-            [self.cx + ux - vx, self.cy + uy - vy],
-            [self.cx + ux + vx, self.cy + uy + vy],
-            [self.cx - ux + vx, self.cy - uy + vy],
-        ]
+        crate::geometry::obstacle::rect_corners([self.cx, self.cy], [self.hx, self.hy], self.angle)
     }
 
     /// The parry pose of the rectangle.

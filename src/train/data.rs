@@ -51,6 +51,21 @@ pub struct SamplerBatch {
     pub cost: Vec<f32>,
 }
 
+/// A batch of single transitions (current, goal) → next, for MPNet.
+#[derive(Clone, Debug)]
+pub struct TransitionBatch {
+    /// The workspaces (cloud indices) in the batch.
+    pub workspaces: Vec<usize>,
+    /// `[B]`: which of them each query uses.
+    pub cloud_index: Vec<i64>,
+    /// `[B, token_dim]`: the current configuration.
+    pub current: Vec<f32>,
+    /// `[B, token_dim]`: the goal.
+    pub goal: Vec<f32>,
+    /// `[B, out_dim]`: the scaled offset to the next waypoint.
+    pub target: Vec<f32>,
+}
+
 /// An estimator batch.
 #[derive(Clone, Debug)]
 pub struct EstimatorBatch {
@@ -227,6 +242,36 @@ impl TrainingData {
             self.features.push_token(&path[0], &mut b.ends);
             self.features.push_token(&goal, &mut b.ends);
             b.cost.push(cost as f32);
+        }
+        b
+    }
+
+    /// A batch of `batch` transitions over `clouds` workspaces.
+    pub fn transition_batch(
+        &self,
+        rng: &mut ChaCha8Rng,
+        batch: usize,
+        clouds: usize,
+    ) -> TransitionBatch {
+        let (chosen, _) = self.pick_clouds(rng, clouds);
+        let robot = self.env.robot();
+        let td = Features::token_dim(&robot);
+        let mut b = TransitionBatch {
+            workspaces: chosen.clone(),
+            cloud_index: Vec::with_capacity(batch),
+            current: Vec::with_capacity(batch * td),
+            goal: Vec::with_capacity(batch * td),
+            target: Vec::with_capacity(batch * robot.dims()),
+        };
+        for k in 0..batch {
+            let c = k % chosen.len();
+            let (path, _) = self.pick_path(rng, chosen[c]);
+            let t = ((rng.random::<f64>() * (path.len() - 1) as f64) as usize).min(path.len() - 2);
+            self.features.push_token(&path[t], &mut b.current);
+            self.features.push_token(&path[path.len() - 1], &mut b.goal);
+            b.target
+                .extend(self.features.offset(&path[t], &path[t + 1]));
+            b.cloud_index.push(c as i64);
         }
         b
     }

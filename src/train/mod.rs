@@ -5,6 +5,7 @@
 
 pub mod buffer;
 pub mod data;
+pub mod mpnet;
 pub mod wsil;
 
 use crate::generate::ProblemSet;

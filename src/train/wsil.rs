@@ -457,10 +457,7 @@ fn scenario_scene(
     let Some((_, base)) = cache.as_ref() else {
         return Ok(None);
     };
-    let mut parts = base.parts();
-    parts.start = sc.start;
-    parts.goal = sc.goal;
-    Ok(Scene::new(parts).ok())
+    Ok(base.with_endpoints(sc.start, sc.goal).ok())
 }
 
 #[allow(clippy::too_many_arguments)]

@@ -1,0 +1,96 @@
+//! Pieces the training commands (`train`, `wsil`, `train-mpnet`) share:
+//! the loop options, opening the data set, the progress bar and the
+//! provenance file.
+
+use anyhow::{Context, Result};
+use silrrt::generate::{Env, ProblemSet};
+use silrrt::model::BackendKind;
+use std::path::Path;
+
+/// Options of every training loop.
+#[derive(clap::Args, Debug, Clone)]
+pub struct LoopArgs {
+    /// Iterations.
+    #[arg(long, default_value_t = 5000)]
+    pub iterations: usize,
+    /// Seed of initial weights, episodes and batches.
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// Backend (`auto`: wgpu on a hardware GPU, else the CPU).
+    #[arg(long, value_enum, default_value = "auto")]
+    pub backend: BackendKind,
+    /// Batch size.
+    #[arg(long, default_value_t = 64)]
+    pub batch: usize,
+    /// Distinct workspaces per batch (each cloud encoded once per batch).
+    #[arg(long, default_value_t = 8)]
+    pub clouds_per_batch: usize,
+    /// Adam learning rate.
+    #[arg(long, default_value_t = 3e-4)]
+    pub learning_rate: f64,
+    /// Checkpoint every N iterations.
+    #[arg(long, default_value_t = 250)]
+    pub checkpoint_every: usize,
+}
+
+impl LoopArgs {
+    /// Refuses sizes a loop cannot run with.
+    pub fn check(&self) -> Result<()> {
+        anyhow::ensure!(
+            self.iterations > 0 && self.batch > 0 && self.checkpoint_every > 0,
+            "--iterations, --batch and --checkpoint-every must be positive"
+        );
+        anyhow::ensure!(
+            self.learning_rate.is_finite() && self.learning_rate > 0.0,
+            "--learning-rate must be a positive number, got {}",
+            self.learning_rate
+        );
+        Ok(())
+    }
+}
+
+/// Opens a train set and checks that it is for `env`.
+pub fn open_set(data: &Path, env: Env) -> Result<ProblemSet> {
+    let set = ProblemSet::open(data)?;
+    anyhow::ensure!(
+        set.manifest.env == env,
+        "{}: the set is for `{}`, --env says `{}`",
+        data.display(),
+        set.manifest.env.name(),
+        env.name()
+    );
+    Ok(set)
+}
+
+/// A progress bar for `len` iterations, labelled `name`.
+pub fn training_bar(len: usize, name: &str) -> indicatif::ProgressBar {
+    let bar = silrrt::generate::set::progress_bar(len, name);
+    if let Ok(style) = indicatif::ProgressStyle::with_template(&format!(
+        "{name} [{{elapsed_precise}}] {{bar:30}} {{pos}}/{{len}} {{msg}} (eta {{eta}})"
+    )) {
+        bar.set_style(style);
+    }
+    bar
+}
+
+/// The command line as the user typed it, with the binary called `silrrt`.
+pub fn command_line() -> String {
+    std::iter::once("silrrt".to_string())
+        .chain(std::env::args().skip(1))
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+/// Writes `out/provenance.json`: the command line and version, then `fields`.
+pub fn write_provenance(out: &Path, fields: serde_json::Value) -> Result<()> {
+    let mut v = serde_json::json!({
+        "command": command_line(),
+        "silrrt_version": env!("CARGO_PKG_VERSION"),
+        "test": serde_json::Value::Null,
+    });
+    if let (Some(obj), serde_json::Value::Object(extra)) = (v.as_object_mut(), fields) {
+        obj.extend(extra);
+    }
+    let p = out.join("provenance.json");
+    silrrt::io::write_json_atomic(&p, &v).with_context(|| format!("writing {}", p.display()))
+}

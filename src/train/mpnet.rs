@@ -1,0 +1,192 @@
+//! Training MPNet on the same demonstrations as SIL-RRT*: the contractive
+//! autoencoder (reconstruction plus contractive penalty) and the planning
+//! network (MSE to the next waypoint's offset), end to end with one Adam.
+//! Checkpoints let a killed run resume.
+
+use super::data::TrainingData;
+use super::{TrainError, index_tensor, io_err, load_optimizer, save_optimizer, scalar};
+use crate::generate::ProblemSet;
+use crate::model::BackendKind;
+use crate::model::mpnet::Mpnet;
+use crate::model::store::{load_module, save_module};
+use burn::optim::{AdamConfig, GradientsParams};
+use burn::tensor::{Tensor, TensorData};
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+use std::path::Path;
+use std::time::Instant;
+
+/// Options of an MPNet training run.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct MpnetOptions {
+    /// Iterations.
+    pub iterations: usize,
+    /// Seed of weights and batches.
+    pub seed: u64,
+    /// Transitions per batch.
+    pub batch: usize,
+    /// Workspaces per batch.
+    pub clouds_per_batch: usize,
+    /// Adam learning rate.
+    pub learning_rate: f64,
+    /// Checkpoint every N iterations.
+    pub checkpoint_every: usize,
+    /// The backend.
+    pub backend: BackendKind,
+}
+
+impl Default for MpnetOptions {
+    fn default() -> Self {
+        MpnetOptions {
+            iterations: 5000,
+            seed: 0,
+            batch: 64,
+            clouds_per_batch: 8,
+            learning_rate: 3e-4,
+            checkpoint_every: 250,
+            backend: BackendKind::Cpu,
+        }
+    }
+}
+
+/// What a finished run reports.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct MpnetReport {
+    /// Iterations in all.
+    pub iterations: usize,
+    /// Mean planner MSE over the last 100 iterations.
+    pub planner_loss: f64,
+    /// Mean CAE loss over the last 100 iterations.
+    pub cae_loss: f64,
+    /// Wall time in all, seconds.
+    pub wall_time_s: f64,
+    /// Wall time per 1000 iterations, seconds.
+    pub seconds_per_1000_iterations: f64,
+    /// Whether the run continued from a checkpoint.
+    pub resumed: bool,
+    /// Demonstrations trained on.
+    pub data_paths: usize,
+    /// SHA-256 of the data set folder.
+    pub data_checksum_sha256: String,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+struct MpnetState {
+    iteration: usize,
+    rng_word_pos: String,
+    options: MpnetOptions,
+    data_checksum: String,
+    elapsed_s: f64,
+}
+
+/// Trains MPNet on the demonstrations of `set` and writes `out`; resumes
+/// from `out/checkpoint` when it holds a compatible run. `progress` gets
+/// (iteration, planner loss, CAE loss).
+pub fn train_mpnet(
+    set: &ProblemSet,
+    out: &Path,
+    opts: &MpnetOptions,
+    progress: super::Progress<'_>,
+) -> Result<MpnetReport, TrainError> {
+    let data = TrainingData::load(set)?;
+    let checksum = crate::io::dir_checksum(&set.dir).map_err(io_err(&set.dir))?;
+    let device = opts.backend.device();
+    device.seed(opts.seed);
+    let device = device.autodiff();
+    let mut model = Mpnet::init(data.env, &device);
+    let cfg = model.meta.config.clone();
+    let width = cfg.points * cfg.point_dim;
+    // Interior clouds, normalised, one flat row per workspace.
+    let mut interiors = Vec::with_capacity(data.workspace_count());
+    for ws in 0..data.workspace_count() {
+        let cloud = set.points(data.set_workspace(ws))?;
+        let mut flat = Vec::with_capacity(width);
+        for p in cloud.interior.chunks(cloud.dims.max(1)) {
+            data.features.push_point(p, &mut flat);
+        }
+        flat.resize(width, 0.0);
+        interiors.push(flat);
+    }
+    let mut opt = AdamConfig::new().init();
+    let mut rng = ChaCha8Rng::seed_from_u64(opts.seed);
+    let ckpt = out.join("checkpoint");
+    let (mut start, mut elapsed_before, mut resumed) = (0, 0.0, false);
+    if let Ok(text) = std::fs::read_to_string(ckpt.join("state.json"))
+        && let Ok(state) = serde_json::from_str::<MpnetState>(&text)
+        && state.options == *opts
+        && state.data_checksum == checksum
+    {
+        model.net = load_module(model.net, &ckpt.join("mpnet.bpk"), "mpnet")?;
+        opt = load_optimizer(opt, &ckpt.join("mpnet-adam.bpk"))?;
+        if let Ok(pos) = state.rng_word_pos.parse::<u128>() {
+            rng.set_word_pos(pos);
+        }
+        start = state.iteration;
+        elapsed_before = state.elapsed_s;
+        resumed = true;
+    }
+    let td = cfg.token_dim;
+    let started = Instant::now();
+    let mut recent: Vec<(f64, f64)> = Vec::new();
+    for it in start..opts.iterations {
+        let b = data.transition_batch(&mut rng, opts.batch, opts.clouds_per_batch);
+        let n = b.cloud_index.len();
+        let mut clouds = Vec::with_capacity(b.workspaces.len() * width);
+        for &w in &b.workspaces {
+            clouds.extend_from_slice(&interiors[w]);
+        }
+        let clouds = Tensor::<2>::from_data(
+            TensorData::new(clouds, [b.workspaces.len(), width]),
+            &device,
+        );
+        let z = model
+            .net
+            .encode(clouds.clone())
+            .select(0, index_tensor(&b.cloud_index, &device));
+        let cur = Tensor::<2>::from_data(TensorData::new(b.current, [n, td]), &device);
+        let goal = Tensor::<2>::from_data(TensorData::new(b.goal, [n, td]), &device);
+        let target = Tensor::<2>::from_data(TensorData::new(b.target, [n, cfg.out_dim]), &device);
+        let plan = (model.net.step(z, cur, goal) - target)
+            .powf_scalar(2.0)
+            .mean();
+        let cae = model.net.cae_loss(clouds);
+        let (plan_v, cae_v) = (scalar(&plan), scalar(&cae));
+        let grads = GradientsParams::from_grads((plan + cae).backward(), &model.net);
+        model.net = opt.step(opts.learning_rate, model.net, grads);
+        recent.push((plan_v, cae_v));
+        if recent.len() > 100 {
+            recent.remove(0);
+        }
+        progress(it + 1, plan_v, cae_v);
+        let done = it + 1;
+        if done % opts.checkpoint_every.max(1) == 0 && done < opts.iterations {
+            save_module(model.net.clone(), &ckpt.join("mpnet.bpk"))?;
+            save_optimizer(&opt, &ckpt.join("mpnet-adam.bpk"))?;
+            let state = MpnetState {
+                iteration: done,
+                rng_word_pos: rng.get_word_pos().to_string(),
+                options: opts.clone(),
+                data_checksum: checksum.clone(),
+                elapsed_s: elapsed_before + started.elapsed().as_secs_f64(),
+            };
+            let p = ckpt.join("state.json");
+            crate::io::write_json_atomic(&p, &state).map_err(io_err(&p))?;
+        }
+    }
+    let wall = elapsed_before + started.elapsed().as_secs_f64();
+    model.save(out)?;
+    let _ = std::fs::remove_dir_all(&ckpt);
+    let mean =
+        |f: fn(&(f64, f64)) -> f64| recent.iter().map(f).sum::<f64>() / recent.len().max(1) as f64;
+    Ok(MpnetReport {
+        iterations: opts.iterations,
+        planner_loss: mean(|r| r.0),
+        cae_loss: mean(|r| r.1),
+        wall_time_s: wall,
+        seconds_per_1000_iterations: wall / opts.iterations.max(1) as f64 * 1000.0,
+        resumed,
+        data_paths: data.path_count(),
+        data_checksum_sha256: checksum,
+    })
+}

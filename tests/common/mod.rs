@@ -1,0 +1,28 @@
+//! Helpers shared by the end-to-end tests.
+
+use silrrt::demos::{DemoOptions, run_demos};
+use silrrt::generate::set::generate_set;
+use silrrt::generate::{Env, ProblemSet, SetKind, SetSpec, Shard};
+use std::path::Path;
+
+/// A 2D train set of 2 workspaces × 3 scenarios in `dir/train`, with
+/// demonstrations (300-sample RRT*).
+pub fn tiny_train_set(dir: &Path) -> ProblemSet {
+    let data = dir.join("train");
+    let spec = SetSpec {
+        workspaces: 2,
+        scenarios: 3,
+        ..SetKind::Train.spec()
+    };
+    generate_set(&data, Env::TwoD, SetKind::Train, spec, Shard::ALL).unwrap();
+    let set = ProblemSet::open(&data).unwrap();
+    run_demos(
+        &set,
+        DemoOptions {
+            samples: 300,
+            ..DemoOptions::default()
+        },
+    )
+    .unwrap();
+    set
+}
