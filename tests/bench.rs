@@ -10,6 +10,9 @@ fn bench(sets: &std::path::Path, out: &std::path::Path, planners: &str) -> std::
         .args(["--trials", "2", "--planners", planners])
         .arg("--sets")
         .arg(sets)
+        // No models here: learned planners are listed as absent.
+        .arg("--models")
+        .arg(sets.join("no-models"))
         .arg("--out")
         .arg(out)
         .output()
@@ -20,7 +23,7 @@ fn bench(sets: &std::path::Path, out: &std::path::Path, planners: &str) -> std::
 fn bench_writes_records_table_and_figure_and_resumes() {
     let dir = tempfile::tempdir().unwrap();
     let (sets, out) = (dir.path().join("sets"), dir.path().join("out"));
-    let run = bench(&sets, &out, "rrt-star,birrt-star,mpnet-nr");
+    let run = bench(&sets, &out, "rrt-star,birrt-star,sil-rrt-star");
     assert!(
         run.status.success(),
         "{}",
@@ -33,7 +36,7 @@ fn bench_writes_records_table_and_figure_and_resumes() {
     let table = std::fs::read_to_string(out.join("table.md")).unwrap();
     assert!(table.contains("| rrt-star | 20 |"), "{table}");
     assert!(
-        table.contains("| mpnet-nr | absent"),
+        table.contains("| sil-rrt-star | absent: no model at"),
         "absent planners are listed as absent"
     );
     let png = image::open(out.join("success-vs-budget.png")).unwrap();

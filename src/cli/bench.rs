@@ -72,6 +72,9 @@ pub struct BenchArgs {
     /// Where problem sets are read from, or generated into when missing.
     #[arg(long, default_value = "data/sets")]
     sets: PathBuf,
+    /// Where the models are: `<env>`, `<env>-wsil` and `<env>-mpnet` below it.
+    #[arg(long, default_value = "assets/models")]
+    models: PathBuf,
     /// Only the first 5 workspaces of each set: a table in minutes.
     #[arg(long)]
     quick: bool,
@@ -159,7 +162,7 @@ pub fn run(a: BenchArgs) -> Result<()> {
                 continue;
             };
             if p == BenchPlanner::MpnetNr {
-                let dir = PathBuf::from("assets/models").join(format!("{}-mpnet", env.name()));
+                let dir = a.models.join(format!("{}-mpnet", env.name()));
                 match silrrt::model::mpnet::Mpnet::load(&dir, &device) {
                     Ok(m) => mpnet = Some(m),
                     Err(e) => {
@@ -177,7 +180,7 @@ pub fn run(a: BenchArgs) -> Result<()> {
                 BenchPlanner::Uniform(_) | BenchPlanner::MpnetNr => None,
             };
             if let Some((slot, dir)) = slot {
-                match load(PathBuf::from("assets/models").join(dir)) {
+                match load(a.models.join(dir)) {
                     Ok(m) => *slot = m,
                     Err(why) => {
                         absent.push(Absent {
