@@ -15,6 +15,7 @@ use serde::{Deserialize, Serialize};
 
 pub mod budget;
 pub mod csv;
+pub mod optimum;
 
 /// A planner to benchmark.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]

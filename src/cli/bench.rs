@@ -14,7 +14,7 @@ use silrrt::generate::{Env, ProblemSet, SetKind, Shard};
 use silrrt::model::learned_sampler::DEFAULT_UNIFORM_MIX;
 use silrrt::model::{BackendKind, Models};
 use silrrt::render::chart::{Panel, Series, line_chart};
-use std::collections::HashSet;
+use std::collections::{HashMap, HashSet};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -240,7 +240,8 @@ pub fn run(a: BenchArgs) -> Result<()> {
                 .position(|p| p.name() == r.planner)
                 .unwrap_or(usize::MAX)
         });
-        let table = markdown_table(&summarize(&mine));
+        let refs = references(&set, &env_dir, &wanted)?;
+        let table = markdown_table(&summarize(&mine)) + &ratio_table(&planners, &mine, &refs, env);
         report.push_str(&format!(
             "## {} ({set_name} set, {} problems × {} seeds)\n\n{table}",
             env.name(),
@@ -298,6 +299,89 @@ pub fn run(a: BenchArgs) -> Result<()> {
         wall
     );
     Ok(())
+}
+
+/// Reference costs per (workspace, scenario) for the problems of `jobs`:
+/// read from `dir/reference.csv`, computed for the missing ones (in
+/// parallel) and written back.
+fn references(set: &ProblemSet, dir: &Path, jobs: &[Job]) -> Result<HashMap<(usize, usize), f64>> {
+    use rayon::prelude::*;
+    let path = dir.join("reference.csv");
+    let mut refs: HashMap<(usize, usize), f64> = HashMap::new();
+    if let Ok(text) = std::fs::read_to_string(&path) {
+        for line in text.lines().skip(1) {
+            let f: Vec<&str> = line.split(',').collect();
+            if let [w, s, c] = f[..]
+                && let (Ok(w), Ok(s), Ok(c)) = (w.parse(), s.parse(), c.parse())
+            {
+                refs.insert((w, s), c);
+            }
+        }
+    }
+    let mut todo: Vec<(usize, usize)> = jobs
+        .iter()
+        .map(|j| (j.workspace, j.scenario))
+        .filter(|k| !refs.contains_key(k))
+        .collect();
+    todo.sort();
+    todo.dedup();
+    if todo.is_empty() {
+        return Ok(refs);
+    }
+    eprintln!("computing {} reference costs ...", todo.len());
+    let found: Vec<((usize, usize), f64)> = todo
+        .par_iter()
+        .filter_map(|&(w, s)| {
+            let scene = set.scene(w, s).ok()?;
+            silrrt::bench::optimum::reference_cost(&scene).map(|c| ((w, s), c))
+        })
+        .collect();
+    refs.extend(found);
+    let mut rows: Vec<_> = refs.iter().collect();
+    rows.sort_by_key(|(k, _)| **k);
+    let mut text = String::from("workspace,scenario,cost\n");
+    for ((w, s), c) in rows {
+        text.push_str(&format!("{w},{s},{c}\n"));
+    }
+    silrrt::io::write_atomic(&path, text.as_bytes())
+        .with_context(|| format!("writing {}", path.display()))?;
+    Ok(refs)
+}
+
+/// Each planner's path length over the reference (solved plans that have one).
+fn ratio_table(
+    planners: &[BenchPlanner],
+    records: &[PlanRecord],
+    refs: &HashMap<(usize, usize), f64>,
+    env: Env,
+) -> String {
+    let what = if env == Env::TwoD {
+        "the exact optimum (visibility graph)"
+    } else {
+        "an anytime BiRRT* run of 5000 samples"
+    };
+    let mut s = format!(
+        "\nPath length / {what}:\n\n| planner | plans | ratio (mean ± std, median, p90) |\n|---|---|---|\n"
+    );
+    for p in planners {
+        let r: Vec<f64> = records
+            .iter()
+            .filter(|r| r.planner == p.name() && r.solved)
+            .filter_map(|r| refs.get(&(r.workspace, r.scenario)).map(|c| r.cost / c))
+            .filter(|x| x.is_finite())
+            .collect();
+        let st = silrrt::bench::Stats::of(&r);
+        s.push_str(&format!(
+            "| {} | {} | {:.3} ± {:.3}, {:.3}, {:.3} |\n",
+            p.name(),
+            r.len(),
+            st.mean,
+            st.std,
+            st.median,
+            st.p90
+        ));
+    }
+    s
 }
 
 /// The machine in words: cores and CPU model.
