@@ -301,6 +301,19 @@ fn save_optimizer(opt: &burn::optim::ModuleOptimizer, p: &Path) -> Result<(), Tr
     crate::io::write_atomic(p, &bytes).map_err(io_err(p))
 }
 
+/// Writes both networks and both Adam states into a checkpoint folder.
+fn save_networks(
+    dir: &Path,
+    models: &Models,
+    sampler_opt: &burn::optim::ModuleOptimizer,
+    estimator_opt: &burn::optim::ModuleOptimizer,
+) -> Result<(), TrainError> {
+    save_module(models.sampler.clone(), &dir.join("sampler.bpk"))?;
+    save_module(models.estimator.clone(), &dir.join("estimator.bpk"))?;
+    save_optimizer(sampler_opt, &dir.join("sampler-adam.bpk"))?;
+    save_optimizer(estimator_opt, &dir.join("estimator-adam.bpk"))
+}
+
 fn save_checkpoint(
     dir: &Path,
     models: &Models,
@@ -308,14 +321,7 @@ fn save_checkpoint(
     estimator_opt: &burn::optim::ModuleOptimizer,
     state: &CheckpointState,
 ) -> Result<(), TrainError> {
-    save_module(models.sampler.clone(), &dir.join("sampler.bpk"))?;
-    save_module(models.estimator.clone(), &dir.join("estimator.bpk"))?;
-    for (opt, name) in [
-        (sampler_opt, "sampler-adam.bpk"),
-        (estimator_opt, "estimator-adam.bpk"),
-    ] {
-        save_optimizer(opt, &dir.join(name))?;
-    }
+    save_networks(dir, models, sampler_opt, estimator_opt)?;
     // The state goes last: it is what marks the checkpoint complete.
     let p = dir.join("state.json");
     crate::io::write_json_atomic(&p, state).map_err(io_err(&p))

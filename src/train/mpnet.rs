@@ -6,7 +6,6 @@
 use super::data::TrainingData;
 use super::{TrainError, index_tensor, io_err, load_optimizer, save_optimizer, scalar};
 use crate::generate::ProblemSet;
-use crate::model::BackendKind;
 use crate::model::mpnet::Mpnet;
 use crate::model::store::{load_module, save_module};
 use burn::optim::{AdamConfig, GradientsParams};
@@ -17,38 +16,9 @@ use serde::{Deserialize, Serialize};
 use std::path::Path;
 use std::time::Instant;
 
-/// Options of an MPNet training run.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct MpnetOptions {
-    /// Iterations.
-    pub iterations: usize,
-    /// Seed of weights and batches.
-    pub seed: u64,
-    /// Transitions per batch.
-    pub batch: usize,
-    /// Workspaces per batch.
-    pub clouds_per_batch: usize,
-    /// Adam learning rate.
-    pub learning_rate: f64,
-    /// Checkpoint every N iterations.
-    pub checkpoint_every: usize,
-    /// The backend.
-    pub backend: BackendKind,
-}
-
-impl Default for MpnetOptions {
-    fn default() -> Self {
-        MpnetOptions {
-            iterations: 5000,
-            seed: 0,
-            batch: 64,
-            clouds_per_batch: 8,
-            learning_rate: 3e-4,
-            checkpoint_every: 250,
-            backend: BackendKind::Cpu,
-        }
-    }
-}
+/// Options of an MPNet training run: the same as supervised training's
+/// (`clouds_per_batch` workspaces per batch of transitions).
+pub type MpnetOptions = super::TrainOptions;
 
 /// What a finished run reports.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

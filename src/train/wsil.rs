@@ -16,7 +16,7 @@ use crate::config::Config;
 use crate::generate::ProblemSet;
 use crate::model::learned_sampler::plan_sil_rrt_star;
 use crate::model::sampler_net::{gaussian_entropy, gaussian_nll};
-use crate::model::store::{load_module, save_module};
+use crate::model::store::load_module;
 use crate::model::{BackendKind, Features, Models};
 use crate::planner::replay::SearchSnapshot;
 use crate::planner::{PlanSettings, PlannerKind, plan_uniform};
@@ -29,7 +29,7 @@ use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 use std::collections::VecDeque;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::time::Instant;
 
 /// WSIL's options; defaults from PROTOCOL §5.
@@ -534,15 +534,7 @@ fn save_wsil_checkpoint(
     data: &TrainingData,
     state: &WsilState,
 ) -> Result<(), TrainError> {
-    save_module(models.sampler.clone(), &dir.join("sampler.bpk"))?;
-    save_module(models.estimator.clone(), &dir.join("estimator.bpk"))?;
-    for (opt, name) in [
-        (sampler_opt, "sampler-adam.bpk"),
-        (estimator_opt, "estimator-adam.bpk"),
-    ] {
-        let p: PathBuf = dir.join(name);
-        super::save_optimizer(opt, &p)?;
-    }
+    super::save_networks(dir, models, sampler_opt, estimator_opt)?;
     let p = dir.join("buffer.json");
     crate::io::write_json_atomic(&p, &data.buffer).map_err(io_err(&p))?;
     // The state goes last: it is what marks the checkpoint complete.
