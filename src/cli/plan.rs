@@ -168,6 +168,11 @@ pub struct PlanArgs {
     /// Also write the search's event log as JSON to this file.
     #[arg(long)]
     events: Option<PathBuf>,
+    /// Plan this many times in one process, with seeds seed, seed+1, ...
+    /// (one output line, or one JSON object per line, each); for timing
+    /// without process start-up, as in-process benchmarks measure.
+    #[arg(long, default_value_t = 1)]
+    trials: u64,
 }
 
 pub fn run(a: PlanArgs) -> Result<()> {
@@ -192,13 +197,34 @@ pub fn run(a: PlanArgs) -> Result<()> {
         seed: a.seed,
         record_events: a.events.is_some(),
     };
+    anyhow::ensure!(a.trials >= 1, "--trials must be at least 1");
+    for k in 1..a.trials {
+        let s = PlanSettings {
+            seed: a.seed + k - 1,
+            ..settings.clone()
+        };
+        print_outcome(
+            &run_planner(&scene, a.planner, &a.model, &s)?,
+            &scene,
+            a.json,
+        )?;
+    }
+    let settings = PlanSettings {
+        seed: a.seed + a.trials - 1,
+        ..settings
+    };
     let out = run_planner(&scene, a.planner, &a.model, &settings)?;
     if let Some(path) = &a.events {
         silrrt::io::write_json_atomic(path, &out.events)
             .with_context(|| format!("writing the event log to {}", path.display()))?;
     }
-    if a.json {
-        println!("{}", serde_json::to_string(&out)?);
+    print_outcome(&out, &scene, a.json)
+}
+
+/// Prints one plan: a JSON object on one line, or a sentence.
+fn print_outcome(out: &PlanOutcome, scene: &Scene, json: bool) -> Result<()> {
+    if json {
+        println!("{}", serde_json::to_string(out)?);
     } else {
         println!(
             "{} on {}: {} after {} samples, {} collision checks, {} nodes, {:.3} ms",
