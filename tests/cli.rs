@@ -165,3 +165,40 @@ fn generate_then_demos_from_the_command_line() {
     assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("manifest.json"));
 }
+
+#[test]
+fn plan_trials_prints_one_object_per_seed_matching_single_runs() {
+    let scene = root("scenes/2d-forest.json");
+    let run = |extra: &[&str]| {
+        let out = silrrt()
+            .args([
+                "plan",
+                "--scene",
+                &scene,
+                "--planner",
+                "rrt-connect",
+                "--json",
+            ])
+            .args(extra)
+            .output()
+            .unwrap();
+        expect_success(&out);
+        String::from_utf8(out.stdout).unwrap()
+    };
+    let many = run(&["--seed", "4", "--trials", "3"]);
+    let lines: Vec<serde_json::Value> = many
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    assert_eq!(lines.len(), 3);
+    for (k, v) in lines.iter().enumerate() {
+        let one: serde_json::Value =
+            serde_json::from_str(run(&["--seed", &(4 + k).to_string()]).trim()).unwrap();
+        assert_eq!(
+            v["path"],
+            one["path"],
+            "trial {k} is the plan of seed {}",
+            4 + k
+        );
+    }
+}

@@ -1,6 +1,8 @@
 //! The MPNet baseline: shapes, an overfit test, save/load, bad files, and
 //! MPNetNR's paths on the shipped scenes through the independent validator.
 
+mod common;
+
 use burn::module::Module;
 use burn::optim::{AdamConfig, GradientsParams};
 use burn::tensor::{Device, Tensor, TensorData};
@@ -165,4 +167,38 @@ fn mpnet_nr_paths_on_shipped_scenes_pass_the_validator() {
         }
     }
     assert!(solved > 0, "MPNetNR solved none of the shipped scenes");
+}
+
+#[test]
+fn mpnet_training_resumes_from_its_checkpoint() {
+    use silrrt::train::mpnet::{MpnetOptions, train_mpnet};
+    let dir = tempfile::tempdir().unwrap();
+    let set = common::tiny_train_set(dir.path());
+    let out = dir.path().join("mpnet");
+    let opts = MpnetOptions {
+        iterations: 4,
+        batch: 8,
+        clouds_per_batch: 2,
+        checkpoint_every: 2,
+        ..MpnetOptions::default()
+    };
+    let killed = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+        let mut stop = |it: usize, _: f64, _: f64| {
+            if it == 3 {
+                panic!("simulated kill");
+            }
+        };
+        train_mpnet(&set, &out, &opts, &mut stop)
+    }));
+    assert!(killed.is_err());
+    assert!(out.join("checkpoint/state.json").is_file());
+    let mut seen = Vec::new();
+    let report = train_mpnet(&set, &out, &opts, &mut |it, p, c| {
+        assert!(p.is_finite() && c.is_finite());
+        seen.push(it);
+    })
+    .unwrap();
+    assert!(report.resumed);
+    assert_eq!(seen, vec![3, 4]);
+    assert_eq!(Mpnet::load(&out, &cpu()).unwrap().meta.env, Env::TwoD);
 }

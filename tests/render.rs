@@ -324,3 +324,33 @@ fn record_refuses_bad_input_without_writing() {
     assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("--every"));
 }
+
+#[test]
+fn record_without_any_adapter_names_the_package_to_install() {
+    // DX12 does not exist on Linux: wgpu then finds no adapter at all.
+    if cfg!(target_os = "windows") {
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let rrd = dir.path().join("x.rrd");
+    let out = silrrt()
+        .env("WGPU_BACKEND", "dx12")
+        .args([
+            "record",
+            "--scene",
+            &root("scenes/2d-forest.json"),
+            "--planner",
+            "birrt-star",
+        ])
+        .arg("--out")
+        .arg(&rrd)
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("no GPU adapter") && err.contains("mesa-vulkan-drivers"),
+        "{err}"
+    );
+    assert!(!rrd.exists());
+}
