@@ -35,6 +35,15 @@ pub enum RecordError {
         #[source]
         source: std::io::Error,
     },
+    /// The folder for the file could not be made.
+    #[error("{path}: could not create the folder for the recording: {source}")]
+    Folder {
+        /// The folder.
+        path: PathBuf,
+        /// The I/O error.
+        #[source]
+        source: std::io::Error,
+    },
     /// The file name does not end in `.rrd`.
     #[error("{0}: a Rerun recording must end in .rrd")]
     NotRrd(PathBuf),
@@ -113,6 +122,12 @@ impl Recorder {
             Sink::File(path) => {
                 if path.extension().and_then(|e| e.to_str()) != Some("rrd") {
                     return Err(RecordError::NotRrd(path.clone()));
+                }
+                if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+                    std::fs::create_dir_all(dir).map_err(|source| RecordError::Folder {
+                        path: dir.to_path_buf(),
+                        source,
+                    })?;
                 }
                 let tmp = temporary_name(path);
                 let stream = builder.save(&tmp).map_err(|source| RecordError::Open {
@@ -221,7 +236,8 @@ mod tests {
     #[test]
     fn file_recording_appears_only_when_finished() {
         let dir = tempfile::tempdir().unwrap();
-        let path = dir.path().join("run.rrd");
+        // The folder does not exist yet: it is made.
+        let path = dir.path().join("new/run.rrd");
         let rec = Recorder::open("silrrt-test", Some(&Sink::File(path.clone()))).unwrap();
         assert!(rec.is_enabled());
         rec.set_step("iteration", 1);
@@ -230,7 +246,7 @@ mod tests {
         assert_eq!(rec.finish().unwrap().as_deref(), Some(path.as_path()));
         let stats = readback::read_rrd(&path).unwrap();
         assert_eq!(stats.rows("train/loss/x"), 1);
-        let leftovers: Vec<_> = std::fs::read_dir(dir.path()).unwrap().collect();
+        let leftovers: Vec<_> = std::fs::read_dir(dir.path().join("new")).unwrap().collect();
         assert_eq!(leftovers.len(), 1, "no temporary file left behind");
     }
 
