@@ -175,10 +175,8 @@ pub fn train(
         && state.options == *opts
         && state.data_checksum == checksum
     {
-        models.sampler = load_module(models.sampler, &ckpt.join("sampler.bpk"), "sampler")?;
-        models.estimator = load_module(models.estimator, &ckpt.join("estimator.bpk"), "estimator")?;
-        sampler_opt = load_optimizer(sampler_opt, &ckpt.join("sampler-adam.bpk"))?;
-        estimator_opt = load_optimizer(estimator_opt, &ckpt.join("estimator-adam.bpk"))?;
+        (models, sampler_opt, estimator_opt) =
+            load_networks(&ckpt, models, sampler_opt, estimator_opt)?;
         if let Ok(pos) = state.rng_word_pos.parse::<u128>() {
             rng.set_word_pos(pos);
         }
@@ -299,6 +297,29 @@ fn save_optimizer(opt: &burn::optim::ModuleOptimizer, p: &Path) -> Result<(), Tr
         })
     })?;
     crate::io::write_atomic(p, &bytes).map_err(io_err(p))
+}
+
+/// The networks' weights and Adam states of a checkpoint folder.
+type Networks = (
+    Models,
+    burn::optim::ModuleOptimizer,
+    burn::optim::ModuleOptimizer,
+);
+
+/// Reads both networks and both Adam states from a checkpoint folder.
+fn load_networks(
+    dir: &Path,
+    mut models: Models,
+    sampler_opt: burn::optim::ModuleOptimizer,
+    estimator_opt: burn::optim::ModuleOptimizer,
+) -> Result<Networks, TrainError> {
+    models.sampler = load_module(models.sampler, &dir.join("sampler.bpk"), "sampler")?;
+    models.estimator = load_module(models.estimator, &dir.join("estimator.bpk"), "estimator")?;
+    Ok((
+        models,
+        load_optimizer(sampler_opt, &dir.join("sampler-adam.bpk"))?,
+        load_optimizer(estimator_opt, &dir.join("estimator-adam.bpk"))?,
+    ))
 }
 
 /// Writes both networks and both Adam states into a checkpoint folder.

@@ -10,13 +10,12 @@
 
 use super::buffer::BufferedPath;
 use super::data::{SamplerBatch, TrainingData};
-use super::{TrainError, cloud_tensor, index_tensor, io_err, load_optimizer, scalar};
+use super::{TrainError, cloud_tensor, index_tensor, io_err, scalar};
 use crate::bench::{BenchPlanner, protocol_cap};
 use crate::config::Config;
 use crate::generate::ProblemSet;
 use crate::model::learned_sampler::plan_sil_rrt_star;
 use crate::model::sampler_net::{gaussian_entropy, gaussian_nll};
-use crate::model::store::load_module;
 use crate::model::{BackendKind, Features, Models};
 use crate::planner::replay::SearchSnapshot;
 use crate::planner::{PlanSettings, PlannerKind, plan_uniform};
@@ -253,10 +252,8 @@ pub fn wsil(
     {
         let buffer_path = ckpt.join("buffer.json");
         data.buffer = crate::generate::set::read_json(&buffer_path)?;
-        models.sampler = load_module(models.sampler, &ckpt.join("sampler.bpk"), "sampler")?;
-        models.estimator = load_module(models.estimator, &ckpt.join("estimator.bpk"), "estimator")?;
-        sampler_opt = load_optimizer(sampler_opt, &ckpt.join("sampler-adam.bpk"))?;
-        estimator_opt = load_optimizer(estimator_opt, &ckpt.join("estimator-adam.bpk"))?;
+        (models, sampler_opt, estimator_opt) =
+            super::load_networks(&ckpt, models, sampler_opt, estimator_opt)?;
         if let Ok(pos) = state.rng_word_pos.parse::<u128>() {
             rng.set_word_pos(pos);
         }
