@@ -1,6 +1,8 @@
-//! Learned-model benchmarks on the CPU backend (`flex`): loading a shipped
-//! model, the encoder once per plan, the decoder once per sample, and a whole
-//! SIL-RRT* plan. Run with `cargo bench --bench models`.
+//! Learned-model benchmarks: loading a shipped model, the encoder once per
+//! plan, the decoder once per sample and a whole SIL-RRT* plan on the CPU
+//! backend (`flex`); the encoder and decoder again on wgpu (a real GPU, or
+//! lavapipe; skipped with a message when there is no adapter). Run with
+//! `cargo bench --bench models`.
 
 use burn::tensor::{Device, Tensor, TensorData};
 use criterion::{Criterion, criterion_group, criterion_main};
@@ -22,26 +24,7 @@ fn models(c: &mut Criterion) {
         b.iter(|| Models::load(&dir, &device).expect("shipped model"))
     });
     let m = Models::load(&dir, &device).expect("shipped model");
-    let points: Vec<f32> = (0..2000)
-        .map(|i| ((i * 37 % 101) as f32 / 50.0) - 1.0)
-        .collect();
-    let cloud = || Tensor::<3>::from_data(TensorData::new(points.clone(), [1, 1000, 2]), &device);
-    g.bench_function("encoder_per_plan", |b| {
-        b.iter(|| black_box(m.sampler.encode(cloud())).into_data())
-    });
-    let latents = m.sampler.encode(cloud());
-    let tokens: Vec<f32> = (0..12).map(|i| i as f32 / 12.0).collect();
-    g.bench_function("decoder_per_sample", |b| {
-        b.iter(|| {
-            let t = Tensor::<3>::from_data(TensorData::new(tokens.clone(), [1, 6, 2]), &device);
-            let r = Tensor::<3>::from_data(
-                TensorData::new(vec![0f32, 0.0, 1.0, 0.0, 0.0, 0.0], [1, 6, 1]),
-                &device,
-            );
-            let (mean, log_std) = m.sampler.decode(latents.clone(), t, r);
-            (mean.into_data(), log_std.into_data())
-        })
-    });
+    networks(&mut g, &m, &device);
     let scene = Scene::load(root("scenes/2d-forest.json")).expect("shipped scene");
     let mut seed = 0;
     g.bench_function("sil_rrt_star_plan/2d-forest", |b| {
@@ -65,5 +48,50 @@ fn models(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, models);
+/// The encoder per plan and the decoder per sample of `m` on `device`.
+fn networks(
+    g: &mut criterion::BenchmarkGroup<'_, criterion::measurement::WallTime>,
+    m: &Models,
+    device: &Device,
+) {
+    let points: Vec<f32> = (0..2000)
+        .map(|i| ((i * 37 % 101) as f32 / 50.0) - 1.0)
+        .collect();
+    let cloud = || Tensor::<3>::from_data(TensorData::new(points.clone(), [1, 1000, 2]), device);
+    g.bench_function("encoder_per_plan", |b| {
+        b.iter(|| black_box(m.sampler.encode(cloud())).into_data())
+    });
+    let latents = m.sampler.encode(cloud());
+    let tokens: Vec<f32> = (0..12).map(|i| i as f32 / 12.0).collect();
+    g.bench_function("decoder_per_sample", |b| {
+        b.iter(|| {
+            let t = Tensor::<3>::from_data(TensorData::new(tokens.clone(), [1, 6, 2]), device);
+            let r = Tensor::<3>::from_data(
+                TensorData::new(vec![0f32, 0.0, 1.0, 0.0, 0.0, 0.0], [1, 6, 1]),
+                device,
+            );
+            let (mean, log_std) = m.sampler.decode(latents.clone(), t, r);
+            (mean.into_data(), log_std.into_data())
+        })
+    });
+}
+
+fn models_wgpu(c: &mut Criterion) {
+    match silrrt::render::Gpu::headless() {
+        Ok(gpu) => eprintln!("wgpu adapter: {}", gpu.describe()),
+        Err(e) => {
+            eprintln!("skipped model_2d_wgpu: {e}");
+            return;
+        }
+    }
+    let device = silrrt::model::BackendKind::Wgpu.device();
+    let m = Models::load(root("assets/models/2d"), &device).expect("shipped model");
+    let mut g = c.benchmark_group("model_2d_wgpu");
+    // A software adapter takes milliseconds per call: keep the run short.
+    g.sample_size(10);
+    networks(&mut g, &m, &device);
+    g.finish();
+}
+
+criterion_group!(benches, models, models_wgpu);
 criterion_main!(benches);
