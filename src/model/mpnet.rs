@@ -15,7 +15,9 @@ use burn::tensor::Distribution;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
-/// Hyper-parameters of MPNet (MPNet's 2D sizes, scaled down by half).
+/// Hyper-parameters of MPNet. The autoencoder is narrower than MPNet's
+/// (1000·d → 128 → 64 → 28 instead of 512 → 256 → 128) so that a shipped
+/// model stays under 5 MB; its input layer dominates the size.
 #[derive(Config, Debug, PartialEq)]
 pub struct MpnetConfig {
     /// Coordinates per point (2 or 3).
@@ -28,7 +30,7 @@ pub struct MpnetConfig {
     /// Output size (the offset to the next configuration).
     pub out_dim: usize,
     /// Encoder hidden widths, input side first (the decoder mirrors them).
-    #[config(default = "vec![512, 256, 128]")]
+    #[config(default = "vec![128, 64]")]
     pub cae_hidden: Vec<usize>,
     /// Size of the obstacle encoding.
     #[config(default = 28)]
