@@ -167,7 +167,18 @@ impl TrainingData {
         self.buffer.len()
     }
 
+    /// `count` distinct workspaces that hold paths, and their clouds side by side.
     fn pick_clouds(&self, rng: &mut ChaCha8Rng, count: usize) -> (Vec<usize>, Vec<f32>) {
+        let chosen = self.choose_workspaces(rng, count);
+        let mut clouds = Vec::new();
+        for &i in &chosen {
+            clouds.extend_from_slice(&self.clouds[i]);
+        }
+        (chosen, clouds)
+    }
+
+    /// `count` distinct workspaces that hold paths, drawn uniformly.
+    fn choose_workspaces(&self, rng: &mut ChaCha8Rng, count: usize) -> Vec<usize> {
         let active = self.buffer.active_workspaces();
         let count = count.min(active.len()).max(1);
         let mut chosen = Vec::with_capacity(count);
@@ -178,11 +189,7 @@ impl TrainingData {
                 chosen.push(i);
             }
         }
-        let mut clouds = Vec::new();
-        for &i in &chosen {
-            clouds.extend_from_slice(&self.clouds[i]);
-        }
-        (chosen, clouds)
+        chosen
     }
 
     fn pick_path(&self, rng: &mut ChaCha8Rng, ws: usize) -> (Vec<Config>, f64) {
@@ -253,7 +260,7 @@ impl TrainingData {
         batch: usize,
         clouds: usize,
     ) -> TransitionBatch {
-        let (chosen, _) = self.pick_clouds(rng, clouds);
+        let chosen = self.choose_workspaces(rng, clouds);
         let robot = self.env.robot();
         let td = Features::token_dim(&robot);
         let mut b = TransitionBatch {

@@ -144,6 +144,29 @@ fn index_tensor(idx: &[i64], device: &Device) -> Tensor<1, Int> {
     Tensor::from_data(TensorData::new(idx.to_vec(), [idx.len()]), device)
 }
 
+/// The last 100 iterations' values of up to three running quantities
+/// (losses, mean weight), whose means a finished run reports.
+#[derive(Clone, Debug, Default)]
+struct LossWindow {
+    rows: std::collections::VecDeque<[f64; 3]>,
+}
+
+impl LossWindow {
+    const LEN: usize = 100;
+
+    fn push(&mut self, row: [f64; 3]) {
+        self.rows.push_back(row);
+        if self.rows.len() > Self::LEN {
+            self.rows.pop_front();
+        }
+    }
+
+    /// The mean of column `i` over the window (0 when empty).
+    fn mean(&self, i: usize) -> f64 {
+        self.rows.iter().map(|r| r[i]).sum::<f64>() / self.rows.len().max(1) as f64
+    }
+}
+
 /// Called after every iteration with (iteration, sampler loss, estimator loss).
 pub type Progress<'a> = &'a mut dyn FnMut(usize, f64, f64);
 
@@ -189,7 +212,7 @@ pub fn train(
     let t = meta.sampler.context_nodes + 1;
     let out_dim = meta.sampler.out_dim;
     let started = Instant::now();
-    let mut recent: Vec<(f64, f64)> = Vec::new();
+    let mut recent = LossWindow::default();
     for it in start..opts.iterations {
         // Sampler: NLL of the next waypoint's offset.
         let b = data.sampler_batch(
@@ -227,10 +250,7 @@ pub fn train(
         let grads = GradientsParams::from_grads(mse.backward(), &models.estimator);
         models.estimator = estimator_opt.step(opts.learning_rate, models.estimator, grads);
 
-        recent.push((nll_value, mse_value));
-        if recent.len() > 100 {
-            recent.remove(0);
-        }
+        recent.push([nll_value, mse_value, 0.0]);
         progress(it + 1, nll_value, mse_value);
         let done = it + 1;
         if done % opts.checkpoint_every == 0 && done < opts.iterations {
@@ -248,12 +268,10 @@ pub fn train(
     }
     let wall = elapsed_before + started.elapsed().as_secs_f64();
     models.save(out)?;
-    let mean =
-        |f: fn(&(f64, f64)) -> f64| recent.iter().map(f).sum::<f64>() / recent.len().max(1) as f64;
     let report = TrainReport {
         iterations: opts.iterations,
-        sampler_loss: mean(|r| r.0),
-        estimator_loss: mean(|r| r.1),
+        sampler_loss: recent.mean(0),
+        estimator_loss: recent.mean(1),
         wall_time_s: wall,
         seconds_per_1000_iterations: wall / opts.iterations.max(1) as f64 * 1000.0,
         resumed,

@@ -98,7 +98,7 @@ pub fn train_mpnet(
     }
     let td = cfg.token_dim;
     let started = Instant::now();
-    let mut recent: Vec<(f64, f64)> = Vec::new();
+    let mut recent = super::LossWindow::default();
     for it in start..opts.iterations {
         let b = data.transition_batch(&mut rng, opts.batch, opts.clouds_per_batch);
         let n = b.cloud_index.len();
@@ -124,10 +124,7 @@ pub fn train_mpnet(
         let (plan_v, cae_v) = (scalar(&plan), scalar(&cae));
         let grads = GradientsParams::from_grads((plan + cae).backward(), &model.net);
         model.net = opt.step(opts.learning_rate, model.net, grads);
-        recent.push((plan_v, cae_v));
-        if recent.len() > 100 {
-            recent.remove(0);
-        }
+        recent.push([plan_v, cae_v, 0.0]);
         progress(it + 1, plan_v, cae_v);
         let done = it + 1;
         if done % opts.checkpoint_every.max(1) == 0 && done < opts.iterations {
@@ -147,12 +144,10 @@ pub fn train_mpnet(
     let wall = elapsed_before + started.elapsed().as_secs_f64();
     model.save(out)?;
     let _ = std::fs::remove_dir_all(&ckpt);
-    let mean =
-        |f: fn(&(f64, f64)) -> f64| recent.iter().map(f).sum::<f64>() / recent.len().max(1) as f64;
     Ok(MpnetReport {
         iterations: opts.iterations,
-        planner_loss: mean(|r| r.0),
-        cae_loss: mean(|r| r.1),
+        planner_loss: recent.mean(0),
+        cae_loss: recent.mean(1),
         wall_time_s: wall,
         seconds_per_1000_iterations: wall / opts.iterations.max(1) as f64 * 1000.0,
         resumed,

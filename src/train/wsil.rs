@@ -268,7 +268,7 @@ pub fn wsil(
     let t = meta.sampler.context_nodes + 1;
     let out_dim = meta.sampler.out_dim;
     let started = Instant::now();
-    let mut recent: VecDeque<(f64, f64, f64)> = VecDeque::new();
+    let mut recent = super::LossWindow::default();
     let mut cost_pairs: VecDeque<(f32, f32)> = VecDeque::new();
     let mut scene_cache: Option<(usize, Scene)> = None;
     for it in start..opts.iterations {
@@ -376,10 +376,7 @@ pub fn wsil(
 
         // 3. Report.
         let mean_w = w.iter().map(|&x| x as f64).sum::<f64>() / w.len().max(1) as f64;
-        recent.push_back((loss_value, mse_value, mean_w));
-        if recent.len() > 100 {
-            recent.pop_front();
-        }
+        recent.push([loss_value, mse_value, mean_w]);
         for (r, e) in b.cost.iter().zip(&c_est_values) {
             cost_pairs.push_back((*e, *r));
         }
@@ -390,8 +387,7 @@ pub fn wsil(
             log_iteration(
                 rec,
                 it,
-                loss_value,
-                mse_value,
+                [loss_value, mse_value, mean_w],
                 eps,
                 k,
                 &w,
@@ -421,15 +417,12 @@ pub fn wsil(
     let mut tuned = models;
     tuned.dir = out.to_path_buf();
     tuned.save(out)?;
-    let avg = |f: fn(&(f64, f64, f64)) -> f64| {
-        recent.iter().map(f).sum::<f64>() / recent.len().max(1) as f64
-    };
     let _ = std::fs::remove_dir_all(&ckpt);
     Ok(WsilReport {
         iterations: opts.iterations,
-        sampler_loss: avg(|r| r.0),
-        estimator_loss: avg(|r| r.1),
-        mean_weight: avg(|r| r.2),
+        sampler_loss: recent.mean(0),
+        estimator_loss: recent.mean(1),
+        mean_weight: recent.mean(2),
         episodes: counts,
         wall_time_s: wall,
         seconds_per_1000_iterations: wall / opts.iterations.max(1) as f64 * 1000.0,
@@ -461,8 +454,7 @@ fn scenario_scene(
 fn log_iteration(
     rec: &Recorder,
     it: usize,
-    loss: f64,
-    mse: f64,
+    [loss, mse, mean_w]: [f64; 3],
     eps: f64,
     k: f64,
     w: &[f32],
@@ -475,7 +467,6 @@ fn log_iteration(
     rec.scalar(e::EPSILON, eps);
     rec.scalar(e::K, k);
     rec.scalar(e::BUFFER_LEN, data.buffer.len() as f64);
-    let mean_w = w.iter().map(|&x| x as f64).sum::<f64>() / w.len().max(1) as f64;
     rec.scalar(e::MEAN_WEIGHT, mean_w);
     let mut bins = [0f64; 10];
     for &x in w {
