@@ -106,15 +106,22 @@ fn nll_falls_by_half_on_a_tiny_set() {
         let (mean, ls) = m.sampler.decode(lat, tokens.clone(), ro.clone());
         gaussian_nll(mean, ls, target.clone()).mean()
     };
-    let first: f32 = to_vec(loss(&m))[0];
+    // Adam at the training loop's learning rate. With the log-std at its
+    // floor a single step can spike the loss, so the test judges the median
+    // of the last 51 steps rather than the final one.
+    let mut history = Vec::with_capacity(300);
     for _ in 0..300 {
         let l = loss(&m);
+        history.push(to_vec(l.clone())[0]);
         let g = GradientsParams::from_grads(l.backward(), &m.sampler);
-        m.sampler = opt.step(1e-3, m.sampler, g);
+        m.sampler = opt.step(3e-4, m.sampler, g);
     }
-    let last: f32 = to_vec(loss(&m))[0];
+    let first = history[0];
+    let mut tail = history[249..].to_vec();
+    tail.sort_by(f32::total_cmp);
+    let median = tail[tail.len() / 2];
     assert!(first > 0.0, "initial NLL {first}");
-    assert!(last <= first / 2.0, "NLL {first} -> {last}");
+    assert!(median <= first / 2.0, "NLL {first} -> median {median} over the last 51 steps");
 }
 
 #[test]
