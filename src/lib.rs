@@ -3,8 +3,10 @@
 //! The planning core (this crate's `config`, `geometry`, `robot`, `scene`,
 //! `planner`, `generate` and `demos` modules) knows nothing of GPUs, windows
 //! or recording; later layers build on it: `model` and `train` (burn),
-//! `render` (wgpu), `record` (Rerun), and the binary's commands.
+//! `render` (wgpu), `record` (Rerun), `app` (the winit + egui workbench over
+//! `render`), and the binary's commands.
 
+pub mod app;
 pub mod bench;
 pub mod config;
 pub mod demos;

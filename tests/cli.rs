@@ -202,3 +202,45 @@ fn plan_trials_prints_one_object_per_seed_matching_single_runs() {
         );
     }
 }
+
+#[test]
+fn check_paths_accepts_planned_paths_and_names_the_bad_ones() {
+    let scene = root("scenes/rigid-slot.json");
+    let out = silrrt()
+        .args(["plan", "--scene", &scene, "--planner", "rrt-connect"])
+        .args(["--seed", "1", "--max-samples", "100000", "--json"])
+        .output()
+        .unwrap();
+    expect_success(&out);
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let good = v["path"].to_string();
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("paths.jsonl");
+    let check = |text: String| {
+        std::fs::write(&file, text).unwrap();
+        silrrt()
+            .args(["check", &scene, "--paths", file.to_str().unwrap()])
+            .output()
+            .unwrap()
+    };
+    let out = check(format!("{good}\n{good}\n"));
+    expect_success(&out);
+    assert!(String::from_utf8_lossy(&out.stdout).contains("2 of 2 paths valid"));
+
+    // The straight line from start to goal goes through the slot's wall.
+    let s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&scene).unwrap()).unwrap();
+    let straight = serde_json::json!([s["start"], s["goal"]]).to_string();
+    let out = check(format!("{good}\n{straight}\n"));
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("line 2") && err.contains("edge 0"), "{err}");
+
+    let out = check("[[1.0, 2.0]]\n".into());
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("line 1") && err.contains("expected 3 coordinates"),
+        "{err}"
+    );
+}

@@ -121,7 +121,10 @@ fn nll_falls_by_half_on_a_tiny_set() {
     tail.sort_by(f32::total_cmp);
     let median = tail[tail.len() / 2];
     assert!(first > 0.0, "initial NLL {first}");
-    assert!(median <= first / 2.0, "NLL {first} -> median {median} over the last 51 steps");
+    assert!(
+        median <= first / 2.0,
+        "NLL {first} -> median {median} over the last 51 steps"
+    );
 }
 
 #[test]

@@ -3,11 +3,13 @@
 # ompl_bench.cpp, runs RRTstar, RRTConnect, InformedRRTstar and BITstar and
 # silrrt's RRT* and RRT-Connect on the same scene files with SEEDS seeds each,
 # and writes bench/ompl/results.md (medians and the ratio ours / OMPL).
-# Point robots only: see results.md for what is compared and what is not.
+# All four robots; every OMPL path is re-checked by silrrt's independent
+# audit (`silrrt check SCENE --paths FILE`), so both sides plan under the
+# same validity.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 SEEDS="${SEEDS:-50}"
-SCENES="${SCENES:-scenes/2d-forest.json scenes/2d-two-rooms.json scenes/3d-clutter.json scenes/3d-window.json}"
+SCENES="${SCENES:-$(ls scenes/*.json)}"
 OUT=bench/ompl/out
 mkdir -p "$OUT"
 if ! ls /usr/include/ompl-1.5/ompl >/dev/null 2>&1 || ! ls /usr/include/nlohmann/json.hpp >/dev/null 2>&1; then
@@ -18,11 +20,18 @@ export CARGO_TARGET_DIR="${CARGO_TARGET_DIR:-$HOME/.cache/silrrt-target}"
 cargo build --release -q
 SILRRT="$CARGO_TARGET_DIR/release/silrrt"
 CSV="$OUT/runs.csv"
-echo "scene,planner,seed,solved,time_ms,cost" > "$CSV"
+echo "scene,planner,seed,solved,time_ms,cost,checks" > "$CSV"
+AUDIT="$OUT/audit.txt"
+: > "$AUDIT"
 for s in $SCENES; do
+  PATHS="$OUT/$(basename "$s" .json).paths.jsonl"
+  rm -f "$PATHS"
   for p in RRTstar RRTConnect InformedRRTstar BITstar; do
-    "$OUT/ompl_bench" "$s" "$p" "$SEEDS" >> "$CSV"
+    OMPL_PATHS="$PATHS" "$OUT/ompl_bench" "$s" "$p" "$SEEDS" >> "$CSV"
   done
+  # The audit's verdict goes into results.md; an invalid OMPL path is
+  # reported there, not hidden, and does not stop the run.
+  "$SILRRT" check "$s" --paths "$PATHS" >> "$AUDIT" 2>&1 || true
   for p in rrt-star rrt-connect; do
     # One process plans every seed, as ompl_bench does, so neither side pays
     # process start-up per plan.
@@ -31,8 +40,8 @@ for s in $SCENES; do
 import json, sys
 for k, line in enumerate(sys.stdin):
     d = json.loads(line)
-    print('$s,silrrt-$p,%d,%d,%s,%s' % (k, d['solved'], d['time_ms'], d['cost'] if d['cost'] is not None else 'nan'))" >> "$CSV"
+    print('$s,silrrt-$p,%d,%d,%s,%s,%d' % (k, d['solved'], d['time_ms'], d['cost'] if d['cost'] is not None else 'nan', d['collision_checks']))" >> "$CSV"
   done
 done
-python3 bench/ompl/summarize.py "$CSV" > bench/ompl/results.md
+python3 bench/ompl/summarize.py "$CSV" "$AUDIT" > bench/ompl/results.md
 cat bench/ompl/results.md

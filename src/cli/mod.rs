@@ -6,6 +6,7 @@ mod demos;
 mod evaluate;
 mod figure;
 mod generate;
+mod gui;
 mod plan;
 mod record;
 mod train;
@@ -15,12 +16,13 @@ mod wsil;
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
 
-/// SIL-RRT* and its baselines: plan, generate problem sets, make demonstrations.
+/// SIL-RRT* and its baselines: plan, generate problem sets, make
+/// demonstrations. With no command, opens the workbench window.
 #[derive(Parser, Debug)]
 #[command(name = "silrrt", version, about)]
 struct Cli {
     #[command(subcommand)]
-    command: Command,
+    command: Option<Command>,
 }
 
 #[derive(Subcommand, Debug)]
@@ -47,12 +49,15 @@ enum Command {
     Bench(bench::BenchArgs),
     /// Train the MPNet baseline (contractive autoencoder and planning network).
     TrainMpnet(train_mpnet::TrainMpnetArgs),
+    /// Open the workbench window (edit scenes, watch planners and WSIL).
+    Gui(gui::GuiArgs),
 }
 
 /// Parses the arguments, runs the command, and reports errors on stderr.
 pub fn run() -> ExitCode {
     let cli = Cli::parse();
-    let result = match cli.command {
+    let command = cli.command.unwrap_or(Command::Gui(gui::GuiArgs::default()));
+    let result = match command {
         Command::Plan(a) => plan::run(a),
         Command::Generate(a) => generate::run(a),
         Command::Demos(a) => demos::run(a),
@@ -64,6 +69,7 @@ pub fn run() -> ExitCode {
         Command::Wsil(a) => wsil::run(a),
         Command::Bench(a) => bench::run(a),
         Command::TrainMpnet(a) => train_mpnet::run(a),
+        Command::Gui(a) => gui::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

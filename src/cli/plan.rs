@@ -249,6 +249,12 @@ pub struct CheckArgs {
     /// Scene files to validate.
     #[arg(required = true)]
     scenes: Vec<PathBuf>,
+    /// Also validate paths on the (single) scene: a file of JSON lines, each
+    /// an array of waypoints, as another planner (e.g. `bench/ompl`) wrote
+    /// them. Each is checked by the independent audit (obstacle by obstacle)
+    /// at the planners' own motion resolution.
+    #[arg(long, value_name = "FILE")]
+    paths: Option<PathBuf>,
 }
 
 pub fn check(a: CheckArgs) -> Result<()> {
@@ -272,5 +278,60 @@ pub fn check(a: CheckArgs) -> Result<()> {
         "{bad} of {} scene files are invalid",
         a.scenes.len()
     );
+    if let Some(paths) = &a.paths {
+        anyhow::ensure!(
+            a.scenes.len() == 1,
+            "--paths checks the paths of one scene; {} were given",
+            a.scenes.len()
+        );
+        check_paths(&a.scenes[0], paths)?;
+    }
+    Ok(())
+}
+
+/// Validates every path of a JSON-lines file against one scene and reports
+/// the invalid ones; an error when any is invalid.
+fn check_paths(scene_file: &std::path::Path, paths: &std::path::Path) -> Result<()> {
+    use silrrt::config::Config;
+    use silrrt::planner::validate::validate_path;
+    use silrrt::robot::checker::MOTION_SUBDIVISION;
+    let scene = Scene::load(scene_file)?;
+    let text = std::fs::read_to_string(paths)
+        .with_context(|| format!("{}: cannot read", paths.display()))?;
+    let resolution = scene.collision_resolution / MOTION_SUBDIVISION;
+    let dims = scene.robot.dims();
+    let (mut total, mut invalid) = (0usize, 0usize);
+    for (line_no, line) in text
+        .lines()
+        .enumerate()
+        .filter(|(_, l)| !l.trim().is_empty())
+    {
+        let at = || format!("{}: line {}", paths.display(), line_no + 1);
+        let waypoints: Vec<Vec<f64>> = serde_json::from_str(line)
+            .with_context(|| format!("{}: not an array of waypoints", at()))?;
+        let mut path = Vec::with_capacity(waypoints.len());
+        for (i, w) in waypoints.iter().enumerate() {
+            anyhow::ensure!(
+                w.len() == dims,
+                "{}: waypoint {i}: expected {dims} coordinates for {}, got {}",
+                at(),
+                scene.robot.kind_name(),
+                w.len()
+            );
+            path.push(Config::from_slice(w).context("empty waypoint")?);
+        }
+        total += 1;
+        if let Err(e) = validate_path(&scene, &path, resolution) {
+            invalid += 1;
+            eprintln!("{}: {e}", at());
+        }
+    }
+    println!(
+        "{}: {} of {total} paths valid on {}",
+        paths.display(),
+        total - invalid,
+        scene_file.display()
+    );
+    anyhow::ensure!(invalid == 0, "{invalid} of {total} paths are invalid");
     Ok(())
 }

@@ -1,7 +1,7 @@
 //! What one picture shows: a scene, optionally a search snapshot, a path and
 //! robot bodies. Plain data, built by the recorder, the figure and the app.
 
-use super::view::OrbitCamera;
+use super::view::{OrbitCamera, PanZoom};
 use crate::config::Config;
 use crate::planner::replay::SearchSnapshot;
 use crate::scene::Scene;
@@ -72,6 +72,8 @@ pub struct Style {
     pub msaa: bool,
     /// The camera for 3D scenes.
     pub camera: OrbitCamera,
+    /// Pan and zoom for 2D scenes.
+    pub pan_zoom: PanZoom,
 }
 
 impl Default for Style {
@@ -81,6 +83,7 @@ impl Default for Style {
             height: 640,
             msaa: true,
             camera: OrbitCamera::default(),
+            pan_zoom: PanZoom::default(),
         }
     }
 }

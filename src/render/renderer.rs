@@ -49,7 +49,7 @@ pub fn prepare(frame: &Frame, style: &Style) -> Prepared {
             clear: palette::linear(palette::BACKGROUND),
         }
     } else {
-        let view = View2::fit(&frame.scene.bounds, size);
+        let view = View2::fit(&frame.scene.bounds, size).pan_zoom(style.pan_zoom);
         Prepared {
             mesh: draw2d::mesh(frame, &view),
             clip_from_world: view.clip_from_world(),
@@ -279,6 +279,18 @@ impl Offscreen {
         frame: &Frame,
         style: &Style,
     ) -> Result<image::RgbaImage, RenderError> {
+        let texture = self.render_texture(frame, style)?;
+        read_texture(&self.gpu, &texture)
+    }
+
+    /// Renders `frame` into a new single-sample texture ([`OFFSCREEN_FORMAT`],
+    /// usable as a copy source and for sampling, as the workbench shows it;
+    /// it can also be viewed as the non-sRGB format to read its bytes as they are).
+    pub fn render_texture(
+        &mut self,
+        frame: &Frame,
+        style: &Style,
+    ) -> Result<wgpu::Texture, RenderError> {
         let max = self.gpu.device.limits().max_texture_dimension_2d;
         if style.width == 0 || style.height == 0 || style.width > max || style.height > max {
             return Err(RenderError::Size {
@@ -302,6 +314,9 @@ impl Offscreen {
             height: style.height,
             depth_or_array_layers: 1,
         };
+        // The frame may also be viewed without the sRGB decoding, as the
+        // gamma-encoded bytes egui expects of the textures it shows.
+        let gamma_view = [OFFSCREEN_FORMAT.remove_srgb_suffix()];
         let texture = |label, format, samples, usage| {
             device.create_texture(&wgpu::TextureDescriptor {
                 label: Some(label),
@@ -311,14 +326,20 @@ impl Offscreen {
                 dimension: wgpu::TextureDimension::D2,
                 format,
                 usage,
-                view_formats: &[],
+                view_formats: if format == OFFSCREEN_FORMAT && samples == 1 {
+                    &gamma_view
+                } else {
+                    &[]
+                },
             })
         };
         let out = texture(
             "frame",
             OFFSCREEN_FORMAT,
             1,
-            wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+            wgpu::TextureUsages::RENDER_ATTACHMENT
+                | wgpu::TextureUsages::COPY_SRC
+                | wgpu::TextureUsages::TEXTURE_BINDING,
         );
         let out_view = out.create_view(&Default::default());
         let ms = (samples > 1).then(|| {
@@ -351,50 +372,76 @@ impl Offscreen {
         };
         let mut encoder = device.create_command_encoder(&Default::default());
         renderer.encode(device, &mut encoder, &target, &prepared);
-        let row = style.width * 4;
-        let padded =
-            row.div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
-        let buffer = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("readback"),
-            size: padded as u64 * style.height as u64,
-            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
-            mapped_at_creation: false,
-        });
-        encoder.copy_texture_to_buffer(
-            out.as_image_copy(),
-            wgpu::TexelCopyBufferInfo {
-                buffer: &buffer,
-                layout: wgpu::TexelCopyBufferLayout {
-                    offset: 0,
-                    bytes_per_row: Some(padded),
-                    rows_per_image: Some(style.height),
-                },
-            },
-            size,
-        );
         self.gpu.queue.submit([encoder.finish()]);
-        let (tx, rx) = std::sync::mpsc::channel();
-        buffer.map_async(wgpu::MapMode::Read, .., move |r| {
-            let _ = tx.send(r);
-        });
-        device
-            .poll(wgpu::PollType::wait_indefinitely())
-            .map_err(|e| RenderError::Readback(e.to_string()))?;
-        rx.recv()
-            .map_err(|e| RenderError::Readback(e.to_string()))?
-            .map_err(|e| RenderError::Readback(e.to_string()))?;
-        let mut pixels = Vec::with_capacity((row * style.height) as usize);
-        {
-            let view = buffer
-                .get_mapped_range(..)
-                .map_err(|e| RenderError::Readback(e.to_string()))?;
-            for r in 0..style.height as usize {
-                let start = r * padded as usize;
-                pixels.extend_from_slice(&view[start..start + row as usize]);
-            }
-        }
-        buffer.unmap();
-        image::RgbaImage::from_raw(style.width, style.height, pixels)
-            .ok_or_else(|| RenderError::Readback("short buffer".into()))
+        Ok(out)
     }
+}
+
+/// Reads a whole 2D texture back as RGBA8 (row 0 at the top). The texture
+/// needs `COPY_SRC` and an 8-bit RGBA or BGRA format (sRGB or not); BGRA is
+/// swizzled, so window screenshots come out in RGBA too.
+pub fn read_texture(gpu: &Gpu, texture: &wgpu::Texture) -> Result<image::RgbaImage, RenderError> {
+    use wgpu::TextureFormat as F;
+    let bgra = match texture.format() {
+        F::Rgba8Unorm | F::Rgba8UnormSrgb => false,
+        F::Bgra8Unorm | F::Bgra8UnormSrgb => true,
+        other => {
+            return Err(RenderError::Readback(format!(
+                "cannot read back a {other:?} texture"
+            )));
+        }
+    };
+    let (width, height) = (texture.width(), texture.height());
+    let device = &gpu.device;
+    let row = width * 4;
+    let padded =
+        row.div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
+    let buffer = device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("readback"),
+        size: padded as u64 * height as u64,
+        usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+        mapped_at_creation: false,
+    });
+    let mut encoder = device.create_command_encoder(&Default::default());
+    encoder.copy_texture_to_buffer(
+        texture.as_image_copy(),
+        wgpu::TexelCopyBufferInfo {
+            buffer: &buffer,
+            layout: wgpu::TexelCopyBufferLayout {
+                offset: 0,
+                bytes_per_row: Some(padded),
+                rows_per_image: Some(height),
+            },
+        },
+        texture.size(),
+    );
+    gpu.queue.submit([encoder.finish()]);
+    let (tx, rx) = std::sync::mpsc::channel();
+    buffer.map_async(wgpu::MapMode::Read, .., move |r| {
+        let _ = tx.send(r);
+    });
+    device
+        .poll(wgpu::PollType::wait_indefinitely())
+        .map_err(|e| RenderError::Readback(e.to_string()))?;
+    rx.recv()
+        .map_err(|e| RenderError::Readback(e.to_string()))?
+        .map_err(|e| RenderError::Readback(e.to_string()))?;
+    let mut pixels = Vec::with_capacity((row * height) as usize);
+    {
+        let view = buffer
+            .get_mapped_range(..)
+            .map_err(|e| RenderError::Readback(e.to_string()))?;
+        for r in 0..height as usize {
+            let start = r * padded as usize;
+            pixels.extend_from_slice(&view[start..start + row as usize]);
+        }
+    }
+    buffer.unmap();
+    if bgra {
+        for px in pixels.chunks_exact_mut(4) {
+            px.swap(0, 2);
+        }
+    }
+    image::RgbaImage::from_raw(width, height, pixels)
+        .ok_or_else(|| RenderError::Readback("short buffer".into()))
 }

@@ -41,6 +41,42 @@ impl View2 {
         }
     }
 
+    /// The same view zoomed by `pz.zoom` (2 shows half the width) about
+    /// its centre moved by `pz.pan` world units.
+    pub fn pan_zoom(&self, pz: PanZoom) -> Self {
+        let zoom = if pz.zoom.is_finite() && pz.zoom > 0.0 {
+            pz.zoom
+        } else {
+            1.0
+        };
+        let centre = (self.min + self.max) * 0.5 + Vec2::from(pz.pan);
+        let half = (self.max - self.min) * 0.5 / zoom;
+        View2 {
+            min: centre - half,
+            max: centre + half,
+            size_px: self.size_px,
+        }
+    }
+
+    /// The world point shown at pixel position `px` (x right, y down,
+    /// fractional pixels allowed).
+    pub fn world_of(&self, px: [f32; 2]) -> Vec2 {
+        let u = Vec2::new(
+            px[0] / self.size_px[0].max(1) as f32,
+            1.0 - px[1] / self.size_px[1].max(1) as f32,
+        );
+        self.min + u * (self.max - self.min)
+    }
+
+    /// The fractional pixel position of world point `p` (inverse of [`world_of`](Self::world_of)).
+    pub fn px_of(&self, p: Vec2) -> [f32; 2] {
+        let u = (p - self.min) / (self.max - self.min);
+        [
+            u.x * self.size_px[0] as f32,
+            (1.0 - u.y) * self.size_px[1] as f32,
+        ]
+    }
+
     /// World units per pixel.
     pub fn world_per_px(&self) -> f32 {
         (self.max.x - self.min.x) / self.size_px[0].max(1) as f32
@@ -60,6 +96,24 @@ impl View2 {
             x.clamp(0.0, self.size_px[0].saturating_sub(1) as f32) as u32,
             y.clamp(0.0, self.size_px[1].saturating_sub(1) as f32) as u32,
         )
+    }
+}
+
+/// Pan and zoom of the 2D view, on top of the fit to the bounds.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PanZoom {
+    /// Zoom factor (1: the whole workspace).
+    pub zoom: f32,
+    /// Offset of the view's centre, world units.
+    pub pan: [f32; 2],
+}
+
+impl Default for PanZoom {
+    fn default() -> Self {
+        PanZoom {
+            zoom: 1.0,
+            pan: [0.0, 0.0],
+        }
     }
 }
 
@@ -157,6 +211,22 @@ impl View3 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn pan_zoom_and_pixel_mapping_round_trip() {
+        let b = Bounds::cube(2, 0.0, 32.0);
+        let v = View2::fit(&b, [400, 300]).pan_zoom(PanZoom {
+            zoom: 2.0,
+            pan: [3.0, -1.0],
+        });
+        let centre = (v.min + v.max) * 0.5;
+        assert!((centre - Vec2::new(19.0, 15.0)).length() < 1e-4);
+        let p = Vec2::new(17.5, 12.25);
+        let back = v.world_of(v.px_of(p));
+        assert!((back - p).length() < 1e-4);
+        let unzoomed = View2::fit(&b, [400, 300]);
+        assert!((v.world_per_px() * 2.0 - unzoomed.world_per_px()).abs() < 1e-6);
+    }
 
     #[test]
     fn fit_keeps_the_bounds_in_view_and_square_pixels() {

@@ -57,7 +57,7 @@ impl std::fmt::Debug for Scene {
 }
 
 /// Everything that makes a scene, before validation.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct SceneParts {
     /// See [`Scene::name`].
     pub name: String,
@@ -81,6 +81,26 @@ impl Scene {
     /// Validates the parts and builds the collision world. Errors name the
     /// JSON path of the offending field, as in a scene file.
     pub fn new(parts: SceneParts) -> Result<Scene, FieldError> {
+        let scene = Scene::draft(parts)?;
+        for (field, q) in [("start", &scene.start), ("goal", &scene.goal)] {
+            scene.diagnose(q).map_err(|e| match e {
+                Invalidity::NonFinite(c) => {
+                    FieldError::new(format!("{field}[{c}]"), "must be a finite number")
+                }
+                Invalidity::JointLimit { joint, .. } => {
+                    FieldError::new(format!("{field}[{}]", joint + 2), e.to_string())
+                }
+                other => FieldError::new(field, other.to_string()),
+            })?;
+        }
+        Ok(scene)
+    }
+
+    /// Validates everything but the start and the goal, and builds the
+    /// collision world: a scene being edited, which can be drawn and whose
+    /// endpoints can be diagnosed while they are still invalid. Planners take
+    /// scenes from [`Scene::new`].
+    pub fn draft(parts: SceneParts) -> Result<Scene, FieldError> {
         let dims = parts.robot.workspace_dims();
         if parts.bounds.dims != dims {
             return Err(FieldError::new(
@@ -118,15 +138,17 @@ impl Scene {
         let start = robot.normalize(&parts.start);
         let goal = robot.normalize(&parts.goal);
         for (field, q) in [("start", &start), ("goal", &goal)] {
-            audit::diagnose(&robot, &parts.bounds, &world, q).map_err(|e| match e {
-                Invalidity::NonFinite(c) => {
-                    FieldError::new(format!("{field}[{c}]"), "must be a finite number")
-                }
-                Invalidity::JointLimit { joint, .. } => {
-                    FieldError::new(format!("{field}[{}]", joint + 2), e.to_string())
-                }
-                other => FieldError::new(field, other.to_string()),
-            })?;
+            if q.dims() != robot.dims() {
+                return Err(FieldError::new(
+                    field,
+                    format!(
+                        "has {} numbers, the {} robot needs {}",
+                        q.dims(),
+                        robot.kind_name(),
+                        robot.dims()
+                    ),
+                ));
+            }
         }
         Ok(Scene {
             name: parts.name,

@@ -201,6 +201,54 @@ struct Scenario {
     goal: Config,
 }
 
+/// One collected episode, as a watcher sees it.
+#[derive(Clone, Debug)]
+pub struct EpisodeTick {
+    /// The scene planned on.
+    pub scene: Scene,
+    /// What the collecting planner returned (with its event log).
+    pub outcome: crate::planner::PlanOutcome,
+    /// Whether plain RRT collected it (probability ε), else SIL-RRT*.
+    pub by_rrt: bool,
+    /// Its weight `w` under the current estimator and K, when solved.
+    pub weight: Option<f64>,
+}
+
+/// What a watcher of a WSIL run is told after each iteration.
+#[derive(Clone, Debug)]
+pub struct WsilTick {
+    /// Iterations done.
+    pub iteration: usize,
+    /// Of all iterations.
+    pub iterations: usize,
+    /// ε of this iteration.
+    pub epsilon: f64,
+    /// K of this iteration.
+    pub k: f64,
+    /// Sampler loss.
+    pub sampler_loss: f64,
+    /// Estimator loss.
+    pub estimator_loss: f64,
+    /// The batch's weights.
+    pub batch_weights: Vec<f32>,
+    /// Paths in the buffer.
+    pub buffer_len: usize,
+    /// The episode collected in this iteration.
+    pub episode: Option<EpisodeTick>,
+}
+
+/// A watcher of a WSIL run (the workbench's WSIL view).
+pub type Observer<'a> = &'a mut dyn FnMut(WsilTick);
+
+/// The options of the checkpoint in `out/checkpoint`, if there is a
+/// complete one: what `wsil` resumes when called with them.
+pub fn checkpoint_options(out: &Path) -> Option<WsilOptions> {
+    let text = std::fs::read_to_string(out.join("checkpoint/state.json")).ok()?;
+    serde_json::from_str::<WsilState>(&text)
+        .ok()
+        .map(|s| s.options)
+}
+
 /// Runs WSIL from the model in `base`, writing the tuned model to `out`;
 /// resumes from `out/checkpoint` when it holds a compatible run.
 pub fn wsil(
@@ -210,6 +258,19 @@ pub fn wsil(
     opts: &WsilOptions,
     rec: &Recorder,
     progress: super::Progress<'_>,
+) -> Result<WsilReport, TrainError> {
+    wsil_observed(set, base, out, opts, rec, progress, None)
+}
+
+/// [`wsil`], telling `observer` about every iteration and its episode.
+pub fn wsil_observed(
+    set: &ProblemSet,
+    base: &Path,
+    out: &Path,
+    opts: &WsilOptions,
+    rec: &Recorder,
+    progress: super::Progress<'_>,
+    mut observer: Option<Observer<'_>>,
 ) -> Result<WsilReport, TrainError> {
     let mut data = TrainingData::load_with_capacity(set, Some(opts.buffer))?;
     // Scenarios: the demonstrations' start/goal pairs (before any eviction).
@@ -295,7 +356,7 @@ pub fn wsil(
                 ),
                 anytime: opts.collect_anytime && !use_rrt,
                 seed,
-                record_events: log_episode,
+                record_events: log_episode || observer.is_some(),
                 ..Default::default()
             };
             if use_rrt {
@@ -398,6 +459,33 @@ pub fn wsil(
                 log_episode_in_full(rec, scene, ep, &models, &meta, &data, &sc, k, &device);
             }
         }
+        if let Some(watch) = observer.as_mut() {
+            let episode = match (episode, scene) {
+                (Some(outcome), Some(scene)) => {
+                    let episode_weight = outcome.cost.map(|cost| {
+                        weight(cost, estimated_cost(&models, &meta, &data, &sc, &device), k)
+                    });
+                    Some(EpisodeTick {
+                        scene,
+                        outcome,
+                        by_rrt: use_rrt,
+                        weight: episode_weight,
+                    })
+                }
+                _ => None,
+            };
+            watch(WsilTick {
+                iteration: it + 1,
+                iterations: opts.iterations,
+                epsilon: eps,
+                k,
+                sampler_loss: loss_value,
+                estimator_loss: mse_value,
+                batch_weights: w.clone(),
+                buffer_len: data.buffer.len(),
+                episode,
+            });
+        }
         progress(it + 1, loss_value, mse_value);
         let done = it + 1;
         if done % opts.checkpoint_every.max(1) == 0 && done < opts.iterations {
@@ -498,20 +586,31 @@ fn log_episode_in_full(
     search::log_path(rec, &format!("{base}/search"), scene, &ep.path);
     if let Some(cost) = ep.cost {
         // The episode's own weight under the current estimator.
-        let f: Features = data.features;
-        let mut ends = Vec::new();
-        f.push_token(&sc.start, &mut ends);
-        f.push_token(&sc.goal, &mut ends);
-        let td = meta.sampler.token_dim;
-        let cloud = data.cloud(sc.ws);
-        let lat = models
-            .estimator
-            .encode(cloud_tensor(cloud, 1, meta.sampler.point_dim, device));
-        let ends = Tensor::<3>::from_data(TensorData::new(ends, [1, 2, td]), device);
-        let est = scalar(&models.estimator.predict(lat, ends).detach());
+        let est = estimated_cost(models, meta, data, sc, device);
         rec.scalar(&format!("{base}/weight"), weight(cost, est, k));
         rec.scalar(&format!("{base}/cost"), cost);
     }
+}
+
+/// The estimator's path-length prediction for a scenario.
+fn estimated_cost(
+    models: &Models,
+    meta: &crate::model::ModelMeta,
+    data: &TrainingData,
+    sc: &Scenario,
+    device: &Device,
+) -> f64 {
+    let f: Features = data.features;
+    let mut ends = Vec::new();
+    f.push_token(&sc.start, &mut ends);
+    f.push_token(&sc.goal, &mut ends);
+    let td = meta.sampler.token_dim;
+    let cloud = data.cloud(sc.ws);
+    let lat = models
+        .estimator
+        .encode(cloud_tensor(cloud, 1, meta.sampler.point_dim, device));
+    let ends = Tensor::<3>::from_data(TensorData::new(ends, [1, 2, td]), device);
+    scalar(&models.estimator.predict(lat, ends).detach())
 }
 
 fn save_wsil_checkpoint(

@@ -1,0 +1,263 @@
+//! The 2D canvas's geometry: which obstacle or endpoint is under the
+//! pointer, where an obstacle's handles are, and what dragging a handle does.
+//! Pure math on world coordinates; the window maps pixels to world points
+//! with [`crate::render::view::View2`].
+
+use super::edit::{Edit, Selection, center_of};
+use crate::config::Config;
+use crate::geometry::Obstacle;
+use crate::scene::SceneParts;
+
+/// A handle of the selected obstacle.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Handle {
+    /// The body: drag to move.
+    Body,
+    /// The corner (box) or rim point (ball): drag to resize.
+    Resize,
+    /// The knob beyond the box's top edge: drag to rotate.
+    Rotate,
+}
+
+/// How far beyond a box's edge the rotate knob sits, world units.
+pub const ROTATE_KNOB_OFFSET: f64 = 1.5;
+
+/// The world positions of an obstacle's resize and rotate handles (2D; a
+/// ball has no rotate handle).
+pub fn handles(o: &Obstacle) -> Vec<(Handle, [f64; 2])> {
+    match *o {
+        Obstacle::Box2d {
+            center,
+            half_extents: h,
+            angle,
+        } => {
+            let (s, c) = angle.sin_cos();
+            let local = |x: f64, y: f64| [center[0] + c * x - s * y, center[1] + s * x + c * y];
+            vec![
+                (Handle::Resize, local(h[0], h[1])),
+                (Handle::Rotate, local(0.0, h[1] + ROTATE_KNOB_OFFSET)),
+            ]
+        }
+        Obstacle::Ball2d { center, radius } => {
+            vec![(Handle::Resize, [center[0] + radius, center[1]])]
+        }
+        _ => Vec::new(),
+    }
+}
+
+/// Whether world point `p` lies inside a 2D obstacle.
+pub fn contains(o: &Obstacle, p: [f64; 2]) -> bool {
+    match *o {
+        Obstacle::Box2d {
+            center,
+            half_extents: h,
+            angle,
+        } => {
+            let (s, c) = angle.sin_cos();
+            let (dx, dy) = (p[0] - center[0], p[1] - center[1]);
+            let (lx, ly) = (c * dx + s * dy, -s * dx + c * dy);
+            lx.abs() <= h[0] && ly.abs() <= h[1]
+        }
+        Obstacle::Ball2d { center, radius } => (p[0] - center[0]).hypot(p[1] - center[1]) <= radius,
+        _ => false,
+    }
+}
+
+/// What a press at world point `p` picks, within `tolerance` world units
+/// of a handle or an endpoint: the selected obstacle's handles first, then
+/// the start and goal, then the topmost (last) obstacle under the pointer.
+pub fn pick(
+    parts: &SceneParts,
+    selected: Selection,
+    p: [f64; 2],
+    tolerance: f64,
+) -> Option<(Selection, Handle)> {
+    let near = |q: [f64; 2]| (q[0] - p[0]).hypot(q[1] - p[1]) <= tolerance;
+    if let Selection::Obstacle(i) = selected
+        && let Some(o) = parts.obstacles.get(i)
+    {
+        if let Some((h, _)) = handles(o).into_iter().find(|(_, at)| near(*at)) {
+            return Some((selected, h));
+        }
+    }
+    if near([parts.start[0], parts.start[1]]) {
+        return Some((Selection::Start, Handle::Body));
+    }
+    if near([parts.goal[0], parts.goal[1]]) {
+        return Some((Selection::Goal, Handle::Body));
+    }
+    parts
+        .obstacles
+        .iter()
+        .rposition(|o| contains(o, p))
+        .map(|i| (Selection::Obstacle(i), Handle::Body))
+}
+
+/// The edit that dragging `handle` of `target` makes, the pointer now at
+/// world point `p` and having started at `from` (moves keep the grab offset).
+pub fn drag_edit(
+    parts: &SceneParts,
+    target: Selection,
+    handle: Handle,
+    from: [f64; 2],
+    p: [f64; 2],
+    grabbed_at: [f64; 3],
+) -> Option<Edit> {
+    let moved = |c: [f64; 3]| [c[0] + p[0] - from[0], c[1] + p[1] - from[1], c[2]];
+    match target {
+        Selection::None => None,
+        Selection::Start | Selection::Goal => {
+            let q = if target == Selection::Start {
+                parts.start
+            } else {
+                parts.goal
+            };
+            let mut v = q.as_slice().to_vec();
+            let to = moved(grabbed_at);
+            v[0] = to[0];
+            v[1] = to[1];
+            let q = Config::from_slice(&v)?;
+            Some(if target == Selection::Start {
+                Edit::SetStart(q)
+            } else {
+                Edit::SetGoal(q)
+            })
+        }
+        Selection::Obstacle(i) => {
+            let o = *parts.obstacles.get(i)?;
+            match handle {
+                Handle::Body => Some(Edit::MoveObstacle(i, moved(grabbed_at))),
+                Handle::Resize => Some(Edit::SetObstacle(i, resized(&o, p))),
+                Handle::Rotate => Some(Edit::SetObstacle(i, rotated(&o, p))),
+            }
+        }
+    }
+}
+
+/// The obstacle with its corner (box, in its own frame) or rim at `p`.
+fn resized(o: &Obstacle, p: [f64; 2]) -> Obstacle {
+    let c = center_of(o);
+    match *o {
+        Obstacle::Box2d { center, angle, .. } => {
+            let (s, co) = angle.sin_cos();
+            let (dx, dy) = (p[0] - c[0], p[1] - c[1]);
+            Obstacle::Box2d {
+                center,
+                half_extents: [(co * dx + s * dy).abs(), (-s * dx + co * dy).abs()],
+                angle,
+            }
+        }
+        Obstacle::Ball2d { center, .. } => Obstacle::Ball2d {
+            center,
+            radius: (p[0] - c[0]).hypot(p[1] - c[1]),
+        },
+        other => other,
+    }
+}
+
+/// The box turned so that its rotate knob points at `p`.
+fn rotated(o: &Obstacle, p: [f64; 2]) -> Obstacle {
+    match *o {
+        Obstacle::Box2d {
+            center,
+            half_extents,
+            ..
+        } => {
+            // The knob sits on the local +y axis: angle 0 points it up.
+            let angle = (p[1] - center[1]).atan2(p[0] - center[0]) - std::f64::consts::FRAC_PI_2;
+            Obstacle::Box2d {
+                center,
+                half_extents,
+                angle: crate::geometry::angle::wrap(angle),
+            }
+        }
+        other => other,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scene::Scene;
+
+    fn parts() -> SceneParts {
+        let mut p = Scene::from_json("t", include_str!("../../scenes/2d-two-rooms.json"))
+            .unwrap()
+            .parts();
+        p.obstacles = vec![Obstacle::Box2d {
+            center: [16.0, 16.0],
+            half_extents: [4.0, 1.0],
+            angle: 0.0,
+        }];
+        p
+    }
+
+    #[test]
+    fn picking_prefers_handles_then_endpoints_then_bodies() {
+        let p = parts();
+        let sel = Selection::Obstacle(0);
+        assert_eq!(
+            pick(&p, sel, [20.0, 17.0], 0.3),
+            Some((sel, Handle::Resize))
+        );
+        assert_eq!(
+            pick(&p, sel, [16.0, 18.5], 0.3),
+            Some((sel, Handle::Rotate))
+        );
+        assert_eq!(
+            pick(&p, Selection::None, [15.0, 16.5], 0.3),
+            Some((sel, Handle::Body))
+        );
+        let s = [p.start[0], p.start[1]];
+        assert_eq!(
+            pick(&p, Selection::None, s, 0.3),
+            Some((Selection::Start, Handle::Body))
+        );
+        assert_eq!(pick(&p, Selection::None, [1.0, 30.0], 0.3), None);
+    }
+
+    #[test]
+    fn dragging_handles_moves_resizes_and_rotates() {
+        let p = parts();
+        let sel = Selection::Obstacle(0);
+        let grab = [16.0, 16.0, 0.0];
+        let e = drag_edit(&p, sel, Handle::Body, [15.0, 16.0], [18.0, 20.0], grab);
+        assert_eq!(e, Some(Edit::MoveObstacle(0, [19.0, 20.0, 0.0])));
+        match drag_edit(&p, sel, Handle::Resize, [0.0; 2], [19.0, 18.0], grab) {
+            Some(Edit::SetObstacle(0, Obstacle::Box2d { half_extents, .. })) => {
+                assert_eq!(half_extents, [3.0, 2.0])
+            }
+            other => panic!("{other:?}"),
+        }
+        match drag_edit(&p, sel, Handle::Rotate, [0.0; 2], [10.0, 16.0], grab) {
+            Some(Edit::SetObstacle(0, Obstacle::Box2d { angle, .. })) => {
+                assert!(
+                    (angle - std::f64::consts::FRAC_PI_2).abs() < 1e-12,
+                    "{angle}"
+                )
+            }
+            other => panic!("{other:?}"),
+        }
+    }
+
+    #[test]
+    fn dragging_the_start_keeps_its_other_coordinates() {
+        let p = parts();
+        let grab = [p.start[0], p.start[1], 0.0];
+        let e = drag_edit(
+            &p,
+            Selection::Start,
+            Handle::Body,
+            [0.0; 2],
+            [1.0, 2.0],
+            grab,
+        );
+        match e {
+            Some(Edit::SetStart(q)) => {
+                assert_eq!(q.dims(), p.start.dims());
+                assert_eq!(q[0], p.start[0] + 1.0);
+            }
+            other => panic!("{other:?}"),
+        }
+    }
+}

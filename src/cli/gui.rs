@@ -1,0 +1,86 @@
+//! `silrrt gui`: the workbench window, interactive or scripted.
+
+use anyhow::{Context, Result};
+use silrrt::app::run::PlannerChoice;
+use silrrt::app::window::{self, ScriptOptions};
+use silrrt::app::{App, Workbench};
+use silrrt::model::BackendKind;
+use silrrt::scene::Scene;
+use std::path::PathBuf;
+
+/// The scene opened when none is given.
+const DEFAULT_SCENE: &str = "scenes/2d-two-rooms.json";
+
+/// Arguments of `silrrt gui`.
+#[derive(clap::Args, Debug, Default)]
+pub struct GuiArgs {
+    /// The scene to open (default: scenes/2d-two-rooms.json).
+    #[arg(long)]
+    scene: Option<PathBuf>,
+    /// The planner selected at start (rrt, rrt-star, birrt-star,
+    /// rrt-connect, sil-rrt-star, mpnet-nr).
+    #[arg(long)]
+    planner: Option<String>,
+    /// Model folder for the learned planners.
+    #[arg(long)]
+    model: Option<PathBuf>,
+    /// Backend for the models.
+    #[arg(long, value_enum)]
+    backend: Option<BackendKind>,
+    /// Seed of the plan.
+    #[arg(long)]
+    seed: Option<u64>,
+    /// Plan and replay as soon as the window opens.
+    #[arg(long)]
+    autorun: bool,
+    /// Write a screenshot of the window here before exiting (needs
+    /// --exit-after-frames).
+    #[arg(long, value_name = "OUT.png")]
+    screenshot: Option<PathBuf>,
+    /// Close the window after this many frames (the replay is finished first).
+    #[arg(long, value_name = "N")]
+    exit_after_frames: Option<u64>,
+}
+
+pub fn run(a: GuiArgs) -> Result<()> {
+    anyhow::ensure!(
+        a.screenshot.is_none() || a.exit_after_frames.is_some(),
+        "--screenshot is written when the window closes: give --exit-after-frames N too"
+    );
+    let bench = match &a.scene {
+        Some(p) => Workbench::open(p)?,
+        None => {
+            let scene = Scene::load(DEFAULT_SCENE)
+                .with_context(|| format!("the default scene {DEFAULT_SCENE} (run from the repository root, or pass --scene)"))?;
+            Workbench::new(&scene, Some(PathBuf::from(DEFAULT_SCENE)))
+        }
+    };
+    let mut app = App::new(bench);
+    if let Some(name) = &a.planner {
+        let choice = PlannerChoice::from_name(name).with_context(|| {
+            let names: Vec<&str> = PlannerChoice::ALL.iter().map(|c| c.name()).collect();
+            format!("--planner {name}: not one of {}", names.join(", "))
+        })?;
+        app.bench.run.planner = choice;
+    }
+    if let Some(m) = &a.model {
+        app.bench.run.model = Some(m.clone());
+        app.model_field = m.display().to_string();
+    }
+    if let Some(b) = a.backend {
+        app.bench.run.backend = b;
+    }
+    if let Some(s) = a.seed {
+        app.bench.run.seed = s;
+    }
+    let script = ScriptOptions {
+        autorun: a.autorun,
+        screenshot: a.screenshot.clone(),
+        exit_after_frames: a.exit_after_frames,
+    };
+    window::run(app, script)?;
+    if let Some(p) = &a.screenshot {
+        println!("wrote {}", p.display());
+    }
+    Ok(())
+}

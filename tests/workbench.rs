@@ -1,0 +1,165 @@
+//! The workbench: its panel laid out headlessly over several states, the
+//! message without a display, and the scripted window under Xvfb with
+//! lavapipe writing a screenshot that shows trees and a path.
+
+use silrrt::app::edit::Edit;
+use silrrt::app::panel::run_headless;
+use silrrt::app::{App, Workbench};
+use silrrt::render::palette::{self, Rgba};
+use std::path::Path;
+use std::process::Command;
+
+fn root(p: &str) -> String {
+    format!("{}/{p}", env!("CARGO_MANIFEST_DIR"))
+}
+
+fn app(scene: &str) -> App {
+    App::new(Workbench::open(Path::new(&root(scene))).unwrap())
+}
+
+fn input() -> egui::RawInput {
+    egui::RawInput {
+        screen_rect: Some(egui::Rect::from_min_size(
+            egui::Pos2::ZERO,
+            egui::vec2(1280.0, 800.0),
+        )),
+        ..Default::default()
+    }
+}
+
+#[test]
+fn the_panel_lays_out_for_2d_3d_invalid_and_replaying_states() {
+    for scene in [
+        "scenes/2d-two-rooms.json",
+        "scenes/3d-window.json",
+        "scenes/rigid-slot.json",
+        "scenes/snake-gap.json",
+    ] {
+        let mut a = app(scene);
+        let out = run_headless(&mut a, input());
+        assert!(!out.shapes.is_empty(), "{scene}: nothing drawn");
+        assert!(
+            a.canvas_px[0] > 100 && a.canvas_px[1] > 100,
+            "{scene}: {:?}",
+            a.canvas_px
+        );
+        // Replaying.
+        a.bench.step();
+        assert!(a.bench.replay.is_some(), "{scene}: {:?}", a.bench.status);
+        run_headless(&mut a, input());
+        // An invalid start.
+        let c = silrrt::app::edit::center_of(&a.bench.parts().obstacles[0]);
+        let mut q = a.bench.parts().start;
+        q[0] = c[0];
+        q[1] = c[1];
+        if a.bench.parts().robot.workspace_dims() == 3 {
+            q[2] = c[2];
+        }
+        a.bench.apply(&Edit::SetStart(q)).unwrap();
+        assert!(a.bench.flags().start.is_some(), "{scene}");
+        run_headless(&mut a, input());
+        // The help overlay.
+        a.bench.show_help = true;
+        run_headless(&mut a, input());
+    }
+}
+
+/// One frame in which `key` is pressed with `modifiers`.
+fn press(a: &mut App, key: egui::Key, modifiers: egui::Modifiers) {
+    let mut i = input();
+    i.events.push(egui::Event::Key {
+        key,
+        physical_key: None,
+        pressed: true,
+        repeat: false,
+        modifiers,
+    });
+    run_headless(a, i);
+}
+
+#[test]
+fn space_key_runs_the_planner_and_ctrl_z_undoes() {
+    let mut a = app("scenes/2d-forest.json");
+    press(&mut a, egui::Key::Space, egui::Modifiers::NONE);
+    assert!(a.bench.replay.as_ref().is_some_and(|r| r.playing));
+    let n = a.bench.parts().obstacles.len();
+    press(&mut a, egui::Key::B, egui::Modifiers::NONE);
+    assert_eq!(a.bench.parts().obstacles.len(), n + 1, "B adds a box");
+    press(&mut a, egui::Key::Z, egui::Modifiers::COMMAND);
+    assert_eq!(a.bench.parts().obstacles.len(), n, "Ctrl+Z undoes it");
+}
+
+#[test]
+fn without_a_display_the_gui_says_so_and_points_to_record() {
+    let out = Command::new(env!("CARGO_BIN_EXE_silrrt"))
+        .args(["gui", "--scene", &root("scenes/2d-forest.json")])
+        .env_remove("DISPLAY")
+        .env_remove("WAYLAND_DISPLAY")
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("no display") && err.contains("silrrt record"),
+        "{err}"
+    );
+}
+
+fn close(a: [u8; 4], b: Rgba, tol: i32) -> bool {
+    (0..3).all(|i| (a[i] as i32 - b[i] as i32).abs() <= tol)
+}
+
+#[test]
+fn scripted_window_under_xvfb_writes_a_screenshot_with_trees_and_path() {
+    let have_xvfb = Command::new("sh")
+        .args(["-c", "command -v xvfb-run"])
+        .output()
+        .is_ok_and(|o| o.status.success());
+    if !have_xvfb {
+        assert!(
+            !silrrt::render::gpu_required(),
+            "xvfb-run is missing (apt-get install xvfb) and SILRRT_REQUIRE_GPU=1"
+        );
+        eprintln!("skipped: xvfb-run is not installed");
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let shot = dir.path().join("workbench.png");
+    let out = Command::new("xvfb-run")
+        .args(["-a", "-s", "-screen 0 1280x800x24"])
+        .arg(env!("CARGO_BIN_EXE_silrrt"))
+        .args(["gui", "--scene", &root("scenes/2d-forest.json")])
+        .args(["--planner", "birrt-star", "--seed", "2", "--autorun"])
+        .args(["--exit-after-frames", "8", "--screenshot"])
+        .arg(&shot)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    if !out.status.success() && err.contains("no GPU") && !silrrt::render::gpu_required() {
+        eprintln!("skipped: {err}");
+        return;
+    }
+    assert!(out.status.success(), "{err}");
+    let img = image::open(&shot).unwrap().to_rgba8();
+    assert!(
+        img.width() >= 640 && img.height() >= 400,
+        "{:?}",
+        img.dimensions()
+    );
+    let mut colours = std::collections::HashSet::new();
+    let (mut forward, mut backward, mut path) = (0, 0, 0);
+    for p in img.pixels() {
+        colours.insert(p.0);
+        forward += close(p.0, palette::FORWARD_TREE, 12) as usize;
+        backward += close(p.0, palette::BACKWARD_TREE, 12) as usize;
+        path += close(p.0, palette::PATH, 12) as usize;
+    }
+    assert!(
+        colours.len() > 50,
+        "blank screenshot: {} colours",
+        colours.len()
+    );
+    assert!(forward > 20, "forward-tree pixels: {forward}");
+    assert!(backward > 20, "backward-tree pixels: {backward}");
+    assert!(path > 50, "path pixels: {path}");
+}
