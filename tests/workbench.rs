@@ -2,6 +2,8 @@
 //! message without a display, and the scripted window under Xvfb with
 //! lavapipe writing a screenshot that shows trees and a path.
 
+mod common;
+
 use silrrt::app::edit::Edit;
 use silrrt::app::panel::run_headless;
 use silrrt::app::{App, Workbench};
@@ -162,4 +164,72 @@ fn scripted_window_under_xvfb_writes_a_screenshot_with_trees_and_path() {
     assert!(forward > 20, "forward-tree pixels: {forward}");
     assert!(backward > 20, "backward-tree pixels: {backward}");
     assert!(path > 50, "path pixels: {path}");
+}
+
+#[test]
+fn streaming_logs_the_scene_and_the_growing_search() {
+    let dir = tempfile::tempdir().unwrap();
+    let rrd = dir.path().join("screen.rrd");
+    let mut a = app("scenes/2d-forest.json");
+    a.start_stream(&silrrt::record::Sink::File(rrd.clone()));
+    assert!(a.rerun.is_some(), "{:?}", a.bench.status);
+    a.stream();
+    a.bench.step();
+    a.stream();
+    a.bench.replay.as_mut().unwrap().finish();
+    a.bench.dirty = true;
+    a.stream();
+    a.stop_stream();
+    let stats = silrrt::record::readback::read_rrd(&rrd).unwrap();
+    for path in [
+        "scene/obstacles/boxes",
+        "search/forward_tree",
+        "search/path",
+    ] {
+        assert!(stats.has(path), "{path}: {stats:?}");
+    }
+    let samples = stats.times_of("search/forward_tree", "sample");
+    assert!(
+        samples.len() >= 2 && samples.windows(2).all(|w| w[0] < w[1]),
+        "{samples:?}"
+    );
+}
+
+#[test]
+fn the_wsil_view_runs_a_short_session_and_lists_its_episodes() {
+    let dir = tempfile::tempdir().unwrap();
+    let set = common::tiny_train_set(dir.path());
+    let base = dir.path().join("base");
+    let opts = silrrt::train::TrainOptions {
+        iterations: 2,
+        batch: 8,
+        clouds_per_batch: 2,
+        ..Default::default()
+    };
+    silrrt::train::train(&set, &base, &opts, &mut |_, _, _| {}).unwrap();
+    let mut v = silrrt::app::wsil_view::WsilView::default();
+    v.config.data = set.dir.clone();
+    v.config.base = base;
+    v.config.out = dir.path().join("tuned");
+    v.config.iterations = 3;
+    v.config.batch = 8;
+    v.config.clouds_per_batch = 2;
+    v.start();
+    let started = std::time::Instant::now();
+    while v.running() && started.elapsed().as_secs() < 300 {
+        v.poll();
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    let done = v.outcome.clone().expect("the session ended");
+    assert!(done.is_ok(), "{done:?}");
+    let t = v.latest.as_ref().unwrap();
+    assert_eq!((t.iteration, t.iterations), (3, 3));
+    assert_eq!(v.weight_histogram().iter().sum::<usize>(), 8);
+    assert_eq!(v.episodes.len(), 3);
+    assert_eq!(v.episodes[0].iteration, 3, "newest first");
+    // The panel lays out the WSIL view with its episodes and weight plot.
+    let mut a = app("scenes/2d-forest.json");
+    a.wsil = v;
+    run_headless(&mut a, input());
+    assert!(dir.path().join("tuned/model.json").is_file());
 }

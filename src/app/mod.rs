@@ -96,21 +96,36 @@ impl App {
 
     /// Turns streaming to a Rerun viewer (at the default local address) on or off.
     pub fn set_streaming(&mut self, on: bool) {
-        if on && self.rerun.is_none() {
-            match Recorder::open("silrrt-workbench", Some(&Sink::Connect(None))) {
-                Ok(r) => {
-                    self.rerun = Some(r);
-                    self.streamed = None;
-                    self.bench.say(
-                        "streaming to the Rerun viewer (start it with `rerun`)",
-                        false,
-                    );
-                }
+        if on {
+            self.start_stream(&Sink::Connect(None));
+        } else {
+            self.stop_stream();
+        }
+    }
+
+    /// Starts streaming what is on screen to `sink` (a viewer or a file).
+    pub fn start_stream(&mut self, sink: &Sink) {
+        if self.rerun.is_some() {
+            return;
+        }
+        match Recorder::open("silrrt-workbench", Some(sink)) {
+            Ok(r) => {
+                self.rerun = Some(r);
+                self.streamed = None;
+                self.bench
+                    .say("streaming to Rerun (start a viewer with `rerun`)", false);
+            }
+            Err(e) => self.bench.say(format!("Rerun: {e}"), true),
+        }
+    }
+
+    /// Stops streaming; a file stream gets its footer and its final name.
+    pub fn stop_stream(&mut self) {
+        if let Some(r) = self.rerun.take() {
+            match r.finish() {
+                Ok(_) => self.bench.say("stopped streaming to Rerun", false),
                 Err(e) => self.bench.say(format!("Rerun: {e}"), true),
             }
-        } else if !on && let Some(r) = self.rerun.take() {
-            let _ = r.finish();
-            self.bench.say("stopped streaming to Rerun", false);
         }
     }
 

@@ -165,7 +165,7 @@ fn side_panel(app: &mut App, ui: &mut Ui) {
         .default_open(false)
         .show(ui, |ui| layers_section(app, ui));
     egui::CollapsingHeader::new("WSIL")
-        .default_open(false)
+        .default_open(app.wsil.running() || app.wsil.latest.is_some())
         .show(ui, |ui| wsil_section(app, ui));
     egui::CollapsingHeader::new("Output")
         .default_open(true)

@@ -228,23 +228,19 @@ impl Workbench {
 
     /// Undoes the last edit.
     pub fn undo(&mut self) -> bool {
-        self.end_gesture();
-        match self.history.undo(&self.parts) {
-            Some(prev) => {
-                self.parts = prev;
-                self.restore_after_history();
-                true
-            }
-            None => false,
-        }
+        self.walk_history(History::undo)
     }
 
     /// Redoes the last undone edit.
     pub fn redo(&mut self) -> bool {
+        self.walk_history(History::redo)
+    }
+
+    fn walk_history(&mut self, step: fn(&mut History, &SceneParts) -> Option<SceneParts>) -> bool {
         self.end_gesture();
-        match self.history.redo(&self.parts) {
-            Some(next) => {
-                self.parts = next;
+        match step(&mut self.history, &self.parts) {
+            Some(parts) => {
+                self.parts = parts;
                 self.restore_after_history();
                 true
             }

@@ -28,6 +28,10 @@ pub struct WsilSessionConfig {
     pub iterations: usize,
     /// Seed.
     pub seed: u64,
+    /// Paths per batch.
+    pub batch: usize,
+    /// Distinct workspaces per batch.
+    pub clouds_per_batch: usize,
 }
 
 impl Default for WsilSessionConfig {
@@ -38,6 +42,8 @@ impl Default for WsilSessionConfig {
             out: PathBuf::from("out/wsil-workbench"),
             iterations: 50,
             seed: 0,
+            batch: WsilOptions::default().batch,
+            clouds_per_batch: WsilOptions::default().clouds_per_batch,
         }
     }
 }
@@ -86,6 +92,8 @@ impl WsilView {
         let opts = WsilOptions {
             iterations: cfg.iterations.max(1),
             seed: cfg.seed,
+            batch: cfg.batch.max(1),
+            clouds_per_batch: cfg.clouds_per_batch.max(1),
             backend: BackendKind::Auto,
             checkpoint_every: 10,
             ..WsilOptions::default()
