@@ -75,10 +75,9 @@ pub fn pick(
     let near = |q: [f64; 2]| (q[0] - p[0]).hypot(q[1] - p[1]) <= tolerance;
     if let Selection::Obstacle(i) = selected
         && let Some(o) = parts.obstacles.get(i)
+        && let Some((h, _)) = handles(o).into_iter().find(|(_, at)| near(*at))
     {
-        if let Some((h, _)) = handles(o).into_iter().find(|(_, at)| near(*at)) {
-            return Some((selected, h));
-        }
+        return Some((selected, h));
     }
     if near([parts.start[0], parts.start[1]]) {
         return Some((Selection::Start, Handle::Body));

@@ -346,9 +346,9 @@ mod tests {
             backend: BackendKind::Cpu,
             ..RunSettings::default()
         };
-        let err = plan(&s, &settings, &mut ModelCache::default())
-            .err()
-            .expect("no model there");
+        let Err(err) = plan(&s, &settings, &mut ModelCache::default()) else {
+            panic!("planned without a model");
+        };
         assert!(err.to_string().contains("/nonexistent/model"), "{err}");
     }
 

@@ -450,10 +450,10 @@ impl Shell {
             el.exit();
             return;
         }
-        if again || self.script.exit_after_frames.is_some() {
-            if let Some(g) = &self.gfx {
-                g.window.request_redraw();
-            }
+        if (again || self.script.exit_after_frames.is_some())
+            && let Some(g) = &self.gfx
+        {
+            g.window.request_redraw();
         }
     }
 }
