@@ -700,8 +700,14 @@ fn canvas_ui(app: &mut App, ui: &mut Ui, scene_texture: Option<egui::TextureId>)
         }
     }
 
+    // A drag picks what was under the pointer when the button went down,
+    // not where it is once the drag threshold is passed.
+    let press = ui
+        .ctx()
+        .input(|i| i.pointer.press_origin())
+        .or(response.interact_pointer_pos());
     if response.drag_started()
-        && let Some(p) = response.interact_pointer_pos()
+        && let Some(p) = press
     {
         let w = to_world(p);
         app.drag =
