@@ -6,6 +6,7 @@
 use super::edit::{Edit, Selection, center_of};
 use crate::config::Config;
 use crate::geometry::Obstacle;
+use crate::render::view::View3;
 use crate::scene::SceneParts;
 
 /// A handle of the selected obstacle.
@@ -90,6 +91,39 @@ pub fn pick(
         .iter()
         .rposition(|o| contains(o, p))
         .map(|i| (Selection::Obstacle(i), Handle::Body))
+}
+
+/// What a press at pixel position `px` picks in a 3D view: the start, the
+/// goal or the obstacle whose centre is drawn within `tolerance_px` of it,
+/// the nearest first. (3D obstacles are moved with the mouse; their sizes
+/// and rotations are edited in the panel.)
+pub fn pick3(
+    parts: &SceneParts,
+    view: &View3,
+    px: [f32; 2],
+    tolerance_px: f32,
+) -> Option<(Selection, [f64; 3])> {
+    let q3 = |q: &Config| [q[0], q[1], if q.dims() > 2 { q[2] } else { 0.0 }];
+    let mut candidates = vec![
+        (Selection::Start, q3(&parts.start)),
+        (Selection::Goal, q3(&parts.goal)),
+    ];
+    candidates.extend(
+        parts
+            .obstacles
+            .iter()
+            .enumerate()
+            .map(|(i, o)| (Selection::Obstacle(i), center_of(o))),
+    );
+    candidates
+        .into_iter()
+        .filter_map(|(sel, c)| {
+            let at = view.px_of(glam::Vec3::new(c[0] as f32, c[1] as f32, c[2] as f32))?;
+            let d = (at[0] - px[0]).hypot(at[1] - px[1]);
+            (d <= tolerance_px).then_some((d, sel, c))
+        })
+        .min_by(|a, b| a.0.total_cmp(&b.0))
+        .map(|(_, sel, c)| (sel, c))
 }
 
 /// The edit that dragging `handle` of `target` makes, the pointer now at
@@ -237,6 +271,27 @@ mod tests {
             }
             other => panic!("{other:?}"),
         }
+    }
+
+    #[test]
+    fn picking_in_3d_finds_the_nearest_drawn_centre() {
+        let mut p = Scene::from_json("t", include_str!("../../scenes/3d-window.json"))
+            .unwrap()
+            .parts();
+        p.obstacles.truncate(1);
+        let view = View3::new(
+            &crate::render::view::OrbitCamera::default(),
+            &p.bounds,
+            [640, 480],
+        );
+        let c = center_of(&p.obstacles[0]);
+        let at = view
+            .px_of(glam::Vec3::new(c[0] as f32, c[1] as f32, c[2] as f32))
+            .unwrap();
+        let got = pick3(&p, &view, [at[0] + 3.0, at[1]], 10.0);
+        assert_eq!(got, Some((Selection::Obstacle(0), c)));
+        let far = [at[0] + 300.0, at[1] + 300.0];
+        assert!(pick3(&p, &view, far, 10.0).is_none_or(|(s, _)| s != Selection::Obstacle(0)));
     }
 
     #[test]

@@ -10,7 +10,7 @@ use super::run::PlannerChoice;
 use crate::config::Config;
 use crate::geometry::Obstacle;
 use crate::model::BackendKind;
-use crate::render::view::View2;
+use crate::render::view::{View2, View3};
 use crate::robot::{Rigid2d, Robot, Snake2d};
 use egui::{Color32, Key, Modifiers, Pos2, Rect, Sense, Stroke, Ui, Vec2};
 use std::path::PathBuf;
@@ -669,7 +669,7 @@ fn canvas_ui(app: &mut App, ui: &mut Ui, scene_texture: Option<egui::TextureId>)
     }
     let parts = app.bench.parts().clone();
     if parts.robot.workspace_dims() == 3 {
-        orbit(app, ui, &response);
+        canvas3(app, ui, &response, rect, &painter);
         return;
     }
     let view = View2::fit(&parts.bounds, app.canvas_px).pan_zoom(app.bench.view.pan_zoom);
@@ -804,20 +804,88 @@ fn canvas_ui(app: &mut App, ui: &mut Ui, scene_texture: Option<egui::TextureId>)
     }
 }
 
-fn orbit(app: &mut App, ui: &Ui, response: &egui::Response) {
-    let cam = &mut app.bench.view.camera;
+/// The 3D canvas: drag an obstacle, the start or the goal to move it in
+/// its horizontal plane; drag elsewhere to orbit; wheel to zoom.
+fn canvas3(app: &mut App, ui: &Ui, response: &egui::Response, rect: Rect, painter: &egui::Painter) {
+    let parts = app.bench.parts().clone();
+    let ppp = ui.ctx().pixels_per_point();
+    let view = View3::new(&app.bench.view.camera, &parts.bounds, app.canvas_px);
+    let px = |p: Pos2| [(p.x - rect.min.x) * ppp, (p.y - rect.min.y) * ppp];
+    let on_plane = |p: Pos2, z: f64| {
+        view.on_plane_z(px(p), z as f32)
+            .map(|w| [w.x as f64, w.y as f64])
+    };
+    let tolerance = PICK_POINTS * 1.5 * ppp;
+    let press = ui
+        .ctx()
+        .input(|i| i.pointer.press_origin())
+        .or(response.interact_pointer_pos());
+    if response.drag_started()
+        && let Some(p) = press
+    {
+        app.drag = canvas::pick3(&parts, &view, px(p), tolerance).and_then(|(target, c)| {
+            Some(Drag {
+                target,
+                handle: Handle::Body,
+                from: on_plane(p, c[2])?,
+                grabbed_at: c,
+            })
+        });
+        if let Some(d) = app.drag {
+            app.bench.selection = d.target;
+            app.bench.begin_gesture();
+        }
+    }
     if response.dragged() {
-        let d = response.drag_delta();
-        cam.yaw -= d.x * 0.01;
-        cam.pitch = (cam.pitch + d.y * 0.01).clamp(-1.5, 1.5);
+        match (app.drag, response.interact_pointer_pos()) {
+            (Some(d), Some(p)) => {
+                if let Some(to) = on_plane(p, d.grabbed_at[2])
+                    && let Some(e) =
+                        canvas::drag_edit(&parts, d.target, d.handle, d.from, to, d.grabbed_at)
+                {
+                    let _ = app.bench.apply(&e);
+                }
+            }
+            (None, _) => {
+                let cam = &mut app.bench.view.camera;
+                let d = response.drag_delta();
+                cam.yaw -= d.x * 0.01;
+                cam.pitch = (cam.pitch + d.y * 0.01).clamp(-1.5, 1.5);
+                app.bench.dirty = true;
+            }
+            _ => {}
+        }
+    }
+    if response.drag_stopped() {
+        app.drag = None;
+        app.bench.end_gesture();
+    }
+    if response.clicked()
+        && let Some(p) = response.interact_pointer_pos()
+    {
+        app.bench.selection =
+            canvas::pick3(&parts, &view, px(p), tolerance).map_or(Selection::None, |(s, _)| s);
         app.bench.dirty = true;
     }
     if response.hovered() {
         let scroll = ui.ctx().input(|i| i.smooth_scroll_delta.y);
         if scroll != 0.0 {
+            let cam = &mut app.bench.view.camera;
             cam.distance = (cam.distance * (-scroll * 0.002).exp()).clamp(0.3, 6.0);
             app.bench.dirty = true;
         }
+    }
+    let selected = match app.bench.selection {
+        Selection::Obstacle(i) => parts.obstacles.get(i).map(center_of),
+        Selection::Start => Some([parts.start[0], parts.start[1], parts.start[2]]),
+        Selection::Goal => Some([parts.goal[0], parts.goal[1], parts.goal[2]]),
+        Selection::None => None,
+    };
+    if let Some(c) = selected
+        && let Some(at) = view.px_of(glam::Vec3::new(c[0] as f32, c[1] as f32, c[2] as f32))
+    {
+        let p = Pos2::new(rect.min.x + at[0] / ppp, rect.min.y + at[1] / ppp);
+        painter.circle_stroke(p, 8.0, Stroke::new(2.0, HANDLE));
     }
 }
 

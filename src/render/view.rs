@@ -189,6 +189,36 @@ impl View3 {
         }
     }
 
+    /// The fractional pixel position (x right, y down) of world point `p`,
+    /// if it is in front of the camera (it may lie outside the frame).
+    pub fn px_of(&self, p: Vec3) -> Option<[f32; 2]> {
+        let c = self.clip_from_world * p.extend(1.0);
+        if c.w <= 0.0 {
+            return None;
+        }
+        let ndc = c.truncate() / c.w;
+        Some([
+            (ndc.x + 1.0) * 0.5 * self.size_px[0] as f32,
+            (1.0 - ndc.y) * 0.5 * self.size_px[1] as f32,
+        ])
+    }
+
+    /// The point where the ray through pixel position `px` meets the
+    /// horizontal plane at height `z`, if it does in front of the camera.
+    pub fn on_plane_z(&self, px: [f32; 2], z: f32) -> Option<Vec3> {
+        let ndc_x = px[0] / self.size_px[0].max(1) as f32 * 2.0 - 1.0;
+        let ndc_y = 1.0 - px[1] / self.size_px[1].max(1) as f32 * 2.0;
+        let world_from_clip = self.clip_from_world.inverse();
+        let near = world_from_clip.project_point3(Vec3::new(ndc_x, ndc_y, 0.0));
+        let far = world_from_clip.project_point3(Vec3::new(ndc_x, ndc_y, 1.0));
+        let dir = far - near;
+        if dir.z.abs() < 1e-9 {
+            return None;
+        }
+        let t = (z - near.z) / dir.z;
+        (t > 0.0).then(|| near + dir * t)
+    }
+
     /// The pixel that shows world point `p`, if it is in front of the camera.
     pub fn pixel_of(&self, p: Vec3) -> Option<(u32, u32)> {
         let c = self.clip_from_world * p.extend(1.0);
@@ -211,6 +241,17 @@ impl View3 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_3d_pixel_unprojects_onto_its_plane() {
+        let b = Bounds::cube(3, 0.0, 32.0);
+        let v = View3::new(&OrbitCamera::default(), &b, [640, 480]);
+        for p in [Vec3::new(16.0, 16.0, 16.0), Vec3::new(5.0, 27.0, 3.0)] {
+            let px = v.px_of(p).unwrap();
+            let back = v.on_plane_z(px, p.z).unwrap();
+            assert!((back - p).length() < 1e-2, "{p} -> {px:?} -> {back}");
+        }
+    }
 
     #[test]
     fn pan_zoom_and_pixel_mapping_round_trip() {
