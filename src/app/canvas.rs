@@ -93,37 +93,121 @@ pub fn pick(
         .map(|i| (Selection::Obstacle(i), Handle::Body))
 }
 
-/// What a press at pixel position `px` picks in a 3D view: the start, the
-/// goal or the obstacle whose centre is drawn within `tolerance_px` of it,
-/// the nearest first. (3D obstacles are moved with the mouse; their sizes
-/// and rotations are edited in the panel.)
+/// The world positions of a 3D obstacle's handles, in its horizontal
+/// (yaw) frame: resize at the box's top corner or the ball's rim, rotate
+/// (boxes, about z) beyond the box's +y face at the centre's height.
+pub fn handles3(o: &Obstacle) -> Vec<(Handle, [f64; 3])> {
+    match *o {
+        Obstacle::Box3d {
+            center: c,
+            half_extents: h,
+            rotation,
+        } => {
+            let (s, co) = rotation[2].sin_cos();
+            let at =
+                |x: f64, y: f64, z: f64| [c[0] + co * x - s * y, c[1] + s * x + co * y, c[2] + z];
+            vec![
+                (Handle::Resize, at(h[0], h[1], h[2])),
+                (Handle::Rotate, at(0.0, h[1] + ROTATE_KNOB_OFFSET, 0.0)),
+            ]
+        }
+        Obstacle::Ball3d { center: c, radius } => {
+            vec![(Handle::Resize, [c[0] + radius, c[1], c[2]])]
+        }
+        _ => Vec::new(),
+    }
+}
+
+/// What a press picks in 3D: the target, the handle, and the world point
+/// grabbed (whose height is the plane the drag moves in).
+pub type Pick3 = (Selection, Handle, [f64; 3]);
+
+/// What a press at pixel position `px` picks in a 3D view: a handle of
+/// the selected obstacle, else the start, the goal or the obstacle whose
+/// centre is drawn within `tolerance_px` of it, the nearest first.
 pub fn pick3(
     parts: &SceneParts,
+    selected: Selection,
     view: &View3,
     px: [f32; 2],
     tolerance_px: f32,
-) -> Option<(Selection, [f64; 3])> {
+) -> Option<Pick3> {
     let q3 = |q: &Config| [q[0], q[1], if q.dims() > 2 { q[2] } else { 0.0 }];
-    let mut candidates = vec![
-        (Selection::Start, q3(&parts.start)),
-        (Selection::Goal, q3(&parts.goal)),
-    ];
+    let mut candidates = Vec::new();
+    if let Selection::Obstacle(i) = selected
+        && let Some(o) = parts.obstacles.get(i)
+    {
+        candidates.extend(handles3(o).into_iter().map(|(h, at)| (selected, h, at)));
+    }
+    candidates.push((Selection::Start, Handle::Body, q3(&parts.start)));
+    candidates.push((Selection::Goal, Handle::Body, q3(&parts.goal)));
     candidates.extend(
         parts
             .obstacles
             .iter()
             .enumerate()
-            .map(|(i, o)| (Selection::Obstacle(i), center_of(o))),
+            .map(|(i, o)| (Selection::Obstacle(i), Handle::Body, center_of(o))),
     );
     candidates
         .into_iter()
-        .filter_map(|(sel, c)| {
+        .filter_map(|(sel, h, c)| {
             let at = view.px_of(glam::Vec3::new(c[0] as f32, c[1] as f32, c[2] as f32))?;
             let d = (at[0] - px[0]).hypot(at[1] - px[1]);
-            (d <= tolerance_px).then_some((d, sel, c))
+            // Handles win ties with the bodies they sit on.
+            let rank = if h == Handle::Body {
+                d
+            } else {
+                d - tolerance_px
+            };
+            (d <= tolerance_px).then_some((rank, (sel, h, c)))
         })
         .min_by(|a, b| a.0.total_cmp(&b.0))
-        .map(|(_, sel, c)| (sel, c))
+        .map(|(_, pick)| pick)
+}
+
+/// The edit that dragging a resize or rotate handle of 3D obstacle `i`
+/// makes, the pointer at `p` in the handle's horizontal plane.
+pub fn handle_edit3(parts: &SceneParts, i: usize, handle: Handle, p: [f64; 2]) -> Option<Edit> {
+    let o = *parts.obstacles.get(i)?;
+    let edited = match (o, handle) {
+        (
+            Obstacle::Box3d {
+                center: c,
+                half_extents: h,
+                rotation,
+            },
+            Handle::Resize,
+        ) => {
+            let (s, co) = rotation[2].sin_cos();
+            let (dx, dy) = (p[0] - c[0], p[1] - c[1]);
+            Obstacle::Box3d {
+                center: c,
+                half_extents: [(co * dx + s * dy).abs(), (-s * dx + co * dy).abs(), h[2]],
+                rotation,
+            }
+        }
+        (
+            Obstacle::Box3d {
+                center: c,
+                half_extents,
+                rotation,
+            },
+            Handle::Rotate,
+        ) => {
+            let yaw = (p[1] - c[1]).atan2(p[0] - c[0]) - std::f64::consts::FRAC_PI_2;
+            Obstacle::Box3d {
+                center: c,
+                half_extents,
+                rotation: [rotation[0], rotation[1], crate::geometry::angle::wrap(yaw)],
+            }
+        }
+        (Obstacle::Ball3d { center: c, .. }, Handle::Resize) => Obstacle::Ball3d {
+            center: c,
+            radius: (p[0] - c[0]).hypot(p[1] - c[1]),
+        },
+        _ => return None,
+    };
+    Some(Edit::SetObstacle(i, edited))
 }
 
 /// The edit that dragging `handle` of `target` makes, the pointer now at
@@ -274,24 +358,48 @@ mod tests {
     }
 
     #[test]
-    fn picking_in_3d_finds_the_nearest_drawn_centre() {
+    fn picking_in_3d_finds_centres_and_handles() {
         let mut p = Scene::from_json("t", include_str!("../../scenes/3d-window.json"))
             .unwrap()
             .parts();
-        p.obstacles.truncate(1);
+        p.obstacles = vec![Obstacle::Box3d {
+            center: [16.0, 16.0, 16.0],
+            half_extents: [3.0, 2.0, 4.0],
+            rotation: [0.0; 3],
+        }];
         let view = View3::new(
             &crate::render::view::OrbitCamera::default(),
             &p.bounds,
             [640, 480],
         );
+        let px = |c: [f64; 3]| {
+            view.px_of(glam::Vec3::new(c[0] as f32, c[1] as f32, c[2] as f32))
+                .unwrap()
+        };
         let c = center_of(&p.obstacles[0]);
-        let at = view
-            .px_of(glam::Vec3::new(c[0] as f32, c[1] as f32, c[2] as f32))
-            .unwrap();
-        let got = pick3(&p, &view, [at[0] + 3.0, at[1]], 10.0);
-        assert_eq!(got, Some((Selection::Obstacle(0), c)));
+        let at = px(c);
+        let body = pick3(&p, Selection::None, &view, [at[0] + 3.0, at[1]], 10.0);
+        assert_eq!(body, Some((Selection::Obstacle(0), Handle::Body, c)));
+        let sel = Selection::Obstacle(0);
+        let corner = [19.0, 18.0, 20.0];
+        let got = pick3(&p, sel, &view, px(corner), 10.0);
+        assert_eq!(got, Some((sel, Handle::Resize, corner)));
         let far = [at[0] + 300.0, at[1] + 300.0];
-        assert!(pick3(&p, &view, far, 10.0).is_none_or(|(s, _)| s != Selection::Obstacle(0)));
+        assert!(pick3(&p, sel, &view, far, 10.0).is_none_or(|(s, _, _)| s != sel));
+        // Resize in the corner's plane, then rotate about z.
+        match handle_edit3(&p, 0, Handle::Resize, [20.0, 13.0]) {
+            Some(Edit::SetObstacle(0, Obstacle::Box3d { half_extents, .. })) => {
+                assert_eq!(half_extents, [4.0, 3.0, 4.0])
+            }
+            other => panic!("{other:?}"),
+        }
+        match handle_edit3(&p, 0, Handle::Rotate, [10.0, 16.0]) {
+            Some(Edit::SetObstacle(0, Obstacle::Box3d { rotation, .. })) => {
+                assert!((rotation[2] - std::f64::consts::FRAC_PI_2).abs() < 1e-12)
+            }
+            other => panic!("{other:?}"),
+        }
+        assert_eq!(handle_edit3(&p, 0, Handle::Body, [0.0; 2]), None);
     }
 
     #[test]

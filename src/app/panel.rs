@@ -823,12 +823,17 @@ fn canvas3(app: &mut App, ui: &Ui, response: &egui::Response, rect: Rect, painte
     if response.drag_started()
         && let Some(p) = press
     {
-        app.drag = canvas::pick3(&parts, &view, px(p), tolerance).and_then(|(target, c)| {
+        let pick = canvas::pick3(&parts, app.bench.selection, &view, px(p), tolerance);
+        app.drag = pick.and_then(|(target, handle, grabbed)| {
+            let grabbed_at = match (target, handle) {
+                (Selection::Obstacle(i), Handle::Body) => center_of(&parts.obstacles[i]),
+                _ => grabbed,
+            };
             Some(Drag {
                 target,
-                handle: Handle::Body,
-                from: on_plane(p, c[2])?,
-                grabbed_at: c,
+                handle,
+                from: on_plane(p, grabbed[2])?,
+                grabbed_at,
             })
         });
         if let Some(d) = app.drag {
@@ -839,10 +844,15 @@ fn canvas3(app: &mut App, ui: &Ui, response: &egui::Response, rect: Rect, painte
     if response.dragged() {
         match (app.drag, response.interact_pointer_pos()) {
             (Some(d), Some(p)) => {
-                if let Some(to) = on_plane(p, d.grabbed_at[2])
-                    && let Some(e) =
+                let to = on_plane(p, d.grabbed_at[2]);
+                let edit = match (d.handle, d.target, to) {
+                    (Handle::Body, _, Some(to)) => {
                         canvas::drag_edit(&parts, d.target, d.handle, d.from, to, d.grabbed_at)
-                {
+                    }
+                    (h, Selection::Obstacle(i), Some(to)) => canvas::handle_edit3(&parts, i, h, to),
+                    _ => None,
+                };
+                if let Some(e) = edit {
                     let _ = app.bench.apply(&e);
                 }
             }
@@ -863,8 +873,8 @@ fn canvas3(app: &mut App, ui: &Ui, response: &egui::Response, rect: Rect, painte
     if response.clicked()
         && let Some(p) = response.interact_pointer_pos()
     {
-        app.bench.selection =
-            canvas::pick3(&parts, &view, px(p), tolerance).map_or(Selection::None, |(s, _)| s);
+        app.bench.selection = canvas::pick3(&parts, Selection::None, &view, px(p), tolerance)
+            .map_or(Selection::None, |(s, _, _)| s);
         app.bench.dirty = true;
     }
     if response.hovered() {
@@ -881,11 +891,26 @@ fn canvas3(app: &mut App, ui: &Ui, response: &egui::Response, rect: Rect, painte
         Selection::Goal => Some([parts.goal[0], parts.goal[1], parts.goal[2]]),
         Selection::None => None,
     };
-    if let Some(c) = selected
-        && let Some(at) = view.px_of(glam::Vec3::new(c[0] as f32, c[1] as f32, c[2] as f32))
-    {
-        let p = Pos2::new(rect.min.x + at[0] / ppp, rect.min.y + at[1] / ppp);
-        painter.circle_stroke(p, 8.0, Stroke::new(2.0, HANDLE));
+    let screen = |c: [f64; 3]| {
+        view.px_of(glam::Vec3::new(c[0] as f32, c[1] as f32, c[2] as f32))
+            .map(|at| Pos2::new(rect.min.x + at[0] / ppp, rect.min.y + at[1] / ppp))
+    };
+    let stroke = Stroke::new(2.0, HANDLE);
+    if let Some(p) = selected.and_then(screen) {
+        painter.circle_stroke(p, 8.0, stroke);
+        if let Selection::Obstacle(i) = app.bench.selection
+            && let Some(o) = parts.obstacles.get(i)
+        {
+            for (h, at) in canvas::handles3(o) {
+                let Some(q) = screen(at) else { continue };
+                if h == Handle::Rotate {
+                    painter.line_segment([p, q], stroke);
+                    painter.circle_filled(q, 6.0, HANDLE);
+                } else {
+                    painter.rect_filled(Rect::from_center_size(q, Vec2::splat(10.0)), 1.0, HANDLE);
+                }
+            }
+        }
     }
 }
 
