@@ -146,30 +146,23 @@ fn side_panel(app: &mut App, ui: &mut Ui) {
     ui.heading("silrrt workbench");
     status_line(app, ui);
     ui.separator();
-    egui::CollapsingHeader::new("Scene file")
-        .default_open(true)
-        .show(ui, |ui| file_section(app, ui));
-    egui::CollapsingHeader::new("Robot and workspace")
-        .default_open(false)
-        .show(ui, |ui| robot_section(app, ui));
-    egui::CollapsingHeader::new("Start and goal")
-        .default_open(true)
-        .show(ui, |ui| endpoints_section(app, ui));
-    egui::CollapsingHeader::new("Obstacles")
-        .default_open(true)
-        .show(ui, |ui| obstacles_section(app, ui));
-    egui::CollapsingHeader::new("Planner")
-        .default_open(true)
-        .show(ui, |ui| planner_section(app, ui));
-    egui::CollapsingHeader::new("Layers")
-        .default_open(false)
-        .show(ui, |ui| layers_section(app, ui));
-    egui::CollapsingHeader::new("WSIL")
-        .default_open(app.wsil.running() || app.wsil.latest.is_some())
-        .show(ui, |ui| wsil_section(app, ui));
-    egui::CollapsingHeader::new("Output")
-        .default_open(true)
-        .show(ui, |ui| output_section(app, ui));
+    type Section = fn(&mut App, &mut Ui);
+    let wsil_open = app.wsil.running() || app.wsil.latest.is_some();
+    let sections: [(&str, bool, Section); 8] = [
+        ("Scene file", true, file_section),
+        ("Robot and workspace", false, robot_section),
+        ("Start and goal", true, endpoints_section),
+        ("Obstacles", true, obstacles_section),
+        ("Planner", true, planner_section),
+        ("Layers", false, layers_section),
+        ("WSIL", wsil_open, wsil_section),
+        ("Output", true, output_section),
+    ];
+    for (title, open, body) in sections {
+        egui::CollapsingHeader::new(title)
+            .default_open(open)
+            .show(ui, |ui| body(app, ui));
+    }
 }
 
 fn status_line(app: &App, ui: &mut Ui) {
@@ -775,20 +768,7 @@ fn canvas_ui(app: &mut App, ui: &mut Ui, scene_texture: Option<egui::TextureId>)
                 let c = center_of(o);
                 painter.circle_stroke(to_screen([c[0], c[1]]), 4.0, stroke);
                 for (h, at) in canvas::handles(o) {
-                    let p = to_screen(at);
-                    match h {
-                        Handle::Rotate => {
-                            painter.line_segment([to_screen([c[0], c[1]]), p], stroke);
-                            painter.circle_filled(p, 6.0, HANDLE);
-                        }
-                        _ => {
-                            painter.rect_filled(
-                                Rect::from_center_size(p, Vec2::splat(10.0)),
-                                1.0,
-                                HANDLE,
-                            );
-                        }
-                    }
+                    draw_handle(&painter, to_screen([c[0], c[1]]), h, to_screen(at));
                 }
             }
         }
@@ -801,6 +781,18 @@ fn canvas_ui(app: &mut App, ui: &mut Ui, scene_texture: Option<egui::TextureId>)
             painter.circle_stroke(to_screen([q[0], q[1]]), 10.0, stroke);
         }
         Selection::None => {}
+    }
+}
+
+/// Draws a handle at `at`: a knob on a stalk from `centre` for rotation, a
+/// square for resizing.
+fn draw_handle(painter: &egui::Painter, centre: Pos2, handle: Handle, at: Pos2) {
+    let stroke = Stroke::new(2.0, HANDLE);
+    if handle == Handle::Rotate {
+        painter.line_segment([centre, at], stroke);
+        painter.circle_filled(at, 6.0, HANDLE);
+    } else {
+        painter.rect_filled(Rect::from_center_size(at, Vec2::splat(10.0)), 1.0, HANDLE);
     }
 }
 
@@ -902,12 +894,8 @@ fn canvas3(app: &mut App, ui: &Ui, response: &egui::Response, rect: Rect, painte
             && let Some(o) = parts.obstacles.get(i)
         {
             for (h, at) in canvas::handles3(o) {
-                let Some(q) = screen(at) else { continue };
-                if h == Handle::Rotate {
-                    painter.line_segment([p, q], stroke);
-                    painter.circle_filled(q, 6.0, HANDLE);
-                } else {
-                    painter.rect_filled(Rect::from_center_size(q, Vec2::splat(10.0)), 1.0, HANDLE);
+                if let Some(q) = screen(at) {
+                    draw_handle(painter, p, h, q);
                 }
             }
         }
