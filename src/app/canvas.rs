@@ -23,6 +23,27 @@ pub enum Handle {
 /// How far beyond a box's edge the rotate knob sits, world units.
 pub const ROTATE_KNOB_OFFSET: f64 = 1.5;
 
+/// `p` in the frame of a box centred at `center` and turned by `angle`.
+fn to_frame(center: [f64; 2], angle: f64, p: [f64; 2]) -> [f64; 2] {
+    let (s, c) = angle.sin_cos();
+    let (dx, dy) = (p[0] - center[0], p[1] - center[1]);
+    [c * dx + s * dy, -s * dx + c * dy]
+}
+
+/// The world point at `local` in that frame (inverse of [`to_frame`]).
+fn from_frame(center: [f64; 2], angle: f64, local: [f64; 2]) -> [f64; 2] {
+    let (s, c) = angle.sin_cos();
+    let [x, y] = local;
+    [center[0] + c * x - s * y, center[1] + s * x + c * y]
+}
+
+/// The heading that points a box's rotate knob (on its local +y axis, so
+/// heading 0 points it up) from `center` towards `p`, wrapped.
+fn knob_heading(center: [f64; 2], p: [f64; 2]) -> f64 {
+    let a = (p[1] - center[1]).atan2(p[0] - center[0]) - std::f64::consts::FRAC_PI_2;
+    crate::geometry::angle::wrap(a)
+}
+
 /// The world positions of an obstacle's resize and rotate handles (2D; a
 /// ball has no rotate handle).
 pub fn handles(o: &Obstacle) -> Vec<(Handle, [f64; 2])> {
@@ -32,8 +53,7 @@ pub fn handles(o: &Obstacle) -> Vec<(Handle, [f64; 2])> {
             half_extents: h,
             angle,
         } => {
-            let (s, c) = angle.sin_cos();
-            let local = |x: f64, y: f64| [center[0] + c * x - s * y, center[1] + s * x + c * y];
+            let local = |x: f64, y: f64| from_frame(center, angle, [x, y]);
             vec![
                 (Handle::Resize, local(h[0], h[1])),
                 (Handle::Rotate, local(0.0, h[1] + ROTATE_KNOB_OFFSET)),
@@ -54,9 +74,7 @@ pub fn contains(o: &Obstacle, p: [f64; 2]) -> bool {
             half_extents: h,
             angle,
         } => {
-            let (s, c) = angle.sin_cos();
-            let (dx, dy) = (p[0] - center[0], p[1] - center[1]);
-            let (lx, ly) = (c * dx + s * dy, -s * dx + c * dy);
+            let [lx, ly] = to_frame(center, angle, p);
             lx.abs() <= h[0] && ly.abs() <= h[1]
         }
         Obstacle::Ball2d { center, radius } => (p[0] - center[0]).hypot(p[1] - center[1]) <= radius,
@@ -103,9 +121,10 @@ pub fn handles3(o: &Obstacle) -> Vec<(Handle, [f64; 3])> {
             half_extents: h,
             rotation,
         } => {
-            let (s, co) = rotation[2].sin_cos();
-            let at =
-                |x: f64, y: f64, z: f64| [c[0] + co * x - s * y, c[1] + s * x + co * y, c[2] + z];
+            let at = |x: f64, y: f64, z: f64| {
+                let [wx, wy] = from_frame([c[0], c[1]], rotation[2], [x, y]);
+                [wx, wy, c[2] + z]
+            };
             vec![
                 (Handle::Resize, at(h[0], h[1], h[2])),
                 (Handle::Rotate, at(0.0, h[1] + ROTATE_KNOB_OFFSET, 0.0)),
@@ -178,11 +197,10 @@ pub fn handle_edit3(parts: &SceneParts, i: usize, handle: Handle, p: [f64; 2]) -
             },
             Handle::Resize,
         ) => {
-            let (s, co) = rotation[2].sin_cos();
-            let (dx, dy) = (p[0] - c[0], p[1] - c[1]);
+            let [lx, ly] = to_frame([c[0], c[1]], rotation[2], p);
             Obstacle::Box3d {
                 center: c,
-                half_extents: [(co * dx + s * dy).abs(), (-s * dx + co * dy).abs(), h[2]],
+                half_extents: [lx.abs(), ly.abs(), h[2]],
                 rotation,
             }
         }
@@ -194,11 +212,11 @@ pub fn handle_edit3(parts: &SceneParts, i: usize, handle: Handle, p: [f64; 2]) -
             },
             Handle::Rotate,
         ) => {
-            let yaw = (p[1] - c[1]).atan2(p[0] - c[0]) - std::f64::consts::FRAC_PI_2;
+            let yaw = knob_heading([c[0], c[1]], p);
             Obstacle::Box3d {
                 center: c,
                 half_extents,
-                rotation: [rotation[0], rotation[1], crate::geometry::angle::wrap(yaw)],
+                rotation: [rotation[0], rotation[1], yaw],
             }
         }
         (Obstacle::Ball3d { center: c, .. }, Handle::Resize) => Obstacle::Ball3d {
@@ -256,11 +274,10 @@ fn resized(o: &Obstacle, p: [f64; 2]) -> Obstacle {
     let c = center_of(o);
     match *o {
         Obstacle::Box2d { center, angle, .. } => {
-            let (s, co) = angle.sin_cos();
-            let (dx, dy) = (p[0] - c[0], p[1] - c[1]);
+            let [lx, ly] = to_frame(center, angle, p);
             Obstacle::Box2d {
                 center,
-                half_extents: [(co * dx + s * dy).abs(), (-s * dx + co * dy).abs()],
+                half_extents: [lx.abs(), ly.abs()],
                 angle,
             }
         }
@@ -279,15 +296,11 @@ fn rotated(o: &Obstacle, p: [f64; 2]) -> Obstacle {
             center,
             half_extents,
             ..
-        } => {
-            // The knob sits on the local +y axis: angle 0 points it up.
-            let angle = (p[1] - center[1]).atan2(p[0] - center[0]) - std::f64::consts::FRAC_PI_2;
-            Obstacle::Box2d {
-                center,
-                half_extents,
-                angle: crate::geometry::angle::wrap(angle),
-            }
-        }
+        } => Obstacle::Box2d {
+            center,
+            half_extents,
+            angle: knob_heading(center, p),
+        },
         other => other,
     }
 }

@@ -69,8 +69,8 @@ pub struct App {
     pub canvas_px: [u32; 2],
     /// A drag in progress on the canvas.
     drag: Option<panel::Drag>,
-    /// The samples count last streamed to Rerun.
-    streamed: Option<(u32, usize)>,
+    /// The scene revision and the samples count last streamed to Rerun.
+    streamed: Option<(u64, u32)>,
 }
 
 impl App {
@@ -146,13 +146,16 @@ impl App {
             .replay
             .as_ref()
             .map_or(0, |r| r.snapshot().samples);
-        let key = (samples, scene.obstacles.len());
-        if self.streamed == Some(key) && !self.bench.dirty {
+        let revision = self.bench.scene_revision();
+        let scene_changed = self.streamed.is_none_or(|(r, _)| r != revision);
+        if !scene_changed && self.streamed.is_some_and(|(_, n)| n == samples) {
             return;
         }
-        self.streamed = Some(key);
+        self.streamed = Some((revision, samples));
         rec.set_step("sample", u64::from(samples));
-        search::log_scene(rec, paths::SCENE, scene, false);
+        if scene_changed {
+            search::log_scene(rec, paths::SCENE, scene, false);
+        }
         if let Some(r) = &self.bench.replay {
             search::log_snapshot(rec, paths::SEARCH, scene, r.snapshot());
             search::log_path(rec, paths::SEARCH, scene, r.path_shown());

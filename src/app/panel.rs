@@ -31,6 +31,64 @@ pub struct Drag {
     grabbed_at: [f64; 3],
 }
 
+/// One canvas's answers to the pointer; [`Gesture::run`] is the gesture
+/// flow both canvases share (grab on press, edit while dragging as one undo
+/// step, camera moves on empty space, select on click).
+struct Gesture<'a> {
+    /// What a press at this point grabs, if anything.
+    grab: &'a dyn Fn(Pos2) -> Option<Drag>,
+    /// The edit a grabbed drag makes with the pointer here.
+    edit: &'a dyn Fn(&Drag, Pos2) -> Option<Edit>,
+    /// A drag that grabbed nothing moves the camera by this delta (points).
+    free: &'a dyn Fn(&mut App, Vec2),
+    /// What a click here selects.
+    click: &'a dyn Fn(Pos2) -> Selection,
+}
+
+impl Gesture<'_> {
+    fn run(&self, app: &mut App, ui: &Ui, response: &egui::Response) {
+        // A drag picks what was under the pointer when the button went
+        // down, not where it is once the drag threshold is passed.
+        let press = ui
+            .ctx()
+            .input(|i| i.pointer.press_origin())
+            .or(response.interact_pointer_pos());
+        if response.drag_started()
+            && let Some(p) = press
+        {
+            app.drag = (self.grab)(p);
+            if let Some(d) = app.drag {
+                app.bench.selection = d.target;
+                app.bench.begin_gesture();
+            }
+        }
+        if response.dragged() {
+            match (app.drag, response.interact_pointer_pos()) {
+                (Some(d), Some(p)) => {
+                    if let Some(e) = (self.edit)(&d, p) {
+                        let _ = app.bench.apply(&e);
+                    }
+                }
+                (None, _) => {
+                    (self.free)(app, response.drag_delta());
+                    app.bench.dirty = true;
+                }
+                _ => {}
+            }
+        }
+        if response.drag_stopped() {
+            app.drag = None;
+            app.bench.end_gesture();
+        }
+        if response.clicked()
+            && let Some(p) = response.interact_pointer_pos()
+        {
+            app.bench.selection = (self.click)(p);
+            app.bench.dirty = true;
+        }
+    }
+}
+
 /// Draws the whole UI for one frame: the side panel, the canvas (showing
 /// `scene_texture` when there is one) and the help overlay.
 pub fn ui(app: &mut App, ui: &mut Ui, scene_texture: Option<egui::TextureId>) {
@@ -587,8 +645,7 @@ fn wsil_section(app: &mut App, ui: &mut Ui) {
         let e = row.episode.clone();
         let mut replay = super::run::PlanReplay::new(e.scene, e.outcome);
         replay.finish();
-        app.bench.replay = Some(replay);
-        app.bench.dirty = true;
+        app.bench.show(replay);
         app.bench.say(
             format!("showing the episode of iteration {}", row.iteration),
             false,
@@ -693,72 +750,49 @@ fn canvas_ui(app: &mut App, ui: &mut Ui, scene_texture: Option<egui::TextureId>)
         }
     }
 
-    // A drag picks what was under the pointer when the button went down,
-    // not where it is once the drag threshold is passed.
-    let press = ui
-        .ctx()
-        .input(|i| i.pointer.press_origin())
-        .or(response.interact_pointer_pos());
-    if response.drag_started()
-        && let Some(p) = press
-    {
+    let selected = app.bench.selection;
+    let grab = |p: Pos2| {
         let w = to_world(p);
-        app.drag =
-            canvas::pick(&parts, app.bench.selection, w, tolerance).map(|(target, handle)| {
-                let grabbed_at = match target {
-                    Selection::Obstacle(i) => center_of(&parts.obstacles[i]),
-                    Selection::Start => [parts.start[0], parts.start[1], 0.0],
-                    Selection::Goal => [parts.goal[0], parts.goal[1], 0.0],
-                    Selection::None => [0.0; 3],
-                };
-                Drag {
-                    target,
-                    handle,
-                    from: w,
-                    grabbed_at,
-                }
-            });
-        if let Some(d) = app.drag {
-            app.bench.selection = d.target;
-            app.bench.begin_gesture();
-        }
-    }
-    if response.dragged() {
-        match (app.drag, response.interact_pointer_pos()) {
-            (Some(d), Some(p)) => {
-                if let Some(e) = canvas::drag_edit(
-                    &parts,
-                    d.target,
-                    d.handle,
-                    d.from,
-                    to_world(p),
-                    d.grabbed_at,
-                ) {
-                    let _ = app.bench.apply(&e);
-                }
+        canvas::pick(&parts, selected, w, tolerance).map(|(target, handle)| {
+            let grabbed_at = match target {
+                Selection::Obstacle(i) => center_of(&parts.obstacles[i]),
+                Selection::Start => [parts.start[0], parts.start[1], 0.0],
+                Selection::Goal => [parts.goal[0], parts.goal[1], 0.0],
+                Selection::None => [0.0; 3],
+            };
+            Drag {
+                target,
+                handle,
+                from: w,
+                grabbed_at,
             }
-            (None, _) => {
-                // Empty space: pan.
-                let delta = response.drag_delta() * ppp * view.world_per_px();
-                let pz = &mut app.bench.view.pan_zoom;
-                pz.pan[0] -= delta.x;
-                pz.pan[1] += delta.y;
-                app.bench.dirty = true;
-            }
-            _ => {}
-        }
-    }
-    if response.drag_stopped() {
-        app.drag = None;
-        app.bench.end_gesture();
-    }
-    if response.clicked()
-        && let Some(p) = response.interact_pointer_pos()
-    {
-        app.bench.selection = canvas::pick(&parts, Selection::None, to_world(p), tolerance)
-            .map_or(Selection::None, |(s, _)| s);
-        app.bench.dirty = true;
-    }
+        })
+    };
+    let gesture = Gesture {
+        grab: &grab,
+        edit: &|d: &Drag, p: Pos2| {
+            canvas::drag_edit(
+                &parts,
+                d.target,
+                d.handle,
+                d.from,
+                to_world(p),
+                d.grabbed_at,
+            )
+        },
+        // Empty space: pan.
+        free: &|app: &mut App, d: Vec2| {
+            let delta = d * ppp * view.world_per_px();
+            let pz = &mut app.bench.view.pan_zoom;
+            pz.pan[0] -= delta.x;
+            pz.pan[1] += delta.y;
+        },
+        click: &|p: Pos2| {
+            canvas::pick(&parts, Selection::None, to_world(p), tolerance)
+                .map_or(Selection::None, |(s, _)| s)
+        },
+    };
+    gesture.run(app, ui, &response);
 
     // The selection and its handles, on top of the picture.
     let stroke = Stroke::new(2.0, HANDLE);
@@ -808,67 +842,44 @@ fn canvas3(app: &mut App, ui: &Ui, response: &egui::Response, rect: Rect, painte
             .map(|w| [w.x as f64, w.y as f64])
     };
     let tolerance = PICK_POINTS * 1.5 * ppp;
-    let press = ui
-        .ctx()
-        .input(|i| i.pointer.press_origin())
-        .or(response.interact_pointer_pos());
-    if response.drag_started()
-        && let Some(p) = press
-    {
-        let pick = canvas::pick3(&parts, app.bench.selection, &view, px(p), tolerance);
-        app.drag = pick.and_then(|(target, handle, grabbed)| {
-            let grabbed_at = match (target, handle) {
-                (Selection::Obstacle(i), Handle::Body) => center_of(&parts.obstacles[i]),
-                _ => grabbed,
-            };
-            Some(Drag {
-                target,
-                handle,
-                from: on_plane(p, grabbed[2])?,
-                grabbed_at,
-            })
-        });
-        if let Some(d) = app.drag {
-            app.bench.selection = d.target;
-            app.bench.begin_gesture();
-        }
-    }
-    if response.dragged() {
-        match (app.drag, response.interact_pointer_pos()) {
-            (Some(d), Some(p)) => {
-                let to = on_plane(p, d.grabbed_at[2]);
-                let edit = match (d.handle, d.target, to) {
-                    (Handle::Body, _, Some(to)) => {
-                        canvas::drag_edit(&parts, d.target, d.handle, d.from, to, d.grabbed_at)
-                    }
-                    (h, Selection::Obstacle(i), Some(to)) => canvas::handle_edit3(&parts, i, h, to),
-                    _ => None,
-                };
-                if let Some(e) = edit {
-                    let _ = app.bench.apply(&e);
+    let selected = app.bench.selection;
+    let grab = |p: Pos2| {
+        let (target, handle, grabbed) = canvas::pick3(&parts, selected, &view, px(p), tolerance)?;
+        let grabbed_at = match (target, handle) {
+            (Selection::Obstacle(i), Handle::Body) => center_of(&parts.obstacles[i]),
+            _ => grabbed,
+        };
+        Some(Drag {
+            target,
+            handle,
+            from: on_plane(p, grabbed[2])?,
+            grabbed_at,
+        })
+    };
+    let gesture = Gesture {
+        grab: &grab,
+        edit: &|d: &Drag, p: Pos2| {
+            let to = on_plane(p, d.grabbed_at[2])?;
+            match (d.handle, d.target) {
+                (Handle::Body, _) => {
+                    canvas::drag_edit(&parts, d.target, d.handle, d.from, to, d.grabbed_at)
                 }
+                (h, Selection::Obstacle(i)) => canvas::handle_edit3(&parts, i, h, to),
+                _ => None,
             }
-            (None, _) => {
-                let cam = &mut app.bench.view.camera;
-                let d = response.drag_delta();
-                cam.yaw -= d.x * 0.01;
-                cam.pitch = (cam.pitch + d.y * 0.01).clamp(-1.5, 1.5);
-                app.bench.dirty = true;
-            }
-            _ => {}
-        }
-    }
-    if response.drag_stopped() {
-        app.drag = None;
-        app.bench.end_gesture();
-    }
-    if response.clicked()
-        && let Some(p) = response.interact_pointer_pos()
-    {
-        app.bench.selection = canvas::pick3(&parts, Selection::None, &view, px(p), tolerance)
-            .map_or(Selection::None, |(s, _, _)| s);
-        app.bench.dirty = true;
-    }
+        },
+        // Elsewhere: orbit.
+        free: &|app: &mut App, d: Vec2| {
+            let cam = &mut app.bench.view.camera;
+            cam.yaw -= d.x * 0.01;
+            cam.pitch = (cam.pitch + d.y * 0.01).clamp(-1.5, 1.5);
+        },
+        click: &|p: Pos2| {
+            canvas::pick3(&parts, Selection::None, &view, px(p), tolerance)
+                .map_or(Selection::None, |(s, _, _)| s)
+        },
+    };
+    gesture.run(app, ui, response);
     if response.hovered() {
         let scroll = ui.ctx().input(|i| i.smooth_scroll_delta.y);
         if scroll != 0.0 {

@@ -93,6 +93,7 @@ pub struct Workbench {
     pub show_help: bool,
     /// Set when the picture must be drawn again.
     pub dirty: bool,
+    scene_revision: u64,
 }
 
 impl Workbench {
@@ -115,6 +116,7 @@ impl Workbench {
             generate: GenerateOptions::default(),
             show_help: false,
             dirty: true,
+            scene_revision: 0,
         };
         w.revalidate();
         w
@@ -154,8 +156,22 @@ impl Workbench {
         self.history.can_redo()
     }
 
+    /// Counts changes of the scene on screen (edits, loads, a new replay),
+    /// so that watchers such as the Rerun stream re-send it only then.
+    pub fn scene_revision(&self) -> u64 {
+        self.scene_revision
+    }
+
+    /// Shows `replay` (a new plan, or a WSIL episode) on the canvas.
+    pub fn show(&mut self, replay: PlanReplay) {
+        self.replay = Some(replay);
+        self.scene_revision += 1;
+        self.dirty = true;
+    }
+
     fn revalidate(&mut self) {
         self.dirty = true;
+        self.scene_revision += 1;
         match Scene::draft(self.parts.clone()) {
             Ok(scene) => {
                 let why = |q: &Config| scene.diagnose(q).err().map(|e| e.to_string());
@@ -349,8 +365,7 @@ impl Workbench {
                 );
                 let mut replay = PlanReplay::new(scene, outcome);
                 replay.playing = play;
-                self.replay = Some(replay);
-                self.dirty = true;
+                self.show(replay);
                 true
             }
             Err(e) => {

@@ -5,7 +5,23 @@
 use anyhow::{Context, Result};
 use silrrt::generate::{Env, ProblemSet};
 use silrrt::model::BackendKind;
+use silrrt::train::TrainOptions;
 use std::path::Path;
+
+/// The environment, the train set and the output folder of a supervised
+/// training command (`train`, `train-mpnet`).
+#[derive(clap::Args, Debug, Clone)]
+pub struct RunFolders {
+    /// The environment (must match the data set).
+    #[arg(long, value_enum)]
+    pub env: Env,
+    /// A train set with demonstrations (`silrrt generate` then `silrrt demos`).
+    #[arg(long)]
+    pub data: std::path::PathBuf,
+    /// Output model folder, e.g. assets/models/2d (or assets/models/2d-mpnet).
+    #[arg(long)]
+    pub out: std::path::PathBuf,
+}
 
 /// Options of every training loop.
 #[derive(clap::Args, Debug, Clone)]
@@ -47,6 +63,41 @@ impl LoopArgs {
         );
         Ok(())
     }
+
+    /// The checked options of a supervised loop (`train`, `train-mpnet`).
+    pub fn train_options(&self) -> Result<TrainOptions> {
+        self.check()?;
+        Ok(TrainOptions {
+            iterations: self.iterations,
+            seed: self.seed,
+            batch: self.batch,
+            clouds_per_batch: self.clouds_per_batch.max(1),
+            learning_rate: self.learning_rate,
+            checkpoint_every: self.checkpoint_every,
+            backend: self.backend.resolve(),
+        })
+    }
+}
+
+/// The provenance fields of a supervised run on `data`: what `train` and
+/// `train-mpnet` both record beside the weights.
+pub fn supervised_provenance(
+    env: Env,
+    data: &Path,
+    opts: &TrainOptions,
+    checksum: &str,
+    paths: usize,
+    report: &impl serde::Serialize,
+) -> serde_json::Value {
+    serde_json::json!({
+        "env": env.name(),
+        "seed": opts.seed,
+        "data": data.display().to_string(),
+        "data_checksum_sha256": checksum,
+        "data_paths": paths,
+        "options": opts,
+        "report": report,
+    })
 }
 
 /// Opens a train set and checks that it is for `env`.

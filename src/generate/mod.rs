@@ -20,7 +20,9 @@ pub use set::{Manifest, ProblemSet, Shard};
 use crate::config::Config;
 use crate::geometry::{Bounds, Obstacle};
 use crate::robot::{Rigid2d, Robot, Snake2d};
-use crate::scene::{DEFAULT_COLLISION_RESOLUTION, DEFAULT_GOAL_RADIUS, Scene, SceneParts};
+use crate::scene::{
+    DEFAULT_COLLISION_RESOLUTION, DEFAULT_GOAL_RADIUS, FieldError, Scene, SceneParts,
+};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
@@ -302,13 +304,12 @@ pub fn draw_scenario(
 }
 
 /// A scene with the workspace's obstacles and placeholder endpoints, used
-/// only to draw valid configurations.
-fn base_scene(env: Env, obstacles: Vec<Obstacle>) -> Scene {
+/// only to draw valid configurations: a draft, whose endpoints are not
+/// validated (it is never planned on).
+fn base_scene(env: Env, obstacles: Vec<Obstacle>) -> Result<Scene, FieldError> {
     let robot = env.robot();
     let dims = robot.workspace_dims();
-    // A scene needs valid endpoints to exist; this one is never planned on,
-    // so it is built without validation of start and goal.
-    Scene::unchecked(SceneParts {
+    Scene::draft(SceneParts {
         name: String::new(),
         robot,
         bounds: workspace_bounds(dims),
@@ -331,7 +332,10 @@ pub fn generate_workspace(
     let dims = robot.workspace_dims();
     let mut rng = stream_rng(spec.base_seed, index, Purpose::Workspace);
     let obstacles = draw_obstacles(dims, spec.obstacles, &mut rng);
-    let base = base_scene(env, obstacles.clone());
+    let base = base_scene(env, obstacles.clone()).map_err(|error| GenerateError::Invalid {
+        workspace: index,
+        error,
+    })?;
     let mut scenes = Vec::with_capacity(spec.scenarios);
     for j in 0..spec.scenarios {
         let (start, goal) = draw_scenario(&base, index, &mut rng)?;

@@ -163,23 +163,6 @@ impl Scene {
         })
     }
 
-    /// Builds a scene without validating it: for internal helpers that only
-    /// query the collision world (such as drawing valid configurations).
-    pub(crate) fn unchecked(parts: SceneParts) -> Scene {
-        let world = CollisionWorld::build(parts.robot.workspace_dims(), &parts.obstacles);
-        Scene {
-            name: parts.name,
-            robot: parts.robot,
-            bounds: parts.bounds,
-            obstacles: parts.obstacles,
-            start: parts.start,
-            goal: parts.goal,
-            goal_radius: parts.goal_radius,
-            collision_resolution: parts.collision_resolution,
-            world: Arc::new(world),
-        }
-    }
-
     /// Loads and validates a scene file.
     pub fn load(path: impl AsRef<Path>) -> Result<Scene, SceneError> {
         let path = path.as_ref();
