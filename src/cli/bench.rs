@@ -129,11 +129,7 @@ pub fn run(a: BenchArgs) -> Result<()> {
     let workspaces = if a.quick { Some(5) } else { a.workspaces };
     let seeds: Vec<u64> = (0..a.trials).collect();
     let device = a.backend.device();
-    let set_name = match a.set {
-        SetKind::Train => "train",
-        SetKind::Test => "test",
-        SetKind::TestComplex => "test-complex",
-    };
+    let set_name = a.set.name();
     let mut report = String::new();
     let mut panels = Vec::new();
     for env in a.env.envs() {

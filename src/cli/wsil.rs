@@ -56,6 +56,10 @@ pub struct WsilArgs {
     /// refining until the sample cap.
     #[arg(long)]
     collect_first_solution: bool,
+    /// Train the estimator on the plain-RRT episodes too (by default it
+    /// learns only from demonstrations and SIL-RRT* episodes).
+    #[arg(long)]
+    estimator_on_rrt_paths: bool,
     /// Draw every Nth episode in full in Rerun.
     #[arg(long, default_value_t = 50)]
     log_episode_every: usize,
@@ -98,6 +102,7 @@ pub fn run(a: WsilArgs) -> Result<()> {
         entropy_weight: a.entropy_weight,
         uniform_mix: a.uniform_mix,
         collect_anytime: !a.collect_first_solution,
+        estimator_on_rrt_paths: a.estimator_on_rrt_paths,
         checkpoint_every: l.checkpoint_every,
         log_episode_every: a.log_episode_every.max(1),
         backend: l.backend.resolve(),

@@ -103,6 +103,10 @@ pub enum SetKind {
     Test,
     /// 100 × 10, 15 obstacles, seed 3.
     TestComplex,
+    /// 100 × 10, 10 obstacles, seed 4 (ours, not in PROTOCOL §2): the test
+    /// set's shape from another seed, for tuning planner settings without
+    /// looking at the test set.
+    Validation,
 }
 
 /// The size and seed of a set.
@@ -140,6 +144,12 @@ impl SetKind {
                 obstacles: 15,
                 base_seed: 3,
             },
+            SetKind::Validation => SetSpec {
+                workspaces: 100,
+                scenarios: 10,
+                obstacles: 10,
+                base_seed: 4,
+            },
         }
     }
 
@@ -149,6 +159,7 @@ impl SetKind {
             SetKind::Train => "train",
             SetKind::Test => "test",
             SetKind::TestComplex => "test-complex",
+            SetKind::Validation => "validation",
         }
     }
 }
@@ -361,6 +372,29 @@ pub fn generate_workspace(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_validation_set_has_the_test_shape_and_other_workspaces() {
+        let (test, val) = (SetKind::Test.spec(), SetKind::Validation.spec());
+        assert_eq!(
+            (val.workspaces, val.scenarios, val.obstacles),
+            (test.workspaces, test.scenarios, test.obstacles)
+        );
+        let seeds = [
+            SetKind::Train,
+            SetKind::Test,
+            SetKind::TestComplex,
+            SetKind::Validation,
+        ]
+        .map(|k| k.spec().base_seed);
+        for (i, a) in seeds.iter().enumerate() {
+            assert!(!seeds[i + 1..].contains(a), "base seeds must differ");
+        }
+        let a = generate_workspace(Env::TwoD, SetKind::Test, &test, 0).unwrap();
+        let b = generate_workspace(Env::TwoD, SetKind::Validation, &val, 0).unwrap();
+        assert_ne!(a.scenes[0].obstacles, b.scenes[0].obstacles);
+        assert!(b.scenes[0].name.contains("validation"));
+    }
 
     #[test]
     fn workspaces_follow_the_protocol() {

@@ -7,6 +7,21 @@ use crate::config::Config;
 use serde::{Deserialize, Serialize};
 use std::collections::VecDeque;
 
+/// Which planner found a buffered path. WSIL's estimator predicts the cost
+/// of SIL-RRT*'s paths, so it can leave out the plain-RRT episodes.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum PathSource {
+    /// A demonstration (RRT*, PROTOCOL §2). Checkpoints written before
+    /// sources were kept read as demonstrations.
+    #[default]
+    Demo,
+    /// A plain-RRT episode (WSIL's ε-greedy branch).
+    Rrt,
+    /// A SIL-RRT* episode.
+    SilRrtStar,
+}
+
 /// One path and where it was found.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct BufferedPath {
@@ -16,6 +31,9 @@ pub struct BufferedPath {
     pub path: Vec<Config>,
     /// Its cost (sum of `d`).
     pub cost: f64,
+    /// The planner that found it.
+    #[serde(default)]
+    pub source: PathSource,
 }
 
 /// A FIFO of paths with at most `capacity` entries.
@@ -110,6 +128,7 @@ mod tests {
             workspace: ws,
             path: vec![a, a],
             cost,
+            source: PathSource::Demo,
         }
     }
 

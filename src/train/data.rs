@@ -1,7 +1,7 @@
 //! Training data: the demonstrations and surface clouds a problem set holds,
 //! and batches drawn from them (PROTOCOL §5).
 
-use super::buffer::{BufferedPath, PathBuffer};
+use super::buffer::{BufferedPath, PathBuffer, PathSource};
 use crate::config::Config;
 use crate::demos::load_demos;
 use crate::generate::set::SetError;
@@ -49,6 +49,8 @@ pub struct SamplerBatch {
     pub ends: Vec<f32>,
     /// `[B]`: the cost of each query's whole path.
     pub cost: Vec<f32>,
+    /// `[B]`: the planner that found each query's path.
+    pub source: Vec<PathSource>,
 }
 
 /// A batch of single transitions (current, goal) → next, for MPNet.
@@ -119,6 +121,7 @@ impl TrainingData {
                     workspace: clouds.len(),
                     path: d.path,
                     cost: d.cost,
+                    source: PathSource::Demo,
                 })
                 .collect();
             if !ws_paths.is_empty() && !flat.is_empty() {
@@ -192,18 +195,18 @@ impl TrainingData {
         chosen
     }
 
-    fn pick_path(&self, rng: &mut ChaCha8Rng, ws: usize) -> (Vec<Config>, f64) {
+    fn pick_path(&self, rng: &mut ChaCha8Rng, ws: usize) -> (Vec<Config>, f64, PathSource) {
         let n = self.buffer.count_in(ws);
         let j = ((rng.random::<f64>() * n as f64) as usize).min(n.saturating_sub(1));
-        let (mut path, cost) = self
+        let (mut path, cost, source) = self
             .buffer
             .get(ws, j)
-            .map(|e| (e.path.clone(), e.cost))
+            .map(|e| (e.path.clone(), e.cost, e.source))
             .unwrap_or_default();
         if rng.random::<f64>() < 0.5 {
             path.reverse();
         }
-        (path, cost)
+        (path, cost, source)
     }
 
     /// A sampler batch of `batch` queries over `clouds` workspaces.
@@ -226,10 +229,11 @@ impl TrainingData {
             target: Vec::with_capacity(batch * robot.dims()),
             ends: Vec::with_capacity(batch * 2 * td),
             cost: Vec::with_capacity(batch),
+            source: Vec::with_capacity(batch),
         };
         for k in 0..batch {
             let c = k % chosen.len();
-            let (path, cost) = self.pick_path(rng, chosen[c]);
+            let (path, cost, source) = self.pick_path(rng, chosen[c]);
             let t =
                 1 + ((rng.random::<f64>() * (path.len() - 1) as f64) as usize).min(path.len() - 2);
             let from = t.saturating_sub(context_nodes);
@@ -249,6 +253,7 @@ impl TrainingData {
             self.features.push_token(&path[0], &mut b.ends);
             self.features.push_token(&goal, &mut b.ends);
             b.cost.push(cost as f32);
+            b.source.push(source);
         }
         b
     }
@@ -272,7 +277,7 @@ impl TrainingData {
         };
         for k in 0..batch {
             let c = k % chosen.len();
-            let (path, _) = self.pick_path(rng, chosen[c]);
+            let (path, ..) = self.pick_path(rng, chosen[c]);
             let t = ((rng.random::<f64>() * (path.len() - 1) as f64) as usize).min(path.len() - 2);
             self.features.push_token(&path[t], &mut b.current);
             self.features.push_token(&path[path.len() - 1], &mut b.goal);
@@ -300,7 +305,7 @@ impl TrainingData {
         };
         for k in 0..batch {
             let c = k % chosen.len();
-            let (path, cost) = self.pick_path(rng, chosen[c]);
+            let (path, cost, _) = self.pick_path(rng, chosen[c]);
             self.features.push_token(&path[0], &mut b.tokens);
             self.features
                 .push_token(&path[path.len() - 1], &mut b.tokens);

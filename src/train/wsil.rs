@@ -8,7 +8,7 @@
 //! batch drawn from the buffer. Rerun gets the losses, ε, K, the weights, the
 //! buffer's C_real against C_est, and every Nth episode in full.
 
-use super::buffer::BufferedPath;
+use super::buffer::{BufferedPath, PathSource};
 use super::data::{SamplerBatch, TrainingData};
 use super::{TrainError, cloud_tensor, index_tensor, io_err, scalar};
 use crate::bench::{BenchPlanner, protocol_cap};
@@ -65,6 +65,12 @@ pub struct WsilOptions {
     /// Collect with anytime refinement up to the sample cap, instead of
     /// stopping at the first solution (which gives longer paths to imitate).
     pub collect_anytime: bool,
+    /// Train the estimator on plain-RRT episodes too. Off by default: the
+    /// estimator predicts what SIL-RRT* with the current sampler finds (the
+    /// paper's definition), and fitting RRT's long, erratic paths as well
+    /// leaves it too far off to tell good paths from bad (see the README).
+    #[serde(default)]
+    pub estimator_on_rrt_paths: bool,
     /// Checkpoint every N iterations.
     pub checkpoint_every: usize,
     /// Draw every Nth episode in full in Rerun.
@@ -91,6 +97,7 @@ impl Default for WsilOptions {
             entropy_weight: 0.01,
             uniform_mix: crate::model::learned_sampler::DEFAULT_UNIFORM_MIX,
             collect_anytime: true,
+            estimator_on_rrt_paths: false,
             checkpoint_every: 250,
             log_episode_every: 50,
             backend: BackendKind::Cpu,
@@ -116,6 +123,31 @@ pub fn k_at(o: &WsilOptions, it: usize) -> f64 {
 /// paths shorter than predicted, near 0 for much longer ones.
 pub fn weight(c_real: f64, c_est: f64, k: f64) -> f64 {
     1.0 / (1.0 + (c_real - c_est - k).exp())
+}
+
+/// Per query, 1 where the estimator learns from its path and 0 where not:
+/// plain-RRT episodes are left out unless `include_rrt`.
+pub fn estimator_mask(sources: &[PathSource], include_rrt: bool) -> Vec<f32> {
+    sources
+        .iter()
+        .map(|&s| (include_rrt || s != PathSource::Rrt) as u8 as f32)
+        .collect()
+}
+
+/// The estimator loss `½(C_real − C_est)²`, averaged over the queries whose
+/// mask is 1 (zero, with no gradient, when none is).
+pub fn masked_half_mse(
+    c_real: Tensor<1>,
+    c_est: Tensor<1>,
+    mask: &[f32],
+    device: &Device,
+) -> Tensor<1> {
+    let n = mask.len();
+    let kept = mask.iter().sum::<f32>().max(1.0);
+    let m = Tensor::<1>::from_data(TensorData::new(mask.to_vec(), [n]), device);
+    ((c_real - c_est).powf_scalar(2.0) * m)
+        .sum()
+        .mul_scalar(0.5 / kept as f64)
 }
 
 /// The WSIL sampler loss: `mean(w · NLL) − λ · mean(H)`. `nll`, `entropy` and
@@ -387,6 +419,11 @@ pub fn wsil_observed(
                     workspace: sc.ws,
                     path: ep.path.clone(),
                     cost,
+                    source: if use_rrt {
+                        PathSource::Rrt
+                    } else {
+                        PathSource::SilRrtStar
+                    },
                 });
             }
         }
@@ -417,7 +454,8 @@ pub fn wsil_observed(
             .zip(&c_est_values)
             .map(|(&r, &e)| weight(r as f64, e as f64, k) as f32)
             .collect();
-        let mse = (c_real - c_est).powf_scalar(2.0).mul_scalar(0.5).mean();
+        let mask = estimator_mask(&b.source, opts.estimator_on_rrt_paths);
+        let mse = masked_half_mse(c_real, c_est, &mask, &device);
         let mse_value = scalar(&mse);
         let grads = GradientsParams::from_grads(mse.backward(), &models.estimator);
         models.estimator = estimator_opt.step(opts.learning_rate, models.estimator, grads);
@@ -681,5 +719,38 @@ mod tests {
             0.1,
         );
         assert!((scalar(&l3) - 1.0).abs() < 1e-6);
+    }
+
+    #[test]
+    fn the_estimator_leaves_out_rrt_episodes_unless_asked() {
+        let sources = [PathSource::Demo, PathSource::Rrt, PathSource::SilRrtStar];
+        assert_eq!(estimator_mask(&sources, false), vec![1.0, 0.0, 1.0]);
+        assert_eq!(estimator_mask(&sources, true), vec![1.0, 1.0, 1.0]);
+        let d = Device::flex();
+        let t = |v: Vec<f32>| Tensor::<1>::from_data(TensorData::new(v, [3]), &d);
+        // ½ · mean over kept queries of (real − est)²: (½·4 + ½·16) / 2 = 5;
+        // the RRT query's error (100²) is not in it.
+        let l = masked_half_mse(
+            t(vec![12.0, 110.0, 6.0]),
+            t(vec![10.0, 10.0, 10.0]),
+            &[1.0, 0.0, 1.0],
+            &d,
+        );
+        assert!((scalar(&l) - 5.0).abs() < 1e-5);
+        // Nothing kept: zero, not NaN.
+        let none = masked_half_mse(t(vec![1.0; 3]), t(vec![0.0; 3]), &[0.0; 3], &d);
+        assert_eq!(scalar(&none), 0.0);
+    }
+
+    #[test]
+    fn old_checkpoints_read_as_demonstrations_and_estimator_default() {
+        let p: BufferedPath =
+            serde_json::from_str(r#"{"workspace": 0, "path": [[0, 0], [1, 1]], "cost": 1.4}"#)
+                .unwrap();
+        assert_eq!(p.source, PathSource::Demo);
+        let mut o = serde_json::to_value(WsilOptions::default()).unwrap();
+        o.as_object_mut().unwrap().remove("estimator_on_rrt_paths");
+        let o: WsilOptions = serde_json::from_value(o).unwrap();
+        assert!(!o.estimator_on_rrt_paths);
     }
 }
