@@ -79,25 +79,30 @@ impl LoopArgs {
     }
 }
 
-/// The provenance fields of a supervised run on `data`: what `train` and
-/// `train-mpnet` both record beside the weights.
-pub fn supervised_provenance(
-    env: Env,
-    data: &Path,
-    opts: &TrainOptions,
-    checksum: &str,
-    paths: usize,
-    report: &impl serde::Serialize,
-) -> serde_json::Value {
-    serde_json::json!({
-        "env": env.name(),
-        "seed": opts.seed,
-        "data": data.display().to_string(),
-        "data_checksum_sha256": checksum,
-        "data_paths": paths,
-        "options": opts,
-        "report": report,
-    })
+impl RunFolders {
+    /// Writes the provenance of a supervised run on these folders into the
+    /// output folder: what `train` and `train-mpnet` both record beside the
+    /// weights.
+    pub fn write_supervised_provenance(
+        &self,
+        opts: &TrainOptions,
+        checksum: &str,
+        paths: usize,
+        report: &impl serde::Serialize,
+    ) -> Result<()> {
+        write_provenance(
+            &self.out,
+            serde_json::json!({
+                "env": self.env.name(),
+                "seed": opts.seed,
+                "data": self.data.display().to_string(),
+                "data_checksum_sha256": checksum,
+                "data_paths": paths,
+                "options": opts,
+                "report": report,
+            }),
+        )
+    }
 }
 
 /// Opens a train set and checks that it is for `env`.

@@ -1,8 +1,6 @@
 //! `silrrt train`: supervised training of the sampler and the estimator.
 
-use super::common::{
-    LoopArgs, RunFolders, open_set, supervised_provenance, training_bar, write_provenance,
-};
+use super::common::{LoopArgs, RunFolders, open_set, training_bar};
 use anyhow::Result;
 use silrrt::record::{Recorder, RerunArgs, paths};
 use silrrt::train::train;
@@ -36,16 +34,11 @@ pub fn run(a: TrainArgs) -> Result<()> {
     if let Some(p) = rec.finish()? {
         eprintln!("losses logged to {}", p.display());
     }
-    write_provenance(
-        &a.folders.out,
-        supervised_provenance(
-            a.folders.env,
-            &a.folders.data,
-            &opts,
-            &report.data_checksum_sha256,
-            report.data_paths,
-            &report,
-        ),
+    a.folders.write_supervised_provenance(
+        &opts,
+        &report.data_checksum_sha256,
+        report.data_paths,
+        &report,
     )?;
     eprintln!(
         "trained {} iterations in {:.1} s ({:.1} s per 1000{}); sampler NLL {:.3}, estimator loss {:.3}; wrote {}",

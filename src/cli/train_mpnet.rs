@@ -1,8 +1,6 @@
 //! `silrrt train-mpnet`: the MPNet baseline on the SIL-RRT* demonstrations.
 
-use super::common::{
-    LoopArgs, RunFolders, open_set, supervised_provenance, training_bar, write_provenance,
-};
+use super::common::{LoopArgs, RunFolders, open_set, training_bar};
 use anyhow::Result;
 use silrrt::train::mpnet::train_mpnet;
 
@@ -25,16 +23,11 @@ pub fn run(a: TrainMpnetArgs) -> Result<()> {
     };
     let report = train_mpnet(&set, &a.folders.out, &opts, &mut on_step)?;
     bar.finish();
-    write_provenance(
-        &a.folders.out,
-        supervised_provenance(
-            a.folders.env,
-            &a.folders.data,
-            &opts,
-            &report.data_checksum_sha256,
-            report.data_paths,
-            &report,
-        ),
+    a.folders.write_supervised_provenance(
+        &opts,
+        &report.data_checksum_sha256,
+        report.data_paths,
+        &report,
     )?;
     eprintln!(
         "MPNet: {} iterations in {:.1} s ({:.1} s per 1000); planner MSE {:.4}, CAE {:.4}; wrote {}",
