@@ -52,6 +52,8 @@ fn a_short_wsil_run_writes_a_model_and_a_rerun_stream() {
             "2",
             "--buffer",
             "8",
+            "--waypoint-spacing",
+            "2",
         ])
         .arg("--record")
         .arg(&rrd)
@@ -68,6 +70,7 @@ fn a_short_wsil_run_writes_a_model_and_a_rerun_stream() {
         serde_json::from_str(&std::fs::read_to_string(out.join("provenance.json")).unwrap())
             .unwrap();
     assert_eq!(prov["options"]["k_start"], 8.0);
+    assert_eq!(prov["options"]["waypoint_spacing"], 2.0);
     assert_eq!(prov["report"]["iterations"], 6);
     let stats = silrrt::record::readback::read_rrd(&rrd).unwrap();
     let all: Vec<i64> = (0..6).collect();
@@ -88,6 +91,27 @@ fn a_short_wsil_run_writes_a_model_and_a_rerun_stream() {
     let drawn = stats.times_of("wsil/episode/scene/obstacles/boxes", "iteration");
     assert_eq!(drawn, vec![0, 2, 4], "{stats:?}");
     assert!(stats.has("wsil/episode/search/forward_tree"));
+}
+
+#[test]
+fn wsil_refuses_a_negative_waypoint_spacing() {
+    let dir = tempfile::tempdir().unwrap();
+    let (data, base) = tiny_set_and_model(dir.path());
+    let run = Command::new(env!("CARGO_BIN_EXE_silrrt"))
+        .args(["wsil", "--env", "2d", "--backend", "cpu"])
+        .arg("--model")
+        .arg(&base)
+        .arg("--data")
+        .arg(&data)
+        .arg("--out")
+        .arg(dir.path().join("x"))
+        .args(["--iterations", "2", "--waypoint-spacing=-1"])
+        .output()
+        .unwrap();
+    assert!(!run.status.success());
+    let err = String::from_utf8_lossy(&run.stderr);
+    assert!(err.contains("--waypoint-spacing must be"), "{err}");
+    assert!(!dir.path().join("x").join("sampler.bpk").exists());
 }
 
 #[test]

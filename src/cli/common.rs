@@ -75,6 +75,7 @@ impl LoopArgs {
             learning_rate: self.learning_rate,
             checkpoint_every: self.checkpoint_every,
             backend: self.backend.resolve(),
+            waypoint_spacing: None,
         })
     }
 }
@@ -103,6 +104,16 @@ impl RunFolders {
             }),
         )
     }
+}
+
+/// Checks a `--waypoint-spacing`: finite and not negative (0 means "as
+/// recorded"), returned as the option the training loops take.
+pub fn waypoint_spacing(spacing: f64) -> Result<Option<f64>> {
+    anyhow::ensure!(
+        spacing.is_finite() && spacing >= 0.0,
+        "--waypoint-spacing must be a number >= 0 (0: as recorded), got {spacing}"
+    );
+    Ok((spacing > 0.0).then_some(spacing))
 }
 
 /// Opens a train set and checks that it is for `env`.

@@ -1,6 +1,6 @@
 //! `silrrt train`: supervised training of the sampler and the estimator.
 
-use super::common::{LoopArgs, RunFolders, open_set, training_bar};
+use super::common::{LoopArgs, RunFolders, open_set, training_bar, waypoint_spacing};
 use anyhow::Result;
 use silrrt::record::{Recorder, RerunArgs, paths};
 use silrrt::train::train;
@@ -12,6 +12,10 @@ pub struct TrainArgs {
     folders: RunFolders,
     #[command(flatten)]
     looping: LoopArgs,
+    /// Split the demonstrations so that consecutive waypoints are at most
+    /// this far apart before training on them (0: as recorded, the default).
+    #[arg(long, default_value_t = 0.0)]
+    waypoint_spacing: f64,
     /// Log the losses to Rerun.
     #[command(flatten)]
     rerun: RerunArgs,
@@ -19,7 +23,10 @@ pub struct TrainArgs {
 
 pub fn run(a: TrainArgs) -> Result<()> {
     let set = open_set(&a.folders.data, a.folders.env)?;
-    let opts = a.looping.train_options()?;
+    let opts = silrrt::train::TrainOptions {
+        waypoint_spacing: waypoint_spacing(a.waypoint_spacing)?,
+        ..a.looping.train_options()?
+    };
     let bar = training_bar(opts.iterations, "train");
     let rec = Recorder::open("silrrt-train", a.rerun.sink().as_ref())?;
     let mut on_step = |it: usize, nll: f64, mse: f64| {

@@ -60,6 +60,11 @@ pub struct WsilArgs {
     /// learns only from demonstrations and SIL-RRT* episodes).
     #[arg(long)]
     estimator_on_rrt_paths: bool,
+    /// Split every buffered path so that consecutive waypoints are at most
+    /// this far apart before training on it (0: as recorded; the shipped 3D
+    /// model uses 2, the step size).
+    #[arg(long, default_value_t = silrrt::train::wsil::DEFAULT_WAYPOINT_SPACING)]
+    waypoint_spacing: f64,
     /// Draw every Nth episode in full in Rerun.
     #[arg(long, default_value_t = 50)]
     log_episode_every: usize,
@@ -106,6 +111,7 @@ pub fn run(a: WsilArgs) -> Result<()> {
         checkpoint_every: l.checkpoint_every,
         log_episode_every: a.log_episode_every.max(1),
         backend: l.backend.resolve(),
+        waypoint_spacing: super::common::waypoint_spacing(a.waypoint_spacing)?,
     };
     let rec = Recorder::open("silrrt-wsil", a.rerun.sink().as_ref())?;
     let bar = training_bar(l.iterations, "wsil");

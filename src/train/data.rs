@@ -27,6 +27,40 @@ pub struct TrainingData {
     set_index: Vec<usize>,
     /// The paths batches are drawn from.
     pub buffer: PathBuffer,
+    /// When set, every path a batch draws from is first subdivided so that
+    /// no two consecutive waypoints are farther apart than this (see
+    /// [`subdivide_path`]); `None` trains on the waypoints as stored.
+    pub waypoint_spacing: Option<f64>,
+}
+
+/// `path` with its long edges split evenly, so that consecutive waypoints
+/// are at most `spacing` apart in the robot's metric. The path itself (its
+/// shape and cost) is unchanged: only waypoints on its edges are added.
+///
+/// Why: an RRT\* path's edges come from rewiring and can be many steps long
+/// (the 3D demonstrations' median edge is 5.1, a refined 200-sample plan's
+/// can span the workspace), while the planner extends by one step per
+/// sample. A sampler trained to predict a waypoint at an unknown distance
+/// along the path has to be wide along it; one trained on step-spaced
+/// waypoints predicts where the next step should go.
+pub fn subdivide_path(robot: &crate::robot::Robot, path: &[Config], spacing: f64) -> Vec<Config> {
+    let Some(first) = path.first() else {
+        return Vec::new();
+    };
+    let mut out = vec![*first];
+    for w in path.windows(2) {
+        let d = robot.distance(&w[0], &w[1]);
+        let pieces = if spacing > 0.0 && d.is_finite() {
+            (d / spacing).ceil().clamp(1.0, 10_000.0) as usize
+        } else {
+            1
+        };
+        for k in 1..pieces {
+            out.push(robot.interpolate(&w[0], &w[1], k as f64 / pieces as f64));
+        }
+        out.push(w[1]);
+    }
+    out
 }
 
 /// A sampler batch: `W` clouds and `B` queries that index into them.
@@ -147,6 +181,7 @@ impl TrainingData {
             clouds,
             set_index,
             buffer,
+            waypoint_spacing: None,
         })
     }
 
@@ -203,6 +238,9 @@ impl TrainingData {
             .get(ws, j)
             .map(|e| (e.path.clone(), e.cost, e.source))
             .unwrap_or_default();
+        if let Some(spacing) = self.waypoint_spacing {
+            path = subdivide_path(&self.env.robot(), &path, spacing);
+        }
         if rng.random::<f64>() < 0.5 {
             path.reverse();
         }
@@ -313,5 +351,100 @@ impl TrainingData {
             b.cloud_index.push(c as i64);
         }
         b
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::planner::path_cost;
+    use rand::SeedableRng;
+
+    fn c(v: &[f64]) -> Config {
+        Config::from_slice(v).unwrap()
+    }
+
+    #[test]
+    fn subdividing_keeps_the_path_and_bounds_its_edges() {
+        let robot = Env::Rigid.robot();
+        // A long edge across the heading's wrap-around, a short one, a long one.
+        let path = vec![
+            c(&[1.0, 1.0, 3.0]),
+            c(&[9.0, 1.0, -3.0]),
+            c(&[9.5, 1.2, -3.0]),
+            c(&[9.5, 20.0, 0.5]),
+        ];
+        let fine = subdivide_path(&robot, &path, 2.0);
+        assert!((path_cost(&robot, &fine) - path_cost(&robot, &path)).abs() < 1e-9);
+        for w in fine.windows(2) {
+            assert!(robot.distance(&w[0], &w[1]) <= 2.0 + 1e-9);
+        }
+        // Every original waypoint is still there, in order.
+        let mut at = 0;
+        for q in &path {
+            at += fine[at..]
+                .iter()
+                .position(|f| f == q)
+                .expect("waypoint kept");
+        }
+        // 8.01 → 5 pieces, 0.54 → 1, 19.0 → 10: 16 edges in all.
+        assert_eq!(fine.len(), 17);
+        // The heading goes the short way round: no waypoint near 0.
+        assert!(fine[1..5].iter().all(|q| q[2].abs() > 2.8));
+    }
+
+    /// One workspace, an empty-looking cloud and one long 2D path.
+    fn one_path_data(spacing: Option<f64>) -> TrainingData {
+        let env = Env::TwoD;
+        let robot = env.robot();
+        let features = Features::new(robot, workspace_bounds(2));
+        let mut buffer = PathBuffer::new(4, 1);
+        let path = vec![c(&[1.0, 1.0]), c(&[11.0, 1.0]), c(&[11.0, 30.0])];
+        let cost = crate::planner::path_cost(&robot, &path);
+        buffer.push(BufferedPath {
+            workspace: 0,
+            path,
+            cost,
+            source: PathSource::Demo,
+        });
+        TrainingData {
+            env,
+            features,
+            points: 4,
+            clouds: vec![vec![0.0; 4 * Features::point_dim(&robot)]],
+            set_index: vec![0],
+            buffer,
+            waypoint_spacing: spacing,
+        }
+    }
+
+    #[test]
+    fn batches_draw_step_spaced_targets_when_asked() {
+        let longest = |spacing| {
+            let data = one_path_data(spacing);
+            let mut rng = ChaCha8Rng::seed_from_u64(3);
+            let b = data.sampler_batch(&mut rng, 64, 1, 5);
+            let scale = data.features.offset_scale(0);
+            let longest = b
+                .target
+                .chunks(2)
+                .map(|o| (o[0] as f64 * scale).hypot(o[1] as f64 * scale))
+                .fold(0.0, f64::max);
+            // The path's cost is the same whichever way it is cut.
+            assert!(b.cost.iter().all(|&c| (c - 39.0).abs() < 1e-4));
+            longest
+        };
+        assert!(longest(Some(2.0)) <= 2.0 + 1e-4);
+        assert!(longest(None) > 20.0);
+    }
+
+    #[test]
+    fn short_paths_and_bad_spacings_come_back_unchanged() {
+        let robot = Env::TwoD.robot();
+        let path = vec![c(&[0.0, 0.0]), c(&[1.0, 1.0])];
+        assert_eq!(subdivide_path(&robot, &path, 2.0), path);
+        assert_eq!(subdivide_path(&robot, &path, 0.0), path);
+        assert_eq!(subdivide_path(&robot, &path, f64::NAN), path);
+        assert!(subdivide_path(&robot, &[], 2.0).is_empty());
     }
 }

@@ -40,6 +40,11 @@ pub struct TrainOptions {
     pub checkpoint_every: usize,
     /// The backend.
     pub backend: BackendKind,
+    /// Subdivide the demonstrations so that their waypoints are at most
+    /// this far apart before drawing transitions (`None`: as recorded);
+    /// see [`data::subdivide_path`].
+    #[serde(default)]
+    pub waypoint_spacing: Option<f64>,
 }
 
 impl Default for TrainOptions {
@@ -52,6 +57,7 @@ impl Default for TrainOptions {
             learning_rate: 3e-4,
             checkpoint_every: 250,
             backend: BackendKind::Cpu,
+            waypoint_spacing: None,
         }
     }
 }
@@ -178,7 +184,8 @@ pub fn train(
     opts: &TrainOptions,
     progress: Progress<'_>,
 ) -> Result<TrainReport, TrainError> {
-    let data = TrainingData::load(set)?;
+    let mut data = TrainingData::load(set)?;
+    data.waypoint_spacing = opts.waypoint_spacing;
     let checksum = crate::io::dir_checksum(&set.dir).map_err(io_err(&set.dir))?;
     let env = data.env;
     let meta = ModelMeta::for_env(env);

@@ -77,6 +77,12 @@ pub struct WsilOptions {
     pub log_episode_every: usize,
     /// The backend.
     pub backend: BackendKind,
+    /// Subdivide every buffered path (demonstrations and episodes) so that
+    /// its waypoints are at most this far apart before drawing transitions
+    /// (`None`: as recorded, which runs saved before this option read as);
+    /// see [`super::data::subdivide_path`] and [`DEFAULT_WAYPOINT_SPACING`].
+    #[serde(default)]
+    pub waypoint_spacing: Option<f64>,
 }
 
 impl Default for WsilOptions {
@@ -101,9 +107,25 @@ impl Default for WsilOptions {
             checkpoint_every: 250,
             log_episode_every: 50,
             backend: BackendKind::Cpu,
+            waypoint_spacing: Some(DEFAULT_WAYPOINT_SPACING),
         }
     }
 }
+
+/// The default [`WsilOptions::waypoint_spacing`]: three steps.
+///
+/// The buffer's paths are RRT\* paths, whose rewired edges can span many
+/// steps; the collected ones, refined for the whole sample cap, often cross
+/// the workspace in one or two edges, and imitating such far waypoints
+/// widens the Gaussian. Cutting every edge at the step size helps where
+/// paths are nearly straight and hurts where they bend round obstacles (the
+/// far waypoint is the next corner to aim at). Measured on the validation
+/// sets (`silrrt evaluate --trials 3`; the paired mean change of path length
+/// against the pretrained model over the plans both solve, ± its standard
+/// error), as recorded / spacing 6 / spacing 2: 2D +0.11 ± 0.05 /
+/// −0.18 ± 0.04 / +0.07 ± 0.05; rigid +0.01 ± 0.05 / +0.03 ± 0.06 /
+/// +0.33 ± 0.07; 3D +0.26 ± 0.02 / −0.025 ± 0.012 / −0.090 ± 0.015.
+pub const DEFAULT_WAYPOINT_SPACING: f64 = 6.0;
 
 /// ε at iteration `it` (0-based): linear from `epsilon_start` to
 /// `epsilon_end` over the first `epsilon_anneal_fraction` of the run, then flat.
@@ -305,6 +327,7 @@ pub fn wsil_observed(
     mut observer: Option<Observer<'_>>,
 ) -> Result<WsilReport, TrainError> {
     let mut data = TrainingData::load_with_capacity(set, Some(opts.buffer))?;
+    data.waypoint_spacing = opts.waypoint_spacing;
     // Scenarios: the demonstrations' start/goal pairs (before any eviction).
     let scenarios: Vec<Scenario> = data
         .buffer
