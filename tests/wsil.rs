@@ -23,20 +23,26 @@ fn tiny_set_and_model(dir: &std::path::Path) -> (std::path::PathBuf, std::path::
     (data, base)
 }
 
+/// `silrrt wsil --env 2d --backend cpu` on these folders; tests add the rest.
+fn wsil_command(model: &std::path::Path, data: &std::path::Path, out: &std::path::Path) -> Command {
+    let mut c = Command::new(env!("CARGO_BIN_EXE_silrrt"));
+    c.args(["wsil", "--env", "2d", "--backend", "cpu"])
+        .arg("--model")
+        .arg(model)
+        .arg("--data")
+        .arg(data)
+        .arg("--out")
+        .arg(out);
+    c
+}
+
 #[test]
 fn a_short_wsil_run_writes_a_model_and_a_rerun_stream() {
     let dir = tempfile::tempdir().unwrap();
     let (data, base) = tiny_set_and_model(dir.path());
     let out = dir.path().join("tuned");
     let rrd = dir.path().join("wsil.rrd");
-    let run = Command::new(env!("CARGO_BIN_EXE_silrrt"))
-        .args(["wsil", "--env", "2d", "--backend", "cpu"])
-        .arg("--model")
-        .arg(&base)
-        .arg("--data")
-        .arg(&data)
-        .arg("--out")
-        .arg(&out)
+    let run = wsil_command(&base, &data, &out)
         .args([
             "--iterations",
             "6",
@@ -97,14 +103,7 @@ fn a_short_wsil_run_writes_a_model_and_a_rerun_stream() {
 fn wsil_refuses_a_negative_waypoint_spacing() {
     let dir = tempfile::tempdir().unwrap();
     let (data, base) = tiny_set_and_model(dir.path());
-    let run = Command::new(env!("CARGO_BIN_EXE_silrrt"))
-        .args(["wsil", "--env", "2d", "--backend", "cpu"])
-        .arg("--model")
-        .arg(&base)
-        .arg("--data")
-        .arg(&data)
-        .arg("--out")
-        .arg(dir.path().join("x"))
+    let run = wsil_command(&base, &data, &dir.path().join("x"))
         .args(["--iterations", "2", "--waypoint-spacing=-1"])
         .output()
         .unwrap();
@@ -118,14 +117,8 @@ fn wsil_refuses_a_negative_waypoint_spacing() {
 fn wsil_refuses_a_model_of_another_environment() {
     let dir = tempfile::tempdir().unwrap();
     let (data, _) = tiny_set_and_model(dir.path());
-    let run = Command::new(env!("CARGO_BIN_EXE_silrrt"))
-        .args(["wsil", "--env", "2d", "--backend", "cpu"])
-        .arg("--model")
-        .arg(concat!(env!("CARGO_MANIFEST_DIR"), "/assets/models/3d"))
-        .arg("--data")
-        .arg(&data)
-        .arg("--out")
-        .arg(dir.path().join("x"))
+    let other = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/assets/models/3d"));
+    let run = wsil_command(other, &data, &dir.path().join("x"))
         .args(["--iterations", "2"])
         .output()
         .unwrap();
