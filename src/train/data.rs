@@ -27,9 +27,9 @@ pub struct TrainingData {
     set_index: Vec<usize>,
     /// The paths batches are drawn from.
     pub buffer: PathBuffer,
-    /// When set, every path a batch draws from is first subdivided so that
-    /// no two consecutive waypoints are farther apart than this (see
-    /// [`subdivide_path`]); `None` trains on the waypoints as stored.
+    /// When set, every path a sampler batch draws transitions from is first
+    /// subdivided so that no two consecutive waypoints are farther apart than
+    /// this (see [`subdivide_path`]); `None` trains on the waypoints as stored.
     pub waypoint_spacing: Option<f64>,
 }
 
@@ -230,7 +230,15 @@ impl TrainingData {
         chosen
     }
 
-    fn pick_path(&self, rng: &mut ChaCha8Rng, ws: usize) -> (Vec<Config>, f64, PathSource) {
+    /// A random path of workspace `ws`, reversed with probability 0.5; with
+    /// `subdivide`, first cut at [`waypoint_spacing`](Self::waypoint_spacing)
+    /// (only sampler batches, which draw transitions from it, need that).
+    fn pick_path(
+        &self,
+        rng: &mut ChaCha8Rng,
+        ws: usize,
+        subdivide: bool,
+    ) -> (Vec<Config>, f64, PathSource) {
         let n = self.buffer.count_in(ws);
         let j = ((rng.random::<f64>() * n as f64) as usize).min(n.saturating_sub(1));
         let (mut path, cost, source) = self
@@ -238,7 +246,7 @@ impl TrainingData {
             .get(ws, j)
             .map(|e| (e.path.clone(), e.cost, e.source))
             .unwrap_or_default();
-        if let Some(spacing) = self.waypoint_spacing {
+        if let (true, Some(spacing)) = (subdivide, self.waypoint_spacing) {
             path = subdivide_path(&self.env.robot(), &path, spacing);
         }
         if rng.random::<f64>() < 0.5 {
@@ -271,7 +279,7 @@ impl TrainingData {
         };
         for k in 0..batch {
             let c = k % chosen.len();
-            let (path, cost, source) = self.pick_path(rng, chosen[c]);
+            let (path, cost, source) = self.pick_path(rng, chosen[c], true);
             let t =
                 1 + ((rng.random::<f64>() * (path.len() - 1) as f64) as usize).min(path.len() - 2);
             let from = t.saturating_sub(context_nodes);
@@ -315,7 +323,7 @@ impl TrainingData {
         };
         for k in 0..batch {
             let c = k % chosen.len();
-            let (path, ..) = self.pick_path(rng, chosen[c]);
+            let (path, ..) = self.pick_path(rng, chosen[c], false);
             let t = ((rng.random::<f64>() * (path.len() - 1) as f64) as usize).min(path.len() - 2);
             self.features.push_token(&path[t], &mut b.current);
             self.features.push_token(&path[path.len() - 1], &mut b.goal);
@@ -343,7 +351,7 @@ impl TrainingData {
         };
         for k in 0..batch {
             let c = k % chosen.len();
-            let (path, cost, _) = self.pick_path(rng, chosen[c]);
+            let (path, cost, _) = self.pick_path(rng, chosen[c], false);
             self.features.push_token(&path[0], &mut b.tokens);
             self.features
                 .push_token(&path[path.len() - 1], &mut b.tokens);
