@@ -76,6 +76,7 @@ impl LoopArgs {
             checkpoint_every: self.checkpoint_every,
             backend: self.backend.resolve(),
             waypoint_spacing: None,
+            augment_symmetry: false,
         })
     }
 }

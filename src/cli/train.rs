@@ -16,6 +16,11 @@ pub struct TrainArgs {
     /// this far apart before training on them (0: as recorded, the default).
     #[arg(long, default_value_t = 0.0)]
     waypoint_spacing: f64,
+    /// Show each cloud and its paths under a random mirror or quarter turn
+    /// of the workspace in every batch (8 variants of each 2D layout, 16 in
+    /// 3D), so the encoder sees more than the set's 100 layouts.
+    #[arg(long)]
+    augment_symmetry: bool,
     /// Log the losses to Rerun.
     #[command(flatten)]
     rerun: RerunArgs,
@@ -25,6 +30,7 @@ pub fn run(a: TrainArgs) -> Result<()> {
     let set = open_set(&a.folders.data, a.folders.env)?;
     let opts = silrrt::train::TrainOptions {
         waypoint_spacing: waypoint_spacing(a.waypoint_spacing)?,
+        augment_symmetry: a.augment_symmetry,
         ..a.looping.train_options()?
     };
     let bar = training_bar(opts.iterations, "train");

@@ -65,6 +65,10 @@ pub struct WsilArgs {
     /// model uses 2, the step size).
     #[arg(long, default_value_t = silrrt::train::wsil::DEFAULT_WAYPOINT_SPACING)]
     waypoint_spacing: f64,
+    /// Show each cloud and its paths under a random mirror or quarter turn
+    /// of the workspace in every batch (see `silrrt train --help`).
+    #[arg(long)]
+    augment_symmetry: bool,
     /// Draw every Nth episode in full in Rerun.
     #[arg(long, default_value_t = 50)]
     log_episode_every: usize,
@@ -112,6 +116,7 @@ pub fn run(a: WsilArgs) -> Result<()> {
         log_episode_every: a.log_episode_every.max(1),
         backend: l.backend.resolve(),
         waypoint_spacing: super::common::waypoint_spacing(a.waypoint_spacing)?,
+        augment_symmetry: a.augment_symmetry,
     };
     let rec = Recorder::open("silrrt-wsil", a.rerun.sink().as_ref())?;
     let bar = training_bar(l.iterations, "wsil");

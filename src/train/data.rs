@@ -1,6 +1,7 @@
 //! Training data: the demonstrations and surface clouds a problem set holds,
 //! and batches drawn from them (PROTOCOL §5).
 
+use super::augment::Symmetry;
 use super::buffer::{BufferedPath, PathBuffer, PathSource};
 use crate::config::Config;
 use crate::demos::load_demos;
@@ -31,6 +32,9 @@ pub struct TrainingData {
     /// subdivided so that no two consecutive waypoints are farther apart than
     /// this (see [`subdivide_path`]); `None` trains on the waypoints as stored.
     pub waypoint_spacing: Option<f64>,
+    /// When true, sampler and estimator batches show each cloud, and the
+    /// paths drawn for it, under a random workspace [`Symmetry`].
+    pub augment: bool,
 }
 
 /// `path` with its long edges split evenly, so that consecutive waypoints
@@ -182,6 +186,7 @@ impl TrainingData {
             set_index,
             buffer,
             waypoint_spacing: None,
+            augment: false,
         })
     }
 
@@ -205,14 +210,41 @@ impl TrainingData {
         self.buffer.len()
     }
 
-    /// `count` distinct workspaces that hold paths, and their clouds side by side.
-    fn pick_clouds(&self, rng: &mut ChaCha8Rng, count: usize) -> (Vec<usize>, Vec<f32>) {
+    /// `count` distinct workspaces that hold paths, their clouds side by
+    /// side, and the symmetry each is shown under (the identity unless
+    /// [`augment`](Self::augment) is set; only then are symmetries drawn, so
+    /// that an unaugmented run draws the same batches as before).
+    fn pick_clouds(
+        &self,
+        rng: &mut ChaCha8Rng,
+        count: usize,
+    ) -> (Vec<usize>, Vec<f32>, Vec<Symmetry>) {
         let chosen = self.choose_workspaces(rng, count);
+        let bounds = self.bounds();
+        let pd = Features::point_dim(&self.env.robot());
         let mut clouds = Vec::new();
+        let mut symmetries = Vec::with_capacity(chosen.len());
         for &i in &chosen {
+            let s = if self.augment {
+                Symmetry::random(&bounds, rng)
+            } else {
+                Symmetry::IDENTITY
+            };
+            let at = clouds.len();
             clouds.extend_from_slice(&self.clouds[i]);
+            if s != Symmetry::IDENTITY {
+                for p in clouds[at..].chunks_mut(pd) {
+                    s.map_normalized_point(p);
+                }
+            }
+            symmetries.push(s);
         }
-        (chosen, clouds)
+        (chosen, clouds, symmetries)
+    }
+
+    /// The workspace every set's problems live in.
+    fn bounds(&self) -> crate::geometry::Bounds {
+        workspace_bounds(self.env.robot().workspace_dims())
     }
 
     /// `count` distinct workspaces that hold paths, drawn uniformly.
@@ -263,8 +295,9 @@ impl TrainingData {
         clouds: usize,
         context_nodes: usize,
     ) -> SamplerBatch {
-        let (chosen, cloud_data) = self.pick_clouds(rng, clouds);
+        let (chosen, cloud_data, symmetries) = self.pick_clouds(rng, clouds);
         let robot = self.env.robot();
+        let bounds = self.bounds();
         let td = Features::token_dim(&robot);
         let mut b = SamplerBatch {
             clouds: cloud_data,
@@ -279,7 +312,8 @@ impl TrainingData {
         };
         for k in 0..batch {
             let c = k % chosen.len();
-            let (path, cost, source) = self.pick_path(rng, chosen[c], true);
+            let (mut path, cost, source) = self.pick_path(rng, chosen[c], true);
+            symmetries[c].map_path(&robot, &bounds, &mut path);
             let t =
                 1 + ((rng.random::<f64>() * (path.len() - 1) as f64) as usize).min(path.len() - 2);
             let from = t.saturating_sub(context_nodes);
@@ -341,7 +375,8 @@ impl TrainingData {
         batch: usize,
         clouds: usize,
     ) -> EstimatorBatch {
-        let (chosen, cloud_data) = self.pick_clouds(rng, clouds);
+        let (chosen, cloud_data, symmetries) = self.pick_clouds(rng, clouds);
+        let (robot, bounds) = (self.env.robot(), self.bounds());
         let mut b = EstimatorBatch {
             clouds: cloud_data,
             cloud_count: chosen.len(),
@@ -352,9 +387,11 @@ impl TrainingData {
         for k in 0..batch {
             let c = k % chosen.len();
             let (path, cost, _) = self.pick_path(rng, chosen[c], false);
-            self.features.push_token(&path[0], &mut b.tokens);
-            self.features
-                .push_token(&path[path.len() - 1], &mut b.tokens);
+            let mut ends = [path[0], path[path.len() - 1]];
+            symmetries[c].map_path(&robot, &bounds, &mut ends);
+            for q in &ends {
+                self.features.push_token(q, &mut b.tokens);
+            }
             b.cost.push(cost as f32);
             b.cloud_index.push(c as i64);
         }
@@ -423,6 +460,7 @@ mod tests {
             set_index: vec![0],
             buffer,
             waypoint_spacing: spacing,
+            augment: false,
         }
     }
 
@@ -444,6 +482,44 @@ mod tests {
         };
         assert!(longest(Some(2.0)) <= 2.0 + 1e-4);
         assert!(longest(None) > 20.0);
+    }
+
+    #[test]
+    fn augmented_batches_map_the_cloud_and_the_paths_together() {
+        let mut data = one_path_data(None);
+        // One cloud point at normalised (0.5, -0.25).
+        data.clouds = vec![vec![0.5, -0.25]];
+        data.points = 1;
+        let mut plain_rng = ChaCha8Rng::seed_from_u64(5);
+        let plain = data.sampler_batch(&mut plain_rng, 8, 1, 5);
+        assert_eq!(plain.clouds, vec![0.5, -0.25]);
+        data.augment = true;
+        let mut rng = ChaCha8Rng::seed_from_u64(5);
+        let mut seen = std::collections::HashSet::new();
+        for _ in 0..64 {
+            let b = data.sampler_batch(&mut rng, 8, 1, 5);
+            let p = (b.clouds[0], b.clouds[1]);
+            // The image of the point is one of its 8 symmetric copies.
+            assert!(
+                (p.0.abs() == 0.5 && p.1.abs() == 0.25) || (p.0.abs() == 0.25 && p.1.abs() == 0.5)
+            );
+            seen.insert((p.0.to_bits(), p.1.to_bits()));
+            // The path's first edge runs along x in the data; under a
+            // swap it runs along y, and the cloud is swapped with it.
+            let swapped = p.0.abs() == 0.25;
+            for (q, o) in b.target.chunks(2).enumerate() {
+                let along_x = o[0].abs() > o[1].abs();
+                let first_edge = b.readout[q * 6 + 1] == 1.0
+                    && b.tokens[q * 12 + 2..q * 12 + 4]
+                        .iter()
+                        .all(|v| v.abs() > 0.9);
+                if first_edge {
+                    assert_eq!(along_x, !swapped);
+                }
+            }
+            assert!(b.cost.iter().all(|&c| (c - 39.0).abs() < 1e-4));
+        }
+        assert_eq!(seen.len(), 8);
     }
 
     #[test]

@@ -3,6 +3,7 @@
 //! burn's `train` feature does not build here. Checkpoints let a killed run
 //! resume where it stopped.
 
+pub mod augment;
 pub mod buffer;
 pub mod data;
 pub mod mpnet;
@@ -45,6 +46,11 @@ pub struct TrainOptions {
     /// see [`data::subdivide_path`].
     #[serde(default)]
     pub waypoint_spacing: Option<f64>,
+    /// Show each batch's clouds and paths under a random symmetry of the
+    /// workspace (see [`augment::Symmetry`]); runs saved before this option
+    /// read as false.
+    #[serde(default)]
+    pub augment_symmetry: bool,
 }
 
 impl Default for TrainOptions {
@@ -58,6 +64,7 @@ impl Default for TrainOptions {
             checkpoint_every: 250,
             backend: BackendKind::Cpu,
             waypoint_spacing: None,
+            augment_symmetry: false,
         }
     }
 }
@@ -186,6 +193,7 @@ pub fn train(
 ) -> Result<TrainReport, TrainError> {
     let mut data = TrainingData::load(set)?;
     data.waypoint_spacing = opts.waypoint_spacing;
+    data.augment = opts.augment_symmetry;
     let checksum = crate::io::dir_checksum(&set.dir).map_err(io_err(&set.dir))?;
     let env = data.env;
     let meta = ModelMeta::for_env(env);

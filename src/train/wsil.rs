@@ -83,6 +83,11 @@ pub struct WsilOptions {
     /// see [`super::data::subdivide_path`] and [`DEFAULT_WAYPOINT_SPACING`].
     #[serde(default)]
     pub waypoint_spacing: Option<f64>,
+    /// Show each batch's clouds and paths under a random symmetry of the
+    /// workspace (see [`super::augment::Symmetry`]); runs saved before this
+    /// option read as false.
+    #[serde(default)]
+    pub augment_symmetry: bool,
 }
 
 impl Default for WsilOptions {
@@ -108,6 +113,7 @@ impl Default for WsilOptions {
             log_episode_every: 50,
             backend: BackendKind::Cpu,
             waypoint_spacing: Some(DEFAULT_WAYPOINT_SPACING),
+            augment_symmetry: false,
         }
     }
 }
@@ -328,6 +334,7 @@ pub fn wsil_observed(
 ) -> Result<WsilReport, TrainError> {
     let mut data = TrainingData::load_with_capacity(set, Some(opts.buffer))?;
     data.waypoint_spacing = opts.waypoint_spacing;
+    data.augment = opts.augment_symmetry;
     // Scenarios: the demonstrations' start/goal pairs (before any eviction).
     let scenarios: Vec<Scenario> = data
         .buffer
