@@ -244,3 +244,27 @@ fn check_paths_accepts_planned_paths_and_names_the_bad_ones() {
         "{err}"
     );
 }
+
+#[test]
+fn extend_steps_changes_the_plan_and_zero_is_refused() {
+    let plan = |steps: &str| {
+        silrrt()
+            .args(["plan", "--scene", &root("scenes/2d-two-rooms.json")])
+            .args(["--planner", "birrt-star", "--seed", "1", "--json"])
+            .args(["--extend-steps", steps])
+            .output()
+            .unwrap()
+    };
+    let nodes = |out: std::process::Output| {
+        expect_success(&out);
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        (v["nodes"].as_u64().unwrap(), v["samples"].as_u64().unwrap())
+    };
+    let (one, _) = nodes(plan("1"));
+    let (three, _) = nodes(plan("3"));
+    assert_ne!(one, three, "more steps per draw grow a different tree");
+    let out = plan("0");
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("--extend-steps"), "{err}");
+}

@@ -155,15 +155,22 @@ pub struct PlanRecord {
 }
 
 /// Runs every planner on every scenario of `set` with each seed (see
-/// [`run_jobs`]).
+/// [`run_jobs`]); `extend_steps` overrides the bidirectional planners'
+/// [`PlanSettings::extend_steps`] (`None`: each planner's default).
 pub fn run_plans(
     set: &ProblemSet,
     planners: &[BenchPlanner],
     seeds: &[u64],
     learned: Option<&Learned>,
     workspaces: Option<usize>,
+    extend_steps: Option<usize>,
 ) -> Result<Vec<PlanRecord>, SetError> {
-    run_jobs(set, &jobs(set, planners, seeds, workspaces), learned)
+    let jobs = jobs(set, planners, seeds, workspaces);
+    let bar = progress_bar(jobs.len(), "plans");
+    jobs.par_iter()
+        .progress_with(bar)
+        .map(|job| run_job(set, job, learned, extend_steps))
+        .collect()
 }
 
 /// Runs `jobs` in parallel over the cores, each plan single-threaded, with a
@@ -176,15 +183,21 @@ pub fn run_jobs(
     let bar = progress_bar(jobs.len(), "plans");
     jobs.par_iter()
         .progress_with(bar)
-        .map(|job| run_job(set, job, learned))
+        .map(|job| run_job(set, job, learned, None))
         .collect()
 }
 
-fn run_job(set: &ProblemSet, job: &Job, learned: Option<&Learned>) -> Result<PlanRecord, SetError> {
+fn run_job(
+    set: &ProblemSet,
+    job: &Job,
+    learned: Option<&Learned>,
+    extend_steps: Option<usize>,
+) -> Result<PlanRecord, SetError> {
     let scene = set.scene(job.workspace, job.scenario)?;
     let settings = PlanSettings {
         max_samples: protocol_cap(&scene.robot, job.planner),
         seed: job.seed,
+        extend_steps,
         ..PlanSettings::default()
     };
     if job.planner == BenchPlanner::MpnetNr {

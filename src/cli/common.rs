@@ -117,6 +117,15 @@ pub fn waypoint_spacing(spacing: f64) -> Result<Option<f64>> {
     Ok((spacing > 0.0).then_some(spacing))
 }
 
+/// Checks an `--extend-steps`: at least one step when given.
+pub fn check_extend_steps(steps: Option<usize>) -> Result<()> {
+    anyhow::ensure!(
+        steps != Some(0),
+        "--extend-steps must be at least 1 (1: the classic one-step extension)"
+    );
+    Ok(())
+}
+
 /// Opens a train set and checks that it is for `env`.
 pub fn open_set(data: &Path, env: Env) -> Result<ProblemSet> {
     let set = ProblemSet::open(data)?;

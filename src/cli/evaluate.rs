@@ -29,11 +29,16 @@ pub struct EvaluateArgs {
     /// solved, samples, ...) as JSON to this file, e.g. to study failures.
     #[arg(long)]
     records: Option<PathBuf>,
+    /// Steps a draw may extend SIL-RRT*'s and BiRRT*'s trees (default: each
+    /// planner's own, 2 for SIL-RRT* and 1 for BiRRT*).
+    #[arg(long)]
+    extend_steps: Option<usize>,
 }
 
 pub fn run(a: EvaluateArgs) -> Result<()> {
     let set = ProblemSet::open(&a.set)?;
     let robot = set.manifest.env.robot();
+    super::common::check_extend_steps(a.extend_steps)?;
     let models = a.model.load(&robot)?;
     let device = a.model.backend.device();
     let seeds: Vec<u64> = (0..a.trials).collect();
@@ -54,6 +59,7 @@ pub fn run(a: EvaluateArgs) -> Result<()> {
             uniform_mix: a.model.uniform_mix,
         }),
         a.workspaces,
+        a.extend_steps,
     )?;
     if let Some(p) = &a.records {
         silrrt::io::write_json_atomic(p, &records)
@@ -80,6 +86,7 @@ pub fn run(a: EvaluateArgs) -> Result<()> {
             "trials": a.trials,
             "workspaces": a.workspaces,
             "uniform_mix": a.model.uniform_mix,
+            "extend_steps": a.extend_steps.unwrap_or(silrrt::planner::bidir::SIL_EXTEND_STEPS),
             "stall_growth": silrrt::model::learned_sampler::DEFAULT_STALL_GROWTH,
             "backend": a.model.backend.resolve().name(),
             "summaries": rows,

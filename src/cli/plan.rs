@@ -162,6 +162,10 @@ pub struct PlanArgs {
     /// Goal-sampling probability for RRT and RRT*.
     #[arg(long, default_value_t = 0.05)]
     goal_bias: f64,
+    /// Steps a draw may extend a bidirectional tree towards it (default:
+    /// the planner's own, 2 for SIL-RRT* and 1 for BiRRT* and RRT-Connect).
+    #[arg(long)]
+    extend_steps: Option<usize>,
     /// Print exactly one JSON object on stdout.
     #[arg(long)]
     json: bool,
@@ -187,6 +191,7 @@ pub fn run(a: PlanArgs) -> Result<()> {
         "--goal-bias must be in [0, 1], got {}",
         a.goal_bias
     );
+    super::common::check_extend_steps(a.extend_steps)?;
     let settings = PlanSettings {
         step_size: a.step_size,
         goal_bias: a.goal_bias,
@@ -196,6 +201,7 @@ pub fn run(a: PlanArgs) -> Result<()> {
         anytime: a.anytime,
         seed: a.seed,
         record_events: a.events.is_some(),
+        extend_steps: a.extend_steps,
     };
     anyhow::ensure!(a.trials >= 1, "--trials must be at least 1");
     for k in 1..a.trials {

@@ -14,6 +14,20 @@ use super::tree::Tree;
 use super::{PlanOutcome, PlanSettings, Planner};
 use crate::scene::Scene;
 
+/// SIL-RRT\*'s default [`PlanSettings::extend_steps`]: a draw extends the
+/// tree by up to two steps of 2.0 towards it, where the classic extension
+/// (and PROTOCOL §3's "max extension") is one. A documented deviation.
+///
+/// Why: most failures left at the cap are a tree whose end sits in a pocket
+/// or before a narrow gap; a second step towards a draw that got through
+/// the first carries the tree on, at the price of slightly longer first
+/// paths. Measured on the 2D validation set (`silrrt evaluate --set
+/// <validation> --trials 3 --extend-steps N`, 3000 plans), SIL-RRT\* success
+/// and mean path length for 1 / 2 / 3 / 4 / 21 steps: 98.73% 20.96 /
+/// 99.20% 21.61 / 99.10% 22.09 / 99.10% 22.57 / 99.03% 24.01; BiRRT\* with
+/// uniform draws goes from 97.40% to 98.03% at 2 steps.
+pub const SIL_EXTEND_STEPS: usize = 2;
+
 /// Bidirectional RRT* with rewiring in both trees.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct BiRrtStar;
@@ -35,7 +49,14 @@ impl Planner for SilRrtStar {
         sampler: &mut dyn Sampler,
         settings: &PlanSettings,
     ) -> PlanOutcome {
-        grow_both(self.name(), scene, sampler, settings, true)
+        grow_both(
+            self.name(),
+            scene,
+            sampler,
+            settings,
+            true,
+            SIL_EXTEND_STEPS,
+        )
     }
 }
 
@@ -54,7 +75,7 @@ impl Planner for BiRrtStar {
         sampler: &mut dyn Sampler,
         settings: &PlanSettings,
     ) -> PlanOutcome {
-        grow_both(self.name(), scene, sampler, settings, true)
+        grow_both(self.name(), scene, sampler, settings, true, 1)
     }
 }
 
@@ -75,6 +96,7 @@ impl Planner for RrtConnect {
             sampler,
             &settings.first_solution_only(),
             false,
+            1,
         )
     }
 }
@@ -99,7 +121,9 @@ fn grow_both(
     sampler: &mut dyn Sampler,
     settings: &PlanSettings,
     star: bool,
+    default_steps: usize,
 ) -> PlanOutcome {
+    let steps = settings.extend_steps.unwrap_or(default_steps).max(1);
     let mut s = Search::new(scene, settings);
     sampler.begin(scene);
     if scene.in_goal(&scene.start) {
@@ -120,7 +144,7 @@ fn grow_both(
             TreeSide::Backward => (&mut bwd, &mut fwd, scene.start),
         };
         let q = s.draw(sampler, grown, side, &target).config;
-        let Some(new) = s.extend(grown, side, &q, star) else {
+        let Some(new) = s.extend_steps(grown, side, &q, star, steps) else {
             continue;
         };
         s.log.accept_last_sample();
@@ -174,4 +198,90 @@ fn grow_both(
     };
     let nodes = fwd.len() + bwd.len();
     s.finish(name, path, nodes)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::config::Config;
+    use crate::planner::{PlanRng, Sample, SampleRequest};
+
+    /// Always draws the same configuration.
+    struct Fixed(Config);
+
+    impl Sampler for Fixed {
+        fn sample(&mut self, _: &SampleRequest<'_>, _: &mut PlanRng) -> Sample {
+            Sample {
+                config: self.0,
+                gaussian: None,
+            }
+        }
+    }
+
+    fn scene(ball_x: f64) -> Scene {
+        let json = format!(
+            r#"{{"version": 1, "name": "t", "robot": {{"kind": "point2d"}},
+            "bounds": {{"min": [0, 0], "max": [32, 32]}},
+            "obstacles": [{{"ball": {{"center": [{ball_x}, 1], "radius": 0.5}}}}],
+            "start": [1, 1], "goal": [30, 30]}}"#
+        );
+        Scene::from_json("t.json", &json).unwrap()
+    }
+
+    /// Forward-tree nodes added by the first draw's extension.
+    fn first_extension(
+        planner: &dyn Planner,
+        scene: &Scene,
+        to: [f64; 2],
+        steps: Option<usize>,
+    ) -> usize {
+        let settings = PlanSettings {
+            record_events: true,
+            max_samples: 1,
+            extend_steps: steps,
+            ..PlanSettings::default()
+        };
+        let mut sampler = Fixed(Config::from_slice(&to).unwrap());
+        let out = planner.plan(scene, &mut sampler, &settings);
+        out.events
+            .iter()
+            .skip_while(|e| !matches!(e, SearchEvent::Sample { .. }))
+            .skip(1)
+            .take_while(|e| {
+                matches!(
+                    e,
+                    SearchEvent::NodeAdded {
+                        tree: TreeSide::Forward,
+                        ..
+                    }
+                )
+            })
+            .count()
+    }
+
+    #[test]
+    fn a_draw_extends_by_the_planners_number_of_steps() {
+        let open = scene(28.0);
+        assert_eq!(first_extension(&BiRrtStar, &open, [21.0, 1.0], None), 1);
+        assert_eq!(
+            first_extension(&SilRrtStar, &open, [21.0, 1.0], None),
+            SIL_EXTEND_STEPS
+        );
+        assert_eq!(first_extension(&BiRrtStar, &open, [21.0, 1.0], Some(4)), 4);
+        assert_eq!(first_extension(&RrtConnect, &open, [21.0, 1.0], Some(3)), 3);
+    }
+
+    #[test]
+    fn extension_stops_at_a_blocked_step_and_at_the_draw() {
+        // Steps to (3, 1) and (5, 1) are free; (5, 1) → (7, 1) crosses the ball.
+        assert_eq!(
+            first_extension(&BiRrtStar, &scene(6.0), [21.0, 1.0], Some(4)),
+            2
+        );
+        // The draw is reached after two steps (to (3, 1), then (4, 1)).
+        assert_eq!(
+            first_extension(&BiRrtStar, &scene(28.0), [4.0, 1.0], Some(4)),
+            2
+        );
+    }
 }

@@ -38,6 +38,12 @@ pub struct PlanSettings {
     pub seed: u64,
     /// Whether to keep the event log.
     pub record_events: bool,
+    /// How many steps a draw may extend a bidirectional tree towards it,
+    /// each step checked and added as a node, stopping at the first blocked
+    /// one; `None` is the planner's own default (1, the classic extension,
+    /// for BiRRT\* and RRT-Connect; [`bidir::SIL_EXTEND_STEPS`] for
+    /// SIL-RRT\*). Single-tree planners always take one step.
+    pub extend_steps: Option<usize>,
 }
 
 impl PlanSettings {
@@ -60,6 +66,7 @@ impl Default for PlanSettings {
             anytime: false,
             seed: 0,
             record_events: false,
+            extend_steps: None,
         }
     }
 }

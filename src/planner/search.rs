@@ -103,6 +103,33 @@ impl<'s> Search<'s> {
         self.add_from(tree, side, nearest, q, star)
     }
 
+    /// Like [`extend`](Self::extend), then up to `steps − 1` more steps
+    /// from the new node towards `target`, each added as a node, stopping
+    /// at the first that is blocked or when `target` is reached. Returns the
+    /// last node added.
+    pub fn extend_steps(
+        &mut self,
+        tree: &mut Tree,
+        side: TreeSide,
+        target: &Config,
+        star: bool,
+        steps: usize,
+    ) -> Option<u32> {
+        let mut last = self.extend(tree, side, target, star)?;
+        for _ in 1..steps {
+            let at = *tree.config(last);
+            if self.robot.distance(&at, target) <= 1e-12 {
+                break;
+            }
+            let next = self.robot.steer(&at, target, self.settings.step_size);
+            match self.add_from(tree, side, last, next, star) {
+                Some(n) => last = n,
+                None => break,
+            }
+        }
+        Some(last)
+    }
+
     /// Adds `q` to `tree` if it is valid and reachable from node `from`
     /// (checked first, as OMPL does); with `star`, picks the cheapest valid
     /// parent among the k nearest and rewires them through the new node.
