@@ -142,6 +142,7 @@ pub fn run(a: WsilArgs) -> Result<()> {
             "data": a.data.display().to_string(),
             "data_checksum_sha256": report.data_checksum_sha256,
             "options": opts,
+            "collect_extend_steps": silrrt::planner::bidir::SIL_EXTEND_STEPS,
             "report": report,
         }),
     )?;
