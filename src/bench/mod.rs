@@ -166,24 +166,22 @@ pub fn run_plans(
     extend_steps: Option<usize>,
 ) -> Result<Vec<PlanRecord>, SetError> {
     let jobs = jobs(set, planners, seeds, workspaces);
-    let bar = progress_bar(jobs.len(), "plans");
-    jobs.par_iter()
-        .progress_with(bar)
-        .map(|job| run_job(set, job, learned, extend_steps))
-        .collect()
+    run_jobs(set, &jobs, learned, extend_steps)
 }
 
 /// Runs `jobs` in parallel over the cores, each plan single-threaded, with a
-/// progress bar; records come back in the jobs' order.
+/// progress bar; records come back in the jobs' order. `extend_steps` as in
+/// [`run_plans`].
 pub fn run_jobs(
     set: &ProblemSet,
     jobs: &[Job],
     learned: Option<&Learned>,
+    extend_steps: Option<usize>,
 ) -> Result<Vec<PlanRecord>, SetError> {
     let bar = progress_bar(jobs.len(), "plans");
     jobs.par_iter()
         .progress_with(bar)
-        .map(|job| run_job(set, job, learned, None))
+        .map(|job| run_job(set, job, learned, extend_steps))
         .collect()
 }
 
