@@ -60,6 +60,7 @@ fn a_short_wsil_run_writes_a_model_and_a_rerun_stream() {
             "8",
             "--waypoint-spacing",
             "2",
+            "--augment-symmetry",
         ])
         .arg("--record")
         .arg(&rrd)
@@ -77,6 +78,11 @@ fn a_short_wsil_run_writes_a_model_and_a_rerun_stream() {
             .unwrap();
     assert_eq!(prov["options"]["k_start"], 8.0);
     assert_eq!(prov["options"]["waypoint_spacing"], 2.0);
+    assert_eq!(prov["options"]["augment_symmetry"], true);
+    assert_eq!(
+        prov["collect_extend_steps"],
+        silrrt::planner::bidir::SIL_EXTEND_STEPS
+    );
     assert_eq!(prov["report"]["iterations"], 6);
     let stats = silrrt::record::readback::read_rrd(&rrd).unwrap();
     let all: Vec<i64> = (0..6).collect();
