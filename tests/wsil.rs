@@ -79,10 +79,7 @@ fn a_short_wsil_run_writes_a_model_and_a_rerun_stream() {
     assert_eq!(prov["options"]["k_start"], 8.0);
     assert_eq!(prov["options"]["waypoint_spacing"], 2.0);
     assert_eq!(prov["options"]["augment_symmetry"], true);
-    assert_eq!(
-        prov["collect_extend_steps"],
-        silrrt::planner::bidir::SIL_EXTEND_STEPS
-    );
+    assert_eq!(prov["options"]["collect_extend_steps"], 1);
     assert_eq!(prov["report"]["iterations"], 6);
     let stats = silrrt::record::readback::read_rrd(&rrd).unwrap();
     let all: Vec<i64> = (0..6).collect();

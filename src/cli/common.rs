@@ -117,11 +117,12 @@ pub fn waypoint_spacing(spacing: f64) -> Result<Option<f64>> {
     Ok((spacing > 0.0).then_some(spacing))
 }
 
-/// Checks an `--extend-steps`: at least one step when given.
-pub fn check_extend_steps(steps: Option<usize>) -> Result<()> {
+/// Checks an extension-steps flag (`--extend-steps`, named by `flag`): at
+/// least one step when given.
+pub fn check_extend_steps(flag: &str, steps: Option<usize>) -> Result<()> {
     anyhow::ensure!(
         steps != Some(0),
-        "--extend-steps must be at least 1 (1: the classic one-step extension)"
+        "{flag} must be at least 1 (1: the classic one-step extension)"
     );
     Ok(())
 }

@@ -38,7 +38,7 @@ pub struct EvaluateArgs {
 pub fn run(a: EvaluateArgs) -> Result<()> {
     let set = ProblemSet::open(&a.set)?;
     let robot = set.manifest.env.robot();
-    super::common::check_extend_steps(a.extend_steps)?;
+    super::common::check_extend_steps("--extend-steps", a.extend_steps)?;
     let models = a.model.load(&robot)?;
     let device = a.model.backend.device();
     let seeds: Vec<u64> = (0..a.trials).collect();

@@ -69,6 +69,10 @@ pub struct WsilArgs {
     /// of the workspace in every batch (see `silrrt train --help`).
     #[arg(long)]
     augment_symmetry: bool,
+    /// Extension steps of the SIL-RRT* that collects episodes (1: the
+    /// classic extension, which gives shorter paths to imitate).
+    #[arg(long, default_value_t = silrrt::train::wsil::DEFAULT_COLLECT_EXTEND_STEPS)]
+    collect_extend_steps: usize,
     /// Draw every Nth episode in full in Rerun.
     #[arg(long, default_value_t = 50)]
     log_episode_every: usize,
@@ -95,6 +99,7 @@ pub fn run(a: WsilArgs) -> Result<()> {
         a.k_divisor > 0.0 && a.k_start.is_finite() && a.entropy_weight.is_finite(),
         "--k-divisor must be positive and K, λ finite"
     );
+    super::common::check_extend_steps("--collect-extend-steps", Some(a.collect_extend_steps))?;
     let opts = WsilOptions {
         iterations: l.iterations,
         seed: l.seed,
@@ -117,6 +122,7 @@ pub fn run(a: WsilArgs) -> Result<()> {
         backend: l.backend.resolve(),
         waypoint_spacing: super::common::waypoint_spacing(a.waypoint_spacing)?,
         augment_symmetry: a.augment_symmetry,
+        collect_extend_steps: a.collect_extend_steps,
     };
     let rec = Recorder::open("silrrt-wsil", a.rerun.sink().as_ref())?;
     let bar = training_bar(l.iterations, "wsil");
@@ -142,7 +148,6 @@ pub fn run(a: WsilArgs) -> Result<()> {
             "data": a.data.display().to_string(),
             "data_checksum_sha256": report.data_checksum_sha256,
             "options": opts,
-            "collect_extend_steps": silrrt::planner::bidir::SIL_EXTEND_STEPS,
             "report": report,
         }),
     )?;

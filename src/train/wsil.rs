@@ -88,6 +88,26 @@ pub struct WsilOptions {
     /// option read as false.
     #[serde(default)]
     pub augment_symmetry: bool,
+    /// Extension steps of the SIL-RRT\* that collects episodes (see
+    /// [`crate::planner::PlanSettings::extend_steps`]). One, the classic
+    /// extension, by default, and what runs saved before this option used;
+    /// see [`DEFAULT_COLLECT_EXTEND_STEPS`].
+    #[serde(default = "default_collect_extend_steps")]
+    pub collect_extend_steps: usize,
+}
+
+/// The default [`WsilOptions::collect_extend_steps`]: one step, although
+/// SIL-RRT\* plans with [`crate::planner::bidir::SIL_EXTEND_STEPS`].
+///
+/// WSIL imitates the paths it collects, so it wants them short, and a
+/// one-step tree refined for the sample cap gives shorter paths. Measured
+/// on the 2D validation set, evaluated with 2 steps, paired change of path
+/// length against the pretrained model: collected with 1 step −0.131 ±
+/// 0.054, with 2 steps −0.039 ± 0.054.
+pub const DEFAULT_COLLECT_EXTEND_STEPS: usize = 1;
+
+fn default_collect_extend_steps() -> usize {
+    DEFAULT_COLLECT_EXTEND_STEPS
 }
 
 impl Default for WsilOptions {
@@ -114,6 +134,7 @@ impl Default for WsilOptions {
             backend: BackendKind::Cpu,
             waypoint_spacing: Some(DEFAULT_WAYPOINT_SPACING),
             augment_symmetry: false,
+            collect_extend_steps: DEFAULT_COLLECT_EXTEND_STEPS,
         }
     }
 }
@@ -417,6 +438,7 @@ pub fn wsil_observed(
                     },
                 ),
                 anytime: opts.collect_anytime && !use_rrt,
+                extend_steps: Some(opts.collect_extend_steps.max(1)),
                 seed,
                 record_events: log_episode || observer.is_some(),
                 ..Default::default()
