@@ -7,7 +7,7 @@ use burn::optim::{AdamConfig, GradientsParams};
 use burn::tensor::{Device, Tensor, TensorData};
 use silrrt::Scene;
 use silrrt::generate::Env;
-use silrrt::model::learned_sampler::plan_sil_rrt_star;
+use silrrt::model::learned_sampler::{DEFAULT_UNIFORM_MIX, plan_sil_rrt_star};
 use silrrt::model::sampler_net::gaussian_nll;
 use silrrt::model::store::{ModelError, load_module, save_module};
 use silrrt::model::{ModelMeta, Models};
@@ -242,19 +242,41 @@ fn wgpu_matches_cpu() {
 fn sil_rrt_star_paths_are_valid_on_shipped_scenes() {
     let dev = cpu();
     let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes");
+    let models = concat!(env!("CARGO_MANIFEST_DIR"), "/assets/models");
+    let settings = PlanSettings {
+        max_samples: 20_000,
+        ..PlanSettings::default()
+    };
     for entry in std::fs::read_dir(dir).unwrap() {
         let scene = Scene::load(entry.unwrap().path()).unwrap();
-        // An untrained network still yields valid paths: validity is the planner's.
-        let m = Models::init(ModelMeta::for_env(Env::of_robot(&scene.robot)), &dev);
-        let settings = PlanSettings {
-            max_samples: 20_000,
-            ..PlanSettings::default()
-        };
-        let (out, timing) = plan_sil_rrt_star(&scene, &m.sampler, 5, &dev, 0.1, &settings);
+        let env = Env::of_robot(&scene.robot);
+        // The shipped model: fixed weights, so the plan is reproducible.
+        let m = Models::load(&std::path::Path::new(models).join(env.name()), &dev).unwrap();
+        let (out, timing) = plan_sil_rrt_star(
+            &scene,
+            &m.sampler,
+            m.meta.sampler.context_nodes,
+            &dev,
+            DEFAULT_UNIFORM_MIX,
+            &settings,
+        );
         assert!(out.solved, "{}", scene.name);
         assert_eq!(out.planner, "sil-rrt-star");
         validate_path(&scene, &out.path, scene.collision_resolution / 2.0).unwrap();
         assert!(timing.decodes > 0);
+        // An untrained network (its weights come from burn's global seed,
+        // which parallel tests share, so they differ between runs) may fail
+        // to solve, but whatever path it returns is valid: validity is the
+        // planner's, not the model's.
+        let m = Models::init(ModelMeta::for_env(env), &dev);
+        let short = PlanSettings {
+            max_samples: 2000,
+            ..settings.clone()
+        };
+        let (out, _) = plan_sil_rrt_star(&scene, &m.sampler, 5, &dev, 0.1, &short);
+        if out.solved {
+            validate_path(&scene, &out.path, scene.collision_resolution / 2.0).unwrap();
+        }
     }
 }
 
