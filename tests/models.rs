@@ -251,7 +251,7 @@ fn sil_rrt_star_paths_are_valid_on_shipped_scenes() {
         let scene = Scene::load(entry.unwrap().path()).unwrap();
         let env = Env::of_robot(&scene.robot);
         // The shipped model: fixed weights, so the plan is reproducible.
-        let m = Models::load(&std::path::Path::new(models).join(env.name()), &dev).unwrap();
+        let m = Models::load(std::path::Path::new(models).join(env.name()), &dev).unwrap();
         let (out, timing) = plan_sil_rrt_star(
             &scene,
             &m.sampler,

@@ -20,6 +20,11 @@ impl Features {
         Features { robot, bounds }
     }
 
+    /// The workspace the positions are normalised by.
+    pub fn bounds(&self) -> Bounds {
+        self.bounds
+    }
+
     /// The length of one configuration token.
     pub fn token_dim(robot: &Robot) -> usize {
         match robot {

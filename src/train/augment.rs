@@ -37,28 +37,33 @@ impl Symmetry {
     /// Every symmetry of `bounds` in this family: 8 in a square, 16 in a
     /// cube; 4 or 8 (mirrors only) when x and y differ in extent.
     pub fn group(bounds: &Bounds) -> Vec<Symmetry> {
+        (0..Self::group_size(bounds))
+            .map(|i| Self::nth(bounds, i))
+            .collect()
+    }
+
+    /// How many maps [`group`](Self::group) has for `bounds`.
+    fn group_size(bounds: &Bounds) -> usize {
         let square = (bounds.extent(0) - bounds.extent(1)).abs() < 1e-9;
         let mirrors = 1usize << bounds.dims.min(3);
-        let mut out = Vec::new();
-        for swap_xy in [false, true] {
-            if swap_xy && !square {
-                continue;
-            }
-            for m in 0..mirrors {
-                out.push(Symmetry {
-                    swap_xy,
-                    mirror: [m & 1 != 0, m & 2 != 0, m & 4 != 0],
-                });
-            }
+        if square { 2 * mirrors } else { mirrors }
+    }
+
+    /// Map `i` of the group: the mirrors alone first, then each after a swap.
+    fn nth(bounds: &Bounds, i: usize) -> Symmetry {
+        let mirrors = 1usize << bounds.dims.min(3);
+        let m = i % mirrors;
+        Symmetry {
+            swap_xy: i >= mirrors,
+            mirror: [m & 1 != 0, m & 2 != 0, m & 4 != 0],
         }
-        out
     }
 
     /// A symmetry of `bounds` drawn uniformly (the identity included).
     pub fn random<R: rand::Rng + ?Sized>(bounds: &Bounds, rng: &mut R) -> Symmetry {
-        let group = Self::group(bounds);
-        let i = (rng.random::<f64>() * group.len() as f64) as usize;
-        group[i.min(group.len() - 1)]
+        let n = Self::group_size(bounds);
+        let i = (rng.random::<f64>() * n as f64) as usize;
+        Self::nth(bounds, i.min(n - 1))
     }
 
     /// Whether the map reverses orientation in the plane (a mirror image),

@@ -220,7 +220,7 @@ impl TrainingData {
         count: usize,
     ) -> (Vec<usize>, Vec<f32>, Vec<Symmetry>) {
         let chosen = self.choose_workspaces(rng, count);
-        let bounds = self.bounds();
+        let bounds = self.features.bounds();
         let pd = Features::point_dim(&self.env.robot());
         let mut clouds = Vec::new();
         let mut symmetries = Vec::with_capacity(chosen.len());
@@ -240,11 +240,6 @@ impl TrainingData {
             symmetries.push(s);
         }
         (chosen, clouds, symmetries)
-    }
-
-    /// The workspace every set's problems live in.
-    fn bounds(&self) -> crate::geometry::Bounds {
-        workspace_bounds(self.env.robot().workspace_dims())
     }
 
     /// `count` distinct workspaces that hold paths, drawn uniformly.
@@ -297,7 +292,7 @@ impl TrainingData {
     ) -> SamplerBatch {
         let (chosen, cloud_data, symmetries) = self.pick_clouds(rng, clouds);
         let robot = self.env.robot();
-        let bounds = self.bounds();
+        let bounds = self.features.bounds();
         let td = Features::token_dim(&robot);
         let mut b = SamplerBatch {
             clouds: cloud_data,
@@ -376,7 +371,7 @@ impl TrainingData {
         clouds: usize,
     ) -> EstimatorBatch {
         let (chosen, cloud_data, symmetries) = self.pick_clouds(rng, clouds);
-        let (robot, bounds) = (self.env.robot(), self.bounds());
+        let (robot, bounds) = (self.env.robot(), self.features.bounds());
         let mut b = EstimatorBatch {
             clouds: cloud_data,
             cloud_count: chosen.len(),

@@ -438,7 +438,7 @@ pub fn wsil_observed(
                     },
                 ),
                 anytime: opts.collect_anytime && !use_rrt,
-                extend_steps: Some(opts.collect_extend_steps.max(1)),
+                extend_steps: Some(opts.collect_extend_steps),
                 seed,
                 record_events: log_episode || observer.is_some(),
                 ..Default::default()
