@@ -154,19 +154,30 @@ pub struct PlanRecord {
     pub decodes: u32,
 }
 
+/// Departures from PROTOCOL §3's settings that `silrrt evaluate` can ask
+/// for, to study a model beyond the benchmark's rules. The default changes
+/// nothing, which is what the benchmark uses.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct PlanOverrides {
+    /// Replaces the bidirectional planners'
+    /// [`PlanSettings::extend_steps`] (`None`: each planner's default).
+    pub extend_steps: Option<usize>,
+    /// Replaces [`protocol_cap`] for every planner (`None`: the cap).
+    pub max_samples: Option<usize>,
+}
+
 /// Runs every planner on every scenario of `set` with each seed (see
-/// [`run_jobs`]); `extend_steps` overrides the bidirectional planners'
-/// [`PlanSettings::extend_steps`] (`None`: each planner's default).
+/// [`run_jobs`]).
 pub fn run_plans(
     set: &ProblemSet,
     planners: &[BenchPlanner],
     seeds: &[u64],
     learned: Option<&Learned>,
     workspaces: Option<usize>,
-    extend_steps: Option<usize>,
+    overrides: PlanOverrides,
 ) -> Result<Vec<PlanRecord>, SetError> {
     let jobs = jobs(set, planners, seeds, workspaces);
-    run_jobs(set, &jobs, learned, extend_steps)
+    run_jobs(set, &jobs, learned, overrides)
 }
 
 /// Runs `jobs` in parallel over the cores, each plan single-threaded, with a
@@ -176,12 +187,12 @@ pub fn run_jobs(
     set: &ProblemSet,
     jobs: &[Job],
     learned: Option<&Learned>,
-    extend_steps: Option<usize>,
+    overrides: PlanOverrides,
 ) -> Result<Vec<PlanRecord>, SetError> {
     let bar = progress_bar(jobs.len(), "plans");
     jobs.par_iter()
         .progress_with(bar)
-        .map(|job| run_job(set, job, learned, extend_steps))
+        .map(|job| run_job(set, job, learned, overrides))
         .collect()
 }
 
@@ -189,13 +200,15 @@ fn run_job(
     set: &ProblemSet,
     job: &Job,
     learned: Option<&Learned>,
-    extend_steps: Option<usize>,
+    overrides: PlanOverrides,
 ) -> Result<PlanRecord, SetError> {
     let scene = set.scene(job.workspace, job.scenario)?;
     let settings = PlanSettings {
-        max_samples: protocol_cap(&scene.robot, job.planner),
+        max_samples: overrides
+            .max_samples
+            .unwrap_or_else(|| protocol_cap(&scene.robot, job.planner)),
         seed: job.seed,
-        extend_steps,
+        extend_steps: overrides.extend_steps,
         ..PlanSettings::default()
     };
     if job.planner == BenchPlanner::MpnetNr {

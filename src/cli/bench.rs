@@ -219,7 +219,7 @@ pub fn run(a: BenchArgs) -> Result<()> {
             wanted.len() - todo.len()
         );
         for chunk in todo.chunks(a.chunk.max(1)) {
-            records.extend(run_jobs(&set, chunk, Some(&learned), None)?);
+            records.extend(run_jobs(&set, chunk, Some(&learned), Default::default())?);
             silrrt::io::write_atomic(&csv_path, to_csv(&records).as_bytes())
                 .with_context(|| format!("writing {}", csv_path.display()))?;
         }

@@ -2,8 +2,8 @@
 //! under PROTOCOL §3, printed as a table and written into its provenance.
 
 use super::plan::ModelArgs;
-use anyhow::{Context, Result};
-use silrrt::bench::{BenchPlanner, markdown_table, run_plans, summarize};
+use anyhow::{Context, Result, bail};
+use silrrt::bench::{BenchPlanner, PlanOverrides, markdown_table, run_plans, summarize};
 use silrrt::generate::ProblemSet;
 use silrrt::planner::PlannerKind;
 use std::path::PathBuf;
@@ -33,12 +33,26 @@ pub struct EvaluateArgs {
     /// planner's own, 2 for SIL-RRT* and 1 for BiRRT*).
     #[arg(long)]
     extend_steps: Option<usize>,
+    /// Sample cap of every planner, in place of PROTOCOL §3's (to see how
+    /// success grows with the budget). The numbers are then not the
+    /// protocol's, so it cannot be combined with `--update-provenance`.
+    #[arg(long)]
+    max_samples: Option<usize>,
 }
 
 pub fn run(a: EvaluateArgs) -> Result<()> {
     let set = ProblemSet::open(&a.set)?;
     let robot = set.manifest.env.robot();
     super::common::check_extend_steps("--extend-steps", a.extend_steps)?;
+    if a.max_samples == Some(0) {
+        bail!("--max-samples: must be at least 1, got 0");
+    }
+    if a.max_samples.is_some() && a.update_provenance {
+        bail!(
+            "--max-samples replaces PROTOCOL §3's sample caps, so its numbers do not belong in the \
+             provenance; drop --max-samples or --update-provenance"
+        );
+    }
     let models = a.model.load(&robot)?;
     let device = a.model.backend.device();
     let seeds: Vec<u64> = (0..a.trials).collect();
@@ -59,7 +73,10 @@ pub fn run(a: EvaluateArgs) -> Result<()> {
             uniform_mix: a.model.uniform_mix,
         }),
         a.workspaces,
-        a.extend_steps,
+        PlanOverrides {
+            extend_steps: a.extend_steps,
+            max_samples: a.max_samples,
+        },
     )?;
     if let Some(p) = &a.records {
         silrrt::io::write_json_atomic(p, &records)

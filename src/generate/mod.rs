@@ -107,6 +107,10 @@ pub enum SetKind {
     /// set's shape from another seed, for tuning planner settings without
     /// looking at the test set.
     Validation,
+    /// 1000 × 5, 10 obstacles, seed 5 (ours, not in PROTOCOL §2): the train
+    /// set's 5000 demonstrations spread over ten times as many obstacle
+    /// layouts, so that the sampler generalises to layouts it has not seen.
+    TrainWide,
 }
 
 /// The size and seed of a set.
@@ -150,6 +154,12 @@ impl SetKind {
                 obstacles: 10,
                 base_seed: 4,
             },
+            SetKind::TrainWide => SetSpec {
+                workspaces: 1000,
+                scenarios: 5,
+                obstacles: 10,
+                base_seed: 5,
+            },
         }
     }
 
@@ -160,6 +170,7 @@ impl SetKind {
             SetKind::Test => "test",
             SetKind::TestComplex => "test-complex",
             SetKind::Validation => "validation",
+            SetKind::TrainWide => "train-wide",
         }
     }
 }
@@ -385,6 +396,7 @@ mod tests {
             SetKind::Test,
             SetKind::TestComplex,
             SetKind::Validation,
+            SetKind::TrainWide,
         ]
         .map(|k| k.spec().base_seed);
         for (i, a) in seeds.iter().enumerate() {
@@ -394,6 +406,20 @@ mod tests {
         let b = generate_workspace(Env::TwoD, SetKind::Validation, &val, 0).unwrap();
         assert_ne!(a.scenes[0].obstacles, b.scenes[0].obstacles);
         assert!(b.scenes[0].name.contains("validation"));
+    }
+
+    #[test]
+    fn the_wide_train_set_spreads_the_same_demonstration_count_over_more_layouts() {
+        let (train, wide) = (SetKind::Train.spec(), SetKind::TrainWide.spec());
+        assert_eq!(
+            wide.workspaces * wide.scenarios,
+            train.workspaces * train.scenarios
+        );
+        assert_eq!(wide.obstacles, train.obstacles);
+        assert_eq!(wide.workspaces, 10 * train.workspaces);
+        let ws = generate_workspace(Env::Rigid, SetKind::TrainWide, &wide, 999).unwrap();
+        assert_eq!(ws.scenes.len(), wide.scenarios);
+        assert!(ws.scenes[0].name.contains("train-wide"));
     }
 
     #[test]
