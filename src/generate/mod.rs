@@ -109,7 +109,9 @@ pub enum SetKind {
     Validation,
     /// 1000 × 5, 10 obstacles, seed 5 (ours, not in PROTOCOL §2): the train
     /// set's 5000 demonstrations spread over ten times as many obstacle
-    /// layouts, so that the sampler generalises to layouts it has not seen.
+    /// layouts, to test whether layout variety limits the sampler on unseen
+    /// workspaces. Measured on the validation sets, it did not (README, *The
+    /// learned sampler*); the shipped models use `Train`.
     TrainWide,
 }
 
