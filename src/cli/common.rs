@@ -117,13 +117,10 @@ pub fn waypoint_spacing(spacing: f64) -> Result<Option<f64>> {
     Ok((spacing > 0.0).then_some(spacing))
 }
 
-/// Checks an extension-steps flag (`--extend-steps`, named by `flag`): at
-/// least one step when given.
-pub fn check_extend_steps(flag: &str, steps: Option<usize>) -> Result<()> {
-    anyhow::ensure!(
-        steps != Some(0),
-        "{flag} must be at least 1 (1: the classic one-step extension)"
-    );
+/// Checks a count flag that must be at least 1 when given (`--extend-steps`,
+/// `--max-samples`, ...); the error names `flag`.
+pub fn check_at_least_one(flag: &str, value: Option<usize>) -> Result<()> {
+    anyhow::ensure!(value != Some(0), "{flag} must be at least 1, got 0");
     Ok(())
 }
 

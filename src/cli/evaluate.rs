@@ -43,10 +43,8 @@ pub struct EvaluateArgs {
 pub fn run(a: EvaluateArgs) -> Result<()> {
     let set = ProblemSet::open(&a.set)?;
     let robot = set.manifest.env.robot();
-    super::common::check_extend_steps("--extend-steps", a.extend_steps)?;
-    if a.max_samples == Some(0) {
-        bail!("--max-samples: must be at least 1, got 0");
-    }
+    super::common::check_at_least_one("--extend-steps", a.extend_steps)?;
+    super::common::check_at_least_one("--max-samples", a.max_samples)?;
     if a.max_samples.is_some() && a.update_provenance {
         bail!(
             "--max-samples replaces PROTOCOL §3's sample caps, so its numbers do not belong in the \

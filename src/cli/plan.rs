@@ -191,7 +191,7 @@ pub fn run(a: PlanArgs) -> Result<()> {
         "--goal-bias must be in [0, 1], got {}",
         a.goal_bias
     );
-    super::common::check_extend_steps("--extend-steps", a.extend_steps)?;
+    super::common::check_at_least_one("--extend-steps", a.extend_steps)?;
     let settings = PlanSettings {
         step_size: a.step_size,
         goal_bias: a.goal_bias,

@@ -99,7 +99,7 @@ pub fn run(a: WsilArgs) -> Result<()> {
         a.k_divisor > 0.0 && a.k_start.is_finite() && a.entropy_weight.is_finite(),
         "--k-divisor must be positive and K, λ finite"
     );
-    super::common::check_extend_steps("--collect-extend-steps", Some(a.collect_extend_steps))?;
+    super::common::check_at_least_one("--collect-extend-steps", Some(a.collect_extend_steps))?;
     let opts = WsilOptions {
         iterations: l.iterations,
         seed: l.seed,
