@@ -7,7 +7,7 @@ use rand::SeedableRng;
 use silrrt::Scene;
 use silrrt::generate::{Env, SetKind, generate_workspace};
 use silrrt::planner::nn::KdTree;
-use silrrt::planner::{PlanSettings, PlannerKind, plan_uniform};
+use silrrt::planner::{PlanSettings, bidir, plan_uniform, single};
 use std::hint::black_box;
 
 fn scene(name: &str) -> Scene {
@@ -81,14 +81,11 @@ fn first_solution(c: &mut Criterion) {
     let mut g = c.benchmark_group("first_solution");
     for file in ["2d-forest.json", "3d-clutter.json"] {
         let scene = scene(file);
-        for kind in [PlannerKind::RrtConnect, PlannerKind::RrtStar] {
+        let planners: [&dyn silrrt::planner::Planner; 2] = [&bidir::RrtConnect, &single::RrtStar];
+        for planner in planners {
             let mut seed = 0;
             g.bench_function(
-                format!(
-                    "{}/{}",
-                    kind.planner().name(),
-                    file.trim_end_matches(".json")
-                ),
+                format!("{}/{}", planner.name(), file.trim_end_matches(".json")),
                 |b| {
                     b.iter(|| {
                         seed += 1;
@@ -97,7 +94,7 @@ fn first_solution(c: &mut Criterion) {
                             seed,
                             ..PlanSettings::default()
                         };
-                        let out = plan_uniform(&scene, kind, &settings);
+                        let out = plan_uniform(&scene, planner, &settings);
                         assert!(out.solved);
                         out
                     })

@@ -1,25 +1,26 @@
-//! silrrt: SIL-RRT* and its baselines, in Rust.
+//! silrrt: SIL-RRT\* and its baselines, in Rust.
 //!
-//! The planning core (this crate's `config`, `geometry`, `robot`, `scene`,
-//! `planner`, `generate` and `demos` modules) knows nothing of GPUs, windows
-//! or recording; later layers build on it: `model` and `train` (burn),
-//! `render` (wgpu), `record` (Rerun), `app` (the winit + egui workbench over
-//! `render`), and the binary's commands.
+//! This crate is the command line (`src/main.rs`) and a facade over the
+//! workspace's layers, so that one `silrrt::` path reaches all of them
+//! (see `docs/architecture.md`):
+//!
+//! - `silrrt-core`: [`config`], [`geometry`], [`robot`], [`scene`],
+//!   [`planner`], [`generate`], [`demos`], [`io`], [`progress`];
+//! - `silrrt-learn`: [`model`], [`train`], [`checkpoint`], [`registry`];
+//! - `silrrt-eval`: [`eval`] (the benchmark);
+//! - `silrrt-render`: [`render`]; `silrrt-record`: [`record`];
+//! - `silrrt-app`: [`app`].
 
-pub mod app;
-pub mod bench;
-pub mod config;
-pub mod demos;
-pub mod generate;
-pub mod geometry;
-pub mod io;
-pub mod model;
-pub mod planner;
-pub mod record;
-pub mod render;
-pub mod robot;
-pub mod scene;
-pub mod train;
+pub use silrrt_core::{
+    Config, Scene, config, demos, generate, geometry, io, named, planner, progress, robot, scene,
+};
+pub use silrrt_learn::{checkpoint, model, registry, train};
 
-pub use config::Config;
-pub use scene::Scene;
+/// The workbench (`silrrt-app`).
+pub use silrrt_app as app;
+/// The benchmark (`silrrt-eval`).
+pub use silrrt_eval as eval;
+/// Rerun recordings (`silrrt-record`).
+pub use silrrt_record as record;
+/// The renderer (`silrrt-render`).
+pub use silrrt_render as render;

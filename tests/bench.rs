@@ -1,7 +1,7 @@
 //! `silrrt bench` as a user runs it: records, table, figure, resume, and
 //! reproducibility.
 
-use silrrt::bench::csv::from_csv;
+use silrrt::eval::csv::from_csv;
 use std::process::Command;
 
 fn bench(sets: &std::path::Path, out: &std::path::Path, planners: &str) -> std::process::Output {
@@ -55,7 +55,7 @@ fn bench_writes_records_table_and_figure_and_resumes() {
     let out2 = dir.path().join("out2");
     assert!(bench(&sets, &out2, "rrt-star,birrt-star").status.success());
     let (fresh, _) = from_csv(&std::fs::read_to_string(out2.join("2d/records.csv")).unwrap());
-    let key = |r: &silrrt::bench::PlanRecord| {
+    let key = |r: &silrrt::eval::PlanRecord| {
         (
             r.planner.clone(),
             r.scenario,

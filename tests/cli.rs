@@ -73,7 +73,7 @@ fn unsolved_is_a_success_with_solved_false() {
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["solved"], false);
     assert_eq!(v["cost"], serde_json::Value::Null);
-    assert_eq!(v["samples"], 200, "PROTOCOL §3 cap for 2D");
+    assert_eq!(v["samples"], 200, "docs/protocol.md §3 cap for 2D");
 }
 
 #[test]

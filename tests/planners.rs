@@ -7,7 +7,15 @@ use proptest::test_runner::RngSeed;
 use silrrt::Scene;
 use silrrt::generate::{Env, SetKind, SetSpec, generate_workspace};
 use silrrt::planner::validate::validate_path;
-use silrrt::planner::{PlanSettings, PlannerKind, SearchEvent, TreeSide, plan_uniform};
+use silrrt::planner::{PlanOutcome, PlanSettings, SearchEvent, TreeSide};
+use silrrt::registry::PlannerKind;
+
+/// A classic planner's plan, through the registry's one dispatch.
+fn plan_classic(scene: &Scene, kind: PlannerKind, settings: &PlanSettings) -> PlanOutcome {
+    silrrt::registry::plan(scene, kind, settings, None)
+        .expect("classic planners need no model")
+        .0
+}
 
 fn scenes() -> Vec<(String, Scene)> {
     let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes");
@@ -39,12 +47,12 @@ fn audit(scene: &Scene, path: &[silrrt::Config]) {
 #[test]
 fn every_planner_solves_every_shipped_scene() {
     for (file, scene) in scenes() {
-        for kind in PlannerKind::ALL {
+        for kind in PlannerKind::CLASSIC {
             let settings = PlanSettings {
                 max_samples: 20_000,
                 ..PlanSettings::default()
             };
-            let out = plan_uniform(&scene, kind, &settings);
+            let out = plan_classic(&scene, kind, &settings);
             assert!(out.solved, "{kind:?} failed on {file}");
             audit(&scene, &out.path);
             let cost = out.cost.unwrap();
@@ -59,12 +67,12 @@ fn every_planner_solves_every_shipped_scene() {
 #[test]
 fn a_huge_sample_cap_is_not_preallocated() {
     let scene = scene_named("2d-forest.json");
-    for kind in PlannerKind::ALL {
+    for kind in PlannerKind::CLASSIC {
         let settings = PlanSettings {
             max_samples: usize::MAX,
             ..PlanSettings::default()
         };
-        assert!(plan_uniform(&scene, kind, &settings).solved, "{kind:?}");
+        assert!(plan_classic(&scene, kind, &settings).solved, "{kind:?}");
     }
 }
 
@@ -75,12 +83,12 @@ fn unsolvable_scene_exhausts_its_cap() {
         "/tests/data/unsolvable-2d.json"
     ))
     .unwrap();
-    for kind in PlannerKind::ALL {
+    for kind in PlannerKind::CLASSIC {
         let settings = PlanSettings {
             max_samples: 300,
             ..PlanSettings::default()
         };
-        let out = plan_uniform(&scene, kind, &settings);
+        let out = plan_classic(&scene, kind, &settings);
         assert!(!out.solved, "{kind:?}");
         assert!(out.path.is_empty() && out.cost.is_none());
         assert_eq!(out.samples, 300, "{kind:?}");
@@ -91,7 +99,7 @@ fn unsolvable_scene_exhausts_its_cap() {
 fn anytime_refines_the_first_solution() {
     let scene = scene_named("2d-forest.json");
     for kind in [PlannerKind::RrtStar, PlannerKind::BirrtStar] {
-        let first = plan_uniform(
+        let first = plan_classic(
             &scene,
             kind,
             &PlanSettings {
@@ -99,7 +107,7 @@ fn anytime_refines_the_first_solution() {
                 ..Default::default()
             },
         );
-        let any = plan_uniform(
+        let any = plan_classic(
             &scene,
             kind,
             &PlanSettings {
@@ -126,11 +134,11 @@ fn same_seed_same_plan_other_seed_other_plan() {
         max_samples: 2000,
         ..Default::default()
     };
-    let a = plan_uniform(&scene, PlannerKind::BirrtStar, &s0);
-    let b = plan_uniform(&scene, PlannerKind::BirrtStar, &s0);
+    let a = plan_classic(&scene, PlannerKind::BirrtStar, &s0);
+    let b = plan_classic(&scene, PlannerKind::BirrtStar, &s0);
     assert_eq!(a.path, b.path);
     assert_eq!(a.collision_checks, b.collision_checks);
-    let c = plan_uniform(
+    let c = plan_classic(
         &scene,
         PlannerKind::BirrtStar,
         &PlanSettings { seed: 9, ..s0 },
@@ -141,13 +149,13 @@ fn same_seed_same_plan_other_seed_other_plan() {
 #[test]
 fn event_log_replays_the_search() {
     for (file, scene) in scenes() {
-        for kind in PlannerKind::ALL {
+        for kind in PlannerKind::CLASSIC {
             let settings = PlanSettings {
                 max_samples: 20_000,
                 record_events: true,
                 ..Default::default()
             };
-            let out = plan_uniform(&scene, kind, &settings);
+            let out = plan_classic(&scene, kind, &settings);
             let ev = &out.events;
             let samples = ev
                 .iter()
@@ -240,9 +248,9 @@ proptest! {
         let spec = SetSpec { workspaces: 100, scenarios: 1, obstacles: if complex { 15 } else { 10 }, base_seed };
         let ws = generate_workspace(env, SetKind::Test, &spec, workspace).unwrap();
         let scene = &ws.scenes[0];
-        for kind in PlannerKind::ALL {
+        for kind in PlannerKind::CLASSIC {
             let settings = PlanSettings { max_samples: 500, seed, ..PlanSettings::default() };
-            let out = plan_uniform(scene, kind, &settings);
+            let out = plan_classic(scene, kind, &settings);
             prop_assert!(out.samples <= 500);
             if out.solved {
                 let r = validate_path(scene, &out.path, scene.collision_resolution / 2.0);

@@ -192,7 +192,7 @@ fn golden_image_2d() {
         record_events: true,
         ..Default::default()
     };
-    let out = silrrt::planner::plan_uniform(&s, silrrt::planner::PlannerKind::BirrtStar, &settings);
+    let out = silrrt::planner::plan_uniform(&s, &silrrt::planner::bidir::BiRrtStar, &settings);
     let snap = SearchSnapshot::after_all(s.start, s.goal, &out.events);
     let frame = Frame {
         scene: &s,

@@ -94,8 +94,8 @@ proptest! {
             Ok(s) => {
                 // Whatever loads must plan without panicking either.
                 let settings = silrrt::planner::PlanSettings { max_samples: 50, ..Default::default() };
-                for kind in silrrt::planner::PlannerKind::ALL {
-                    let _ = silrrt::planner::plan_uniform(&s, kind, &settings);
+                for kind in silrrt::registry::PlannerKind::CLASSIC {
+                    let _ = silrrt::registry::plan(&s, kind, &settings, None);
                 }
             }
             Err(e) => prop_assert!(e.to_string().starts_with("fuzz.json: ")),

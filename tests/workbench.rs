@@ -46,24 +46,55 @@ fn the_panel_lays_out_for_2d_3d_invalid_and_replaying_states() {
             a.canvas_px
         );
         // Replaying.
-        a.bench.step();
-        assert!(a.bench.replay.is_some(), "{scene}: {:?}", a.bench.status);
+        a.workbench.step();
+        assert!(
+            a.workbench.replay.is_some(),
+            "{scene}: {:?}",
+            a.workbench.status
+        );
         run_headless(&mut a, input());
         // An invalid start.
-        let c = silrrt::app::edit::center_of(&a.bench.parts().obstacles[0]);
-        let mut q = a.bench.parts().start;
+        let c = silrrt::app::edit::center_of(&a.workbench.parts().obstacles[0]);
+        let mut q = a.workbench.parts().start;
         q[0] = c[0];
         q[1] = c[1];
-        if a.bench.parts().robot.workspace_dims() == 3 {
+        if a.workbench.parts().robot.workspace_dims() == 3 {
             q[2] = c[2];
         }
-        a.bench.apply(&Edit::SetStart(q)).unwrap();
-        assert!(a.bench.flags().start.is_some(), "{scene}");
+        a.workbench.apply(&Edit::SetStart(q)).unwrap();
+        assert!(a.workbench.flags().start.is_some(), "{scene}");
         run_headless(&mut a, input());
         // The help overlay.
-        a.bench.show_help = true;
+        a.workbench.show_help = true;
         run_headless(&mut a, input());
     }
+}
+
+#[test]
+fn messages_and_a_selection_leave_the_panel_sections_where_they_were() {
+    use silrrt::app::edit::Selection;
+    let mut a = app("scenes/2d-forest.json");
+    run_headless(&mut a, input());
+    let before = a.section_tops.clone();
+    assert_eq!(before.len(), 8, "{before:?}");
+    assert!(before.windows(2).all(|w| w[0].1 < w[1].1), "{before:?}");
+    // A message appears and an obstacle is selected: its details show.
+    a.workbench
+        .say("a long message that used to push the panel down", true);
+    a.workbench.selection = Selection::Obstacle(0);
+    run_headless(&mut a, input());
+    assert_eq!(a.section_tops, before);
+    // A box's details (three rows) and a ball's (two) take the same place.
+    let ball = a
+        .workbench
+        .parts()
+        .obstacles
+        .iter()
+        .position(|o| matches!(o, silrrt::geometry::Obstacle::Ball2d { .. }))
+        .expect("2d-forest has a ball");
+    a.workbench.selection = Selection::Obstacle(ball);
+    run_headless(&mut a, input());
+    assert_eq!(a.section_tops, before);
 }
 
 /// One frame in which `key` is pressed with `modifiers`.
@@ -83,12 +114,12 @@ fn press(a: &mut App, key: egui::Key, modifiers: egui::Modifiers) {
 fn space_key_runs_the_planner_and_ctrl_z_undoes() {
     let mut a = app("scenes/2d-forest.json");
     press(&mut a, egui::Key::Space, egui::Modifiers::NONE);
-    assert!(a.bench.replay.as_ref().is_some_and(|r| r.playing));
-    let n = a.bench.parts().obstacles.len();
+    assert!(a.workbench.replay.as_ref().is_some_and(|r| r.playing));
+    let n = a.workbench.parts().obstacles.len();
     press(&mut a, egui::Key::B, egui::Modifiers::NONE);
-    assert_eq!(a.bench.parts().obstacles.len(), n + 1, "B adds a box");
+    assert_eq!(a.workbench.parts().obstacles.len(), n + 1, "B adds a box");
     press(&mut a, egui::Key::Z, egui::Modifiers::COMMAND);
-    assert_eq!(a.bench.parts().obstacles.len(), n, "Ctrl+Z undoes it");
+    assert_eq!(a.workbench.parts().obstacles.len(), n, "Ctrl+Z undoes it");
 }
 
 #[test]
@@ -172,12 +203,12 @@ fn streaming_logs_the_scene_and_the_growing_search() {
     let rrd = dir.path().join("screen.rrd");
     let mut a = app("scenes/2d-forest.json");
     a.start_stream(&silrrt::record::Sink::File(rrd.clone()));
-    assert!(a.rerun.is_some(), "{:?}", a.bench.status);
+    assert!(a.rerun.is_some(), "{:?}", a.workbench.status);
     a.stream();
-    a.bench.step();
+    a.workbench.step();
     a.stream();
-    a.bench.replay.as_mut().unwrap().finish();
-    a.bench.dirty = true;
+    a.workbench.replay.as_mut().unwrap().finish();
+    a.workbench.dirty = true;
     a.stream();
     a.stop_stream();
     let stats = silrrt::record::readback::read_rrd(&rrd).unwrap();

@@ -135,8 +135,7 @@ fn wsil_refuses_a_model_of_another_environment() {
 
 #[test]
 fn wsil_resumes_from_its_checkpoint() {
-    use silrrt::record::Recorder;
-    use silrrt::train::wsil::{WsilOptions, wsil};
+    use silrrt::train::wsil::{WsilOptions, WsilTick, wsil};
     let dir = tempfile::tempdir().unwrap();
     let (data, base) = tiny_set_and_model(dir.path());
     let set = ProblemSet::open(&data).unwrap();
@@ -150,21 +149,21 @@ fn wsil_resumes_from_its_checkpoint() {
         ..WsilOptions::default()
     };
     let killed = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-        let mut stop = |it: usize, _: f64, _: f64| {
-            if it == 3 {
+        let mut stop = |t: WsilTick| {
+            if t.iteration == 3 {
                 panic!("simulated kill");
             }
         };
-        wsil(&set, &base, &out, &opts, &Recorder::disabled(), &mut stop)
+        wsil(&set, &base, &out, &opts, &mut stop)
     }));
     assert!(killed.is_err());
     assert!(out.join("checkpoint/buffer.json").is_file());
     let mut seen = Vec::new();
-    let mut log = |it: usize, l: f64, e: f64| {
-        assert!(l.is_finite() && e.is_finite());
-        seen.push(it);
+    let mut log = |t: WsilTick| {
+        assert!(t.sampler_loss.is_finite() && t.estimator_loss.is_finite());
+        seen.push(t.iteration);
     };
-    let report = wsil(&set, &base, &out, &opts, &Recorder::disabled(), &mut log).unwrap();
+    let report = wsil(&set, &base, &out, &opts, &mut log).unwrap();
     assert!(report.resumed);
     assert_eq!(seen, vec![3, 4]);
     let episodes = report.episodes;

@@ -1,18 +1,18 @@
-//! `silrrt bench`: PROTOCOL §3 over the test sets, for several planners and
+//! `silrrt bench`: docs/protocol.md §3 over the test sets, for several planners and
 //! environments. Per-plan records go to CSV after every chunk of plans, so a
 //! killed run resumes where it stopped; the summary is a Markdown table in
 //! the paper's layout and a PNG of success rate against sample budget.
 
+use super::args::named;
 use anyhow::{Context, Result};
-use silrrt::bench::budget::success_curve;
-use silrrt::bench::csv::{from_csv, to_csv};
-use silrrt::bench::{
-    BenchPlanner, Job, Learned, PlanRecord, jobs, markdown_table, protocol_cap, run_jobs, summarize,
-};
+use silrrt::eval::budget::success_curve;
+use silrrt::eval::csv::{from_csv, to_csv};
+use silrrt::eval::{Job, PlanRecord, jobs, markdown_table, run_jobs, summarize};
 use silrrt::generate::set::generate_set;
 use silrrt::generate::{Env, ProblemSet, SetKind, Shard};
 use silrrt::model::learned_sampler::DEFAULT_UNIFORM_MIX;
 use silrrt::model::{BackendKind, Models};
+use silrrt::registry::{Learned, ModelRole, MpnetLimits, PlannerKind, model_folder};
 use silrrt::render::chart::{Panel, Series, line_chart};
 use std::collections::{HashMap, HashSet};
 use std::path::{Path, PathBuf};
@@ -53,8 +53,8 @@ pub struct BenchArgs {
     /// Environment(s).
     #[arg(long, value_enum, default_value = "all")]
     env: EnvChoice,
-    /// Which test set (PROTOCOL §2).
-    #[arg(long, value_enum, default_value = "test")]
+    /// Which test set (docs/protocol.md §2).
+    #[arg(long, value_parser = named::<SetKind>(), default_value = "test")]
     set: SetKind,
     /// Planners, comma-separated.
     #[arg(
@@ -73,7 +73,7 @@ pub struct BenchArgs {
     #[arg(long, default_value = "data/sets")]
     sets: PathBuf,
     /// Where the models are: `<env>`, `<env>-wsil` and `<env>-mpnet` below it.
-    #[arg(long, default_value = "assets/models")]
+    #[arg(long, default_value = silrrt::registry::MODELS_DIR)]
     models: PathBuf,
     /// Only the first 5 workspaces of each set: a table in minutes.
     #[arg(long)]
@@ -82,7 +82,7 @@ pub struct BenchArgs {
     #[arg(long)]
     workspaces: Option<usize>,
     /// Backend that runs the models.
-    #[arg(long, value_enum, default_value = "auto")]
+    #[arg(long, value_parser = named::<BackendKind>(), default_value = "auto")]
     backend: BackendKind,
     /// Probability of a uniform draw in SIL-RRT*.
     #[arg(long, default_value_t = DEFAULT_UNIFORM_MIX)]
@@ -121,10 +121,7 @@ fn job_key(j: &Job) -> (String, usize, usize, u64) {
 
 pub fn run(a: BenchArgs) -> Result<()> {
     anyhow::ensure!(a.trials > 0, "--trials must be at least 1");
-    anyhow::ensure!(
-        (0.0..=1.0).contains(&a.uniform_mix),
-        "--uniform-mix must be in [0, 1]"
-    );
+    silrrt::registry::check_uniform_mix(a.uniform_mix)?;
     let started = Instant::now();
     let workspaces = if a.quick { Some(5) } else { a.workspaces };
     let seeds: Vec<u64> = (0..a.trials).collect();
@@ -150,44 +147,37 @@ pub fn run(a: BenchArgs) -> Result<()> {
         let mut absent = Vec::new();
         let (mut pretrained, mut wsil, mut mpnet) = (None, None, None);
         for name in &a.planners {
-            let Some(p) = BenchPlanner::from_name(name) else {
+            let Some(p) = PlannerKind::from_name(name) else {
                 absent.push(Absent {
                     name: name.clone(),
                     why: "unknown planner".into(),
                 });
                 continue;
             };
-            if p == BenchPlanner::MpnetNr {
-                let dir = a.models.join(format!("{}-mpnet", env.name()));
-                match silrrt::model::mpnet::Mpnet::load(&dir, &device) {
-                    Ok(m) => mpnet = Some(m),
-                    Err(e) => {
-                        absent.push(Absent {
-                            name: name.clone(),
-                            why: format!("no MPNet model ({e})"),
-                        });
-                        continue;
-                    }
+            let loaded = match p.model() {
+                None => Ok(()),
+                Some(ModelRole::Mpnet) => {
+                    let dir = a.models.join(model_folder(env, ModelRole::Mpnet));
+                    silrrt::model::mpnet::Mpnet::load(&dir, &device)
+                        .map(|m| mpnet = Some(m))
+                        .map_err(|e| format!("no MPNet model ({e})"))
                 }
-            }
-            let slot = match p {
-                BenchPlanner::SilRrtStar => Some((&mut pretrained, env.name().to_string())),
-                BenchPlanner::SilRrtStarWsil => Some((&mut wsil, format!("{}-wsil", env.name()))),
-                BenchPlanner::Uniform(_) | BenchPlanner::MpnetNr => None,
+                Some(role) => {
+                    let slot = if role == ModelRole::Wsil {
+                        &mut wsil
+                    } else {
+                        &mut pretrained
+                    };
+                    load(a.models.join(model_folder(env, role))).map(|m| *slot = m)
+                }
             };
-            if let Some((slot, dir)) = slot {
-                match load(a.models.join(dir)) {
-                    Ok(m) => *slot = m,
-                    Err(why) => {
-                        absent.push(Absent {
-                            name: name.clone(),
-                            why,
-                        });
-                        continue;
-                    }
-                }
+            match loaded {
+                Ok(()) => planners.push(p),
+                Err(why) => absent.push(Absent {
+                    name: name.clone(),
+                    why,
+                }),
             }
-            planners.push(p);
         }
         let learned = Learned {
             pretrained: pretrained.as_ref(),
@@ -195,6 +185,7 @@ pub fn run(a: BenchArgs) -> Result<()> {
             mpnet: mpnet.as_ref(),
             device: &device,
             uniform_mix: a.uniform_mix,
+            mpnet_limits: MpnetLimits::default(),
         };
         let env_dir = a.out.join(env.name());
         let csv_path = env_dir.join("records.csv");
@@ -254,7 +245,7 @@ pub fn run(a: BenchArgs) -> Result<()> {
         let robot = env.robot();
         let cap = planners
             .iter()
-            .map(|&p| protocol_cap(&robot, p))
+            .map(|&p| p.protocol_cap(&robot))
             .max()
             .unwrap_or(200);
         panels.push(Panel {
@@ -263,7 +254,7 @@ pub fn run(a: BenchArgs) -> Result<()> {
                 .iter()
                 .map(|p| {
                     // Each curve runs to its own cap; hold its last value to the panel's.
-                    let mut values = success_curve(&mine, p.name(), protocol_cap(&robot, *p));
+                    let mut values = success_curve(&mine, p.name(), p.protocol_cap(&robot));
                     let last = values.last().copied().unwrap_or(0.0);
                     values.resize(cap + 1, last);
                     Series {
@@ -329,7 +320,7 @@ fn references(set: &ProblemSet, dir: &Path, jobs: &[Job]) -> Result<HashMap<(usi
         .par_iter()
         .filter_map(|&(w, s)| {
             let scene = set.scene(w, s).ok()?;
-            silrrt::bench::optimum::reference_cost(&scene).map(|c| ((w, s), c))
+            silrrt::eval::optimum::reference_cost(&scene).map(|c| ((w, s), c))
         })
         .collect();
     refs.extend(found);
@@ -346,7 +337,7 @@ fn references(set: &ProblemSet, dir: &Path, jobs: &[Job]) -> Result<HashMap<(usi
 
 /// Each planner's path length over the reference (solved plans that have one).
 fn ratio_table(
-    planners: &[BenchPlanner],
+    planners: &[PlannerKind],
     records: &[PlanRecord],
     refs: &HashMap<(usize, usize), f64>,
     env: Env,
@@ -366,7 +357,7 @@ fn ratio_table(
             .filter_map(|r| refs.get(&(r.workspace, r.scenario)).map(|c| r.cost / c))
             .filter(|x| x.is_finite())
             .collect();
-        let st = silrrt::bench::Stats::of(&r);
+        let st = silrrt::eval::Stats::of(&r);
         s.push_str(&format!(
             "| {} | {} | {:.3} ± {:.3}, {:.3}, {:.3} |\n",
             p.name(),

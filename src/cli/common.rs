@@ -1,7 +1,7 @@
 //! Pieces the training commands (`train`, `wsil`, `train-mpnet`) share:
-//! the loop options, opening the data set, the progress bar and the
-//! provenance file.
+//! the loop options, opening the data set and the provenance file.
 
+use super::args::named;
 use anyhow::{Context, Result};
 use silrrt::generate::{Env, ProblemSet};
 use silrrt::model::BackendKind;
@@ -13,7 +13,7 @@ use std::path::Path;
 #[derive(clap::Args, Debug, Clone)]
 pub struct RunFolders {
     /// The environment (must match the data set).
-    #[arg(long, value_enum)]
+    #[arg(long, value_parser = named::<Env>())]
     pub env: Env,
     /// A train set with demonstrations (`silrrt generate` then `silrrt demos`).
     #[arg(long)]
@@ -27,25 +27,25 @@ pub struct RunFolders {
 #[derive(clap::Args, Debug, Clone)]
 pub struct LoopArgs {
     /// Iterations.
-    #[arg(long, default_value_t = 5000)]
+    #[arg(long, default_value_t = TrainOptions::default().iterations)]
     pub iterations: usize,
     /// Seed of initial weights, episodes and batches.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
     /// Backend (`auto`: wgpu on a hardware GPU, else the CPU).
-    #[arg(long, value_enum, default_value = "auto")]
+    #[arg(long, value_parser = named::<BackendKind>(), default_value = "auto")]
     pub backend: BackendKind,
     /// Batch size.
-    #[arg(long, default_value_t = 64)]
+    #[arg(long, default_value_t = TrainOptions::default().batch)]
     pub batch: usize,
     /// Distinct workspaces per batch (each cloud encoded once per batch).
-    #[arg(long, default_value_t = 8)]
+    #[arg(long, default_value_t = TrainOptions::default().clouds_per_batch)]
     pub clouds_per_batch: usize,
     /// Adam learning rate.
-    #[arg(long, default_value_t = 3e-4)]
+    #[arg(long, default_value_t = TrainOptions::default().learning_rate)]
     pub learning_rate: f64,
     /// Checkpoint every N iterations.
-    #[arg(long, default_value_t = 250)]
+    #[arg(long, default_value_t = TrainOptions::default().checkpoint_every)]
     pub checkpoint_every: usize,
 }
 
@@ -135,17 +135,6 @@ pub fn open_set(data: &Path, env: Env) -> Result<ProblemSet> {
         env.name()
     );
     Ok(set)
-}
-
-/// A progress bar for `len` iterations, labelled `name`.
-pub fn training_bar(len: usize, name: &str) -> indicatif::ProgressBar {
-    let bar = silrrt::generate::set::progress_bar(len, name);
-    if let Ok(style) = indicatif::ProgressStyle::with_template(&format!(
-        "{name} [{{elapsed_precise}}] {{bar:30}} {{pos}}/{{len}} {{msg}} (eta {{eta}})"
-    )) {
-        bar.set_style(style);
-    }
-    bar
 }
 
 /// The command line as the user typed it, with the binary called `silrrt`.

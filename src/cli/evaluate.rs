@@ -1,11 +1,11 @@
 //! `silrrt evaluate`: a model's test-set numbers against RRT* and BiRRT*
-//! under PROTOCOL §3, printed as a table and written into its provenance.
+//! under docs/protocol.md §3, printed as a table and written into its provenance.
 
 use super::plan::ModelArgs;
 use anyhow::{Context, Result, bail};
-use silrrt::bench::{BenchPlanner, PlanOverrides, markdown_table, run_plans, summarize};
+use silrrt::eval::{PlanOverrides, markdown_table, run_plans, summarize};
 use silrrt::generate::ProblemSet;
-use silrrt::planner::PlannerKind;
+use silrrt::registry::{Learned, ModelRole, PlannerKind};
 use std::path::PathBuf;
 
 /// Arguments of `silrrt evaluate`.
@@ -16,7 +16,7 @@ pub struct EvaluateArgs {
     set: PathBuf,
     #[command(flatten)]
     model: ModelArgs,
-    /// Seeds per problem (PROTOCOL §3: 3, seeds 0, 1, 2).
+    /// Seeds per problem (docs/protocol.md §3: 3, seeds 0, 1, 2).
     #[arg(long, default_value_t = 3)]
     trials: u64,
     /// Only the first N workspaces (a quick look).
@@ -33,7 +33,7 @@ pub struct EvaluateArgs {
     /// planner's own, 2 for SIL-RRT* and 1 for BiRRT*).
     #[arg(long)]
     extend_steps: Option<usize>,
-    /// Sample cap of every planner, in place of PROTOCOL §3's (to see how
+    /// Sample cap of every planner, in place of docs/protocol.md §3's (to see how
     /// success grows with the budget). The numbers are then not the
     /// protocol's, so it cannot be combined with `--update-provenance`.
     #[arg(long)]
@@ -47,28 +47,26 @@ pub fn run(a: EvaluateArgs) -> Result<()> {
     super::common::check_at_least_one("--max-samples", a.max_samples)?;
     if a.max_samples.is_some() && a.update_provenance {
         bail!(
-            "--max-samples replaces PROTOCOL §3's sample caps, so its numbers do not belong in the \
+            "--max-samples replaces docs/protocol.md §3's sample caps, so its numbers do not belong in the \
              provenance; drop --max-samples or --update-provenance"
         );
     }
-    let models = a.model.load(&robot)?;
+    let models = a.model.load(&robot, ModelRole::Pretrained)?;
     let device = a.model.backend.device();
     let seeds: Vec<u64> = (0..a.trials).collect();
     let planners = [
-        BenchPlanner::SilRrtStar,
-        BenchPlanner::Uniform(PlannerKind::RrtStar),
-        BenchPlanner::Uniform(PlannerKind::BirrtStar),
+        PlannerKind::SilRrtStar,
+        PlannerKind::RrtStar,
+        PlannerKind::BirrtStar,
     ];
     let records = run_plans(
         &set,
         &planners,
         &seeds,
-        Some(&silrrt::bench::Learned {
+        Some(&Learned {
             pretrained: Some(&models),
-            wsil: None,
-            mpnet: None,
-            device: &device,
             uniform_mix: a.model.uniform_mix,
+            ..Learned::none(&device)
         }),
         a.workspaces,
         PlanOverrides {

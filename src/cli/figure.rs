@@ -1,16 +1,16 @@
 //! `silrrt figure`: the paper's trajectory grid (Fig. 4). Each row is a
 //! scenario; the columns are the bare scene, then each planner's trees and path.
 
-use super::plan::{ModelArgs, PlannerArg, run_planner};
+use super::args::named;
+use super::plan::{ModelArgs, run_planner};
 use anyhow::{Context, Result, bail};
-use clap::ValueEnum;
-use silrrt::bench::protocol_cap;
 use silrrt::generate::Env;
 use silrrt::model::BackendKind;
 use silrrt::model::learned_sampler::DEFAULT_UNIFORM_MIX;
-use silrrt::model::mpnet_planner::MpnetSettings;
+use silrrt::named::Named;
 use silrrt::planner::PlanSettings;
 use silrrt::planner::replay::SearchSnapshot;
+use silrrt::registry::{ModelRole, MpnetLimits, PlannerKind, default_model_dir};
 use silrrt::render::Offscreen;
 use silrrt::render::frame::{Frame, Layers, Style, bodies_along};
 use silrrt::render::grid::{Cell, compose};
@@ -41,38 +41,19 @@ pub struct FigureArgs {
     #[arg(long, default_value_t = 0)]
     seed: u64,
     /// Backend that runs the models.
-    #[arg(long, value_enum, default_value = "auto")]
+    #[arg(long, value_parser = named::<BackendKind>(), default_value = "auto")]
     backend: BackendKind,
     /// Probability of a uniform draw in SIL-RRT*.
     #[arg(long, default_value_t = DEFAULT_UNIFORM_MIX)]
     uniform_mix: f64,
 }
 
-/// A column: the planner and, for learned ones, which model folder.
-struct Column {
-    name: String,
-    planner: PlannerArg,
-    wsil: bool,
-}
-
-fn parse_column(name: &str) -> Result<Column> {
-    let (base, wsil) = match name.strip_suffix("-wsil") {
-        Some(b) => (b, true),
-        None => (name, false),
-    };
-    let planner = PlannerArg::from_str(base, true).map_err(|_| {
+fn parse_column(name: &str) -> Result<PlannerKind> {
+    PlannerKind::from_name(name).ok_or_else(|| {
         anyhow::anyhow!(
-            "--planners: unknown planner `{name}` (rrt, rrt-star, birrt-star, rrt-connect, \
-             sil-rrt-star, sil-rrt-star-wsil, mpnet-nr)"
+            "--planners: unknown planner `{name}` ({})",
+            <PlannerKind as Named>::names().join(", ")
         )
-    })?;
-    if wsil && planner != PlannerArg::SilRrtStar {
-        bail!("--planners: `-wsil` applies only to sil-rrt-star, got `{name}`");
-    }
-    Ok(Column {
-        name: name.to_string(),
-        planner,
-        wsil,
     })
 }
 
@@ -81,7 +62,7 @@ fn title(name: &str) -> String {
 }
 
 pub fn run(a: FigureArgs) -> Result<()> {
-    let columns: Vec<Column> = a
+    let columns: Vec<PlannerKind> = a
         .planners
         .iter()
         .map(|p| parse_column(p))
@@ -102,38 +83,37 @@ pub fn run(a: FigureArgs) -> Result<()> {
             caption: format!("{} OBSTACLES", scene.obstacles.len()),
         }];
         for col in &columns {
-            let model_dir = PathBuf::from("assets/models").join(if col.wsil {
-                format!("{}-wsil", env.name())
-            } else {
-                env.name().to_string()
-            });
-            if col.planner == PlannerArg::SilRrtStar && !model_dir.join("model.json").exists() {
-                bail!(
-                    "{}: no model for column `{}`{}",
-                    model_dir.display(),
-                    col.name,
-                    if col.wsil {
-                        " (train one with `silrrt wsil`)"
-                    } else {
-                        ""
-                    }
-                );
+            let role = col.model();
+            if let Some(role @ (ModelRole::Pretrained | ModelRole::Wsil)) = role {
+                let model_dir = default_model_dir(env, role);
+                if !model_dir.join("model.json").exists() {
+                    bail!(
+                        "{}: no model for column `{}`{}",
+                        model_dir.display(),
+                        col.name(),
+                        if role == ModelRole::Wsil {
+                            " (train one with `silrrt wsil`)"
+                        } else {
+                            ""
+                        }
+                    );
+                }
             }
             let model = ModelArgs {
-                model: (col.planner != PlannerArg::MpnetNr).then_some(model_dir),
+                model: None,
                 backend: a.backend,
                 uniform_mix: a.uniform_mix,
-                step_limit: MpnetSettings::default().step_limit,
-                replan_limit: MpnetSettings::default().replan_limit,
+                step_limit: MpnetLimits::default().step_limit,
+                replan_limit: MpnetLimits::default().replan_limit,
             };
             let settings = PlanSettings {
-                max_samples: protocol_cap(&scene.robot, col.planner.bench()),
+                max_samples: col.protocol_cap(&scene.robot),
                 seed: a.seed,
                 record_events: true,
                 ..Default::default()
             };
-            let out = run_planner(&scene, col.planner, &model, &settings)
-                .with_context(|| format!("{}: planning with {}", path.display(), col.name))?;
+            let out = run_planner(&scene, *col, &model, &settings)
+                .with_context(|| format!("{}: planning with {}", path.display(), col.name()))?;
             let snap = SearchSnapshot::after_all(scene.start, scene.goal, &out.events);
             let bodies = if out.path.is_empty() {
                 ends.to_vec()
@@ -162,7 +142,7 @@ pub fn run(a: FigureArgs) -> Result<()> {
         rows.push((format!("{} ({})", scene.name, env.name()), cells));
     }
     let titles: Vec<String> = std::iter::once("SCENE".to_string())
-        .chain(columns.iter().map(|c| title(&c.name)))
+        .chain(columns.iter().map(|c| title(c.name())))
         .collect();
     let img = compose(&titles, &rows);
     silrrt::render::save_png(&img, &a.out)

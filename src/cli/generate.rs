@@ -1,5 +1,6 @@
 //! `silrrt generate`.
 
+use super::args::named;
 use anyhow::Result;
 use silrrt::generate::set::generate_set;
 use silrrt::generate::{Env, SetKind, Shard};
@@ -9,10 +10,10 @@ use std::path::PathBuf;
 #[derive(clap::Args, Debug)]
 pub struct GenerateArgs {
     /// The environment.
-    #[arg(long, value_enum)]
+    #[arg(long, value_parser = named::<Env>())]
     env: Env,
-    /// The set (sizes and seed from PROTOCOL §2).
-    #[arg(long, value_enum)]
+    /// The set (sizes and seed from docs/protocol.md §2).
+    #[arg(long, value_parser = named::<SetKind>())]
     set: SetKind,
     /// Output folder.
     #[arg(long)]

@@ -1,10 +1,12 @@
 //! `silrrt gui`: the workbench window, interactive or scripted.
 
+use super::args::named;
 use anyhow::{Context, Result};
-use silrrt::app::run::PlannerChoice;
 use silrrt::app::window::{self, ScriptOptions};
 use silrrt::app::{App, Workbench};
 use silrrt::model::BackendKind;
+use silrrt::named::Named;
+use silrrt::registry::PlannerKind;
 use silrrt::scene::Scene;
 use std::path::PathBuf;
 
@@ -18,14 +20,14 @@ pub struct GuiArgs {
     #[arg(long)]
     scene: Option<PathBuf>,
     /// The planner selected at start (rrt, rrt-star, birrt-star,
-    /// rrt-connect, sil-rrt-star, mpnet-nr).
+    /// rrt-connect, sil-rrt-star, sil-rrt-star-wsil, mpnet-nr).
     #[arg(long)]
     planner: Option<String>,
     /// Model folder for the learned planners.
     #[arg(long)]
     model: Option<PathBuf>,
     /// Backend for the models.
-    #[arg(long, value_enum)]
+    #[arg(long, value_parser = named::<BackendKind>())]
     backend: Option<BackendKind>,
     /// Seed of the plan.
     #[arg(long)]
@@ -57,21 +59,21 @@ pub fn run(a: GuiArgs) -> Result<()> {
     };
     let mut app = App::new(bench);
     if let Some(name) = &a.planner {
-        let choice = PlannerChoice::from_name(name).with_context(|| {
-            let names: Vec<&str> = PlannerChoice::ALL.iter().map(|c| c.name()).collect();
+        let choice = PlannerKind::from_name(name).with_context(|| {
+            let names = <PlannerKind as Named>::names();
             format!("--planner {name}: not one of {}", names.join(", "))
         })?;
-        app.bench.run.planner = choice;
+        app.workbench.run.planner = choice;
     }
     if let Some(m) = &a.model {
-        app.bench.run.model = Some(m.clone());
+        app.workbench.run.model = Some(m.clone());
         app.model_field = m.display().to_string();
     }
     if let Some(b) = a.backend {
-        app.bench.run.backend = b;
+        app.workbench.run.backend = b;
     }
     if let Some(s) = a.seed {
-        app.bench.run.seed = s;
+        app.workbench.run.seed = s;
     }
     let script = ScriptOptions {
         autorun: a.autorun,

@@ -1,5 +1,6 @@
 //! Command-line parsing and dispatch. Each subcommand lives in its own module.
 
+mod args;
 mod bench;
 mod common;
 mod demos;
@@ -29,7 +30,7 @@ struct Cli {
 enum Command {
     /// Plan on one scene file.
     Plan(plan::PlanArgs),
-    /// Generate a problem set (PROTOCOL §2).
+    /// Generate a problem set (docs/protocol.md §2).
     Generate(generate::GenerateArgs),
     /// Run RRT* demonstrations on a train set (resumable).
     Demos(demos::DemosArgs),
@@ -45,7 +46,7 @@ enum Command {
     Figure(figure::FigureArgs),
     /// Fine-tune a model by weighted self-imitation learning (WSIL).
     Wsil(wsil::WsilArgs),
-    /// Benchmark planners on the test sets (PROTOCOL §3): CSV, table, figure.
+    /// Benchmark planners on the test sets (docs/protocol.md §3): CSV, table, figure.
     Bench(bench::BenchArgs),
     /// Train the MPNet baseline (contractive autoencoder and planning network).
     TrainMpnet(train_mpnet::TrainMpnetArgs),
@@ -55,6 +56,7 @@ enum Command {
 
 /// Parses the arguments, runs the command, and reports errors on stderr.
 pub fn run() -> ExitCode {
+    silrrt::progress::install(Box::new(args::TerminalProgress));
     let cli = Cli::parse();
     let command = cli.command.unwrap_or(Command::Gui(gui::GuiArgs::default()));
     let result = match command {

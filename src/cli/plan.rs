@@ -1,139 +1,92 @@
 //! `silrrt plan` and `silrrt check`.
 
+use super::args::named;
 use anyhow::{Context, Result};
-use silrrt::bench::{BenchPlanner, protocol_cap};
 use silrrt::generate::Env;
-use silrrt::model::learned_sampler::{DEFAULT_UNIFORM_MIX, plan_sil_rrt_star};
-use silrrt::model::mpnet::Mpnet;
-use silrrt::model::mpnet_planner::{MpnetSettings, plan_mpnet_nr};
+use silrrt::model::learned_sampler::DEFAULT_UNIFORM_MIX;
 use silrrt::model::{BackendKind, Models};
-use silrrt::planner::{PlanOutcome, PlanSettings, PlannerKind, plan_uniform};
+use silrrt::planner::{PlanOutcome, PlanSettings};
+use silrrt::registry::{
+    self, Learned, ModelRole, MpnetLimits, PlannerKind, check_uniform_mix, default_model_dir,
+    load_mpnet, load_sampler,
+};
+use silrrt::robot::Robot;
 use silrrt::scene::Scene;
 use std::path::PathBuf;
-
-/// Every planner the command line offers.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
-pub enum PlannerArg {
-    /// RRT with goal bias.
-    Rrt,
-    /// RRT* with k-nearest rewiring.
-    RrtStar,
-    /// Bidirectional RRT*.
-    BirrtStar,
-    /// RRT-Connect.
-    RrtConnect,
-    /// BiRRT* with the learned sampler (needs a model).
-    SilRrtStar,
-    /// MPNet with neural replanning (needs an MPNet model).
-    MpnetNr,
-}
-
-impl PlannerArg {
-    fn uniform(self) -> Option<PlannerKind> {
-        match self {
-            PlannerArg::Rrt => Some(PlannerKind::Rrt),
-            PlannerArg::RrtStar => Some(PlannerKind::RrtStar),
-            PlannerArg::BirrtStar => Some(PlannerKind::BirrtStar),
-            PlannerArg::RrtConnect => Some(PlannerKind::RrtConnect),
-            PlannerArg::SilRrtStar | PlannerArg::MpnetNr => None,
-        }
-    }
-
-    /// The benchmark's name for this planner (for its sample cap).
-    pub fn bench(self) -> BenchPlanner {
-        match self {
-            PlannerArg::MpnetNr => BenchPlanner::MpnetNr,
-            p => p
-                .uniform()
-                .map_or(BenchPlanner::SilRrtStar, BenchPlanner::Uniform),
-        }
-    }
-}
 
 /// The options that pick and load a learned model.
 #[derive(clap::Args, Debug, Clone)]
 pub struct ModelArgs {
-    /// Model folder (default: assets/models/<env of the scene>, and
-    /// assets/models/<env>-mpnet for mpnet-nr).
+    /// Model folder (default: the shipped one for the scene's robot:
+    /// assets/models/<env>, <env>-wsil for sil-rrt-star-wsil, <env>-mpnet
+    /// for mpnet-nr).
     #[arg(long)]
     pub model: Option<PathBuf>,
     /// Backend that runs the model.
-    #[arg(long, value_enum, default_value = "auto")]
+    #[arg(long, value_parser = named::<BackendKind>(), default_value = "auto")]
     pub backend: BackendKind,
     /// Probability of a uniform draw instead of a learned one.
     #[arg(long, default_value_t = DEFAULT_UNIFORM_MIX)]
     pub uniform_mix: f64,
     /// MPNetNR: network steps per bidirectional planning call.
-    #[arg(long, default_value_t = MpnetSettings::default().step_limit)]
+    #[arg(long, default_value_t = MpnetLimits::default().step_limit)]
     pub step_limit: usize,
     /// MPNetNR: rounds of replanning infeasible segments.
-    #[arg(long, default_value_t = MpnetSettings::default().replan_limit)]
+    #[arg(long, default_value_t = MpnetLimits::default().replan_limit)]
     pub replan_limit: usize,
 }
 
 impl ModelArgs {
-    /// Loads the model for a robot and checks that it fits.
-    pub fn load(&self, robot: &silrrt::robot::Robot) -> Result<Models> {
-        let dir = self
-            .model
+    /// The model folder for `role` on `robot`: `--model`, or the shipped one.
+    pub fn dir(&self, robot: &Robot, role: ModelRole) -> PathBuf {
+        self.model
             .clone()
-            .unwrap_or_else(|| PathBuf::from("assets/models").join(Env::of_robot(robot).name()));
-        let models = Models::load(&dir, &self.backend.device())?;
-        models.check_env(robot)?;
-        anyhow::ensure!(
-            (0.0..=1.0).contains(&self.uniform_mix),
-            "--uniform-mix must be in [0, 1], got {}",
-            self.uniform_mix
-        );
-        Ok(models)
+            .unwrap_or_else(|| default_model_dir(Env::of_robot(robot), role))
+    }
+
+    /// Loads the sampler model for a robot and checks that it fits.
+    pub fn load(&self, robot: &Robot, role: ModelRole) -> Result<Models> {
+        check_uniform_mix(self.uniform_mix)?;
+        Ok(load_sampler(
+            &self.dir(robot, role),
+            &self.backend.device(),
+            robot,
+        )?)
     }
 }
 
 /// Plans on `scene` with `planner`, loading the model when it needs one.
 pub fn run_planner(
     scene: &Scene,
-    planner: PlannerArg,
+    planner: PlannerKind,
     model: &ModelArgs,
     settings: &PlanSettings,
 ) -> Result<PlanOutcome> {
-    if planner == PlannerArg::MpnetNr {
-        let dir = model.model.clone().unwrap_or_else(|| {
-            PathBuf::from("assets/models")
-                .join(format!("{}-mpnet", Env::of_robot(&scene.robot).name()))
-        });
-        let device = model.backend.device();
-        let m = Mpnet::load(&dir, &device)?;
-        anyhow::ensure!(
-            m.meta.env == Env::of_robot(&scene.robot),
-            "{}: the MPNet model is for `{}`, the scene's robot is `{}`",
-            dir.display(),
-            m.meta.env.name(),
-            Env::of_robot(&scene.robot).name()
-        );
-        let s = MpnetSettings {
-            step_limit: model.step_limit,
-            replan_limit: model.replan_limit,
-            seed: settings.seed,
-        };
-        return Ok(plan_mpnet_nr(scene, &m, &device, &s));
-    }
-    Ok(match planner.uniform() {
-        Some(kind) => plan_uniform(scene, kind, settings),
-        None => {
-            let models = model.load(&scene.robot)?;
-            let device = model.backend.device();
-            let ctx = models.meta.sampler.context_nodes;
-            plan_sil_rrt_star(
-                scene,
-                &models.sampler,
-                ctx,
+    let device = model.backend.device();
+    let mut learned = Learned::none(&device);
+    learned.uniform_mix = model.uniform_mix;
+    learned.mpnet_limits = MpnetLimits {
+        step_limit: model.step_limit,
+        replan_limit: model.replan_limit,
+    };
+    let (sampler, mpnet);
+    match planner.model() {
+        None => {}
+        Some(ModelRole::Mpnet) => {
+            mpnet = load_mpnet(
+                &model.dir(&scene.robot, ModelRole::Mpnet),
                 &device,
-                model.uniform_mix,
-                settings,
-            )
-            .0
+                &scene.robot,
+            )?;
+            learned.mpnet = Some(&mpnet);
         }
-    })
+        Some(role) => {
+            sampler = model.load(&scene.robot, role)?;
+            learned.pretrained = Some(&sampler);
+            learned.wsil = Some(&sampler);
+        }
+    }
+    Ok(registry::plan(scene, planner, settings, Some(&learned))?.0)
 }
 
 /// Arguments of `silrrt plan`.
@@ -143,24 +96,24 @@ pub struct PlanArgs {
     #[arg(long)]
     scene: PathBuf,
     /// The planner.
-    #[arg(long, value_enum, default_value = "birrt-star")]
-    planner: PlannerArg,
+    #[arg(long, value_parser = named::<PlannerKind>(), default_value = "birrt-star")]
+    planner: PlannerKind,
     #[command(flatten)]
     model: ModelArgs,
     /// Seed of the plan's random generator.
     #[arg(long, default_value_t = 0)]
     seed: u64,
-    /// The sample cap (default: PROTOCOL §3's cap for the robot and planner).
+    /// The sample cap (default: docs/protocol.md §3's cap for the robot and planner).
     #[arg(long)]
     max_samples: Option<usize>,
     /// Keep refining until the cap instead of stopping at the first solution.
     #[arg(long)]
     anytime: bool,
     /// Maximum extension per step, in the metric d.
-    #[arg(long, default_value_t = 2.0)]
+    #[arg(long, default_value_t = PlanSettings::default().step_size)]
     step_size: f64,
     /// Goal-sampling probability for RRT and RRT*.
-    #[arg(long, default_value_t = 0.05)]
+    #[arg(long, default_value_t = PlanSettings::default().goal_bias)]
     goal_bias: f64,
     /// Steps a draw may extend a bidirectional tree towards it (default:
     /// the planner's own, 2 for SIL-RRT* and 1 for BiRRT* and RRT-Connect).
@@ -197,7 +150,7 @@ pub fn run(a: PlanArgs) -> Result<()> {
         goal_bias: a.goal_bias,
         max_samples: a
             .max_samples
-            .unwrap_or_else(|| protocol_cap(&scene.robot, a.planner.bench())),
+            .unwrap_or_else(|| a.planner.protocol_cap(&scene.robot)),
         anytime: a.anytime,
         seed: a.seed,
         record_events: a.events.is_some(),
@@ -256,7 +209,7 @@ pub struct CheckArgs {
     #[arg(required = true)]
     scenes: Vec<PathBuf>,
     /// Also validate paths on the (single) scene: a file of JSON lines, each
-    /// an array of waypoints, as another planner (e.g. `bench/ompl`) wrote
+    /// an array of waypoints, as another planner (e.g. `ompl/`) wrote
     /// them. Each is checked by the independent audit (obstacle by obstacle)
     /// at the planners' own motion resolution.
     #[arg(long, value_name = "FILE")]

@@ -1,12 +1,13 @@
 //! `silrrt record`: plan, replay the search, and stream rendered frames and
 //! structured layers to a Rerun `.rrd` file; also write the last frame as PNG.
 
-use super::plan::{ModelArgs, PlannerArg, run_planner};
+use super::args::named;
+use super::plan::{ModelArgs, run_planner};
 use anyhow::{Context, Result};
-use silrrt::bench::protocol_cap;
 use silrrt::planner::PlanSettings;
 use silrrt::record::session::record_plan;
 use silrrt::record::{Recorder, Sink, readback};
+use silrrt::registry::PlannerKind;
 use silrrt::render::{Offscreen, Style};
 use silrrt::scene::Scene;
 use std::path::PathBuf;
@@ -18,8 +19,8 @@ pub struct RecordArgs {
     #[arg(long)]
     scene: PathBuf,
     /// The planner.
-    #[arg(long, value_enum, default_value = "sil-rrt-star")]
-    planner: PlannerArg,
+    #[arg(long, value_parser = named::<PlannerKind>(), default_value = "sil-rrt-star")]
+    planner: PlannerKind,
     #[command(flatten)]
     model: ModelArgs,
     /// Render a frame every N samples (and one at the end).
@@ -34,7 +35,7 @@ pub struct RecordArgs {
     /// Seed of the plan's random generator.
     #[arg(long, default_value_t = 0)]
     seed: u64,
-    /// The sample cap (default: PROTOCOL §3's cap for the robot and planner).
+    /// The sample cap (default: docs/protocol.md §3's cap for the robot and planner).
     #[arg(long)]
     max_samples: Option<usize>,
     /// Frame width and height in pixels.
@@ -51,7 +52,7 @@ pub fn run(a: RecordArgs) -> Result<()> {
     let settings = PlanSettings {
         max_samples: a
             .max_samples
-            .unwrap_or_else(|| protocol_cap(&scene.robot, a.planner.bench())),
+            .unwrap_or_else(|| a.planner.protocol_cap(&scene.robot)),
         seed: a.seed,
         record_events: true,
         ..Default::default()

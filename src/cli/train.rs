@@ -1,8 +1,9 @@
 //! `silrrt train`: supervised training of the sampler and the estimator.
 
-use super::common::{LoopArgs, RunFolders, open_set, training_bar, waypoint_spacing};
+use super::args::{RerunArgs, training_bar};
+use super::common::{LoopArgs, RunFolders, open_set, waypoint_spacing};
 use anyhow::Result;
-use silrrt::record::{Recorder, RerunArgs, paths};
+use silrrt::record::{Recorder, paths};
 use silrrt::train::train;
 
 /// Arguments of `silrrt train`.

@@ -1,6 +1,7 @@
 //! `silrrt train-mpnet`: the MPNet baseline on the SIL-RRT* demonstrations.
 
-use super::common::{LoopArgs, RunFolders, open_set, training_bar};
+use super::args::training_bar;
+use super::common::{LoopArgs, RunFolders, open_set};
 use anyhow::Result;
 use silrrt::train::mpnet::train_mpnet;
 

@@ -1,17 +1,20 @@
 //! `silrrt wsil`: weighted self-imitation fine-tuning of a pretrained model.
 
-use super::common::{LoopArgs, open_set, training_bar, write_provenance};
+use super::args::named;
+use super::args::{RerunArgs, training_bar};
+use super::common::{LoopArgs, open_set, write_provenance};
 use anyhow::Result;
 use silrrt::generate::Env;
-use silrrt::record::{Recorder, RerunArgs};
-use silrrt::train::wsil::{WsilOptions, wsil};
+use silrrt::record::Recorder;
+use silrrt::record::wsil::WsilRecording;
+use silrrt::train::wsil::{WsilOptions, WsilTick, WsilWatcher, wsil};
 use std::path::PathBuf;
 
-/// Arguments of `silrrt wsil`; every hyperparameter has PROTOCOL §5's default.
+/// Arguments of `silrrt wsil`; every hyperparameter has docs/protocol.md §5's default.
 #[derive(clap::Args, Debug)]
 pub struct WsilArgs {
     /// The environment (must match the model and the data set).
-    #[arg(long, value_enum)]
+    #[arg(long, value_parser = named::<Env>())]
     env: Env,
     /// The pretrained model folder, e.g. assets/models/2d.
     #[arg(long)]
@@ -26,31 +29,31 @@ pub struct WsilArgs {
     #[command(flatten)]
     looping: LoopArgs,
     /// Buffer capacity, in paths.
-    #[arg(long, default_value_t = 5000)]
+    #[arg(long, default_value_t = WsilOptions::default().buffer)]
     buffer: usize,
     /// ε (probability of collecting with plain RRT) at the start ...
-    #[arg(long, default_value_t = 1.0)]
+    #[arg(long, default_value_t = WsilOptions::default().epsilon_start)]
     epsilon_start: f64,
     /// ... and after annealing.
-    #[arg(long, default_value_t = 0.1)]
+    #[arg(long, default_value_t = WsilOptions::default().epsilon_end)]
     epsilon_end: f64,
     /// Fraction of the run over which ε falls linearly.
-    #[arg(long, default_value_t = 0.5)]
+    #[arg(long, default_value_t = WsilOptions::default().epsilon_anneal_fraction)]
     epsilon_anneal_fraction: f64,
     /// K at the start of the run.
-    #[arg(long, default_value_t = 8.0)]
+    #[arg(long, default_value_t = WsilOptions::default().k_start)]
     k_start: f64,
     /// μ: K is divided by this ...
-    #[arg(long, default_value_t = 2.0)]
+    #[arg(long, default_value_t = WsilOptions::default().k_divisor)]
     k_divisor: f64,
     /// ... every this many iterations.
-    #[arg(long, default_value_t = 1000)]
+    #[arg(long, default_value_t = WsilOptions::default().k_every)]
     k_every: usize,
     /// λ, the weight of the entropy bonus.
-    #[arg(long, default_value_t = 0.01)]
+    #[arg(long, default_value_t = WsilOptions::default().entropy_weight)]
     entropy_weight: f64,
     /// Probability of a uniform draw in the collecting SIL-RRT*.
-    #[arg(long, default_value_t = silrrt::model::learned_sampler::DEFAULT_UNIFORM_MIX)]
+    #[arg(long, default_value_t = WsilOptions::default().uniform_mix)]
     uniform_mix: f64,
     /// Collect with SIL-RRT* stopping at its first solution, instead of
     /// refining until the sample cap.
@@ -74,7 +77,7 @@ pub struct WsilArgs {
     #[arg(long, default_value_t = silrrt::train::wsil::DEFAULT_COLLECT_EXTEND_STEPS)]
     collect_extend_steps: usize,
     /// Draw every Nth episode in full in Rerun.
-    #[arg(long, default_value_t = 50)]
+    #[arg(long, default_value_t = WsilOptions::default().log_episode_every)]
     log_episode_every: usize,
     /// Stream to Rerun.
     #[command(flatten)]
@@ -90,11 +93,10 @@ pub fn run(a: WsilArgs) -> Result<()> {
         "--buffer and --k-every must be positive"
     );
     anyhow::ensure!(
-        (0.0..=1.0).contains(&a.epsilon_start)
-            && (0.0..=1.0).contains(&a.epsilon_end)
-            && (0.0..=1.0).contains(&a.uniform_mix),
-        "ε and --uniform-mix must be in [0, 1]"
+        (0.0..=1.0).contains(&a.epsilon_start) && (0.0..=1.0).contains(&a.epsilon_end),
+        "--epsilon-start and --epsilon-end must be in [0, 1]"
     );
+    silrrt::registry::check_uniform_mix(a.uniform_mix)?;
     anyhow::ensure!(
         a.k_divisor > 0.0 && a.k_start.is_finite() && a.entropy_weight.is_finite(),
         "--k-divisor must be positive and K, λ finite"
@@ -125,13 +127,12 @@ pub fn run(a: WsilArgs) -> Result<()> {
         collect_extend_steps: a.collect_extend_steps,
     };
     let rec = Recorder::open("silrrt-wsil", a.rerun.sink().as_ref())?;
-    let bar = training_bar(l.iterations, "wsil");
-    let mut on_step = |it: usize, loss: f64, mse: f64| {
-        bar.set_position(it as u64);
-        bar.set_message(format!("sampler {loss:.3}  estimator {mse:.3}"));
+    let mut watcher = Watcher {
+        bar: training_bar(l.iterations, "wsil"),
+        recording: WsilRecording::new(&rec, opts.log_episode_every),
     };
-    let report = wsil(&set, &a.model, &a.out, &opts, &rec, &mut on_step)?;
-    bar.finish();
+    let report = wsil(&set, &a.model, &a.out, &opts, &mut watcher)?;
+    watcher.bar.finish();
     if let Some(p) = rec.finish()? {
         eprintln!("Rerun stream written to {}", p.display());
     }
@@ -164,4 +165,25 @@ pub fn run(a: WsilArgs) -> Result<()> {
         a.out.display()
     );
     Ok(())
+}
+
+/// Follows the run on a progress bar and in the Rerun recording.
+struct Watcher<'a> {
+    bar: indicatif::ProgressBar,
+    recording: WsilRecording<'a>,
+}
+
+impl WsilWatcher for Watcher<'_> {
+    fn wants_episode(&self, iteration: usize) -> bool {
+        self.recording.wants_episode(iteration)
+    }
+
+    fn tick(&mut self, t: WsilTick) {
+        self.bar.set_position(t.iteration as u64);
+        self.bar.set_message(format!(
+            "sampler {:.3}  estimator {:.3}",
+            t.sampler_loss, t.estimator_loss
+        ));
+        self.recording.tick(t);
+    }
 }

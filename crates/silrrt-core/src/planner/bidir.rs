@@ -1,0 +1,287 @@
+//! Bidirectional planners: BiRRT* (Jordan & Perez 2013) and RRT-Connect
+//! (Kuffner & LaValle 2000).
+//!
+//! Both alternate: even samples extend the forward tree (rooted at the start,
+//! its sampler conditioned on the goal), odd samples the backward tree
+//! (rooted at the goal, conditioned on the start). After each extension the
+//! other tree grows greedily towards the new node and tries to join it.
+//! BiRRT* chooses parents and rewires in both trees; RRT-Connect does not.
+
+use super::events::{SearchEvent, TreeSide};
+use super::sampler::Sampler;
+use super::search::Search;
+use super::tree::Tree;
+use super::{PlanOutcome, PlanSettings, Planner};
+use crate::scene::Scene;
+
+/// SIL-RRT\*'s default [`PlanSettings::extend_steps`]: a draw extends the
+/// tree by up to two steps of 2.0 towards it, where the classic extension
+/// (and docs/protocol.md §3's "max extension") is one. A documented deviation.
+///
+/// Why: most failures left at the cap are a tree whose end sits in a pocket
+/// or before a narrow gap; a second step towards a draw that got through
+/// the first carries the tree on, at the price of slightly longer first
+/// paths. Measured on the 2D validation set (`silrrt evaluate --set
+/// <validation> --trials 3 --extend-steps N`, 3000 plans), SIL-RRT\* success
+/// and mean path length for 1 / 2 / 3 / 4 / 21 steps: 98.73% 20.96 /
+/// 99.20% 21.61 / 99.10% 22.09 / 99.10% 22.57 / 99.03% 24.01; BiRRT\* with
+/// uniform draws goes from 97.40% to 98.03% at 2 steps.
+pub const SIL_EXTEND_STEPS: usize = 2;
+
+/// Bidirectional RRT* with rewiring in both trees.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct BiRrtStar;
+
+/// SIL-RRT*: BiRRT* whose trees draw from a learned sampler (the forward
+/// tree conditioned on the goal, the backward tree on the start). The
+/// sampler is passed in; this type only gives the plan its name.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct SilRrtStar;
+
+impl Planner for SilRrtStar {
+    fn name(&self) -> &'static str {
+        "sil-rrt-star"
+    }
+
+    fn plan(
+        &self,
+        scene: &Scene,
+        sampler: &mut dyn Sampler,
+        settings: &PlanSettings,
+    ) -> PlanOutcome {
+        grow_both(
+            self.name(),
+            scene,
+            sampler,
+            settings,
+            true,
+            SIL_EXTEND_STEPS,
+        )
+    }
+}
+
+/// RRT-Connect: a fast feasibility reference.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct RrtConnect;
+
+impl Planner for BiRrtStar {
+    fn name(&self) -> &'static str {
+        "birrt-star"
+    }
+
+    fn plan(
+        &self,
+        scene: &Scene,
+        sampler: &mut dyn Sampler,
+        settings: &PlanSettings,
+    ) -> PlanOutcome {
+        grow_both(self.name(), scene, sampler, settings, true, 1)
+    }
+}
+
+impl Planner for RrtConnect {
+    fn name(&self) -> &'static str {
+        "rrt-connect"
+    }
+
+    fn plan(
+        &self,
+        scene: &Scene,
+        sampler: &mut dyn Sampler,
+        settings: &PlanSettings,
+    ) -> PlanOutcome {
+        grow_both(
+            self.name(),
+            scene,
+            sampler,
+            &settings.first_solution_only(),
+            false,
+            1,
+        )
+    }
+}
+
+/// A joining edge: forward-tree node, backward-tree node.
+#[derive(Clone, Copy)]
+struct Join {
+    forward: u32,
+    backward: u32,
+}
+
+fn join_cost(s: &Search<'_>, fwd: &Tree, bwd: &Tree, j: Join) -> f64 {
+    fwd.cost(j.forward)
+        + s.robot
+            .distance(fwd.config(j.forward), bwd.config(j.backward))
+        + bwd.cost(j.backward)
+}
+
+fn grow_both(
+    name: &str,
+    scene: &Scene,
+    sampler: &mut dyn Sampler,
+    settings: &PlanSettings,
+    star: bool,
+    default_steps: usize,
+) -> PlanOutcome {
+    let steps = settings.extend_steps.unwrap_or(default_steps).max(1);
+    let mut s = Search::new(scene, settings);
+    sampler.begin(scene);
+    if scene.in_goal(&scene.start) {
+        return s.finish(name, vec![scene.start], 1);
+    }
+    let mut fwd = s.tree(scene.start);
+    let mut bwd = s.tree(scene.goal);
+    let mut joins: Vec<Join> = Vec::new();
+    let mut best = f64::INFINITY;
+    while s.samples < settings.max_samples {
+        let side = if s.samples.is_multiple_of(2) {
+            TreeSide::Forward
+        } else {
+            TreeSide::Backward
+        };
+        let (grown, other, target) = match side {
+            TreeSide::Forward => (&mut fwd, &mut bwd, scene.goal),
+            TreeSide::Backward => (&mut bwd, &mut fwd, scene.start),
+        };
+        let q = s.draw(sampler, grown, side, &target).config;
+        let Some(new) = s.extend_steps(grown, side, &q, star, steps) else {
+            continue;
+        };
+        s.log.accept_last_sample();
+        let q_new = *grown.config(new);
+        let Some(joined) = s.connect(other, side.other(), &q_new, star) else {
+            continue;
+        };
+        let join = match side {
+            TreeSide::Forward => Join {
+                forward: new,
+                backward: joined,
+            },
+            TreeSide::Backward => Join {
+                forward: joined,
+                backward: new,
+            },
+        };
+        let cost = join_cost(&s, &fwd, &bwd, join);
+        s.log.push(|| SearchEvent::Connected {
+            forward_node: join.forward,
+            backward_node: join.backward,
+            cost,
+        });
+        joins.push(join);
+        let now = joins
+            .iter()
+            .map(|&j| join_cost(&s, &fwd, &bwd, j))
+            .fold(f64::INFINITY, f64::min);
+        if now < best - 1e-12 {
+            best = now;
+            let samples = s.samples as u32;
+            s.log.push(|| SearchEvent::Solution { cost: now, samples });
+        }
+        if !settings.anytime {
+            break;
+        }
+    }
+    let best_join = joins
+        .iter()
+        .copied()
+        .min_by(|a, b| join_cost(&s, &fwd, &bwd, *a).total_cmp(&join_cost(&s, &fwd, &bwd, *b)));
+    let path = match best_join {
+        Some(j) => {
+            let mut path = fwd.branch(j.forward);
+            let mut back = bwd.branch(j.backward);
+            back.reverse();
+            path.extend(back);
+            path
+        }
+        None => Vec::new(),
+    };
+    let nodes = fwd.len() + bwd.len();
+    s.finish(name, path, nodes)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::config::Config;
+    use crate::planner::{PlanRng, Sample, SampleRequest};
+
+    /// Always draws the same configuration.
+    struct Fixed(Config);
+
+    impl Sampler for Fixed {
+        fn sample(&mut self, _: &SampleRequest<'_>, _: &mut PlanRng) -> Sample {
+            Sample {
+                config: self.0,
+                gaussian: None,
+            }
+        }
+    }
+
+    fn scene(ball_x: f64) -> Scene {
+        let json = format!(
+            r#"{{"version": 1, "name": "t", "robot": {{"kind": "point2d"}},
+            "bounds": {{"min": [0, 0], "max": [32, 32]}},
+            "obstacles": [{{"ball": {{"center": [{ball_x}, 1], "radius": 0.5}}}}],
+            "start": [1, 1], "goal": [30, 30]}}"#
+        );
+        Scene::from_json("t.json", &json).unwrap()
+    }
+
+    /// Forward-tree nodes added by the first draw's extension.
+    fn first_extension(
+        planner: &dyn Planner,
+        scene: &Scene,
+        to: [f64; 2],
+        steps: Option<usize>,
+    ) -> usize {
+        let settings = PlanSettings {
+            record_events: true,
+            max_samples: 1,
+            extend_steps: steps,
+            ..PlanSettings::default()
+        };
+        let mut sampler = Fixed(Config::from_slice(&to).unwrap());
+        let out = planner.plan(scene, &mut sampler, &settings);
+        out.events
+            .iter()
+            .skip_while(|e| !matches!(e, SearchEvent::Sample { .. }))
+            .skip(1)
+            .take_while(|e| {
+                matches!(
+                    e,
+                    SearchEvent::NodeAdded {
+                        tree: TreeSide::Forward,
+                        ..
+                    }
+                )
+            })
+            .count()
+    }
+
+    #[test]
+    fn a_draw_extends_by_the_planners_number_of_steps() {
+        let open = scene(28.0);
+        assert_eq!(first_extension(&BiRrtStar, &open, [21.0, 1.0], None), 1);
+        assert_eq!(
+            first_extension(&SilRrtStar, &open, [21.0, 1.0], None),
+            SIL_EXTEND_STEPS
+        );
+        assert_eq!(first_extension(&BiRrtStar, &open, [21.0, 1.0], Some(4)), 4);
+        assert_eq!(first_extension(&RrtConnect, &open, [21.0, 1.0], Some(3)), 3);
+    }
+
+    #[test]
+    fn extension_stops_at_a_blocked_step_and_at_the_draw() {
+        // Steps to (3, 1) and (5, 1) are free; (5, 1) → (7, 1) crosses the ball.
+        assert_eq!(
+            first_extension(&BiRrtStar, &scene(6.0), [21.0, 1.0], Some(4)),
+            2
+        );
+        // The draw is reached after two steps (to (3, 1), then (4, 1)).
+        assert_eq!(
+            first_extension(&BiRrtStar, &scene(28.0), [4.0, 1.0], Some(4)),
+            2
+        );
+    }
+}

@@ -1,0 +1,219 @@
+//! The planners' collision checker: configuration and motion validity
+//! through the scene's BVH-backed compound, with a counter of checks.
+
+use super::{Robot, body::Body};
+use crate::config::Config;
+use crate::geometry::world::{Vec2, Vec3};
+use crate::geometry::{Bounds, CollisionWorld};
+
+/// How much finer than the scene's `collision_resolution` planners sample a
+/// rigid or snake motion.
+///
+/// docs/protocol.md §1 asks that poses at steps of *at most* the resolution be valid;
+/// the path validator re-checks every path at half the resolution. Sampling
+/// at the resolution itself let a body corner clip an obstacle between two
+/// checked poses: 1 of the first 20 random rigid/snake problems of the
+/// property test in `tests/planners.rs` failed the half-resolution audit. At
+/// half the resolution the planner's poses include all of the audit's.
+pub const MOTION_SUBDIVISION: f64 = 2.0;
+
+/// Checks configurations and motions for one plan, counting every check.
+///
+/// One *check* is one configuration tested (all links of a snake count as
+/// one) or one exact segment test for the point robots.
+pub struct CollisionChecker<'a> {
+    robot: &'a Robot,
+    bounds: &'a Bounds,
+    world: &'a CollisionWorld,
+    resolution: f64,
+    checks: u64,
+}
+
+impl<'a> CollisionChecker<'a> {
+    /// A checker with its counter at zero.
+    pub fn new(
+        robot: &'a Robot,
+        bounds: &'a Bounds,
+        world: &'a CollisionWorld,
+        resolution: f64,
+    ) -> Self {
+        CollisionChecker {
+            robot,
+            bounds,
+            world,
+            resolution,
+            checks: 0,
+        }
+    }
+
+    /// The number of checks made so far.
+    pub fn checks(&self) -> u64 {
+        self.checks
+    }
+
+    /// The robot being checked.
+    pub fn robot(&self) -> &Robot {
+        self.robot
+    }
+
+    /// Whether `q` is a valid configuration (finite, inside the bounds, within
+    /// joint limits, no collision, no self-collision).
+    pub fn config_valid(&mut self, q: &Config) -> bool {
+        self.checks += 1;
+        if !q.is_finite() {
+            return false;
+        }
+        match self.robot {
+            Robot::Point2d => {
+                self.bounds.contains2(q[0], q[1]) && self.world.point2_free(Vec2::new(q[0], q[1]))
+            }
+            Robot::Point3d => {
+                self.bounds.contains(q.as_slice())
+                    && self.world.point3_free(Vec3::new(q[0], q[1], q[2]))
+            }
+            Robot::Rigid2d(_) => self.body_free(q),
+            Robot::Snake2d(s) => {
+                q[3].abs() <= s.joint_limit && q[4].abs() <= s.joint_limit && self.body_free(q)
+            }
+        }
+    }
+
+    fn body_free(&self, q: &Config) -> bool {
+        let Some(body) = self.robot.body(q) else {
+            return false;
+        };
+        let inside = body.rects().iter().all(|r| {
+            r.corners()
+                .iter()
+                .all(|c| self.bounds.contains2(c[0], c[1]))
+        });
+        inside
+            && body
+                .rects()
+                .iter()
+                .all(|r| self.world.cuboid2_free(&r.pose(), r.half()))
+            && !snake_self_collides(&body)
+    }
+
+    /// Whether the motion from `a` to `b` is valid, given that both endpoints
+    /// are valid configurations already (the tree loop has checked them).
+    ///
+    /// Point robots: one exact segment test. Rigid and snake: every pose
+    /// interpolated at steps of at most the scene's collision resolution
+    /// divided by [`MOTION_SUBDIVISION`].
+    pub fn motion_valid(&mut self, a: &Config, b: &Config) -> bool {
+        match self.robot {
+            Robot::Point2d => {
+                self.checks += 1;
+                self.world
+                    .segment2_free(Vec2::new(a[0], a[1]), Vec2::new(b[0], b[1]))
+            }
+            Robot::Point3d => {
+                self.checks += 1;
+                self.world
+                    .segment3_free(Vec3::new(a[0], a[1], a[2]), Vec3::new(b[0], b[1], b[2]))
+            }
+            Robot::Rigid2d(_) | Robot::Snake2d(_) => {
+                let robot = *self.robot;
+                let d = robot.distance(a, b);
+                let step = self.resolution / MOTION_SUBDIVISION;
+                let steps = (d / step).ceil().max(1.0) as usize;
+                (1..steps).all(|i| {
+                    let q = robot.interpolate(a, b, i as f64 / steps as f64);
+                    self.config_valid(&q)
+                })
+            }
+        }
+    }
+}
+
+/// Whether links 1 and 3 of a snake body overlap (false for other bodies).
+pub fn snake_self_collides(body: &Body) -> bool {
+    let rects = body.rects();
+    if rects.len() < 3 {
+        return false;
+    }
+    let (a, c) = (rects[0], rects[2]);
+    let ca = parry2d::shape::Cuboid::new(a.half());
+    let cc = parry2d::shape::Cuboid::new(c.half());
+    parry2d::query::intersection_test(&a.pose(), &ca, &c.pose(), &cc)
+        .map(|r| r.intersecting)
+        .unwrap_or(true)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::Obstacle;
+    use crate::robot::{Rigid2d, Snake2d};
+
+    fn c(v: &[f64]) -> Config {
+        Config::from_slice(v).unwrap()
+    }
+
+    fn wall() -> CollisionWorld {
+        CollisionWorld::build(
+            2,
+            &[Obstacle::Box2d {
+                center: [16.0, 16.0],
+                half_extents: [0.5, 10.0],
+                angle: 0.0,
+            }],
+        )
+    }
+
+    #[test]
+    fn point_edge_through_wall_is_invalid_and_counted() {
+        let b = Bounds::cube(2, 0.0, 32.0);
+        let w = wall();
+        let r = Robot::Point2d;
+        let mut ch = CollisionChecker::new(&r, &b, &w, 0.1);
+        assert!(ch.config_valid(&c(&[10.0, 16.0])));
+        assert!(!ch.config_valid(&c(&[16.0, 16.0])));
+        assert!(!ch.config_valid(&c(&[-1.0, 16.0])));
+        assert!(!ch.motion_valid(&c(&[10.0, 16.0]), &c(&[20.0, 16.0])));
+        assert!(ch.motion_valid(&c(&[10.0, 30.0]), &c(&[20.0, 30.0])));
+        assert_eq!(ch.checks(), 5);
+    }
+
+    #[test]
+    fn rigid_body_corners_must_be_inside_bounds() {
+        let b = Bounds::cube(2, 0.0, 32.0);
+        let w = CollisionWorld::build(2, &[]);
+        let r = Robot::Rigid2d(Rigid2d::default());
+        let mut ch = CollisionChecker::new(&r, &b, &w, 0.1);
+        assert!(ch.config_valid(&c(&[1.6, 5.0, 0.0])));
+        assert!(!ch.config_valid(&c(&[1.4, 5.0, 0.0])));
+        assert!(ch.config_valid(&c(&[1.4, 5.0, std::f64::consts::FRAC_PI_2])));
+    }
+
+    #[test]
+    fn rigid_motion_sweeping_through_a_thin_wall_is_caught() {
+        let b = Bounds::cube(2, 0.0, 32.0);
+        let w = wall();
+        let r = Robot::Rigid2d(Rigid2d::default());
+        let mut ch = CollisionChecker::new(&r, &b, &w, 0.1);
+        let a = c(&[13.0, 16.0, 0.0]);
+        let z = c(&[19.0, 16.0, 0.0]);
+        assert!(ch.config_valid(&a) && ch.config_valid(&z));
+        assert!(!ch.motion_valid(&a, &z));
+    }
+
+    #[test]
+    fn snake_self_collision_and_joint_limits() {
+        let b = Bounds::cube(2, 0.0, 32.0);
+        let w = CollisionWorld::build(2, &[]);
+        let folded = Snake2d {
+            joint_limit: 3.0,
+            ..Snake2d::default()
+        };
+        let r = Robot::Snake2d(folded);
+        let mut ch = CollisionChecker::new(&r, &b, &w, 0.1);
+        assert!(ch.config_valid(&c(&[10.0, 10.0, 0.0, 0.5, 0.5])));
+        // Folding both joints by 2.5 rad brings link 3 back across link 1.
+        assert!(!ch.config_valid(&c(&[10.0, 10.0, 0.0, 2.5, 2.5])));
+        let r = Robot::Snake2d(Snake2d::default());
+        let mut ch = CollisionChecker::new(&r, &b, &w, 0.1);
+        assert!(!ch.config_valid(&c(&[10.0, 10.0, 0.0, 0.9, 0.0])));
+    }
+}

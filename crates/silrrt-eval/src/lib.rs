@@ -1,0 +1,312 @@
+//! Running planners over a problem set and summarising the results in the
+//! paper's layout (docs/protocol.md §3): success rate; samples, path length and time
+//! as mean ± std over successful plans, with median and p90; collision checks.
+
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+use silrrt_core::generate::ProblemSet;
+use silrrt_core::generate::set::SetError;
+use silrrt_core::planner::PlanSettings;
+
+pub mod budget;
+pub mod csv;
+pub mod optimum;
+
+pub use silrrt_learn::registry::{Learned, PlannerKind};
+
+/// One plan to run.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Job {
+    /// Workspace index.
+    pub workspace: usize,
+    /// Scenario index.
+    pub scenario: usize,
+    /// The planner.
+    pub planner: PlannerKind,
+    /// Plan seed.
+    pub seed: u64,
+}
+
+/// Every (workspace, scenario, planner, seed) of `set`, workspace-major;
+/// `workspaces` limits them to the first N workspaces present.
+pub fn jobs(
+    set: &ProblemSet,
+    planners: &[PlannerKind],
+    seeds: &[u64],
+    workspaces: Option<usize>,
+) -> Vec<Job> {
+    let mut present = set.present_workspaces();
+    if let Some(n) = workspaces {
+        present.truncate(n);
+    }
+    let mut out = Vec::new();
+    for &workspace in &present {
+        for scenario in 0..set.manifest.spec.scenarios {
+            for &planner in planners {
+                for &seed in seeds {
+                    out.push(Job {
+                        workspace,
+                        scenario,
+                        planner,
+                        seed,
+                    });
+                }
+            }
+        }
+    }
+    out
+}
+
+/// One plan's result: one CSV row.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PlanRecord {
+    /// The planner.
+    pub planner: String,
+    /// Workspace index.
+    pub workspace: usize,
+    /// Scenario index.
+    pub scenario: usize,
+    /// Plan seed.
+    pub seed: u64,
+    /// Whether it solved.
+    pub solved: bool,
+    /// Samples drawn.
+    pub samples: usize,
+    /// Path cost (NaN when unsolved).
+    pub cost: f64,
+    /// Wall time, ms.
+    pub time_ms: f64,
+    /// Collision checks.
+    pub collision_checks: u64,
+    /// Nodes in all trees.
+    pub nodes: usize,
+    /// Encoder time, ms (learned planners).
+    pub encode_ms: f64,
+    /// Decoder time in all, ms (learned planners).
+    pub decode_ms: f64,
+    /// Decoder calls.
+    pub decodes: u32,
+}
+
+/// Departures from docs/protocol.md §3's settings that `silrrt evaluate` can ask
+/// for, to study a model beyond the benchmark's rules. The default changes
+/// nothing, which is what the benchmark uses.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct PlanOverrides {
+    /// Replaces the bidirectional planners'
+    /// [`PlanSettings::extend_steps`] (`None`: each planner's default).
+    pub extend_steps: Option<usize>,
+    /// Replaces [`PlannerKind::protocol_cap`] for every planner (`None`: the cap).
+    pub max_samples: Option<usize>,
+}
+
+/// Runs every planner on every scenario of `set` with each seed (see
+/// [`run_jobs`]).
+pub fn run_plans(
+    set: &ProblemSet,
+    planners: &[PlannerKind],
+    seeds: &[u64],
+    learned: Option<&Learned>,
+    workspaces: Option<usize>,
+    overrides: PlanOverrides,
+) -> Result<Vec<PlanRecord>, SetError> {
+    let jobs = jobs(set, planners, seeds, workspaces);
+    run_jobs(set, &jobs, learned, overrides)
+}
+
+/// Runs `jobs` in parallel over the cores, each plan single-threaded, with a
+/// progress bar; records come back in the jobs' order. `extend_steps` as in
+/// [`run_plans`].
+pub fn run_jobs(
+    set: &ProblemSet,
+    jobs: &[Job],
+    learned: Option<&Learned>,
+    overrides: PlanOverrides,
+) -> Result<Vec<PlanRecord>, SetError> {
+    let progress = silrrt_core::progress::start("plans", jobs.len());
+    jobs.par_iter()
+        .map(|job| {
+            let _tick = progress.tick_on_drop();
+            run_job(set, job, learned, overrides)
+        })
+        .collect()
+}
+
+fn run_job(
+    set: &ProblemSet,
+    job: &Job,
+    learned: Option<&Learned>,
+    overrides: PlanOverrides,
+) -> Result<PlanRecord, SetError> {
+    let scene = set.scene(job.workspace, job.scenario)?;
+    let settings = PlanSettings {
+        max_samples: overrides
+            .max_samples
+            .unwrap_or_else(|| job.planner.protocol_cap(&scene.robot)),
+        seed: job.seed,
+        extend_steps: overrides.extend_steps,
+        ..PlanSettings::default()
+    };
+    let (out, timing) = silrrt_learn::registry::plan(&scene, job.planner, &settings, learned)
+        .map_err(|e| SetError::Format {
+            path: set.dir.display().to_string(),
+            message: e.to_string(),
+        })?;
+    Ok(PlanRecord::of(job, &out, timing))
+}
+
+impl PlanRecord {
+    /// The record of `job`'s outcome.
+    pub fn of(
+        job: &Job,
+        out: &silrrt_core::planner::PlanOutcome,
+        timing: silrrt_learn::model::learned_sampler::NetTiming,
+    ) -> PlanRecord {
+        PlanRecord {
+            planner: job.planner.name().to_string(),
+            workspace: job.workspace,
+            scenario: job.scenario,
+            seed: job.seed,
+            solved: out.solved,
+            samples: out.samples,
+            cost: out.cost.unwrap_or(f64::NAN),
+            time_ms: out.time_ms,
+            collision_checks: out.collision_checks,
+            nodes: out.nodes,
+            encode_ms: timing.encode.as_secs_f64() * 1e3,
+            decode_ms: timing.decode.as_secs_f64() * 1e3,
+            decodes: timing.decodes,
+        }
+    }
+}
+
+/// Mean, std, median and p90 of some values.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Stats {
+    /// Mean.
+    pub mean: f64,
+    /// Population standard deviation.
+    pub std: f64,
+    /// Median.
+    pub median: f64,
+    /// 90th percentile (nearest rank).
+    pub p90: f64,
+}
+
+impl Stats {
+    /// Statistics of `v` (all zeros when empty).
+    pub fn of(v: &[f64]) -> Stats {
+        if v.is_empty() {
+            return Stats::default();
+        }
+        let n = v.len() as f64;
+        let mean = v.iter().sum::<f64>() / n;
+        let std = (v.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / n).sqrt();
+        let mut s = v.to_vec();
+        s.sort_by(f64::total_cmp);
+        let rank = |q: f64| s[((q * n).ceil() as usize).clamp(1, s.len()) - 1];
+        Stats {
+            mean,
+            std,
+            median: rank(0.5),
+            p90: rank(0.9),
+        }
+    }
+}
+
+/// One planner's row of the table.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Summary {
+    /// The planner.
+    pub planner: String,
+    /// Plans run.
+    pub plans: usize,
+    /// Fraction solved.
+    pub success: f64,
+    /// Samples to the first solution (successful plans).
+    pub samples: Stats,
+    /// Path length (successful plans).
+    pub cost: Stats,
+    /// Time per plan, ms (successful plans).
+    pub time_ms: Stats,
+    /// Collision checks per plan (all plans).
+    pub collision_checks: f64,
+    /// Encoder time per plan, ms (learned planners).
+    pub encode_ms: f64,
+    /// Decoder time per call, ms (learned planners).
+    pub decode_ms_per_call: f64,
+}
+
+/// Summarises records per planner, in first-seen order.
+pub fn summarize(records: &[PlanRecord]) -> Vec<Summary> {
+    let mut names: Vec<&str> = Vec::new();
+    for r in records {
+        if !names.contains(&r.planner.as_str()) {
+            names.push(&r.planner);
+        }
+    }
+    names
+        .into_iter()
+        .map(|name| {
+            let all: Vec<&PlanRecord> = records.iter().filter(|r| r.planner == name).collect();
+            let ok: Vec<&PlanRecord> = all.iter().copied().filter(|r| r.solved).collect();
+            let f = |g: fn(&PlanRecord) -> f64| ok.iter().map(|r| g(r)).collect::<Vec<f64>>();
+            let decodes: u32 = all.iter().map(|r| r.decodes).sum();
+            Summary {
+                planner: name.to_string(),
+                plans: all.len(),
+                success: ok.len() as f64 / all.len().max(1) as f64,
+                samples: Stats::of(&f(|r| r.samples as f64)),
+                cost: Stats::of(&f(|r| r.cost)),
+                time_ms: Stats::of(&f(|r| r.time_ms)),
+                collision_checks: all.iter().map(|r| r.collision_checks as f64).sum::<f64>()
+                    / all.len().max(1) as f64,
+                encode_ms: all.iter().map(|r| r.encode_ms).sum::<f64>() / all.len().max(1) as f64,
+                decode_ms_per_call: all.iter().map(|r| r.decode_ms).sum::<f64>()
+                    / decodes.max(1) as f64,
+            }
+        })
+        .collect()
+}
+
+/// The summaries as a Markdown table.
+pub fn markdown_table(rows: &[Summary]) -> String {
+    let mut s = String::from(
+        "| planner | plans | success | samples (mean ± std, median, p90) | path length (mean ± std) | time ms (mean ± std, median, p90) | collision checks |\n|---|---|---|---|---|---|---|\n",
+    );
+    for r in rows {
+        s.push_str(&format!(
+            "| {} | {} | {:.2}% | {:.2} ± {:.2}, {:.0}, {:.0} | {:.2} ± {:.2} | {:.3} ± {:.3}, {:.3}, {:.3} | {:.0} |\n",
+            r.planner,
+            r.plans,
+            100.0 * r.success,
+            r.samples.mean,
+            r.samples.std,
+            r.samples.median,
+            r.samples.p90,
+            r.cost.mean,
+            r.cost.std,
+            r.time_ms.mean,
+            r.time_ms.std,
+            r.time_ms.median,
+            r.time_ms.p90,
+            r.collision_checks
+        ));
+    }
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn stats_by_hand() {
+        let s = Stats::of(&[1.0, 2.0, 3.0, 4.0, 10.0]);
+        assert_eq!(s.mean, 4.0);
+        assert_eq!(s.median, 3.0);
+        assert_eq!(s.p90, 10.0);
+        assert!((s.std - 10f64.sqrt()).abs() < 1e-12);
+        assert_eq!(Stats::of(&[]), Stats::default());
+    }
+}

@@ -1,0 +1,227 @@
+//! Saving and loading a model folder, with errors that name the file.
+
+use super::{EstimatorConfig, EstimatorNet, Features, SamplerConfig, SamplerNet};
+use burn::module::Module;
+use burn::store::ModuleRecord;
+use burn::tensor::{Bytes, Device};
+use serde::{Deserialize, Serialize};
+use silrrt_core::generate::Env;
+use silrrt_core::io::write_atomic;
+use std::path::{Path, PathBuf};
+
+/// The format tag of `model.json`.
+pub const MODEL_FORMAT: &str = "silrrt-model";
+
+/// `model.json`: what a model folder holds.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ModelMeta {
+    /// Always [`MODEL_FORMAT`].
+    pub format: String,
+    /// Layout version.
+    pub version: u32,
+    /// The environment the model was trained for.
+    pub env: Env,
+    /// The sampler's hyper-parameters.
+    pub sampler: SamplerConfig,
+    /// The estimator's hyper-parameters.
+    pub estimator: EstimatorConfig,
+}
+
+impl ModelMeta {
+    /// The default (docs/protocol.md §5) configuration for an environment.
+    pub fn for_env(env: Env) -> ModelMeta {
+        let robot = env.robot();
+        let pd = Features::point_dim(&robot);
+        let td = Features::token_dim(&robot);
+        ModelMeta {
+            format: MODEL_FORMAT.to_string(),
+            version: 1,
+            env,
+            sampler: SamplerConfig::new(pd, td, Features::out_dim(&robot)),
+            estimator: EstimatorConfig::new(pd, td),
+        }
+    }
+}
+
+/// Why a model could not be loaded or saved.
+#[derive(Debug, thiserror::Error)]
+pub enum ModelError {
+    /// Reading or writing failed.
+    #[error("{path}: {error}")]
+    Io {
+        /// The file.
+        path: String,
+        /// The error.
+        error: std::io::Error,
+    },
+    /// `model.json` is malformed.
+    #[error("{path}: {message}")]
+    Meta {
+        /// The file.
+        path: String,
+        /// What is wrong.
+        message: String,
+    },
+    /// A weights file is truncated, corrupt or does not fit the config.
+    #[error("{path}: not a valid {what} record: {message}")]
+    Weights {
+        /// The file.
+        path: String,
+        /// "sampler" or "estimator".
+        what: &'static str,
+        /// burn's message.
+        message: String,
+    },
+    /// The model was trained for another environment.
+    #[error(
+        "{path}: the model is for the `{model}` environment, the scene's robot needs `{scene}`"
+    )]
+    WrongEnv {
+        /// The model folder.
+        path: String,
+        /// The model's environment.
+        model: &'static str,
+        /// The scene's.
+        scene: &'static str,
+    },
+}
+
+/// A loaded sampler and estimator.
+#[derive(Debug)]
+pub struct Models {
+    /// What they are.
+    pub meta: ModelMeta,
+    /// The sampler.
+    pub sampler: SamplerNet,
+    /// The estimator.
+    pub estimator: EstimatorNet,
+    /// The folder they came from.
+    pub dir: PathBuf,
+}
+
+fn io(path: &Path) -> impl FnOnce(std::io::Error) -> ModelError + '_ {
+    move |error| ModelError::Io {
+        path: path.display().to_string(),
+        error,
+    }
+}
+
+/// Serialises a module's record to burnpack bytes and writes them atomically.
+pub fn save_module<M: Module>(module: M, path: &Path) -> Result<(), ModelError> {
+    let bytes = module
+        .into_record()
+        .into_bytes()
+        .map_err(|e| ModelError::Weights {
+            path: path.display().to_string(),
+            what: "module",
+            message: e.to_string(),
+        })?;
+    write_atomic(path, &bytes).map_err(io(path))
+}
+
+/// Reads a module's weights from a burnpack file into `module`.
+pub fn load_module<M: Module>(module: M, path: &Path, what: &'static str) -> Result<M, ModelError> {
+    let bytes = std::fs::read(path).map_err(io(path))?;
+    let bad = |message: String| ModelError::Weights {
+        path: path.display().to_string(),
+        what,
+        message,
+    };
+    // burnpack parsing of hostile bytes is not guaranteed to be panic-free;
+    // a panic there is turned into the same error as a parse failure.
+    let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+        let record = ModuleRecord::from_bytes(Bytes::from_bytes_vec(bytes))?;
+        module.try_load_record(record)
+    }));
+    match result {
+        Ok(Ok(m)) => Ok(m),
+        Ok(Err(e)) => Err(bad(e.to_string())),
+        Err(_) => Err(bad("the file could not be parsed".to_string())),
+    }
+}
+
+impl Models {
+    /// Fresh, untrained models for `meta`.
+    pub fn init(meta: ModelMeta, device: &Device) -> Models {
+        Models {
+            sampler: meta.sampler.init(device),
+            estimator: meta.estimator.init(device),
+            meta,
+            dir: PathBuf::new(),
+        }
+    }
+
+    /// Loads a model folder onto `device`.
+    pub fn load(dir: impl AsRef<Path>, device: &Device) -> Result<Models, ModelError> {
+        let dir = dir.as_ref().to_path_buf();
+        let meta_path = dir.join("model.json");
+        let text = std::fs::read_to_string(&meta_path).map_err(io(&meta_path))?;
+        let de = &mut serde_json::Deserializer::from_str(&text);
+        let meta: ModelMeta =
+            serde_path_to_error::deserialize(de).map_err(|e| ModelError::Meta {
+                path: meta_path.display().to_string(),
+                message: format!("{}: {}", e.path(), e.inner()),
+            })?;
+        if meta.format != MODEL_FORMAT {
+            return Err(ModelError::Meta {
+                path: meta_path.display().to_string(),
+                message: format!("format: expected {MODEL_FORMAT:?}, got {:?}", meta.format),
+            });
+        }
+        let expected = ModelMeta::for_env(meta.env);
+        let dims_ok = meta.sampler.point_dim == expected.sampler.point_dim
+            && meta.sampler.token_dim == expected.sampler.token_dim
+            && meta.sampler.out_dim == expected.sampler.out_dim
+            && meta.estimator.point_dim == expected.estimator.point_dim
+            && meta.estimator.token_dim == expected.estimator.token_dim;
+        if !dims_ok {
+            return Err(ModelError::Meta {
+                path: meta_path.display().to_string(),
+                message: format!(
+                    "input/output sizes do not match the `{}` environment",
+                    meta.env.name()
+                ),
+            });
+        }
+        let sampler = load_module(
+            meta.sampler.init(device),
+            &dir.join("sampler.bpk"),
+            "sampler",
+        )?;
+        let estimator = load_module(
+            meta.estimator.init(device),
+            &dir.join("estimator.bpk"),
+            "estimator",
+        )?;
+        Ok(Models {
+            meta,
+            sampler,
+            estimator,
+            dir,
+        })
+    }
+
+    /// Saves `model.json` and both weight files into `dir`, atomically each.
+    pub fn save(&self, dir: impl AsRef<Path>) -> Result<(), ModelError> {
+        let dir = dir.as_ref();
+        let meta_path = dir.join("model.json");
+        silrrt_core::io::write_json_atomic(&meta_path, &self.meta).map_err(io(&meta_path))?;
+        save_module(self.sampler.clone(), &dir.join("sampler.bpk"))?;
+        save_module(self.estimator.clone(), &dir.join("estimator.bpk"))
+    }
+
+    /// Checks that the model fits a scene's robot.
+    pub fn check_env(&self, robot: &silrrt_core::robot::Robot) -> Result<(), ModelError> {
+        let scene = Env::of_robot(robot);
+        if scene == self.meta.env {
+            Ok(())
+        } else {
+            Err(ModelError::WrongEnv {
+                path: self.dir.display().to_string(),
+                model: self.meta.env.name(),
+                scene: scene.name(),
+            })
+        }
+    }
+}

@@ -1,0 +1,533 @@
+//! Training data: the demonstrations and surface clouds a problem set holds,
+//! and batches drawn from them (docs/protocol.md §5).
+
+use super::augment::Symmetry;
+use super::buffer::{BufferedPath, PathBuffer, PathSource};
+use crate::model::Features;
+use crate::model::learned_sampler::decoder_inputs;
+use rand::RngExt;
+use rand_chacha::ChaCha8Rng;
+use silrrt_core::config::Config;
+use silrrt_core::demos::load_demos;
+use silrrt_core::generate::set::SetError;
+use silrrt_core::generate::{Env, ProblemSet, workspace_bounds};
+
+/// Clouds and paths of a set, in memory: every workspace's normalised
+/// surface cloud, and a [`PathBuffer`] of paths found in them.
+#[derive(Clone, Debug)]
+pub struct TrainingData {
+    /// The environment.
+    pub env: Env,
+    /// The feature mapping.
+    pub features: Features,
+    /// Points per cloud.
+    pub points: usize,
+    /// Normalised surface points of each workspace, flat.
+    clouds: Vec<Vec<f32>>,
+    /// The set's workspace index of each cloud.
+    set_index: Vec<usize>,
+    /// The paths batches are drawn from.
+    pub buffer: PathBuffer,
+    /// When set, every path a sampler batch draws transitions from is first
+    /// subdivided so that no two consecutive waypoints are farther apart than
+    /// this (see [`subdivide_path`]); `None` trains on the waypoints as stored.
+    pub waypoint_spacing: Option<f64>,
+    /// When true, sampler and estimator batches show each cloud, and the
+    /// paths drawn for it, under a random workspace [`Symmetry`].
+    pub augment: bool,
+}
+
+/// `path` with its long edges split evenly, so that consecutive waypoints
+/// are at most `spacing` apart in the robot's metric. The path itself (its
+/// shape and cost) is unchanged: only waypoints on its edges are added.
+///
+/// Why: an RRT\* path's edges come from rewiring and can be many steps long
+/// (the 3D demonstrations' median edge is 5.1, a refined 200-sample plan's
+/// can span the workspace), while the planner extends by one step per
+/// sample. A sampler trained to predict a waypoint at an unknown distance
+/// along the path has to be wide along it; one trained on step-spaced
+/// waypoints predicts where the next step should go.
+pub fn subdivide_path(
+    robot: &silrrt_core::robot::Robot,
+    path: &[Config],
+    spacing: f64,
+) -> Vec<Config> {
+    let Some(first) = path.first() else {
+        return Vec::new();
+    };
+    let mut out = vec![*first];
+    for w in path.windows(2) {
+        let d = robot.distance(&w[0], &w[1]);
+        let pieces = if spacing > 0.0 && d.is_finite() {
+            (d / spacing).ceil().clamp(1.0, 10_000.0) as usize
+        } else {
+            1
+        };
+        for k in 1..pieces {
+            out.push(robot.interpolate(&w[0], &w[1], k as f64 / pieces as f64));
+        }
+        out.push(w[1]);
+    }
+    out
+}
+
+/// A sampler batch: `W` clouds and `B` queries that index into them.
+#[derive(Clone, Debug)]
+pub struct SamplerBatch {
+    /// `[W, N, point_dim]`.
+    pub clouds: Vec<f32>,
+    /// Clouds in the batch.
+    pub cloud_count: usize,
+    /// `[B]`: which cloud each query uses.
+    pub cloud_index: Vec<i64>,
+    /// `[B, T, token_dim]`.
+    pub tokens: Vec<f32>,
+    /// `[B, T, 1]`.
+    pub readout: Vec<f32>,
+    /// `[B, out_dim]`: the scaled offset to the next waypoint.
+    pub target: Vec<f32>,
+    /// `[B, 2, token_dim]`: the start and goal of each query's whole path
+    /// (as oriented for this query), for the WSIL weights.
+    pub ends: Vec<f32>,
+    /// `[B]`: the cost of each query's whole path.
+    pub cost: Vec<f32>,
+    /// `[B]`: the planner that found each query's path.
+    pub source: Vec<PathSource>,
+}
+
+/// A batch of single transitions (current, goal) → next, for MPNet.
+#[derive(Clone, Debug)]
+pub struct TransitionBatch {
+    /// The workspaces (cloud indices) in the batch.
+    pub workspaces: Vec<usize>,
+    /// `[B]`: which of them each query uses.
+    pub cloud_index: Vec<i64>,
+    /// `[B, token_dim]`: the current configuration.
+    pub current: Vec<f32>,
+    /// `[B, token_dim]`: the goal.
+    pub goal: Vec<f32>,
+    /// `[B, out_dim]`: the scaled offset to the next waypoint.
+    pub target: Vec<f32>,
+}
+
+/// An estimator batch.
+#[derive(Clone, Debug)]
+pub struct EstimatorBatch {
+    /// `[W, N, point_dim]`.
+    pub clouds: Vec<f32>,
+    /// Clouds in the batch.
+    pub cloud_count: usize,
+    /// `[B]`.
+    pub cloud_index: Vec<i64>,
+    /// `[B, 2, token_dim]`: start, goal.
+    pub tokens: Vec<f32>,
+    /// `[B]`: the demonstration's cost.
+    pub cost: Vec<f32>,
+}
+
+impl TrainingData {
+    /// Loads every workspace of `set` that has demonstrations, with a
+    /// buffer just big enough to hold them all.
+    pub fn load(set: &ProblemSet) -> Result<TrainingData, SetError> {
+        Self::load_with_capacity(set, None)
+    }
+
+    /// Like [`load`](Self::load), with a buffer of `capacity` paths (the
+    /// newest demonstrations are kept when they do not all fit).
+    pub fn load_with_capacity(
+        set: &ProblemSet,
+        capacity: Option<usize>,
+    ) -> Result<TrainingData, SetError> {
+        let env = set.manifest.env;
+        let robot = env.robot();
+        let features = Features::new(robot, workspace_bounds(robot.workspace_dims()));
+        let mut clouds = Vec::new();
+        let mut set_index = Vec::new();
+        let mut paths = Vec::new();
+        let mut points = 0;
+        for i in set.present_workspaces() {
+            let Ok(demos) = load_demos(set, i) else {
+                continue;
+            };
+            let cloud = set.points(i)?;
+            points = cloud.surface_len();
+            let mut flat = Vec::with_capacity(cloud.surface.len());
+            for p in cloud.surface.chunks(cloud.dims) {
+                features.push_point(p, &mut flat);
+            }
+            let ws_paths: Vec<_> = demos
+                .demos
+                .into_iter()
+                .filter(|d| d.path.len() >= 2)
+                .map(|d| BufferedPath {
+                    workspace: clouds.len(),
+                    path: d.path,
+                    cost: d.cost,
+                    source: PathSource::Demo,
+                })
+                .collect();
+            if !ws_paths.is_empty() && !flat.is_empty() {
+                paths.extend(ws_paths);
+                clouds.push(flat);
+                set_index.push(i);
+            }
+        }
+        if clouds.is_empty() {
+            return Err(SetError::Format {
+                path: set.dir.display().to_string(),
+                message: "no workspace has demonstrations: run `silrrt demos --set` first".into(),
+            });
+        }
+        let mut buffer = PathBuffer::new(capacity.unwrap_or(paths.len()), clouds.len());
+        for p in paths {
+            buffer.push(p);
+        }
+        Ok(TrainingData {
+            env,
+            features,
+            points,
+            clouds,
+            set_index,
+            buffer,
+            waypoint_spacing: None,
+            augment: false,
+        })
+    }
+
+    /// Workspaces with a cloud.
+    pub fn workspace_count(&self) -> usize {
+        self.clouds.len()
+    }
+
+    /// The normalised surface cloud of workspace `ws`, flat.
+    pub fn cloud(&self, ws: usize) -> &[f32] {
+        &self.clouds[ws]
+    }
+
+    /// The set's workspace index of cloud `ws`.
+    pub fn set_workspace(&self, ws: usize) -> usize {
+        self.set_index[ws]
+    }
+
+    /// Paths in the buffer.
+    pub fn path_count(&self) -> usize {
+        self.buffer.len()
+    }
+
+    /// `count` distinct workspaces that hold paths, their clouds side by
+    /// side, and the symmetry each is shown under (the identity unless
+    /// [`augment`](Self::augment) is set; only then are symmetries drawn, so
+    /// that an unaugmented run draws the same batches as before).
+    fn pick_clouds(
+        &self,
+        rng: &mut ChaCha8Rng,
+        count: usize,
+    ) -> (Vec<usize>, Vec<f32>, Vec<Symmetry>) {
+        let chosen = self.choose_workspaces(rng, count);
+        let bounds = self.features.bounds();
+        let pd = Features::point_dim(&self.env.robot());
+        let mut clouds = Vec::new();
+        let mut symmetries = Vec::with_capacity(chosen.len());
+        for &i in &chosen {
+            let s = if self.augment {
+                Symmetry::random(&bounds, rng)
+            } else {
+                Symmetry::IDENTITY
+            };
+            let at = clouds.len();
+            clouds.extend_from_slice(&self.clouds[i]);
+            if s != Symmetry::IDENTITY {
+                for p in clouds[at..].chunks_mut(pd) {
+                    s.map_normalized_point(p);
+                }
+            }
+            symmetries.push(s);
+        }
+        (chosen, clouds, symmetries)
+    }
+
+    /// `count` distinct workspaces that hold paths, drawn uniformly.
+    fn choose_workspaces(&self, rng: &mut ChaCha8Rng, count: usize) -> Vec<usize> {
+        let active = self.buffer.active_workspaces();
+        let count = count.min(active.len()).max(1);
+        let mut chosen = Vec::with_capacity(count);
+        while chosen.len() < count {
+            let i = (rng.random::<f64>() * active.len() as f64) as usize;
+            let i = active[i.min(active.len() - 1)];
+            if !chosen.contains(&i) {
+                chosen.push(i);
+            }
+        }
+        chosen
+    }
+
+    /// A random path of workspace `ws`, reversed with probability 0.5; with
+    /// `subdivide`, first cut at [`waypoint_spacing`](Self::waypoint_spacing)
+    /// (only sampler batches, which draw transitions from it, need that).
+    fn pick_path(
+        &self,
+        rng: &mut ChaCha8Rng,
+        ws: usize,
+        subdivide: bool,
+    ) -> (Vec<Config>, f64, PathSource) {
+        let n = self.buffer.count_in(ws);
+        let j = ((rng.random::<f64>() * n as f64) as usize).min(n.saturating_sub(1));
+        let (mut path, cost, source) = self
+            .buffer
+            .get(ws, j)
+            .map(|e| (e.path.clone(), e.cost, e.source))
+            .unwrap_or_default();
+        if let (true, Some(spacing)) = (subdivide, self.waypoint_spacing) {
+            path = subdivide_path(&self.env.robot(), &path, spacing);
+        }
+        if rng.random::<f64>() < 0.5 {
+            path.reverse();
+        }
+        (path, cost, source)
+    }
+
+    /// A sampler batch of `batch` queries over `clouds` workspaces.
+    pub fn sampler_batch(
+        &self,
+        rng: &mut ChaCha8Rng,
+        batch: usize,
+        clouds: usize,
+        context_nodes: usize,
+    ) -> SamplerBatch {
+        let (chosen, cloud_data, symmetries) = self.pick_clouds(rng, clouds);
+        let robot = self.env.robot();
+        let bounds = self.features.bounds();
+        let td = Features::token_dim(&robot);
+        let mut b = SamplerBatch {
+            clouds: cloud_data,
+            cloud_count: chosen.len(),
+            cloud_index: Vec::with_capacity(batch),
+            tokens: Vec::with_capacity(batch * (context_nodes + 1) * td),
+            readout: Vec::with_capacity(batch * (context_nodes + 1)),
+            target: Vec::with_capacity(batch * robot.dims()),
+            ends: Vec::with_capacity(batch * 2 * td),
+            cost: Vec::with_capacity(batch),
+            source: Vec::with_capacity(batch),
+        };
+        for k in 0..batch {
+            let c = k % chosen.len();
+            let (mut path, cost, source) = self.pick_path(rng, chosen[c], true);
+            symmetries[c].map_path(&robot, &bounds, &mut path);
+            let t =
+                1 + ((rng.random::<f64>() * (path.len() - 1) as f64) as usize).min(path.len() - 2);
+            let from = t.saturating_sub(context_nodes);
+            let goal = path[path.len() - 1];
+            decoder_inputs(
+                &self.features,
+                &goal,
+                &path[from..t],
+                context_nodes,
+                td,
+                &mut b.tokens,
+                &mut b.readout,
+            );
+            b.target
+                .extend(self.features.offset(&path[t - 1], &path[t]));
+            b.cloud_index.push(c as i64);
+            self.features.push_token(&path[0], &mut b.ends);
+            self.features.push_token(&goal, &mut b.ends);
+            b.cost.push(cost as f32);
+            b.source.push(source);
+        }
+        b
+    }
+
+    /// A batch of `batch` transitions over `clouds` workspaces.
+    pub fn transition_batch(
+        &self,
+        rng: &mut ChaCha8Rng,
+        batch: usize,
+        clouds: usize,
+    ) -> TransitionBatch {
+        let chosen = self.choose_workspaces(rng, clouds);
+        let robot = self.env.robot();
+        let td = Features::token_dim(&robot);
+        let mut b = TransitionBatch {
+            workspaces: chosen.clone(),
+            cloud_index: Vec::with_capacity(batch),
+            current: Vec::with_capacity(batch * td),
+            goal: Vec::with_capacity(batch * td),
+            target: Vec::with_capacity(batch * robot.dims()),
+        };
+        for k in 0..batch {
+            let c = k % chosen.len();
+            let (path, ..) = self.pick_path(rng, chosen[c], false);
+            let t = ((rng.random::<f64>() * (path.len() - 1) as f64) as usize).min(path.len() - 2);
+            self.features.push_token(&path[t], &mut b.current);
+            self.features.push_token(&path[path.len() - 1], &mut b.goal);
+            b.target
+                .extend(self.features.offset(&path[t], &path[t + 1]));
+            b.cloud_index.push(c as i64);
+        }
+        b
+    }
+
+    /// An estimator batch of `batch` (start, goal, cost) triples.
+    pub fn estimator_batch(
+        &self,
+        rng: &mut ChaCha8Rng,
+        batch: usize,
+        clouds: usize,
+    ) -> EstimatorBatch {
+        let (chosen, cloud_data, symmetries) = self.pick_clouds(rng, clouds);
+        let (robot, bounds) = (self.env.robot(), self.features.bounds());
+        let mut b = EstimatorBatch {
+            clouds: cloud_data,
+            cloud_count: chosen.len(),
+            cloud_index: Vec::with_capacity(batch),
+            tokens: Vec::new(),
+            cost: Vec::with_capacity(batch),
+        };
+        for k in 0..batch {
+            let c = k % chosen.len();
+            let (path, cost, _) = self.pick_path(rng, chosen[c], false);
+            let mut ends = [path[0], path[path.len() - 1]];
+            symmetries[c].map_path(&robot, &bounds, &mut ends);
+            for q in &ends {
+                self.features.push_token(q, &mut b.tokens);
+            }
+            b.cost.push(cost as f32);
+            b.cloud_index.push(c as i64);
+        }
+        b
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::SeedableRng;
+    use silrrt_core::planner::path_cost;
+
+    fn c(v: &[f64]) -> Config {
+        Config::from_slice(v).unwrap()
+    }
+
+    #[test]
+    fn subdividing_keeps_the_path_and_bounds_its_edges() {
+        let robot = Env::Rigid.robot();
+        // A long edge across the heading's wrap-around, a short one, a long one.
+        let path = vec![
+            c(&[1.0, 1.0, 3.0]),
+            c(&[9.0, 1.0, -3.0]),
+            c(&[9.5, 1.2, -3.0]),
+            c(&[9.5, 20.0, 0.5]),
+        ];
+        let fine = subdivide_path(&robot, &path, 2.0);
+        assert!((path_cost(&robot, &fine) - path_cost(&robot, &path)).abs() < 1e-9);
+        for w in fine.windows(2) {
+            assert!(robot.distance(&w[0], &w[1]) <= 2.0 + 1e-9);
+        }
+        // Every original waypoint is still there, in order.
+        let mut at = 0;
+        for q in &path {
+            at += fine[at..]
+                .iter()
+                .position(|f| f == q)
+                .expect("waypoint kept");
+        }
+        // 8.01 → 5 pieces, 0.54 → 1, 19.0 → 10: 16 edges in all.
+        assert_eq!(fine.len(), 17);
+        // The heading goes the short way round: no waypoint near 0.
+        assert!(fine[1..5].iter().all(|q| q[2].abs() > 2.8));
+    }
+
+    /// One workspace, an empty-looking cloud and one long 2D path.
+    fn one_path_data(spacing: Option<f64>) -> TrainingData {
+        let env = Env::TwoD;
+        let robot = env.robot();
+        let features = Features::new(robot, workspace_bounds(2));
+        let mut buffer = PathBuffer::new(4, 1);
+        let path = vec![c(&[1.0, 1.0]), c(&[11.0, 1.0]), c(&[11.0, 30.0])];
+        let cost = silrrt_core::planner::path_cost(&robot, &path);
+        buffer.push(BufferedPath {
+            workspace: 0,
+            path,
+            cost,
+            source: PathSource::Demo,
+        });
+        TrainingData {
+            env,
+            features,
+            points: 4,
+            clouds: vec![vec![0.0; 4 * Features::point_dim(&robot)]],
+            set_index: vec![0],
+            buffer,
+            waypoint_spacing: spacing,
+            augment: false,
+        }
+    }
+
+    #[test]
+    fn batches_draw_step_spaced_targets_when_asked() {
+        let longest = |spacing| {
+            let data = one_path_data(spacing);
+            let mut rng = ChaCha8Rng::seed_from_u64(3);
+            let b = data.sampler_batch(&mut rng, 64, 1, 5);
+            let scale = data.features.offset_scale(0);
+            let longest = b
+                .target
+                .chunks(2)
+                .map(|o| (o[0] as f64 * scale).hypot(o[1] as f64 * scale))
+                .fold(0.0, f64::max);
+            // The path's cost is the same whichever way it is cut.
+            assert!(b.cost.iter().all(|&c| (c - 39.0).abs() < 1e-4));
+            longest
+        };
+        assert!(longest(Some(2.0)) <= 2.0 + 1e-4);
+        assert!(longest(None) > 20.0);
+    }
+
+    #[test]
+    fn augmented_batches_map_the_cloud_and_the_paths_together() {
+        let mut data = one_path_data(None);
+        // One cloud point at normalised (0.5, -0.25).
+        data.clouds = vec![vec![0.5, -0.25]];
+        data.points = 1;
+        let mut plain_rng = ChaCha8Rng::seed_from_u64(5);
+        let plain = data.sampler_batch(&mut plain_rng, 8, 1, 5);
+        assert_eq!(plain.clouds, vec![0.5, -0.25]);
+        data.augment = true;
+        let mut rng = ChaCha8Rng::seed_from_u64(5);
+        let mut seen = std::collections::HashSet::new();
+        for _ in 0..64 {
+            let b = data.sampler_batch(&mut rng, 8, 1, 5);
+            let p = (b.clouds[0], b.clouds[1]);
+            // The image of the point is one of its 8 symmetric copies.
+            assert!(
+                (p.0.abs() == 0.5 && p.1.abs() == 0.25) || (p.0.abs() == 0.25 && p.1.abs() == 0.5)
+            );
+            seen.insert((p.0.to_bits(), p.1.to_bits()));
+            // The path's first edge runs along x in the data; under a
+            // swap it runs along y, and the cloud is swapped with it.
+            let swapped = p.0.abs() == 0.25;
+            for (q, o) in b.target.chunks(2).enumerate() {
+                let along_x = o[0].abs() > o[1].abs();
+                let first_edge = b.readout[q * 6 + 1] == 1.0
+                    && b.tokens[q * 12 + 2..q * 12 + 4]
+                        .iter()
+                        .all(|v| v.abs() > 0.9);
+                if first_edge {
+                    assert_eq!(along_x, !swapped);
+                }
+            }
+            assert!(b.cost.iter().all(|&c| (c - 39.0).abs() < 1e-4));
+        }
+        assert_eq!(seen.len(), 8);
+    }
+
+    #[test]
+    fn short_paths_and_bad_spacings_come_back_unchanged() {
+        let robot = Env::TwoD.robot();
+        let path = vec![c(&[0.0, 0.0]), c(&[1.0, 1.0])];
+        assert_eq!(subdivide_path(&robot, &path, 2.0), path);
+        assert_eq!(subdivide_path(&robot, &path, 0.0), path);
+        assert_eq!(subdivide_path(&robot, &path, f64::NAN), path);
+        assert!(subdivide_path(&robot, &[], 2.0).is_empty());
+    }
+}

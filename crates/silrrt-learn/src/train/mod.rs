@@ -1,0 +1,335 @@
+//! Supervised training of the sampler (NLL of the next demonstration
+//! waypoint) and the estimator (½ squared cost error), in our own loop:
+//! burn's `train` feature does not build here. Checkpoints let a killed run
+//! resume where it stopped.
+
+pub mod augment;
+pub mod buffer;
+pub mod data;
+pub mod mpnet;
+pub mod wsil;
+
+use crate::checkpoint::{Checkpoint, RunState};
+use crate::model::sampler_net::gaussian_nll;
+use crate::model::store::ModelError;
+use crate::model::{BackendKind, ModelMeta, Models};
+use burn::optim::{AdamConfig, GradientsParams};
+use burn::tensor::{Device, Int, Tensor, TensorData};
+use data::TrainingData;
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+use silrrt_core::generate::ProblemSet;
+use silrrt_core::generate::set::SetError;
+use std::path::Path;
+use std::time::Instant;
+
+/// Options of a training run (defaults from docs/protocol.md §5).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct TrainOptions {
+    /// Iterations (one sampler and one estimator step each).
+    pub iterations: usize,
+    /// Seed of weights and batches.
+    pub seed: u64,
+    /// Batch size.
+    pub batch: usize,
+    /// Distinct workspaces per batch: each cloud is encoded once and shared
+    /// by `batch / clouds` queries, which cuts encoder work by that factor.
+    pub clouds_per_batch: usize,
+    /// Adam learning rate.
+    pub learning_rate: f64,
+    /// Save a checkpoint every this many iterations.
+    pub checkpoint_every: usize,
+    /// The backend.
+    pub backend: BackendKind,
+    /// Subdivide the demonstrations so that their waypoints are at most
+    /// this far apart before drawing transitions (`None`: as recorded);
+    /// see [`data::subdivide_path`].
+    #[serde(default)]
+    pub waypoint_spacing: Option<f64>,
+    /// Show each batch's clouds and paths under a random symmetry of the
+    /// workspace (see [`augment::Symmetry`]); runs saved before this option
+    /// read as false.
+    #[serde(default)]
+    pub augment_symmetry: bool,
+}
+
+impl Default for TrainOptions {
+    fn default() -> Self {
+        TrainOptions {
+            iterations: 5000,
+            seed: 0,
+            batch: 64,
+            clouds_per_batch: 8,
+            learning_rate: 3e-4,
+            checkpoint_every: 250,
+            backend: BackendKind::Cpu,
+            waypoint_spacing: None,
+            augment_symmetry: false,
+        }
+    }
+}
+
+/// Why training failed.
+#[derive(Debug, thiserror::Error)]
+pub enum TrainError {
+    /// The data set could not be read.
+    #[error(transparent)]
+    Data(#[from] SetError),
+    /// A model or checkpoint file could not be written or read.
+    #[error(transparent)]
+    Model(#[from] ModelError),
+    /// I/O on the output folder failed.
+    #[error("{path}: {error}")]
+    Io {
+        /// The file.
+        path: String,
+        /// The error.
+        error: std::io::Error,
+    },
+    /// The model to fine-tune is for another environment than the data.
+    #[error("{path}: the model is for `{model}`, the data set for `{data}`")]
+    ModelEnv {
+        /// The model folder.
+        path: String,
+        /// The model's environment.
+        model: &'static str,
+        /// The data's environment.
+        data: &'static str,
+    },
+    /// The data set is for another environment than asked.
+    #[error("{path}: the set is for `{found}`, --env says `{wanted}`")]
+    WrongEnv {
+        /// The set folder.
+        path: String,
+        /// The set's environment.
+        found: &'static str,
+        /// The requested one.
+        wanted: &'static str,
+    },
+}
+
+/// What supervised training keeps in its checkpoint besides the common
+/// [`RunState`] fields: the last iteration's losses.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+struct TrainProgress {
+    sampler_loss: f64,
+    estimator_loss: f64,
+}
+
+type TrainState = RunState<TrainOptions, TrainProgress>;
+
+/// What a finished run reports (and writes into the provenance).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct TrainReport {
+    /// Iterations done in all (including before a resume).
+    pub iterations: usize,
+    /// Mean sampler NLL over the last 100 iterations.
+    pub sampler_loss: f64,
+    /// Mean estimator loss over the last 100 iterations.
+    pub estimator_loss: f64,
+    /// Wall time in all (including before a resume), seconds.
+    pub wall_time_s: f64,
+    /// Wall time per 1000 iterations, seconds.
+    pub seconds_per_1000_iterations: f64,
+    /// Whether the run continued from a checkpoint.
+    pub resumed: bool,
+    /// Demonstrations trained on.
+    pub data_paths: usize,
+    /// SHA-256 of the data set folder (see `io::dir_checksum`).
+    pub data_checksum_sha256: String,
+}
+
+fn io_err(path: &Path) -> impl FnOnce(std::io::Error) -> TrainError + '_ {
+    move |error| TrainError::Io {
+        path: path.display().to_string(),
+        error,
+    }
+}
+
+fn cloud_tensor(data: &[f32], count: usize, pd: usize, device: &Device) -> Tensor<3> {
+    let n = data.len() / (count * pd).max(1);
+    Tensor::from_data(TensorData::new(data.to_vec(), [count, n, pd]), device)
+}
+
+fn index_tensor(idx: &[i64], device: &Device) -> Tensor<1, Int> {
+    Tensor::from_data(TensorData::new(idx.to_vec(), [idx.len()]), device)
+}
+
+/// The last 100 iterations' values of up to three running quantities
+/// (losses, mean weight), whose means a finished run reports.
+#[derive(Clone, Debug, Default)]
+struct LossWindow {
+    rows: std::collections::VecDeque<[f64; 3]>,
+}
+
+impl LossWindow {
+    const LEN: usize = 100;
+
+    fn push(&mut self, row: [f64; 3]) {
+        self.rows.push_back(row);
+        if self.rows.len() > Self::LEN {
+            self.rows.pop_front();
+        }
+    }
+
+    /// The mean of column `i` over the window (0 when empty).
+    fn mean(&self, i: usize) -> f64 {
+        self.rows.iter().map(|r| r[i]).sum::<f64>() / self.rows.len().max(1) as f64
+    }
+}
+
+/// Called after every iteration with (iteration, sampler loss, estimator loss).
+pub type OnIteration<'a> = &'a mut dyn FnMut(usize, f64, f64);
+
+/// Trains both networks on the demonstrations of `set`, writing the model
+/// folder `out`; resumes from `out/checkpoint` when it holds a compatible run.
+pub fn train(
+    set: &ProblemSet,
+    out: &Path,
+    opts: &TrainOptions,
+    on_iteration: OnIteration<'_>,
+) -> Result<TrainReport, TrainError> {
+    let mut data = TrainingData::load(set)?;
+    data.waypoint_spacing = opts.waypoint_spacing;
+    data.augment = opts.augment_symmetry;
+    let checksum = silrrt_core::io::dir_checksum(&set.dir).map_err(io_err(&set.dir))?;
+    let env = data.env;
+    let meta = ModelMeta::for_env(env);
+    let device = opts.backend.device();
+    device.seed(opts.seed);
+    let device = device.autodiff();
+    let mut models = Models::init(meta.clone(), &device);
+    let mut sampler_opt = AdamConfig::new().init();
+    let mut estimator_opt = AdamConfig::new().init();
+    let mut rng = ChaCha8Rng::seed_from_u64(opts.seed);
+    let ckpt = Checkpoint::of_run(out);
+    let mut start = 0;
+    let mut elapsed_before = 0.0;
+    let mut resumed = false;
+    if let Some(state) = ckpt.state::<TrainState>()
+        && state.options == *opts
+        && state.data_checksum == checksum
+    {
+        (sampler_opt, estimator_opt) =
+            load_networks(&ckpt, &mut models, sampler_opt, estimator_opt)?;
+        state.restore_rng(&mut rng);
+        start = state.iteration;
+        elapsed_before = state.elapsed_s;
+        resumed = true;
+    }
+    let pd = meta.sampler.point_dim;
+    let td = meta.sampler.token_dim;
+    let t = meta.sampler.context_nodes + 1;
+    let out_dim = meta.sampler.out_dim;
+    let started = Instant::now();
+    let mut recent = LossWindow::default();
+    for it in start..opts.iterations {
+        // Sampler: NLL of the next waypoint's offset.
+        let b = data.sampler_batch(
+            &mut rng,
+            opts.batch,
+            opts.clouds_per_batch,
+            meta.sampler.context_nodes,
+        );
+        let n = b.cloud_index.len();
+        let latents = models
+            .sampler
+            .encode(cloud_tensor(&b.clouds, b.cloud_count, pd, &device))
+            .select(0, index_tensor(&b.cloud_index, &device));
+        let tokens = Tensor::<3>::from_data(TensorData::new(b.tokens, [n, t, td]), &device);
+        let readout = Tensor::<3>::from_data(TensorData::new(b.readout, [n, t, 1]), &device);
+        let target = Tensor::<2>::from_data(TensorData::new(b.target, [n, out_dim]), &device);
+        let (mean, log_std) = models.sampler.decode(latents, tokens, readout);
+        let nll = gaussian_nll(mean, log_std, target).mean();
+        let nll_value = scalar(&nll);
+        let grads = GradientsParams::from_grads(nll.backward(), &models.sampler);
+        models.sampler = sampler_opt.step(opts.learning_rate, models.sampler, grads);
+
+        // Estimator: ½ (C_real − C_est)².
+        let e = data.estimator_batch(&mut rng, opts.batch, opts.clouds_per_batch);
+        let n = e.cloud_index.len();
+        let latents = models
+            .estimator
+            .encode(cloud_tensor(&e.clouds, e.cloud_count, pd, &device))
+            .select(0, index_tensor(&e.cloud_index, &device));
+        let tokens = Tensor::<3>::from_data(TensorData::new(e.tokens, [n, 2, td]), &device);
+        let cost = Tensor::<1>::from_data(TensorData::new(e.cost, [n]), &device);
+        let pred = models.estimator.predict(latents, tokens);
+        let mse = (cost - pred).powf_scalar(2.0).mul_scalar(0.5).mean();
+        let mse_value = scalar(&mse);
+        let grads = GradientsParams::from_grads(mse.backward(), &models.estimator);
+        models.estimator = estimator_opt.step(opts.learning_rate, models.estimator, grads);
+
+        recent.push([nll_value, mse_value, 0.0]);
+        on_iteration(it + 1, nll_value, mse_value);
+        let done = it + 1;
+        if done % opts.checkpoint_every == 0 && done < opts.iterations {
+            let state = TrainState::new(
+                done,
+                &rng,
+                opts.clone(),
+                checksum.clone(),
+                elapsed_before + started.elapsed().as_secs_f64(),
+                TrainProgress {
+                    sampler_loss: nll_value,
+                    estimator_loss: mse_value,
+                },
+            );
+            save_networks(&ckpt, &models, &sampler_opt, &estimator_opt)?;
+            ckpt.commit(&state)?;
+        }
+    }
+    let wall = elapsed_before + started.elapsed().as_secs_f64();
+    models.save(out)?;
+    let report = TrainReport {
+        iterations: opts.iterations,
+        sampler_loss: recent.mean(0),
+        estimator_loss: recent.mean(1),
+        wall_time_s: wall,
+        seconds_per_1000_iterations: wall / opts.iterations.max(1) as f64 * 1000.0,
+        resumed,
+        data_paths: data.path_count(),
+        data_checksum_sha256: checksum,
+    };
+    ckpt.remove();
+    Ok(report)
+}
+
+fn scalar(t: &Tensor<1>) -> f64 {
+    t.clone()
+        .into_data()
+        .try_to_vec::<f32>()
+        .ok()
+        .and_then(|v| v.first().copied())
+        .map_or(f64::NAN, f64::from)
+}
+
+/// Reads both networks into `models` and both Adam states from a
+/// checkpoint (supervised training and WSIL keep the same four files).
+fn load_networks(
+    ckpt: &Checkpoint,
+    models: &mut Models,
+    sampler_opt: burn::optim::ModuleOptimizer,
+    estimator_opt: burn::optim::ModuleOptimizer,
+) -> Result<(burn::optim::ModuleOptimizer, burn::optim::ModuleOptimizer), ModelError> {
+    models.sampler = ckpt.load_module("sampler", models.sampler.clone())?;
+    models.estimator = ckpt.load_module("estimator", models.estimator.clone())?;
+    Ok((
+        ckpt.load_optimizer("sampler", sampler_opt)?,
+        ckpt.load_optimizer("estimator", estimator_opt)?,
+    ))
+}
+
+/// Writes both networks and both Adam states into a checkpoint.
+fn save_networks(
+    ckpt: &Checkpoint,
+    models: &Models,
+    sampler_opt: &burn::optim::ModuleOptimizer,
+    estimator_opt: &burn::optim::ModuleOptimizer,
+) -> Result<(), ModelError> {
+    ckpt.save_module("sampler", &models.sampler)?;
+    ckpt.save_module("estimator", &models.estimator)?;
+    ckpt.save_optimizer("sampler", sampler_opt)?;
+    ckpt.save_optimizer("estimator", estimator_opt)
+}
