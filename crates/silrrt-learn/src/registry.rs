@@ -371,7 +371,7 @@ mod tests {
     fn a_learned_planner_without_its_model_is_an_error_not_a_panic() {
         let scene = Scene::from_json(
             "open.json",
-            r#"{"version": 1, "robot": {"kind": "point2d"},
+            r#"{"version": 1, "name": "open", "robot": {"kind": "point2d"},
                 "bounds": {"min": [0, 0], "max": [10, 10]},
                 "obstacles": [], "start": [1, 1], "goal": [9, 9]}"#,
         )
