@@ -8,7 +8,9 @@
 
 use crate::config::Config;
 use crate::generate::set::{ProblemSet, SetError, Shard, read_json};
-use crate::generate::{Purpose, draw_scenario, stream_rng};
+use crate::generate::{
+    Purpose, draw_scenario, draw_scenario_between, scenario_regions, stream_rng,
+};
 use crate::io::write_json_atomic;
 use crate::planner::{PlanSettings, plan_uniform, single};
 use rand::RngExt;
@@ -143,12 +145,16 @@ pub fn workspace_demos(
     let spec = set.manifest.spec;
     let mut seeds = stream_rng(spec.base_seed, i, Purpose::DemoSeeds);
     let mut replacements = stream_rng(spec.base_seed, i, Purpose::Replacement);
+    let regions = scenario_regions(set.manifest.env, set.manifest.set, &spec, i);
     let mut demos = Vec::with_capacity(spec.scenarios);
     for j in 0..spec.scenarios {
         let mut scene = set.scene(i, j)?;
         for attempt in 0..=MAX_REPLACEMENTS {
             if attempt > 0 {
-                let (start, goal) = draw_scenario(&scene, i, &mut replacements)?;
+                let (start, goal) = match &regions {
+                    Some(r) => draw_scenario_between(&scene, r, i, &mut replacements)?,
+                    None => draw_scenario(&scene, i, &mut replacements)?,
+                };
                 scene = scene.with_endpoints(start, goal).map_err(|error| {
                     crate::generate::GenerateError::Invalid {
                         workspace: i,

@@ -11,6 +11,7 @@
 //! Every scene file can be given to `silrrt plan` as it is. Every shard writes
 //! the same manifest, so shards copied together equal the unsharded set.
 
+pub mod hard;
 pub mod pointcloud;
 pub mod set;
 
@@ -32,6 +33,10 @@ use std::f64::consts::PI;
 pub const WORKSPACE_SIZE: f64 = 32.0;
 /// Start and goal positions are at least this far apart.
 pub const MIN_START_GOAL_DISTANCE: f64 = 8.0;
+/// Random obstacles added to each hard layout as clutter.
+pub const HARD_CLUTTER: usize = 3;
+/// Tries to put a scenario's end in its region before drawing it anywhere.
+const REGION_DRAWS: usize = 20_000;
 /// Points in each point cloud.
 pub const CLOUD_POINTS: usize = 1000;
 /// Give up drawing a valid configuration after this many tries.
@@ -106,8 +111,16 @@ pub enum SetKind {
     /// 1000 × 5, 10 obstacles, seed 5 (ours, not in docs/protocol.md §2): the train
     /// set's 5000 demonstrations spread over ten times as many obstacle
     /// layouts, to test whether layout variety limits the sampler on unseen
-    /// workspaces. Measured on the validation sets, it did not (docs/experiments/learned-sampler.md); the shipped models use `Train`.
+    /// workspaces. Measured on the validation sets, it did not
+    /// (`docs/experiments/learned-sampler.md`); the shipped models use `Train`.
     TrainWide,
+    /// 100 × 50 hard layouts (walls with narrow gaps, bug traps, mazes,
+    /// pockets; [`hard`]) with 3 random obstacles as clutter, seed 6 (ours).
+    TrainHard,
+    /// The same shape, 100 × 10, seed 7 (ours): for tuning.
+    ValidationHard,
+    /// The same shape, 100 × 10, seed 8 (ours): measured once per configuration.
+    TestHard,
 }
 
 /// The size and seed of a set.
@@ -157,7 +170,34 @@ impl SetKind {
                 obstacles: 10,
                 base_seed: 5,
             },
+            SetKind::TrainHard => SetSpec {
+                workspaces: 100,
+                scenarios: 50,
+                obstacles: HARD_CLUTTER,
+                base_seed: 6,
+            },
+            SetKind::ValidationHard => SetSpec {
+                workspaces: 100,
+                scenarios: 10,
+                obstacles: HARD_CLUTTER,
+                base_seed: 7,
+            },
+            SetKind::TestHard => SetSpec {
+                workspaces: 100,
+                scenarios: 10,
+                obstacles: HARD_CLUTTER,
+                base_seed: 8,
+            },
         }
+    }
+
+    /// Whether its workspaces are hard layouts ([`hard`]) rather than
+    /// random clutter.
+    pub fn is_hard(self) -> bool {
+        matches!(
+            self,
+            SetKind::TrainHard | SetKind::ValidationHard | SetKind::TestHard
+        )
     }
 
     /// The name on the command line and in files.
@@ -168,6 +208,9 @@ impl SetKind {
             SetKind::TestComplex => "test-complex",
             SetKind::Validation => "validation",
             SetKind::TrainWide => "train-wide",
+            SetKind::TrainHard => "train-hard",
+            SetKind::ValidationHard => "validation-hard",
+            SetKind::TestHard => "test-hard",
         }
     }
 }
@@ -186,6 +229,9 @@ impl crate::named::Named for SetKind {
         SetKind::TestComplex,
         SetKind::Validation,
         SetKind::TrainWide,
+        SetKind::TrainHard,
+        SetKind::ValidationHard,
+        SetKind::TestHard,
     ];
     fn name(self) -> &'static str {
         SetKind::name(self)
@@ -325,6 +371,99 @@ pub fn draw_valid(
     None
 }
 
+/// Draws a valid configuration whose position lies in `region`, at least
+/// [`MIN_START_GOAL_DISTANCE`] from `away_from`; `None` after
+/// [`REGION_DRAWS`] tries (clutter may fill a region).
+fn draw_valid_in(
+    scene_like: &Scene,
+    region: &hard::Region,
+    away_from: Option<&Config>,
+    rng: &mut ChaCha8Rng,
+) -> Option<Config> {
+    let robot = scene_like.robot;
+    let mut checker = scene_like.checker();
+    let dims = robot.workspace_dims();
+    for _ in 0..REGION_DRAWS {
+        let mut q = robot.sample_uniform(&scene_like.bounds, rng);
+        for k in 0..dims {
+            q[k] = region.min[k] + (region.max[k] - region.min[k]) * rng.random::<f64>();
+        }
+        if let Some(a) = away_from {
+            let (pa, pq) = (robot.position(a), robot.position(&q));
+            let d2: f64 = pa.iter().zip(pq).map(|(x, y)| (x - y) * (x - y)).sum();
+            if d2 < MIN_START_GOAL_DISTANCE * MIN_START_GOAL_DISTANCE {
+                continue;
+            }
+        }
+        if checker.config_valid(&q) {
+            return Some(q);
+        }
+    }
+    None
+}
+
+/// Draws a scenario of a hard layout: one end in each region (which is the
+/// start is drawn), falling back to anywhere in the workspace for an end
+/// whose region has no free configuration.
+pub fn draw_scenario_between(
+    base: &Scene,
+    regions: &[hard::Region; 2],
+    workspace: usize,
+    rng: &mut ChaCha8Rng,
+) -> Result<(Config, Config), GenerateError> {
+    let (a, b) = if rng.random::<f64>() < 0.5 {
+        (&regions[0], &regions[1])
+    } else {
+        (&regions[1], &regions[0])
+    };
+    let start = draw_valid_in(base, a, None, rng)
+        .or_else(|| draw_valid(base, None, rng))
+        .ok_or(GenerateError::NoFreeSpace {
+            workspace,
+            what: "start",
+        })?;
+    let goal = draw_valid_in(base, b, Some(&start), rng)
+        .or_else(|| draw_valid(base, Some(&start), rng))
+        .ok_or(GenerateError::NoFreeSpace {
+            workspace,
+            what: "goal",
+        })?;
+    Ok((start, goal))
+}
+
+/// The obstacles of workspace `index`, and for a hard set the regions its
+/// scenarios join; drawn from the workspace's stream, which continues with
+/// the scenarios.
+fn draw_layout(
+    env: Env,
+    set: SetKind,
+    spec: &SetSpec,
+    index: usize,
+    rng: &mut ChaCha8Rng,
+) -> (Vec<Obstacle>, Option<[hard::Region; 2]>) {
+    let dims = env.robot().workspace_dims();
+    if set.is_hard() {
+        let layout = hard::hard_layout(&env.robot(), index, rng, |rng| {
+            draw_obstacles(dims, spec.obstacles, rng)
+        });
+        (layout.obstacles, Some(layout.regions))
+    } else {
+        (draw_obstacles(dims, spec.obstacles, rng), None)
+    }
+}
+
+/// The regions a hard set's workspace joins (`None` for other sets): what
+/// `silrrt demos` draws replacement scenarios between.
+pub fn scenario_regions(
+    env: Env,
+    set: SetKind,
+    spec: &SetSpec,
+    index: usize,
+) -> Option<[hard::Region; 2]> {
+    let mut rng = stream_rng(spec.base_seed, index, Purpose::Workspace);
+    draw_layout(env, set, spec, index, &mut rng).1
+}
+
 /// Draws a start and a goal for `base` (a scene of the workspace).
 pub fn draw_scenario(
     base: &Scene,
@@ -367,17 +506,19 @@ pub fn generate_workspace(
     spec: &SetSpec,
     index: usize,
 ) -> Result<Workspace, GenerateError> {
-    let robot = env.robot();
-    let dims = robot.workspace_dims();
+    let dims = env.robot().workspace_dims();
     let mut rng = stream_rng(spec.base_seed, index, Purpose::Workspace);
-    let obstacles = draw_obstacles(dims, spec.obstacles, &mut rng);
+    let (obstacles, regions) = draw_layout(env, set, spec, index, &mut rng);
     let base = base_scene(env, obstacles.clone()).map_err(|error| GenerateError::Invalid {
         workspace: index,
         error,
     })?;
     let mut scenes = Vec::with_capacity(spec.scenarios);
     for j in 0..spec.scenarios {
-        let (start, goal) = draw_scenario(&base, index, &mut rng)?;
+        let (start, goal) = match &regions {
+            Some(r) => draw_scenario_between(&base, r, index, &mut rng)?,
+            None => draw_scenario(&base, index, &mut rng)?,
+        };
         let mut parts = base.parts();
         parts.name = format!("{}-{}-ws{index:04}-s{j:02}", env.name(), set.name());
         parts.start = start;
@@ -408,14 +549,10 @@ mod tests {
             (val.workspaces, val.scenarios, val.obstacles),
             (test.workspaces, test.scenarios, test.obstacles)
         );
-        let seeds = [
-            SetKind::Train,
-            SetKind::Test,
-            SetKind::TestComplex,
-            SetKind::Validation,
-            SetKind::TrainWide,
-        ]
-        .map(|k| k.spec().base_seed);
+        let seeds: Vec<u64> = <SetKind as crate::named::Named>::ALL
+            .iter()
+            .map(|k| k.spec().base_seed)
+            .collect();
         for (i, a) in seeds.iter().enumerate() {
             assert!(!seeds[i + 1..].contains(a), "base seeds must differ");
         }
@@ -423,6 +560,36 @@ mod tests {
         let b = generate_workspace(Env::TwoD, SetKind::Validation, &val, 0).unwrap();
         assert_ne!(a.scenes[0].obstacles, b.scenes[0].obstacles);
         assert!(b.scenes[0].name.contains("validation"));
+    }
+
+    #[test]
+    fn hard_workspaces_put_one_end_in_each_region() {
+        for env in Env::ALL {
+            let spec = SetKind::TestHard.spec();
+            for index in 0..4 {
+                let ws = generate_workspace(env, SetKind::TestHard, &spec, index).unwrap();
+                let regions = scenario_regions(env, SetKind::TestHard, &spec, index).unwrap();
+                assert!(ws.scenes[0].obstacles.len() > HARD_CLUTTER);
+                let mut between = 0;
+                for scene in &ws.scenes {
+                    assert!(scene.name.contains("test-hard"), "{}", scene.name);
+                    let (s, g) = (
+                        scene.robot.position(&scene.start),
+                        scene.robot.position(&scene.goal),
+                    );
+                    let joins = (regions[0].contains(s) && regions[1].contains(g))
+                        || (regions[1].contains(s) && regions[0].contains(g));
+                    between += joins as usize;
+                }
+                // Clutter can fill a region, so a few ends may fall back to
+                // anywhere; most scenarios join the two regions.
+                assert!(
+                    between * 2 > ws.scenes.len(),
+                    "{env:?} ws {index}: {between}"
+                );
+            }
+        }
+        assert!(scenario_regions(Env::TwoD, SetKind::Test, &SetKind::Test.spec(), 0).is_none());
     }
 
     #[test]
