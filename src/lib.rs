@@ -4,7 +4,7 @@
 //! workspace's layers, so that one `silrrt::` path reaches all of them
 //! (see `docs/architecture.md`):
 //!
-//! - `silrrt-core`: [`config`], [`geometry`], [`robot`], [`scene`],
+//! - `silrrt-core`: [`certify`], [`config`], [`geometry`], [`robot`], [`scene`],
 //!   [`planner`], [`generate`], [`demos`], [`io`], [`progress`];
 //! - `silrrt-learn`: [`model`], [`train`], [`checkpoint`], [`registry`];
 //! - `silrrt-eval`: [`eval`] (the benchmark);
@@ -12,7 +12,8 @@
 //! - `silrrt-app`: [`app`].
 
 pub use silrrt_core::{
-    Config, Scene, config, demos, generate, geometry, io, named, planner, progress, robot, scene,
+    Config, Scene, certify, config, demos, generate, geometry, io, named, planner, progress, robot,
+    scene,
 };
 pub use silrrt_learn::{checkpoint, model, registry, train};
 

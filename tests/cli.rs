@@ -342,3 +342,56 @@ fn max_samples_is_refused_at_zero_and_with_update_provenance() {
     assert_eq!(std::fs::read(&provenance).unwrap(), before);
     assert!(!rec.exists(), "a refused run writes no records");
 }
+
+#[test]
+fn certify_writes_checked_paths_resumes_and_evaluate_reports_certified_success() {
+    use silrrt::certify::load_certificates;
+    use silrrt::planner::validate::validate_path;
+    let dir = tempfile::tempdir().unwrap();
+    let set_dir = one_workspace_set(dir.path());
+    let certify = |extra: &[&str]| {
+        silrrt()
+            .arg("certify")
+            .arg("--set")
+            .arg(&set_dir)
+            .args(extra)
+            .output()
+            .unwrap()
+    };
+    let out = certify(&["--samples", "2000"]);
+    expect_success(&out);
+    let set = silrrt::generate::ProblemSet::open(&set_dir).unwrap();
+    let file = load_certificates(&set, 0).unwrap();
+    assert_eq!((file.scenarios.len(), file.max_samples), (10, 2000));
+    let mut certified = 0;
+    for (j, c) in file.scenarios.iter().enumerate() {
+        assert_eq!(c.scenario, j);
+        if c.certified {
+            certified += 1;
+            let scene = set.scene(0, j).unwrap();
+            assert!(validate_path(&scene, &c.path, scene.collision_resolution / 2.0).is_ok());
+        } else {
+            assert!(c.path.is_empty() && c.cost.is_none());
+        }
+    }
+    assert!(certified >= 8, "{certified} of 10 certified");
+    // A second run finds the file and does nothing.
+    let again = certify(&["--samples", "2000"]);
+    expect_success(&again);
+    let err = String::from_utf8_lossy(&again.stderr);
+    assert!(
+        err.contains("0 workspaces certified, 1 already done"),
+        "{err}"
+    );
+    // Evaluate adds success over the certified problems.
+    let rec = dir.path().join("r.json");
+    let out = evaluate(&set_dir, &rec, &["--max-samples", "50"]);
+    expect_success(&out);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("success on certified problems"), "{text}");
+    assert!(text.contains(&format!("| birrt-star | 10 | ")), "{text}");
+    // A zero cap is refused, naming the flag.
+    let bad = certify(&["--samples", "0"]);
+    assert!(!bad.status.success());
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("--samples"));
+}

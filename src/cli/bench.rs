@@ -5,7 +5,9 @@
 
 use super::args::named;
 use anyhow::{Context, Result};
+use silrrt::certify::certified_problems;
 use silrrt::eval::budget::success_curve;
+use silrrt::eval::certified::{certified_success, certified_table};
 use silrrt::eval::csv::{from_csv, to_csv};
 use silrrt::eval::{Job, PlanRecord, jobs, markdown_table, run_jobs, summarize};
 use silrrt::generate::set::generate_set;
@@ -242,6 +244,13 @@ pub fn run(a: BenchArgs) -> Result<()> {
             report.push_str(&format!("| {} | absent: {} | | | | | |\n", ab.name, ab.why));
         }
         report.push('\n');
+        if let Some(rows) = certified_success(&mine, &certified_problems(&set)) {
+            report.push_str(
+                "Success over all problems and over the certified ones (`silrrt certify`):\n\n",
+            );
+            report.push_str(&certified_table(&rows));
+            report.push('\n');
+        }
         let robot = env.robot();
         let cap = planners
             .iter()

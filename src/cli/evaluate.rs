@@ -81,6 +81,16 @@ pub fn run(a: EvaluateArgs) -> Result<()> {
     let rows = summarize(&records);
     let table = markdown_table(&rows);
     println!("{table}");
+    let certified = silrrt::eval::certified::certified_success(
+        &records,
+        &silrrt::certify::certified_problems(&set),
+    );
+    if let Some(c) = &certified {
+        println!(
+            "Success over all problems and over the certified ones:\n\n{}",
+            silrrt::eval::certified::certified_table(c)
+        );
+    }
     for r in rows.iter().filter(|r| r.planner == "sil-rrt-star") {
         println!(
             "sil-rrt-star: encoder {:.3} ms per plan, decoder {:.3} ms per call",

@@ -2,6 +2,7 @@
 
 mod args;
 mod bench;
+mod certify;
 mod common;
 mod demos;
 mod evaluate;
@@ -34,6 +35,8 @@ enum Command {
     Generate(generate::GenerateArgs),
     /// Run RRT* demonstrations on a train set (resumable).
     Demos(demos::DemosArgs),
+    /// Certify which problems of a set are solvable, by long independent runs (resumable).
+    Certify(certify::CertifyArgs),
     /// Validate scene files and report the first problem in each.
     Check(plan::CheckArgs),
     /// Train the sampler and the estimator on demonstrations.
@@ -63,6 +66,7 @@ pub fn run() -> ExitCode {
         Command::Plan(a) => plan::run(a),
         Command::Generate(a) => generate::run(a),
         Command::Demos(a) => demos::run(a),
+        Command::Certify(a) => certify::run(a),
         Command::Check(a) => plan::check(a),
         Command::Train(a) => train::run(a),
         Command::Evaluate(a) => evaluate::run(a),

@@ -6,6 +6,7 @@
 //! (see `docs/architecture.md`). Long runs report through [`progress`], which
 //! a binary fills with a progress bar.
 
+pub mod certify;
 pub mod config;
 pub mod demos;
 pub mod generate;

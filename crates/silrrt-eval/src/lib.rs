@@ -9,6 +9,7 @@ use silrrt_core::generate::set::SetError;
 use silrrt_core::planner::PlanSettings;
 
 pub mod budget;
+pub mod certified;
 pub mod csv;
 pub mod optimum;
 

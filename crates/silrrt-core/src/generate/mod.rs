@@ -353,40 +353,26 @@ pub fn draw_valid(
     away_from: Option<&Config>,
     rng: &mut ChaCha8Rng,
 ) -> Option<Config> {
-    let robot = scene_like.robot;
-    let mut checker = scene_like.checker();
-    for _ in 0..MAX_DRAWS {
-        let q = robot.sample_uniform(&scene_like.bounds, rng);
-        if let Some(a) = away_from {
-            let (pa, pq) = (robot.position(a), robot.position(&q));
-            let d2: f64 = pa.iter().zip(pq).map(|(x, y)| (x - y) * (x - y)).sum();
-            if d2 < MIN_START_GOAL_DISTANCE * MIN_START_GOAL_DISTANCE {
-                continue;
-            }
-        }
-        if checker.config_valid(&q) {
-            return Some(q);
-        }
-    }
-    None
+    draw_valid_where(scene_like, None, away_from, MAX_DRAWS, rng)
 }
 
-/// Draws a valid configuration whose position lies in `region`, at least
-/// [`MIN_START_GOAL_DISTANCE`] from `away_from`; `None` after
-/// [`REGION_DRAWS`] tries (clutter may fill a region).
-fn draw_valid_in(
+/// [`draw_valid`] with the position drawn in `region` when one is given
+/// (no extra draws from `rng` without one), giving up after `tries`.
+fn draw_valid_where(
     scene_like: &Scene,
-    region: &hard::Region,
+    region: Option<&hard::Region>,
     away_from: Option<&Config>,
+    tries: usize,
     rng: &mut ChaCha8Rng,
 ) -> Option<Config> {
     let robot = scene_like.robot;
     let mut checker = scene_like.checker();
-    let dims = robot.workspace_dims();
-    for _ in 0..REGION_DRAWS {
+    for _ in 0..tries {
         let mut q = robot.sample_uniform(&scene_like.bounds, rng);
-        for k in 0..dims {
-            q[k] = region.min[k] + (region.max[k] - region.min[k]) * rng.random::<f64>();
+        if let Some(r) = region {
+            for k in 0..robot.workspace_dims() {
+                q[k] = r.min[k] + (r.max[k] - r.min[k]) * rng.random::<f64>();
+            }
         }
         if let Some(a) = away_from {
             let (pa, pq) = (robot.position(a), robot.position(&q));
@@ -416,13 +402,13 @@ pub fn draw_scenario_between(
     } else {
         (&regions[1], &regions[0])
     };
-    let start = draw_valid_in(base, a, None, rng)
+    let start = draw_valid_where(base, Some(a), None, REGION_DRAWS, rng)
         .or_else(|| draw_valid(base, None, rng))
         .ok_or(GenerateError::NoFreeSpace {
             workspace,
             what: "start",
         })?;
-    let goal = draw_valid_in(base, b, Some(&start), rng)
+    let goal = draw_valid_where(base, Some(b), Some(&start), REGION_DRAWS, rng)
         .or_else(|| draw_valid(base, Some(&start), rng))
         .ok_or(GenerateError::NoFreeSpace {
             workspace,

@@ -1,0 +1,138 @@
+//! Success over all problems and over the certified ones: a problem that no
+//! long independent run could solve (`silrrt certify`) is kept in the
+//! benchmark and counted in the first, not in the second.
+
+use super::PlanRecord;
+use std::collections::HashMap;
+
+/// One planner's success over the certified problems.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CertifiedSuccess {
+    /// The planner.
+    pub planner: String,
+    /// Plans run on every problem.
+    pub plans: usize,
+    /// Fraction solved among them.
+    pub success: f64,
+    /// Plans run on certified problems.
+    pub certified_plans: usize,
+    /// Fraction solved among those.
+    pub certified_success: f64,
+}
+
+/// Per planner, in first-appearance order; `None` when no record's problem
+/// has a certificates file (the set was never certified).
+pub fn certified_success(
+    records: &[PlanRecord],
+    certified: &HashMap<(usize, usize), Option<bool>>,
+) -> Option<Vec<CertifiedSuccess>> {
+    let any = records
+        .iter()
+        .any(|r| matches!(certified.get(&(r.workspace, r.scenario)), Some(Some(_))));
+    if !any {
+        return None;
+    }
+    let mut names: Vec<&str> = Vec::new();
+    for r in records {
+        if !names.contains(&r.planner.as_str()) {
+            names.push(&r.planner);
+        }
+    }
+    let rate = |n: usize, k: usize| if n == 0 { 0.0 } else { k as f64 / n as f64 };
+    Some(
+        names
+            .into_iter()
+            .map(|name| {
+                let mine: Vec<&PlanRecord> = records.iter().filter(|r| r.planner == name).collect();
+                let cert: Vec<&PlanRecord> = mine
+                    .iter()
+                    .copied()
+                    .filter(|r| {
+                        matches!(certified.get(&(r.workspace, r.scenario)), Some(Some(true)))
+                    })
+                    .collect();
+                CertifiedSuccess {
+                    planner: name.to_string(),
+                    plans: mine.len(),
+                    success: rate(mine.len(), mine.iter().filter(|r| r.solved).count()),
+                    certified_plans: cert.len(),
+                    certified_success: rate(cert.len(), cert.iter().filter(|r| r.solved).count()),
+                }
+            })
+            .collect(),
+    )
+}
+
+/// The rows as a Markdown table.
+pub fn certified_table(rows: &[CertifiedSuccess]) -> String {
+    let mut s = String::from(
+        "| planner | plans | success | plans on certified problems | success on certified problems |\n|---|---|---|---|---|\n",
+    );
+    for r in rows {
+        s.push_str(&format!(
+            "| {} | {} | {:.2}% | {} | {:.2}% |\n",
+            r.planner,
+            r.plans,
+            100.0 * r.success,
+            r.certified_plans,
+            100.0 * r.certified_success
+        ));
+    }
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn rec(planner: &str, workspace: usize, scenario: usize, solved: bool) -> PlanRecord {
+        PlanRecord {
+            planner: planner.into(),
+            workspace,
+            scenario,
+            seed: 0,
+            solved,
+            samples: 1,
+            cost: 1.0,
+            time_ms: 0.1,
+            collision_checks: 1,
+            nodes: 2,
+            encode_ms: 0.0,
+            decode_ms: 0.0,
+            decodes: 0,
+        }
+    }
+
+    #[test]
+    fn uncertified_problems_count_in_all_but_not_in_certified() {
+        let records = vec![
+            rec("a", 0, 0, true),
+            rec("a", 0, 1, false),
+            rec("a", 1, 0, false),
+            rec("b", 0, 0, false),
+            rec("b", 0, 1, false),
+            rec("b", 1, 0, false),
+        ];
+        let mut cert = HashMap::new();
+        cert.insert((0, 0), Some(true));
+        cert.insert((0, 1), Some(false));
+        cert.insert((1, 0), Some(true));
+        let rows = certified_success(&records, &cert).unwrap();
+        assert_eq!(rows[0].planner, "a");
+        assert_eq!((rows[0].plans, rows[0].certified_plans), (3, 2));
+        assert!((rows[0].success - 1.0 / 3.0).abs() < 1e-12);
+        assert!((rows[0].certified_success - 0.5).abs() < 1e-12);
+        assert_eq!(rows[1].certified_success, 0.0);
+        let table = certified_table(&rows);
+        assert!(table.contains("| a | 3 | 33.33% | 2 | 50.00% |"), "{table}");
+    }
+
+    #[test]
+    fn a_set_without_certificates_reports_nothing() {
+        let records = vec![rec("a", 0, 0, true)];
+        let mut cert = HashMap::new();
+        cert.insert((0, 0), None);
+        assert!(certified_success(&records, &cert).is_none());
+        assert!(certified_success(&records, &HashMap::new()).is_none());
+    }
+}
