@@ -389,7 +389,7 @@ fn certify_writes_checked_paths_resumes_and_evaluate_reports_certified_success()
     expect_success(&out);
     let text = String::from_utf8_lossy(&out.stdout);
     assert!(text.contains("success on certified problems"), "{text}");
-    assert!(text.contains(&format!("| birrt-star | 10 | ")), "{text}");
+    assert!(text.contains("| birrt-star | 10 | "), "{text}");
     // A zero cap is refused, naming the flag.
     let bad = certify(&["--samples", "0"]);
     assert!(!bad.status.success());
