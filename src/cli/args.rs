@@ -106,22 +106,26 @@ impl silrrt::progress::ProgressTask for Bar {
 
 /// A progress bar of `len` units on stderr, labelled `what`.
 pub fn progress_bar(len: u64, what: &str) -> indicatif::ProgressBar {
-    let bar = indicatif::ProgressBar::new(len);
-    if let Ok(style) = indicatif::ProgressStyle::with_template(&format!(
-        "{what} [{{elapsed_precise}}] {{bar:40}} {{pos}}/{{len}} (eta {{eta}})"
-    )) {
-        bar.set_style(style);
-    }
-    bar
+    styled_bar(
+        len,
+        &format!("{what} [{{elapsed_precise}}] {{bar:40}} {{pos}}/{{len}} (eta {{eta}})"),
+    )
 }
 
 /// A progress bar for `len` training iterations, labelled `name`, with room
 /// for the losses.
 pub fn training_bar(len: usize, name: &str) -> indicatif::ProgressBar {
-    let bar = progress_bar(len as u64, name);
-    if let Ok(style) = indicatif::ProgressStyle::with_template(&format!(
-        "{name} [{{elapsed_precise}}] {{bar:30}} {{pos}}/{{len}} {{msg}} (eta {{eta}})"
-    )) {
+    styled_bar(
+        len as u64,
+        &format!("{name} [{{elapsed_precise}}] {{bar:30}} {{pos}}/{{len}} {{msg}} (eta {{eta}})"),
+    )
+}
+
+/// A bar of `len` units drawn with an indicatif template (the default
+/// style if the template does not parse).
+fn styled_bar(len: u64, template: &str) -> indicatif::ProgressBar {
+    let bar = indicatif::ProgressBar::new(len);
+    if let Ok(style) = indicatif::ProgressStyle::with_template(template) {
         bar.set_style(style);
     }
     bar

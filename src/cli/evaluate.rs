@@ -51,8 +51,8 @@ pub fn run(a: EvaluateArgs) -> Result<()> {
              provenance; drop --max-samples or --update-provenance"
         );
     }
-    let models = a.model.load(&robot, ModelRole::Pretrained)?;
     let device = a.model.backend.device();
+    let models = a.model.load(&robot, ModelRole::Pretrained, &device)?;
     let seeds: Vec<u64> = (0..a.trials).collect();
     let planners = [
         PlannerKind::SilRrtStar,

@@ -2,6 +2,7 @@
 
 use super::args::named;
 use anyhow::{Context, Result};
+use burn::tensor::Device;
 use silrrt::generate::Env;
 use silrrt::model::learned_sampler::DEFAULT_UNIFORM_MIX;
 use silrrt::model::{BackendKind, Models};
@@ -44,14 +45,10 @@ impl ModelArgs {
             .unwrap_or_else(|| default_model_dir(Env::of_robot(robot), role))
     }
 
-    /// Loads the sampler model for a robot and checks that it fits.
-    pub fn load(&self, robot: &Robot, role: ModelRole) -> Result<Models> {
+    /// Loads the sampler model for a robot onto `device` and checks that it fits.
+    pub fn load(&self, robot: &Robot, role: ModelRole, device: &Device) -> Result<Models> {
         check_uniform_mix(self.uniform_mix)?;
-        Ok(load_sampler(
-            &self.dir(robot, role),
-            &self.backend.device(),
-            robot,
-        )?)
+        Ok(load_sampler(&self.dir(robot, role), device, robot)?)
     }
 }
 
@@ -81,7 +78,7 @@ pub fn run_planner(
             learned.mpnet = Some(&mpnet);
         }
         Some(role) => {
-            sampler = model.load(&scene.robot, role)?;
+            sampler = model.load(&scene.robot, role, &device)?;
             learned.pretrained = Some(&sampler);
             learned.wsil = Some(&sampler);
         }

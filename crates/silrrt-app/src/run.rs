@@ -12,7 +12,7 @@ use silrrt_learn::model::learned_sampler::DEFAULT_UNIFORM_MIX;
 use silrrt_learn::model::mpnet::Mpnet;
 use silrrt_learn::model::{BackendKind, ModelError, Models};
 use silrrt_learn::registry::{
-    self, Learned, ModelRole, PlanError, PlannerKind, default_model_dir, load_mpnet,
+    self, Learned, ModelRole, PlanError, PlannerKind, check_mpnet_env, default_model_dir,
 };
 use std::path::{Path, PathBuf};
 
@@ -89,8 +89,10 @@ pub fn plan(
         match role {
             ModelRole::Mpnet => {
                 let m = cached(&mut cache.mpnet, &dir, settings.backend, || {
-                    load_mpnet(&dir, &device, &scene.robot)
+                    Mpnet::load(&dir, &device)
                 })?;
+                // A cached model may be for the robot the scene had before.
+                check_mpnet_env(m, &dir, &scene.robot)?;
                 learned.mpnet = Some(m);
             }
             ModelRole::Pretrained | ModelRole::Wsil => {

@@ -32,15 +32,9 @@ pub fn certified_success(
     if !any {
         return None;
     }
-    let mut names: Vec<&str> = Vec::new();
-    for r in records {
-        if !names.contains(&r.planner.as_str()) {
-            names.push(&r.planner);
-        }
-    }
     let rate = |n: usize, k: usize| if n == 0 { 0.0 } else { k as f64 / n as f64 };
     Some(
-        names
+        super::planner_names(records)
             .into_iter()
             .map(|name| {
                 let mine: Vec<&PlanRecord> = records.iter().filter(|r| r.planner == name).collect();

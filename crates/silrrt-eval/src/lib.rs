@@ -58,6 +58,17 @@ pub fn jobs(
     out
 }
 
+/// The planners of `records`, in the order they first appear.
+pub fn planner_names(records: &[PlanRecord]) -> Vec<&str> {
+    let mut names: Vec<&str> = Vec::new();
+    for r in records {
+        if !names.contains(&r.planner.as_str()) {
+            names.push(&r.planner);
+        }
+    }
+    names
+}
+
 /// One plan's result: one CSV row.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct PlanRecord {
@@ -240,13 +251,7 @@ pub struct Summary {
 
 /// Summarises records per planner, in first-seen order.
 pub fn summarize(records: &[PlanRecord]) -> Vec<Summary> {
-    let mut names: Vec<&str> = Vec::new();
-    for r in records {
-        if !names.contains(&r.planner.as_str()) {
-            names.push(&r.planner);
-        }
-    }
-    names
+    planner_names(records)
         .into_iter()
         .map(|name| {
             let all: Vec<&PlanRecord> = records.iter().filter(|r| r.planner == name).collect();

@@ -202,15 +202,23 @@ pub fn load_sampler(dir: &Path, device: &Device, robot: &Robot) -> Result<Models
 /// Loads an MPNet model folder and checks that it fits the robot.
 pub fn load_mpnet(dir: &Path, device: &Device, robot: &Robot) -> Result<Mpnet, ModelError> {
     let m = Mpnet::load(dir, device)?;
+    check_mpnet_env(&m, dir, robot)?;
+    Ok(m)
+}
+
+/// Whether an MPNet model (from `dir`) is for the robot's environment; the
+/// sampler's counterpart is [`Models::check_env`].
+pub fn check_mpnet_env(m: &Mpnet, dir: &Path, robot: &Robot) -> Result<(), ModelError> {
     let scene = Env::of_robot(robot);
-    if m.meta.env != scene {
-        return Err(ModelError::WrongEnv {
+    if m.meta.env == scene {
+        Ok(())
+    } else {
+        Err(ModelError::WrongEnv {
             path: dir.display().to_string(),
             model: m.meta.env.name(),
             scene: scene.name(),
-        });
+        })
     }
-    Ok(m)
 }
 
 /// MPNetNR's limits (its seed is the plan's).

@@ -57,12 +57,12 @@ impl WsilWatcher for WsilRecording<'_> {
     }
 
     fn tick(&mut self, t: WsilTick) {
+        if !self.rec.is_enabled() {
+            return;
+        }
         self.costs.extend(t.batch_costs.iter().copied());
         while self.costs.len() > COST_WINDOW {
             self.costs.pop_front();
-        }
-        if !self.rec.is_enabled() {
-            return;
         }
         use entities as e;
         let (rec, it) = (self.rec, t.iteration - 1);

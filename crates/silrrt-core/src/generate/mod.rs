@@ -427,9 +427,10 @@ fn draw_layout(
     index: usize,
     rng: &mut ChaCha8Rng,
 ) -> (Vec<Obstacle>, Option<[hard::Region; 2]>) {
-    let dims = env.robot().workspace_dims();
+    let robot = env.robot();
+    let dims = robot.workspace_dims();
     if set.is_hard() {
-        let layout = hard::hard_layout(&env.robot(), index, rng, |rng| {
+        let layout = hard::hard_layout(&robot, index, rng, |rng| {
             draw_obstacles(dims, spec.obstacles, rng)
         });
         (layout.obstacles, Some(layout.regions))

@@ -195,10 +195,10 @@ impl<'a> WsilRun<'a> {
     pub fn iteration(&mut self, watcher: &mut dyn WsilWatcher) -> Result<(), TrainError> {
         let it = self.next;
         let keep_episode = watcher.wants_episode(it);
-        let episode = self.collect(it, keep_episode)?;
-        let k = k_at(&self.opts, it);
+        let (eps, k) = (epsilon(&self.opts, it), k_at(&self.opts, it));
+        let episode = self.collect(eps, keep_episode)?;
         let step = self.step(k);
-        self.report(it, k, step, episode, keep_episode, watcher);
+        self.report(it, [eps, k], step, episode, keep_episode, watcher);
         self.next = it + 1;
         if self.next.is_multiple_of(self.opts.checkpoint_every.max(1)) && !self.is_done() {
             self.checkpoint()?;
@@ -206,11 +206,12 @@ impl<'a> WsilRun<'a> {
         Ok(())
     }
 
-    /// Collects one episode on a random scenario and buffers its path.
-    fn collect(&mut self, it: usize, record_events: bool) -> Result<Episode, TrainError> {
+    /// Collects one episode on a random scenario (plain RRT with
+    /// probability `eps`) and buffers its path.
+    fn collect(&mut self, eps: f64, record_events: bool) -> Result<Episode, TrainError> {
         let n = self.scenarios.len();
         let sc = self.scenarios[((self.rng.random::<f64>() * n as f64) as usize).min(n - 1)];
-        let by_rrt = self.rng.random::<f64>() <= epsilon(&self.opts, it);
+        let by_rrt = self.rng.random::<f64>() <= eps;
         let seed = self.rng.random::<u64>();
         let scene = self.scenario_scene(&sc)?;
         let planned = scene.map(|scene| {
@@ -335,11 +336,11 @@ impl<'a> WsilRun<'a> {
         }
     }
 
-    /// Tells the watcher about iteration `it`.
+    /// Tells the watcher about iteration `it`, run with schedules ε and K.
     fn report(
         &mut self,
         it: usize,
-        k: f64,
+        [eps, k]: [f64; 2],
         step: Step,
         episode: Episode,
         keep_episode: bool,
@@ -366,7 +367,7 @@ impl<'a> WsilRun<'a> {
         watcher.tick(WsilTick {
             iteration: it + 1,
             iterations: self.opts.iterations,
-            epsilon: epsilon(&self.opts, it),
+            epsilon: eps,
             k,
             sampler_loss: step.sampler_loss,
             estimator_loss: step.estimator_loss,
