@@ -1,14 +1,18 @@
 //! Learned-model benchmarks: loading a shipped model, the encoder once per
 //! plan, the decoder once per sample and a whole SIL-RRT* plan on the CPU
 //! backend (`flex`); the encoder and decoder again on wgpu (a real GPU, or
-//! lavapipe; skipped with a message when there is no adapter). Run with
+//! lavapipe; skipped with a message when there is no adapter). The group
+//! `decoder_heads_2d_cpu` times one draw's decoder work (inputs, nearest
+//! surface points when used, the network) for the paper's head and the
+//! mixture and local-points options (docs/learned-sampler.md). Run with
 //! `cargo bench --bench models`.
 
 use burn::tensor::{Device, Tensor, TensorData};
 use criterion::{Criterion, criterion_group, criterion_main};
 use silrrt::Scene;
-use silrrt::model::Models;
 use silrrt::model::learned_sampler::{DEFAULT_UNIFORM_MIX, plan_sil_rrt_star};
+use silrrt::model::local::push_nearest_points;
+use silrrt::model::{DecoderInput, ModelMeta, Models};
 use silrrt::planner::PlanSettings;
 use std::hint::black_box;
 
@@ -70,10 +74,59 @@ fn networks(
                 TensorData::new(vec![0f32, 0.0, 1.0, 0.0, 0.0, 0.0], [1, 6, 1]),
                 device,
             );
-            let (mean, log_std) = m.sampler.decode(latents.clone(), t, r);
-            (mean.into_data(), log_std.into_data())
+            let input = DecoderInput {
+                tokens: t,
+                readout: r,
+                local: None,
+            };
+            let out = m.sampler.decode(latents.clone(), input);
+            (out.mean.into_data(), out.log_std.into_data())
         })
     });
+}
+
+/// One draw's decoder work for each head and decoder option, on freshly
+/// initialised 2D networks (the time does not depend on the weights).
+fn decoder_heads(c: &mut Criterion) {
+    let device = Device::flex();
+    let mut g = c.benchmark_group("decoder_heads_2d_cpu");
+    let points: Vec<f32> = (0..2000)
+        .map(|i| ((i * 37 % 101) as f32 / 50.0) - 1.0)
+        .collect();
+    let tokens: Vec<f32> = (0..12).map(|i| i as f32 / 12.0).collect();
+    let readout = vec![0f32, 0.0, 1.0, 0.0, 0.0, 0.0];
+    for (components, k) in [(1, 0), (4, 0), (1, 16), (4, 16), (8, 16)] {
+        let mut meta = ModelMeta::for_env(silrrt::generate::Env::TwoD);
+        meta.sampler.components = components;
+        meta.sampler.local_points = k;
+        let net = meta.sampler.init(&device);
+        let cloud = Tensor::<3>::from_data(TensorData::new(points.clone(), [1, 1000, 2]), &device);
+        let latents = net.encode(cloud);
+        g.bench_function(meta.sampler.head_name(), |b| {
+            b.iter(|| {
+                let mut local = Vec::new();
+                push_nearest_points(&points, 2, &tokens[2..4], k, &mut local);
+                let input = DecoderInput::from_rows(
+                    tokens.clone(),
+                    readout.clone(),
+                    local,
+                    1,
+                    6,
+                    2,
+                    k,
+                    2,
+                    &device,
+                );
+                let out = net.decode(latents.clone(), input);
+                (
+                    out.logits.into_data(),
+                    out.mean.into_data(),
+                    out.log_std.into_data(),
+                )
+            })
+        });
+    }
+    g.finish();
 }
 
 fn models_wgpu(c: &mut Criterion) {
@@ -93,5 +146,5 @@ fn models_wgpu(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, models, models_wgpu);
+criterion_group!(benches, models, decoder_heads, models_wgpu);
 criterion_main!(benches);

@@ -8,8 +8,8 @@ use burn::tensor::{Device, Tensor, TensorData};
 use silrrt::Scene;
 use silrrt::generate::Env;
 use silrrt::model::learned_sampler::{DEFAULT_UNIFORM_MIX, plan_sil_rrt_star};
-use silrrt::model::sampler_net::gaussian_nll;
 use silrrt::model::store::{ModelError, load_module, save_module};
+use silrrt::model::{DecoderInput, SamplerNet};
 use silrrt::model::{ModelMeta, Models};
 use silrrt::planner::PlanSettings;
 use silrrt::planner::validate::validate_path;
@@ -39,6 +39,21 @@ fn readout(b: usize, t: usize, at: usize, device: &Device) -> Tensor<3> {
     Tensor::from_data(TensorData::new(v, [b, t, 1]), device)
 }
 
+/// The first component's mean and log-std of a global-only decode.
+fn decode(
+    net: &SamplerNet,
+    lat: Tensor<3>,
+    tokens: Tensor<3>,
+    ro: Tensor<3>,
+) -> (Tensor<2>, Tensor<2>) {
+    let input = DecoderInput {
+        tokens,
+        readout: ro,
+        local: None,
+    };
+    net.decode(lat, input).component(0)
+}
+
 fn to_vec<const D: usize>(t: Tensor<D>) -> Vec<f32> {
     t.into_data().try_to_vec().unwrap()
 }
@@ -58,9 +73,12 @@ fn output_shapes() {
             0,
             Tensor::from_data(TensorData::new(vec![0i64, 1, 1], [3]), &dev),
         );
-        let (mean, log_std) = m
-            .sampler
-            .decode(lat3, t3([3, t, td], &dev), readout(3, t, 2, &dev));
+        let (mean, log_std) = decode(
+            &m.sampler,
+            lat3,
+            t3([3, t, td], &dev),
+            readout(3, t, 2, &dev),
+        );
         assert_eq!(mean.dims(), [3, meta.sampler.out_dim]);
         assert_eq!(log_std.dims(), [3, meta.sampler.out_dim]);
         let elat = m.estimator.encode(t3([3, 50, pd], &dev));
@@ -80,8 +98,8 @@ fn causal_decoder_ignores_tokens_after_the_readout() {
         *x += 5.0; // change the tokens after position 2
     }
     let b = Tensor::<3>::from_data(TensorData::new(v, [1, 6, 2]), &dev);
-    let (ma, _) = m.sampler.decode(lat.clone(), a, readout(1, 6, 2, &dev));
-    let (mb, _) = m.sampler.decode(lat, b, readout(1, 6, 2, &dev));
+    let (ma, _) = decode(&m.sampler, lat.clone(), a, readout(1, 6, 2, &dev));
+    let (mb, _) = decode(&m.sampler, lat, b, readout(1, 6, 2, &dev));
     for (x, y) in to_vec(ma).iter().zip(to_vec(mb)) {
         assert!((x - y).abs() < 1e-5);
     }
@@ -103,8 +121,12 @@ fn nll_falls_by_half_on_a_tiny_set() {
     let idx = || Tensor::from_data(TensorData::new(vec![0i64; 4], [4]), &dev);
     let loss = |m: &Models| {
         let lat = m.sampler.encode(points.clone()).select(0, idx());
-        let (mean, ls) = m.sampler.decode(lat, tokens.clone(), ro.clone());
-        gaussian_nll(mean, ls, target.clone()).mean()
+        let input = DecoderInput {
+            tokens: tokens.clone(),
+            readout: ro.clone(),
+            local: None,
+        };
+        m.sampler.decode(lat, input).nll(target.clone()).mean()
     };
     // Adam at the training loop's learning rate. With the log-std at its
     // floor a single step can spike the loss, so the test judges the median
@@ -127,6 +149,87 @@ fn nll_falls_by_half_on_a_tiny_set() {
     );
 }
 
+/// A 2D sampler with a 3-Gaussian mixture head and an 8-point local
+/// decoder, and the local context of each of `b` queries.
+fn rich_2d(dev: &Device, b: usize) -> (Models, Tensor<3>) {
+    let mut meta = ModelMeta::for_env(Env::TwoD);
+    meta.sampler.components = 3;
+    meta.sampler.local_points = 8;
+    // The same local context for every query.
+    let local = t3([1, 8, 3], dev).repeat_dim(0, b);
+    (Models::init(meta, dev), local)
+}
+
+#[test]
+fn a_mixture_with_local_points_learns_and_survives_save_and_load() {
+    let dev = cpu().autodiff();
+    let (mut m, local) = rich_2d(&dev, 8);
+    assert_eq!(m.meta.sampler.head_name(), "mixture-3+local-8");
+    // Two modes of target for the same input, x = +0.3 and −0.3 (±0.02),
+    // with y = ±0.05 in both: a spread no std has to reach its floor for.
+    let mut rows = Vec::new();
+    for sign in [1.0f32, -1.0] {
+        for (x, y) in [(0.32, 0.05), (0.28, -0.05), (0.32, -0.05), (0.28, 0.05)] {
+            rows.extend([sign * x, y]);
+        }
+    }
+    let target = Tensor::<2>::from_data(TensorData::new(rows, [8, 2]), &dev);
+    let points = t3([1, 40, 2], &dev);
+    let tokens = Tensor::<3>::from_data(TensorData::new(vec![0.1f32; 8 * 6 * 2], [8, 6, 2]), &dev);
+    let ro = readout(8, 6, 1, &dev);
+    let idx = || Tensor::from_data(TensorData::new(vec![0i64; 8], [8]), &dev);
+    let run = |m: &Models| {
+        let lat = m.sampler.encode(points.clone()).select(0, idx());
+        let input = DecoderInput {
+            tokens: tokens.clone(),
+            readout: ro.clone(),
+            local: Some(local.clone()),
+        };
+        m.sampler.decode(lat, input)
+    };
+    let mut opt = AdamConfig::new().init();
+    let mut history = Vec::new();
+    for _ in 0..600 {
+        let l = run(&m).nll(target.clone()).mean();
+        history.push(to_vec(l.clone())[0]);
+        let g = GradientsParams::from_grads(l.backward(), &m.sampler);
+        m.sampler = opt.step(3e-3, m.sampler, g);
+    }
+    let mut tail = history[500..].to_vec();
+    tail.sort_by(f32::total_cmp);
+    // One Gaussian's NLL is at least that of the targets' own mean and
+    // variance per axis: ½ log(2πe·0.0904) + ½ log(2πe·0.0025) = −1.36.
+    // The network gets there from about +2 whether or not the mixture has
+    // split yet (with identical inputs it may sit at that saddle for a
+    // while; a component on each mode gets to about −3.4).
+    let median = tail[tail.len() / 2];
+    assert!(median < -1.36 + 0.05, "{} -> median {median}", history[0]);
+    assert!(
+        history[0] > median + 2.0,
+        "{} -> median {median}",
+        history[0]
+    );
+
+    // Save and load: the same mixture, component weights included.
+    let plain = cpu();
+    let (fresh, local) = rich_2d(&plain, 1);
+    let dir = tempfile::tempdir().unwrap();
+    fresh.save(dir.path()).unwrap();
+    let back = Models::load(dir.path(), &plain).unwrap();
+    assert_eq!(back.meta.sampler, fresh.meta.sampler);
+    let out = |m: &Models| {
+        let lat = m.sampler.encode(t3([1, 30, 2], &plain));
+        let input = DecoderInput {
+            tokens: t3([1, 6, 2], &plain),
+            readout: readout(1, 6, 3, &plain),
+            local: Some(local.clone()),
+        };
+        let o = m.sampler.decode(lat, input);
+        [to_vec(o.logits), to_vec(o.mean), to_vec(o.log_std)].concat()
+    };
+    assert_eq!(out(&fresh), out(&back));
+}
+
 #[test]
 fn save_and_load_give_the_same_outputs() {
     let dev = cpu();
@@ -136,14 +239,18 @@ fn save_and_load_give_the_same_outputs() {
     let back = Models::load(dir.path(), &dev).unwrap();
     let x = t3([1, 30, 2], &dev);
     let tok = t3([1, 6, 4], &dev);
-    let (a, _) = m.sampler.decode(
+    let (a, _) = decode(
+        &m.sampler,
         m.sampler.encode(x.clone()),
         tok.clone(),
         readout(1, 6, 3, &dev),
     );
-    let (b, _) = back
-        .sampler
-        .decode(back.sampler.encode(x.clone()), tok, readout(1, 6, 3, &dev));
+    let (b, _) = decode(
+        &back.sampler,
+        back.sampler.encode(x.clone()),
+        tok,
+        readout(1, 6, 3, &dev),
+    );
     assert_eq!(to_vec(a), to_vec(b));
     let et = t3([1, 2, 4], &dev);
     let ea = m
@@ -221,7 +328,7 @@ fn wgpu_matches_cpu() {
     let g = Models::load(dir.path(), &gpu).unwrap();
     let run = |m: &Models, d: &Device| {
         let lat = m.sampler.encode(t3([1, 200, 2], d));
-        let (mean, ls) = m.sampler.decode(lat, t3([1, 6, 8], d), readout(1, 6, 4, d));
+        let (mean, ls) = decode(&m.sampler, lat, t3([1, 6, 8], d), readout(1, 6, 4, d));
         let c = m
             .estimator
             .predict(m.estimator.encode(t3([1, 200, 2], d)), t3([1, 2, 8], d));
@@ -300,7 +407,7 @@ fn training_resumes_from_its_checkpoint_and_writes_a_loadable_model() {
                 panic!("simulated kill");
             }
         };
-        train(&set, &out, &opts, &mut stop)
+        train(std::slice::from_ref(&set), &out, &opts, &mut stop)
     }));
     assert!(killed.is_err());
     assert!(out.join("checkpoint/state.json").is_file());
@@ -309,7 +416,7 @@ fn training_resumes_from_its_checkpoint_and_writes_a_loadable_model() {
         assert!(nll.is_finite() && mse.is_finite());
         seen.push(it);
     };
-    let report = train(&set, &out, &opts, &mut log).unwrap();
+    let report = train(std::slice::from_ref(&set), &out, &opts, &mut log).unwrap();
     assert!(report.resumed);
     assert_eq!(
         seen,

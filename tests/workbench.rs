@@ -237,7 +237,7 @@ fn the_wsil_view_runs_a_short_session_and_lists_its_episodes() {
         clouds_per_batch: 2,
         ..Default::default()
     };
-    silrrt::train::train(&set, &base, &opts, &mut |_, _, _| {}).unwrap();
+    silrrt::train::train(std::slice::from_ref(&set), &base, &opts, &mut |_, _, _| {}).unwrap();
     let mut v = silrrt::app::wsil_view::WsilView::default();
     v.config.data = set.dir.clone();
     v.config.base = base;

@@ -19,7 +19,7 @@ fn tiny_set_and_model(dir: &std::path::Path) -> (std::path::PathBuf, std::path::
         clouds_per_batch: 2,
         ..TrainOptions::default()
     };
-    train(&set, &base, &opts, &mut |_, _, _| {}).unwrap();
+    train(std::slice::from_ref(&set), &base, &opts, &mut |_, _, _| {}).unwrap();
     (data, base)
 }
 

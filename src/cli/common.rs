@@ -75,8 +75,7 @@ impl LoopArgs {
             learning_rate: self.learning_rate,
             checkpoint_every: self.checkpoint_every,
             backend: self.backend.resolve(),
-            waypoint_spacing: None,
-            augment_symmetry: false,
+            ..TrainOptions::default()
         })
     }
 }
@@ -88,6 +87,7 @@ impl RunFolders {
     pub fn write_supervised_provenance(
         &self,
         opts: &TrainOptions,
+        also_data: &[std::path::PathBuf],
         checksum: &str,
         paths: usize,
         report: &impl serde::Serialize,
@@ -98,6 +98,7 @@ impl RunFolders {
                 "env": self.env.name(),
                 "seed": opts.seed,
                 "data": self.data.display().to_string(),
+                "also_data": also_data.iter().map(|p| p.display().to_string()).collect::<Vec<_>>(),
                 "data_checksum_sha256": checksum,
                 "data_paths": paths,
                 "options": opts,

@@ -22,16 +22,45 @@ pub struct TrainArgs {
     /// 3D), so the encoder sees more than the set's 100 layouts.
     #[arg(long)]
     augment_symmetry: bool,
+    /// More train sets of the same environment whose demonstrations join
+    /// --data's (for example `--also-data data/sets/2d-train-hard`).
+    #[arg(long)]
+    also_data: Vec<std::path::PathBuf>,
+    /// Gaussians in the sampler's output mixture (1: the paper's single
+    /// Gaussian; docs/learned-sampler.md).
+    #[arg(long, default_value_t = silrrt::train::TrainOptions::default().components)]
+    components: usize,
+    /// Surface points nearest the extended node that the decoder attends to
+    /// (0: the paper's global-only decoder).
+    #[arg(long, default_value_t = silrrt::train::TrainOptions::default().local_points)]
+    local_points: usize,
     /// Log the losses to Rerun.
     #[command(flatten)]
     rerun: RerunArgs,
 }
 
 pub fn run(a: TrainArgs) -> Result<()> {
-    let set = open_set(&a.folders.data, a.folders.env)?;
+    let mut sets = vec![open_set(&a.folders.data, a.folders.env)?];
+    for dir in &a.also_data {
+        sets.push(open_set(dir, a.folders.env)?);
+    }
+    anyhow::ensure!(
+        (1..=silrrt::model::store::MAX_COMPONENTS).contains(&a.components),
+        "--components must be 1–{}, got {}",
+        silrrt::model::store::MAX_COMPONENTS,
+        a.components
+    );
+    anyhow::ensure!(
+        a.local_points <= silrrt::model::store::MAX_LOCAL_POINTS,
+        "--local-points must be 0–{}, got {}",
+        silrrt::model::store::MAX_LOCAL_POINTS,
+        a.local_points
+    );
     let opts = silrrt::train::TrainOptions {
         waypoint_spacing: waypoint_spacing(a.waypoint_spacing)?,
         augment_symmetry: a.augment_symmetry,
+        components: a.components,
+        local_points: a.local_points,
         ..a.looping.train_options()?
     };
     let bar = training_bar(opts.iterations, "train");
@@ -43,13 +72,14 @@ pub fn run(a: TrainArgs) -> Result<()> {
         rec.scalar(&format!("{}/sampler_nll", paths::TRAIN_LOSS), nll);
         rec.scalar(&format!("{}/estimator_mse", paths::TRAIN_LOSS), mse);
     };
-    let report = train(&set, &a.folders.out, &opts, &mut on_step)?;
+    let report = train(&sets, &a.folders.out, &opts, &mut on_step)?;
     bar.finish();
     if let Some(p) = rec.finish()? {
         eprintln!("losses logged to {}", p.display());
     }
     a.folders.write_supervised_provenance(
         &opts,
+        &a.also_data,
         &report.data_checksum_sha256,
         report.data_paths,
         &report,

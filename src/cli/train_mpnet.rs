@@ -26,6 +26,7 @@ pub fn run(a: TrainMpnetArgs) -> Result<()> {
     bar.finish();
     a.folders.write_supervised_provenance(
         &opts,
+        &[],
         &report.data_checksum_sha256,
         report.data_paths,
         &report,

@@ -1,5 +1,6 @@
 //! File output that never leaves a half-written file behind.
 
+use sha2::{Digest, Sha256};
 use std::io::Write;
 use std::path::Path;
 
@@ -36,7 +37,6 @@ pub fn write_json_atomic<T: serde::Serialize>(path: &Path, value: &T) -> std::io
 /// in sorted order. Used to pin generated sets and to name a data set in
 /// provenance records.
 pub fn dir_checksum(dir: &Path) -> std::io::Result<String> {
-    use sha2::{Digest, Sha256};
     let mut files = Vec::new();
     let mut stack = vec![dir.to_path_buf()];
     while let Some(d) = stack.pop() {
@@ -62,7 +62,16 @@ pub fn dir_checksum(dir: &Path) -> std::io::Result<String> {
         h.update([0]);
         h.update(std::fs::read(&p)?);
     }
-    Ok(h.finalize().iter().map(|b| format!("{b:02x}")).collect())
+    Ok(hex(&h.finalize()))
+}
+
+/// The SHA-256 of `bytes`, in hex (for checksums of checksums).
+pub fn sha256_hex(bytes: &[u8]) -> String {
+    hex(&Sha256::digest(bytes))
+}
+
+fn hex(digest: &[u8]) -> String {
+    digest.iter().map(|b| format!("{b:02x}")).collect()
 }
 
 #[cfg(test)]

@@ -40,6 +40,11 @@ impl Features {
         robot.workspace_dims()
     }
 
+    /// Coordinates per workspace point of this mapping's robot.
+    pub fn point_dim_of_robot(&self) -> usize {
+        self.robot.workspace_dims()
+    }
+
     /// The sampler's output dimension (one per configuration coordinate).
     pub fn out_dim(robot: &Robot) -> usize {
         robot.dims()

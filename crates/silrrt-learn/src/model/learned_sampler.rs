@@ -1,9 +1,13 @@
 //! The learned sampler as a planner [`Sampler`]: encodes the obstacles once
-//! per plan, then decodes a Gaussian per draw, conditioned on the tree's
-//! target and the last nodes of its newest branch. A uniform draw is mixed in
-//! with a fixed probability, which keeps the planner probabilistically complete.
+//! per plan, then decodes a Gaussian (or a mixture of them) per draw,
+//! conditioned on the tree's target and the last nodes of its newest branch
+//! (and, for a local-points decoder, the surface points near the newest
+//! node). A draw from a mixture picks a component by its weight, then
+//! samples it. A uniform draw is mixed in with a fixed probability, which
+//! keeps the planner probabilistically complete.
 
-use super::{Features, SamplerNet};
+use super::local::push_local_context;
+use super::{DecoderInput, Features, SamplerNet};
 use burn::tensor::{Device, Tensor, TensorData};
 use rand::{RngExt, SeedableRng};
 use silrrt_core::config::Config;
@@ -40,11 +44,16 @@ pub struct LearnedSampler<'m> {
     context_nodes: usize,
     features: Option<Features>,
     latents: Option<Tensor<3>>,
+    /// The plan's normalised surface cloud (for local-points decoders).
+    cloud: Vec<f32>,
     /// Network time of the current plan.
     pub timing: NetTiming,
     /// Factor by which the std grows per consecutive draw that left the
     /// tree's newest node unchanged (1 = off); see [`DEFAULT_STALL_GROWTH`].
     pub stall_growth: f64,
+    /// Surface points near the newest node the decoder reads (from the
+    /// network's config; 0 for a global-only decoder).
+    local_points: usize,
     /// Per tree: the newest node at the last draw, and how many draws in a
     /// row found it unchanged.
     stall: [(Option<Config>, u32); 2],
@@ -75,8 +84,10 @@ impl<'m> LearnedSampler<'m> {
             context_nodes,
             features: None,
             latents: None,
+            cloud: Vec::new(),
             timing: NetTiming::default(),
             stall_growth: DEFAULT_STALL_GROWTH,
+            local_points: net.local_points(),
             stall: [(None, 0), (None, 0)],
         }
     }
@@ -137,7 +148,11 @@ impl Sampler for LearnedSampler<'_> {
             features.push_point(p, &mut pts);
         }
         let n = cloud.surface_len();
-        let x = Tensor::<3>::from_data(TensorData::new(pts, [1, n, cloud.dims]), &self.device);
+        let x = Tensor::<3>::from_data(
+            TensorData::new(pts.clone(), [1, n, cloud.dims]),
+            &self.device,
+        );
+        self.cloud = pts;
         let latents = self.net.encode(x);
         // Force the computation now, so the encoder's time is counted here.
         let _ = latents.clone().slice([0..1, 0..1, 0..1]).into_data();
@@ -181,17 +196,27 @@ impl Sampler for LearnedSampler<'_> {
             &mut tokens,
             &mut readout,
         );
-        let tokens = Tensor::<3>::from_data(TensorData::new(tokens, [1, t, td]), &self.device);
-        let readout = Tensor::<3>::from_data(TensorData::new(readout, [1, t, 1]), &self.device);
-        let (mean, log_std) = self.net.decode(latents, tokens, readout);
-        let mean: Vec<f32> = mean.into_data().try_to_vec().unwrap_or_default();
-        let log_std: Vec<f32> = log_std.into_data().try_to_vec().unwrap_or_default();
+        let k = self.local_points;
+        let mut local = Vec::new();
+        push_local_context(&features, &self.cloud, &newest, k, &mut local);
+        let pd = Features::point_dim(&scene.robot);
+        let input = DecoderInput::from_rows(tokens, readout, local, 1, t, td, k, pd, &self.device);
+        let out = self.net.decode(latents, input);
+        let logits: Vec<f32> = out.logits.into_data().try_to_vec().unwrap_or_default();
+        let mean: Vec<f32> = out.mean.into_data().try_to_vec().unwrap_or_default();
+        let log_std: Vec<f32> = out.log_std.into_data().try_to_vec().unwrap_or_default();
         self.timing.decode += started.elapsed();
         self.timing.decodes += 1;
         let dims = scene.robot.dims();
-        if mean.len() != dims || log_std.len() != dims {
+        let components = logits.len();
+        if components == 0 || mean.len() != components * dims || log_std.len() != mean.len() {
             return Self::uniform(scene, rng);
         }
+        let c = pick_component(&logits, rng.random::<f64>());
+        let (mean, log_std) = (
+            &mean[c * dims..(c + 1) * dims],
+            &log_std[c * dims..(c + 1) * dims],
+        );
         let mut offset = vec![0f32; dims];
         let mut std = Config::zeros(dims);
         for i in 0..dims {
@@ -202,11 +227,27 @@ impl Sampler for LearnedSampler<'_> {
         Sample {
             config: features.apply_offset(&newest, &offset),
             gaussian: Some(Gaussian {
-                mean: features.apply_offset(&newest, &mean),
+                mean: features.apply_offset(&newest, mean),
                 std,
             }),
         }
     }
+}
+
+/// The component a uniform draw `u` in [0, 1) picks from a mixture with
+/// these logits: the first whose cumulative softmax weight exceeds `u`.
+pub fn pick_component(logits: &[f32], u: f64) -> usize {
+    let top = logits.iter().copied().fold(f32::NEG_INFINITY, f32::max);
+    let w: Vec<f64> = logits.iter().map(|&l| ((l - top) as f64).exp()).collect();
+    let total: f64 = w.iter().sum();
+    let mut acc = 0.0;
+    for (i, wi) in w.iter().enumerate() {
+        acc += wi / total;
+        if u < acc {
+            return i;
+        }
+    }
+    logits.len().saturating_sub(1)
 }
 
 /// A standard normal draw (Box–Muller), from the plan's portable generator.
@@ -230,4 +271,23 @@ pub fn plan_sil_rrt_star(
     let mut sampler = LearnedSampler::new(net, context_nodes, device.clone(), uniform_mix);
     let out = silrrt_core::planner::bidir::SilRrtStar.plan(scene, &mut sampler, settings);
     (out, sampler.timing)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::pick_component;
+
+    #[test]
+    fn a_draw_picks_components_by_their_softmax_weight() {
+        // Weights 0.5, 0.25, 0.25 (logits log 2, 0, 0, shifted by 7).
+        let logits = [7.0 + 2f32.ln(), 7.0, 7.0];
+        assert_eq!(pick_component(&logits, 0.0), 0);
+        assert_eq!(pick_component(&logits, 0.49), 0);
+        assert_eq!(pick_component(&logits, 0.51), 1);
+        assert_eq!(pick_component(&logits, 0.76), 2);
+        assert_eq!(pick_component(&logits, 0.999_999), 2);
+        assert_eq!(pick_component(&[0.0], 0.7), 0);
+        // Huge logits do not overflow.
+        assert_eq!(pick_component(&[1e30, 0.0], 0.9), 0);
+    }
 }

@@ -1,7 +1,17 @@
 //! The sampler network: the Perceiver encoder, then a Perceiver-IO causal
 //! decoder over the target token and the last nodes of the tree's branch,
-//! with two MLP heads for the mean and log-std of a diagonal Gaussian over
-//! the (scaled) offset from the newest node to the next configuration.
+//! with MLP heads for a mixture of `components` diagonal Gaussians over the
+//! (scaled) offset from the newest node to the next configuration.
+//!
+//! Two options go beyond the paper (docs/learned-sampler.md):
+//! - `components > 1`: a mixture head, which can say "left or right of this
+//!   obstacle" where one Gaussian would put its mean on the obstacle;
+//! - `local_points > 0`: the tokens also attend to the surface points
+//!   nearest the node being extended ([`super::local`]), a detail the 32
+//!   global latents can lose.
+//!
+//! With the defaults (1 component, no local points) the network is the
+//! paper's, and the weight files of such models are unchanged.
 
 use super::blocks::{CrossBlock, SelfBlock};
 use super::encoder::PerceiverEncoder;
@@ -9,7 +19,8 @@ use burn::module::Param;
 use burn::nn::attention::generate_autoregressive_mask;
 use burn::nn::{Gelu, LayerNorm, LayerNormConfig, Linear, LinearConfig};
 use burn::prelude::*;
-use burn::tensor::Distribution;
+use burn::tensor::activation::log_softmax;
+use burn::tensor::{Distribution, TensorData};
 
 /// Hyper-parameters of the sampler (defaults from docs/protocol.md §5).
 #[derive(Config, Debug, PartialEq)]
@@ -44,20 +55,37 @@ pub struct SamplerConfig {
     /// Upper clamp of the log-std.
     #[config(default = 1.0)]
     pub log_std_max: f64,
+    /// Gaussians in the output mixture (1: the paper's single Gaussian).
+    #[config(default = 1)]
+    pub components: usize,
+    /// Surface points nearest the extended node that the decoder attends
+    /// to (0: none, the paper's global-only decoder).
+    #[config(default = 0)]
+    pub local_points: usize,
 }
 
 impl SamplerConfig {
+    /// A short name of the head and decoder, for tables and provenance:
+    /// `gaussian` or `mixture-K`, with `+local-k` when local points are on.
+    pub fn head_name(&self) -> String {
+        let head = if self.components <= 1 {
+            "gaussian".to_string()
+        } else {
+            format!("mixture-{}", self.components)
+        };
+        if self.local_points > 0 {
+            format!("{head}+local-{}", self.local_points)
+        } else {
+            head
+        }
+    }
+
     /// A freshly initialised network.
     pub fn init(&self, device: &Device) -> SamplerNet {
         let w = self.width;
-        let head = |out| {
-            (
-                LinearConfig::new(w, w).init(device),
-                LinearConfig::new(w, out).init(device),
-            )
-        };
-        let (mean1, mean2) = head(self.out_dim);
-        let (std1, std2) = head(self.out_dim);
+        let k = self.components.max(1);
+        let linear = |i, o| LinearConfig::new(i, o).init(device);
+        let local = self.local_points > 0;
         SamplerNet {
             encoder: PerceiverEncoder::new(
                 self.point_dim,
@@ -67,24 +95,31 @@ impl SamplerConfig {
                 self.encoder_blocks,
                 device,
             ),
-            token_embed: LinearConfig::new(self.token_dim, w).init(device),
+            token_embed: linear(self.token_dim, w),
             position: Param::from_tensor(Tensor::random(
                 [self.context_nodes + 1, w],
                 Distribution::Normal(0.0, 0.1),
                 device,
             )),
             cross: CrossBlock::new(w, self.heads, device),
+            local_embed1: local.then(|| linear(self.point_dim + 1, w)),
+            local_embed2: local.then(|| linear(w, w)),
+            local_cross: local.then(|| CrossBlock::new(w, self.heads, device)),
             blocks: (0..self.decoder_blocks)
                 .map(|_| SelfBlock::new(w, self.heads, device))
                 .collect(),
             norm: LayerNormConfig::new(w).init(device),
-            mean1,
-            mean2,
-            std1,
-            std2,
+            mean1: linear(w, w),
+            mean2: linear(w, k * self.out_dim),
+            std1: linear(w, w),
+            std2: linear(w, k * self.out_dim),
+            weight1: (k > 1).then(|| linear(w, w)),
+            weight2: (k > 1).then(|| linear(w, k)),
             act: Gelu::new(),
             log_std_min: self.log_std_min,
             log_std_max: self.log_std_max,
+            components: k,
+            local_points: self.local_points,
         }
     }
 }
@@ -96,15 +131,118 @@ pub struct SamplerNet {
     token_embed: Linear,
     position: Param<Tensor<2>>,
     cross: CrossBlock,
+    local_embed1: Option<Linear>,
+    local_embed2: Option<Linear>,
+    local_cross: Option<CrossBlock>,
     blocks: Vec<SelfBlock>,
     norm: LayerNorm,
     mean1: Linear,
     mean2: Linear,
     std1: Linear,
     std2: Linear,
+    weight1: Option<Linear>,
+    weight2: Option<Linear>,
     act: Gelu,
     log_std_min: f64,
     log_std_max: f64,
+    components: usize,
+    local_points: usize,
+}
+
+/// What the decoder reads for a batch of `B` queries.
+#[derive(Clone, Debug)]
+pub struct DecoderInput {
+    /// `[B, T, token_dim]`: the target first, then the branch nodes (oldest
+    /// first, padded at the end).
+    pub tokens: Tensor<3>,
+    /// `[B, T, 1]`: one-hot at the newest node.
+    pub readout: Tensor<3>,
+    /// `[B, k, point_dim + 1]`: the nearest surface points, relative to the
+    /// newest node (see [`super::local`]); `None` for a global-only decoder.
+    pub local: Option<Tensor<3>>,
+}
+
+impl DecoderInput {
+    /// Builds the tensors from flat rows of `queries` queries with `t` tokens
+    /// of `token_dim` and, when `local` is not empty, `local_points` rows of
+    /// `point_dim + 1` each.
+    #[allow(clippy::too_many_arguments)]
+    pub fn from_rows(
+        tokens: Vec<f32>,
+        readout: Vec<f32>,
+        local: Vec<f32>,
+        queries: usize,
+        t: usize,
+        token_dim: usize,
+        local_points: usize,
+        point_dim: usize,
+        device: &Device,
+    ) -> DecoderInput {
+        let local = (local_points > 0 && !local.is_empty()).then(|| {
+            Tensor::from_data(
+                TensorData::new(local, [queries, local_points, point_dim + 1]),
+                device,
+            )
+        });
+        DecoderInput {
+            tokens: Tensor::from_data(TensorData::new(tokens, [queries, t, token_dim]), device),
+            readout: Tensor::from_data(TensorData::new(readout, [queries, t, 1]), device),
+            local,
+        }
+    }
+}
+
+/// The decoder's output: a mixture of `K` diagonal Gaussians per query.
+#[derive(Clone, Debug)]
+pub struct Mixture {
+    /// `[B, K]`: unnormalised log weights (zeros when `K = 1`).
+    pub logits: Tensor<2>,
+    /// `[B, K, D]`: the means.
+    pub mean: Tensor<3>,
+    /// `[B, K, D]`: the log-stds, clamped.
+    pub log_std: Tensor<3>,
+}
+
+impl Mixture {
+    /// The negative log-likelihood of `target: [B, D]` under the mixture,
+    /// per query: `−log Σ_k π_k N(x; μ_k, σ_k)`, computed with a stable
+    /// log-sum-exp. With one component it equals [`gaussian_nll`].
+    pub fn nll(&self, target: Tensor<2>) -> Tensor<1> {
+        let [_, _, d] = self.mean.dims();
+        let z = (target.unsqueeze_dim::<3>(1) - self.mean.clone()) / self.log_std.clone().exp();
+        let log_n = (z.powf_scalar(2.0).mul_scalar(-0.5) - self.log_std.clone())
+            .sum_dim(2)
+            .squeeze_dim::<2>(2)
+            .sub_scalar(0.5 * d as f64 * (2.0 * std::f64::consts::PI).ln());
+        let joint = log_softmax(self.logits.clone(), 1) + log_n;
+        let top = joint.clone().max_dim(1).detach();
+        let lse = (joint - top.clone()).exp().sum_dim(1).log() + top;
+        lse.squeeze_dim::<1>(1).neg()
+    }
+
+    /// An entropy bonus for WSIL, per query: `Σ_k π_k H(N_k) + H(π)`, the
+    /// mixture's entropy bound (a mixture's entropy has no closed form).
+    /// With one component it equals [`gaussian_entropy`].
+    pub fn entropy_bound(&self) -> Tensor<1> {
+        let [_, _, d] = self.mean.dims();
+        let log_w = log_softmax(self.logits.clone(), 1);
+        let w = log_w.clone().exp();
+        let h_k = self
+            .log_std
+            .clone()
+            .sum_dim(2)
+            .squeeze_dim::<2>(2)
+            .add_scalar(0.5 * d as f64 * (1.0 + (2.0 * std::f64::consts::PI).ln()));
+        let h_w = (w.clone() * log_w).sum_dim(1).neg();
+        ((w * h_k).sum_dim(1) + h_w).squeeze_dim::<1>(1)
+    }
+
+    /// Component `k`'s mean and log-std, each `[B, D]`.
+    pub fn component(&self, k: usize) -> (Tensor<2>, Tensor<2>) {
+        let [b, _, d] = self.mean.dims();
+        let pick = |t: &Tensor<3>| t.clone().narrow(1, k, 1).reshape([b, d]);
+        (pick(&self.mean), pick(&self.log_std))
+    }
 }
 
 impl SamplerNet {
@@ -113,34 +251,67 @@ impl SamplerNet {
         self.encoder.forward(points)
     }
 
-    /// Decodes a batch. `latents: [B, L, width]`; `tokens: [B, T, token_dim]`
-    /// with the target first and the branch nodes after it (oldest first,
-    /// padded at the end); `readout: [B, T, 1]` one-hot at the newest node.
-    /// Returns the mean and log-std, each `[B, out_dim]`.
-    pub fn decode(
-        &self,
-        latents: Tensor<3>,
-        tokens: Tensor<3>,
-        readout: Tensor<3>,
-    ) -> (Tensor<2>, Tensor<2>) {
-        let [b, t, _] = tokens.dims();
+    /// Gaussians in the output mixture.
+    pub fn components(&self) -> usize {
+        self.components
+    }
+
+    /// Whether the decoder attends to local surface points.
+    pub fn uses_local_points(&self) -> bool {
+        self.local_cross.is_some()
+    }
+
+    /// Surface points near the extended node the decoder reads (0: none).
+    pub fn local_points(&self) -> usize {
+        if self.uses_local_points() {
+            self.local_points
+        } else {
+            0
+        }
+    }
+
+    /// Decodes a batch against `latents: [B, L, width]` (see
+    /// [`DecoderInput`]); a local-points decoder given no local points
+    /// attends to the latents only.
+    pub fn decode(&self, latents: Tensor<3>, input: DecoderInput) -> Mixture {
+        let [b, t, _] = input.tokens.dims();
         let pos = self.position.val().narrow(0, 0, t).unsqueeze::<3>();
-        let mut x = self.token_embed.forward(tokens) + pos;
+        let mut x = self.token_embed.forward(input.tokens) + pos;
         x = self.cross.forward(x, latents);
+        if let (Some(e1), Some(e2), Some(cross), Some(local)) = (
+            &self.local_embed1,
+            &self.local_embed2,
+            &self.local_cross,
+            input.local,
+        ) {
+            let points = e2.forward(self.act.forward(e1.forward(local)));
+            x = cross.forward(x, points);
+        }
         let mask = generate_autoregressive_mask(b, t, &x.device());
         for blk in &self.blocks {
             x = blk.forward(x, Some(mask.clone()));
         }
         let x = self.norm.forward(x);
-        let h = (x * readout).sum_dim(1).squeeze_dim::<2>(1);
+        let h = (x * input.readout).sum_dim(1).squeeze_dim::<2>(1);
+        let k = self.components;
         let mean = self
             .mean2
             .forward(self.act.forward(self.mean1.forward(h.clone())));
+        let [_, kd] = mean.dims();
+        let d = kd / k;
         let log_std = self
             .std2
-            .forward(self.act.forward(self.std1.forward(h)))
+            .forward(self.act.forward(self.std1.forward(h.clone())))
             .clamp(self.log_std_min, self.log_std_max);
-        (mean, log_std)
+        let logits = match (&self.weight1, &self.weight2) {
+            (Some(w1), Some(w2)) => w2.forward(self.act.forward(w1.forward(h))),
+            _ => Tensor::zeros([b, 1], &mean.device()),
+        };
+        Mixture {
+            logits,
+            mean: mean.reshape([b, k, d]),
+            log_std: log_std.reshape([b, k, d]),
+        }
     }
 }
 
@@ -162,4 +333,113 @@ pub fn gaussian_entropy(log_std: Tensor<2>) -> Tensor<1> {
         .sum_dim(1)
         .squeeze_dim::<1>(1)
         .add_scalar(0.5 * d as f64 * (1.0 + (2.0 * std::f64::consts::PI).ln()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn t2(v: Vec<f32>, s: [usize; 2], d: &Device) -> Tensor<2> {
+        Tensor::from_data(TensorData::new(v, s), d)
+    }
+    fn t3(v: Vec<f32>, s: [usize; 3], d: &Device) -> Tensor<3> {
+        Tensor::from_data(TensorData::new(v, s), d)
+    }
+    fn values(t: Tensor<1>) -> Vec<f32> {
+        t.into_data().try_to_vec().unwrap()
+    }
+
+    #[test]
+    fn one_component_is_the_single_gaussian() {
+        let d = Device::flex();
+        let mean = vec![0.1f32, -0.2, 0.3, 0.0];
+        let ls = vec![-1.0f32, 0.5, 0.0, -2.0];
+        let x = vec![0.0f32, 0.1, 0.5, 0.2];
+        let m = Mixture {
+            logits: Tensor::zeros([2, 1], &d),
+            mean: t3(mean.clone(), [2, 1, 2], &d),
+            log_std: t3(ls.clone(), [2, 1, 2], &d),
+        };
+        let a = values(m.nll(t2(x.clone(), [2, 2], &d)));
+        let b = values(gaussian_nll(
+            t2(mean, [2, 2], &d),
+            t2(ls.clone(), [2, 2], &d),
+            t2(x, [2, 2], &d),
+        ));
+        let (ea, eb) = (
+            values(m.entropy_bound()),
+            values(gaussian_entropy(t2(ls, [2, 2], &d))),
+        );
+        for i in 0..2 {
+            assert!((a[i] - b[i]).abs() < 1e-5, "{a:?} {b:?}");
+            assert!((ea[i] - eb[i]).abs() < 1e-5, "{ea:?} {eb:?}");
+        }
+    }
+
+    #[test]
+    fn a_two_mode_mixture_explains_two_modes_better_than_their_mean() {
+        // Targets at ±1 in 1D. Two narrow components at ±1 with equal
+        // weights beat one Gaussian at 0, whose best std is 1.
+        let d = Device::flex();
+        let x = t2(vec![1.0, -1.0], [2, 1], &d);
+        let mix = Mixture {
+            logits: Tensor::zeros([2, 2], &d),
+            mean: t3(vec![1.0, -1.0, 1.0, -1.0], [2, 2, 1], &d),
+            log_std: t3(vec![-2.0; 4], [2, 2, 1], &d),
+        };
+        let one = Mixture {
+            logits: Tensor::zeros([2, 1], &d),
+            mean: t3(vec![0.0, 0.0], [2, 1, 1], &d),
+            log_std: t3(vec![0.0, 0.0], [2, 1, 1], &d),
+        };
+        let (m, o) = (values(mix.nll(x.clone())), values(one.nll(x)));
+        assert!(m[0] < o[0] - 1.0 && m[1] < o[1] - 1.0, "{m:?} {o:?}");
+        // log 2 of the weight plus the narrow Gaussian's NLL at its mean.
+        let expected = 2.0f32.ln() + (-2.0) + 0.5 * (2.0 * std::f32::consts::PI).ln();
+        assert!((m[0] - expected).abs() < 1e-4, "{m:?} vs {expected}");
+        // A far-off component of tiny weight barely matters, and the
+        // log-sum-exp stays finite where a direct sum would underflow.
+        let far = Mixture {
+            logits: t2(vec![0.0, -30.0], [1, 2], &d),
+            mean: t3(vec![1.0, 500.0], [1, 2, 1], &d),
+            log_std: t3(vec![-5.0, -5.0], [1, 2, 1], &d),
+        };
+        let f = values(far.nll(t2(vec![1.0], [1, 1], &d)));
+        assert!(
+            f[0].is_finite() && (f[0] - (-5.0 + 0.9189)).abs() < 1e-3,
+            "{f:?}"
+        );
+    }
+
+    #[test]
+    fn options_build_the_extra_heads_and_name_them() {
+        let d = Device::flex();
+        let plain = SamplerConfig::new(2, 2, 2);
+        assert_eq!(plain.head_name(), "gaussian");
+        let net = plain.init(&d);
+        assert_eq!(net.components(), 1);
+        assert!(!net.uses_local_points());
+        let rich = SamplerConfig::new(2, 2, 2)
+            .with_components(4)
+            .with_local_points(16);
+        assert_eq!(rich.head_name(), "mixture-4+local-16");
+        let net = rich.init(&d);
+        assert!(net.uses_local_points());
+        let lat = net.encode(Tensor::random([1, 30, 2], Distribution::Default, &d));
+        let input = DecoderInput::from_rows(
+            vec![0.1; 12],
+            vec![0.0, 1.0, 0.0, 0.0, 0.0, 0.0],
+            vec![0.2; 16 * 3],
+            1,
+            6,
+            2,
+            16,
+            2,
+            &d,
+        );
+        let out = net.decode(lat, input);
+        assert_eq!(out.logits.dims(), [1, 4]);
+        assert_eq!(out.mean.dims(), [1, 4, 2]);
+        assert_eq!(out.component(3).0.dims(), [1, 2]);
+    }
 }

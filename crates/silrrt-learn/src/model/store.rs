@@ -12,6 +12,11 @@ use std::path::{Path, PathBuf};
 /// The format tag of `model.json`.
 pub const MODEL_FORMAT: &str = "silrrt-model";
 
+/// The most mixture components a `model.json` may ask for.
+pub const MAX_COMPONENTS: usize = 32;
+/// The most local surface points a `model.json` may ask for.
+pub const MAX_LOCAL_POINTS: usize = 256;
+
 /// `model.json`: what a model folder holds.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -22,10 +27,27 @@ pub struct ModelMeta {
     pub version: u32,
     /// The environment the model was trained for.
     pub env: Env,
-    /// The sampler's hyper-parameters.
+    /// The sampler's hyper-parameters (`components` and `local_points`,
+    /// added later, read as the paper's 1 and 0 when absent).
+    #[serde(deserialize_with = "sampler_config_with_defaults")]
     pub sampler: SamplerConfig,
     /// The estimator's hyper-parameters.
     pub estimator: EstimatorConfig,
+}
+
+/// Reads a sampler config, filling the fields that models written before
+/// them lack with their defaults (burn's `Config` derive has no serde
+/// defaults of its own).
+fn sampler_config_with_defaults<'de, D>(de: D) -> Result<SamplerConfig, D::Error>
+where
+    D: serde::Deserializer<'de>,
+{
+    let mut value = serde_json::Value::deserialize(de)?;
+    if let Some(map) = value.as_object_mut() {
+        map.entry("components").or_insert(1.into());
+        map.entry("local_points").or_insert(0.into());
+    }
+    serde_json::from_value(value).map_err(serde::de::Error::custom)
 }
 
 impl ModelMeta {
@@ -184,6 +206,17 @@ impl Models {
                 ),
             });
         }
+        if !(1..=MAX_COMPONENTS).contains(&meta.sampler.components)
+            || meta.sampler.local_points > MAX_LOCAL_POINTS
+        {
+            return Err(ModelError::Meta {
+                path: meta_path.display().to_string(),
+                message: format!(
+                    "sampler: components must be 1–{MAX_COMPONENTS} and local_points 0–{MAX_LOCAL_POINTS}, got {} and {}",
+                    meta.sampler.components, meta.sampler.local_points
+                ),
+            });
+        }
         let sampler = load_module(
             meta.sampler.init(device),
             &dir.join("sampler.bpk"),
@@ -223,5 +256,34 @@ impl Models {
                 scene: scene.name(),
             })
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn model_json_written_before_the_head_options_reads_as_the_papers_network() {
+        let mut v = serde_json::to_value(ModelMeta::for_env(Env::TwoD)).unwrap();
+        let sampler = v["sampler"].as_object_mut().unwrap();
+        assert!(sampler.remove("components").is_some());
+        assert!(sampler.remove("local_points").is_some());
+        let meta: ModelMeta = serde_json::from_value(v).unwrap();
+        assert_eq!(meta.sampler.components, 1);
+        assert_eq!(meta.sampler.local_points, 0);
+        assert_eq!(meta.sampler.head_name(), "gaussian");
+    }
+
+    #[test]
+    fn absurd_head_options_are_refused_by_name() {
+        let dev = Device::flex();
+        let dir = tempfile::tempdir().unwrap();
+        let mut meta = ModelMeta::for_env(Env::TwoD);
+        Models::init(meta.clone(), &dev).save(dir.path()).unwrap();
+        meta.sampler.components = 0;
+        silrrt_core::io::write_json_atomic(&dir.path().join("model.json"), &meta).unwrap();
+        let e = Models::load(dir.path(), &dev).unwrap_err().to_string();
+        assert!(e.contains("model.json") && e.contains("components"), "{e}");
     }
 }

@@ -5,6 +5,7 @@ use super::augment::Symmetry;
 use super::buffer::{BufferedPath, PathBuffer, PathSource};
 use crate::model::Features;
 use crate::model::learned_sampler::decoder_inputs;
+use crate::model::local::push_local_context;
 use rand::RngExt;
 use rand_chacha::ChaCha8Rng;
 use silrrt_core::config::Config;
@@ -86,6 +87,9 @@ pub struct SamplerBatch {
     pub readout: Vec<f32>,
     /// `[B, out_dim]`: the scaled offset to the next waypoint.
     pub target: Vec<f32>,
+    /// `[B, k, point_dim + 1]`: the `k` surface points nearest each query's
+    /// newest node (see [`crate::model::local`]); empty when `k = 0`.
+    pub local: Vec<f32>,
     /// `[B, 2, token_dim]`: the start and goal of each query's whole path
     /// (as oriented for this query), for the WSIL weights.
     pub ends: Vec<f32>,
@@ -194,6 +198,46 @@ impl TrainingData {
         })
     }
 
+    /// Loads the demonstrations of several sets of one environment into one
+    /// buffer (for example `train` and `train-hard`); their workspaces are
+    /// numbered one set after the other. One set loads as [`load`](Self::load).
+    pub fn load_many(sets: &[ProblemSet]) -> Result<TrainingData, SetError> {
+        let (first, rest) = sets.split_first().ok_or_else(|| SetError::Format {
+            path: String::new(),
+            message: "no training set given".into(),
+        })?;
+        let mut data = Self::load(first)?;
+        if rest.is_empty() {
+            return Ok(data);
+        }
+        let mut paths: Vec<BufferedPath> = data.buffer.iter().cloned().collect();
+        for set in rest {
+            if set.manifest.env != data.env {
+                return Err(SetError::Format {
+                    path: set.dir.display().to_string(),
+                    message: format!(
+                        "the set is for `{}`, the first set for `{}`",
+                        set.manifest.env.name(),
+                        data.env.name()
+                    ),
+                });
+            }
+            let more = Self::load(set)?;
+            let offset = data.clouds.len();
+            paths.extend(more.buffer.iter().cloned().map(|mut p| {
+                p.workspace += offset;
+                p
+            }));
+            data.clouds.extend(more.clouds);
+            data.set_index.extend(more.set_index);
+        }
+        data.buffer = PathBuffer::new(paths.len(), data.clouds.len());
+        for p in paths {
+            data.buffer.push(p);
+        }
+        Ok(data)
+    }
+
     /// Workspaces with a cloud.
     pub fn workspace_count(&self) -> usize {
         self.clouds.len()
@@ -286,15 +330,22 @@ impl TrainingData {
         (path, cost, source)
     }
 
-    /// A sampler batch of `batch` queries over `clouds` workspaces.
+    /// A sampler batch of `batch` queries over `clouds` workspaces, with
+    /// `local_points` nearest surface points per query.
     pub fn sampler_batch(
         &self,
         rng: &mut ChaCha8Rng,
         batch: usize,
         clouds: usize,
         context_nodes: usize,
+        local_points: usize,
     ) -> SamplerBatch {
         let (chosen, cloud_data, symmetries) = self.pick_clouds(rng, clouds);
+        let mut cloud_at = Vec::with_capacity(chosen.len() + 1);
+        cloud_at.push(0);
+        for &i in &chosen {
+            cloud_at.push(cloud_at[cloud_at.len() - 1] + self.clouds[i].len());
+        }
         let robot = self.env.robot();
         let bounds = self.features.bounds();
         let td = Features::token_dim(&robot);
@@ -305,6 +356,7 @@ impl TrainingData {
             tokens: Vec::with_capacity(batch * (context_nodes + 1) * td),
             readout: Vec::with_capacity(batch * (context_nodes + 1)),
             target: Vec::with_capacity(batch * robot.dims()),
+            local: Vec::new(),
             ends: Vec::with_capacity(batch * 2 * td),
             cost: Vec::with_capacity(batch),
             source: Vec::with_capacity(batch),
@@ -328,6 +380,13 @@ impl TrainingData {
             );
             b.target
                 .extend(self.features.offset(&path[t - 1], &path[t]));
+            push_local_context(
+                &self.features,
+                &b.clouds[cloud_at[c]..cloud_at[c + 1]],
+                &path[t - 1],
+                local_points,
+                &mut b.local,
+            );
             b.cloud_index.push(c as i64);
             self.features.push_token(&path[0], &mut b.ends);
             self.features.push_token(&goal, &mut b.ends);
@@ -402,6 +461,9 @@ impl TrainingData {
 mod tests {
     use super::*;
     use rand::SeedableRng;
+    use silrrt_core::demos::{DemoOptions, run_demos};
+    use silrrt_core::generate::set::generate_set;
+    use silrrt_core::generate::{SetKind, SetSpec, Shard};
     use silrrt_core::planner::path_cost;
 
     fn c(v: &[f64]) -> Config {
@@ -468,7 +530,7 @@ mod tests {
         let longest = |spacing| {
             let data = one_path_data(spacing);
             let mut rng = ChaCha8Rng::seed_from_u64(3);
-            let b = data.sampler_batch(&mut rng, 64, 1, 5);
+            let b = data.sampler_batch(&mut rng, 64, 1, 5, 0);
             let scale = data.features.offset_scale(0);
             let longest = b
                 .target
@@ -490,13 +552,13 @@ mod tests {
         data.clouds = vec![vec![0.5, -0.25]];
         data.points = 1;
         let mut plain_rng = ChaCha8Rng::seed_from_u64(5);
-        let plain = data.sampler_batch(&mut plain_rng, 8, 1, 5);
+        let plain = data.sampler_batch(&mut plain_rng, 8, 1, 5, 0);
         assert_eq!(plain.clouds, vec![0.5, -0.25]);
         data.augment = true;
         let mut rng = ChaCha8Rng::seed_from_u64(5);
         let mut seen = std::collections::HashSet::new();
         for _ in 0..64 {
-            let b = data.sampler_batch(&mut rng, 8, 1, 5);
+            let b = data.sampler_batch(&mut rng, 8, 1, 5, 0);
             let p = (b.clouds[0], b.clouds[1]);
             // The image of the point is one of its 8 symmetric copies.
             assert!(
@@ -519,6 +581,77 @@ mod tests {
             assert!(b.cost.iter().all(|&c| (c - 39.0).abs() < 1e-4));
         }
         assert_eq!(seen.len(), 8);
+    }
+
+    #[test]
+    fn local_points_are_the_nearest_to_each_querys_newest_node() {
+        let mut data = one_path_data(None);
+        // Two cloud points: one at the path's start (1, 1), one far away.
+        let bounds = data.features.bounds();
+        let norm = |v: f64, i: usize| ((v - bounds.min[i]) / bounds.extent(i) * 2.0 - 1.0) as f32;
+        data.clouds = vec![vec![norm(1.0, 0), norm(1.0, 1), 0.99, -0.99]];
+        data.points = 2;
+        let mut rng = ChaCha8Rng::seed_from_u64(1);
+        let b = data.sampler_batch(&mut rng, 16, 1, 5, 1);
+        assert_eq!(b.local.len(), 16 * 3);
+        assert!(data.sampler_batch(&mut rng, 4, 1, 5, 0).local.is_empty());
+        let paths = [c(&[1.0, 1.0]), c(&[11.0, 1.0]), c(&[11.0, 30.0])];
+        for q in 0..16 {
+            // The newest node is the token at the readout.
+            let at = (0..6).position(|i| b.readout[q * 6 + i] == 1.0).unwrap();
+            let tok = &b.tokens[q * 12 + at * 2..q * 12 + at * 2 + 2];
+            let node = paths
+                .iter()
+                .find(|p| {
+                    (norm(p[0], 0) - tok[0]).abs() < 1e-6 && (norm(p[1], 1) - tok[1]).abs() < 1e-6
+                })
+                .expect("the newest node is a waypoint");
+            // From every waypoint the point at (1, 1) is nearer than the
+            // one in the far corner (0.99, −0.99).
+            let row = &b.local[q * 3..q * 3 + 3];
+            let z = crate::model::local::LOCAL_ZOOM;
+            assert!((row[0] - (norm(1.0, 0) - norm(node[0], 0)) * z).abs() < 1e-5);
+            assert!((row[1] - (norm(1.0, 1) - norm(node[1], 1)) * z).abs() < 1e-5);
+        }
+    }
+
+    #[test]
+    fn several_sets_load_into_one_buffer() {
+        let dir = tempfile::tempdir().unwrap();
+        let mut sets = Vec::new();
+        for (name, kind) in [("a", SetKind::Train), ("b", SetKind::TrainHard)] {
+            let out = dir.path().join(name);
+            let spec = SetSpec {
+                workspaces: 2,
+                scenarios: 2,
+                ..kind.spec()
+            };
+            generate_set(&out, Env::TwoD, kind, spec, Shard::ALL).unwrap();
+            let set = ProblemSet::open(&out).unwrap();
+            let opts = DemoOptions {
+                samples: 300,
+                ..DemoOptions::default()
+            };
+            run_demos(&set, opts).unwrap();
+            sets.push(set);
+        }
+        let one = TrainingData::load(&sets[0]).unwrap();
+        let both = TrainingData::load_many(&sets).unwrap();
+        let second = TrainingData::load(&sets[1]).unwrap();
+        assert_eq!(
+            both.workspace_count(),
+            one.workspace_count() + second.workspace_count()
+        );
+        assert_eq!(both.path_count(), one.path_count() + second.path_count());
+        // The second set's paths point at its own clouds, after the first's.
+        let offset = one.workspace_count();
+        for ws in 0..second.workspace_count() {
+            assert_eq!(
+                both.buffer.count_in(offset + ws),
+                second.buffer.count_in(ws)
+            );
+            assert_eq!(both.cloud(offset + ws), second.cloud(ws));
+        }
     }
 
     #[test]

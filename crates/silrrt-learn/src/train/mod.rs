@@ -10,9 +10,8 @@ pub mod mpnet;
 pub mod wsil;
 
 use crate::checkpoint::{Checkpoint, RunState};
-use crate::model::sampler_net::gaussian_nll;
 use crate::model::store::ModelError;
-use crate::model::{BackendKind, ModelMeta, Models};
+use crate::model::{BackendKind, DecoderInput, ModelMeta, Models};
 use burn::optim::{AdamConfig, GradientsParams};
 use burn::tensor::{Device, Int, Tensor, TensorData};
 use data::TrainingData;
@@ -52,6 +51,18 @@ pub struct TrainOptions {
     /// read as false.
     #[serde(default)]
     pub augment_symmetry: bool,
+    /// Gaussians in the sampler's output mixture (1: the paper's head);
+    /// runs saved before this option read as 1.
+    #[serde(default = "one")]
+    pub components: usize,
+    /// Surface points near the extended node the sampler's decoder attends
+    /// to (0: the paper's global-only decoder); older runs read as 0.
+    #[serde(default)]
+    pub local_points: usize,
+}
+
+fn one() -> usize {
+    1
 }
 
 impl Default for TrainOptions {
@@ -66,6 +77,8 @@ impl Default for TrainOptions {
             backend: BackendKind::Cpu,
             waypoint_spacing: None,
             augment_symmetry: false,
+            components: 1,
+            local_points: 0,
         }
     }
 }
@@ -182,20 +195,36 @@ impl LossWindow {
 /// Called after every iteration with (iteration, sampler loss, estimator loss).
 pub type OnIteration<'a> = &'a mut dyn FnMut(usize, f64, f64);
 
-/// Trains both networks on the demonstrations of `set`, writing the model
-/// folder `out`; resumes from `out/checkpoint` when it holds a compatible run.
+/// The checksum of the training data: the set folder's SHA-256 for one set,
+/// the SHA-256 of the sets' checksums in order for several.
+pub fn data_checksum(sets: &[ProblemSet]) -> Result<String, TrainError> {
+    let mut sums = Vec::with_capacity(sets.len());
+    for set in sets {
+        sums.push(silrrt_core::io::dir_checksum(&set.dir).map_err(io_err(&set.dir))?);
+    }
+    if sums.len() == 1 {
+        return Ok(sums.remove(0));
+    }
+    Ok(silrrt_core::io::sha256_hex(sums.join("\n").as_bytes()))
+}
+
+/// Trains both networks on the demonstrations of `sets` (one or more sets
+/// of one environment), writing the model folder `out`; resumes from
+/// `out/checkpoint` when it holds a compatible run.
 pub fn train(
-    set: &ProblemSet,
+    sets: &[ProblemSet],
     out: &Path,
     opts: &TrainOptions,
     on_iteration: OnIteration<'_>,
 ) -> Result<TrainReport, TrainError> {
-    let mut data = TrainingData::load(set)?;
+    let mut data = TrainingData::load_many(sets)?;
     data.waypoint_spacing = opts.waypoint_spacing;
     data.augment = opts.augment_symmetry;
-    let checksum = silrrt_core::io::dir_checksum(&set.dir).map_err(io_err(&set.dir))?;
+    let checksum = data_checksum(sets)?;
     let env = data.env;
-    let meta = ModelMeta::for_env(env);
+    let mut meta = ModelMeta::for_env(env);
+    meta.sampler.components = opts.components.max(1);
+    meta.sampler.local_points = opts.local_points;
     let device = opts.backend.device();
     device.seed(opts.seed);
     let device = device.autodiff();
@@ -226,22 +255,22 @@ pub fn train(
     let mut recent = LossWindow::default();
     for it in start..opts.iterations {
         // Sampler: NLL of the next waypoint's offset.
+        let k = meta.sampler.local_points;
         let b = data.sampler_batch(
             &mut rng,
             opts.batch,
             opts.clouds_per_batch,
             meta.sampler.context_nodes,
+            k,
         );
         let n = b.cloud_index.len();
         let latents = models
             .sampler
             .encode(cloud_tensor(&b.clouds, b.cloud_count, pd, &device))
             .select(0, index_tensor(&b.cloud_index, &device));
-        let tokens = Tensor::<3>::from_data(TensorData::new(b.tokens, [n, t, td]), &device);
-        let readout = Tensor::<3>::from_data(TensorData::new(b.readout, [n, t, 1]), &device);
+        let input = DecoderInput::from_rows(b.tokens, b.readout, b.local, n, t, td, k, pd, &device);
         let target = Tensor::<2>::from_data(TensorData::new(b.target, [n, out_dim]), &device);
-        let (mean, log_std) = models.sampler.decode(latents, tokens, readout);
-        let nll = gaussian_nll(mean, log_std, target).mean();
+        let nll = models.sampler.decode(latents, input).nll(target).mean();
         let nll_value = scalar(&nll);
         let grads = GradientsParams::from_grads(nll.backward(), &models.sampler);
         models.sampler = sampler_opt.step(opts.learning_rate, models.sampler, grads);

@@ -7,8 +7,8 @@ use super::loss::{estimator_mask, masked_half_mse, sampler_loss, weight};
 use super::options::{WsilOptions, epsilon, k_at};
 use super::watch::{EpisodeCounts, EpisodeTick, WsilReport, WsilTick, WsilWatcher};
 use crate::checkpoint::{Checkpoint, RunState};
+use crate::model::DecoderInput;
 use crate::model::learned_sampler::plan_sil_rrt_star;
-use crate::model::sampler_net::{gaussian_entropy, gaussian_nll};
 use crate::model::{Features, ModelMeta, Models};
 use crate::registry::PlannerKind;
 use crate::train::buffer::{BufferedPath, PathSource};
@@ -279,9 +279,14 @@ impl<'a> WsilRun<'a> {
         let (pd, td) = (self.meta.sampler.point_dim, self.meta.sampler.token_dim);
         let t = self.meta.sampler.context_nodes + 1;
         let out_dim = self.meta.sampler.out_dim;
-        let b: SamplerBatch =
-            self.data
-                .sampler_batch(&mut self.rng, opts.batch, opts.clouds_per_batch, t - 1);
+        let k_local = self.meta.sampler.local_points;
+        let b: SamplerBatch = self.data.sampler_batch(
+            &mut self.rng,
+            opts.batch,
+            opts.clouds_per_batch,
+            t - 1,
+            k_local,
+        );
         let n = b.cloud_index.len();
         let clouds = cloud_tensor(&b.clouds, b.cloud_count, pd, device);
         let idx = index_tensor(&b.cloud_index, device);
@@ -314,12 +319,12 @@ impl<'a> WsilRun<'a> {
                 .step(opts.learning_rate, models.estimator.clone(), grads);
 
         let s_lat = models.sampler.encode(clouds).select(0, idx);
-        let tokens = Tensor::<3>::from_data(TensorData::new(b.tokens, [n, t, td]), device);
-        let readout = Tensor::<3>::from_data(TensorData::new(b.readout, [n, t, 1]), device);
+        let input =
+            DecoderInput::from_rows(b.tokens, b.readout, b.local, n, t, td, k_local, pd, device);
         let target = Tensor::<2>::from_data(TensorData::new(b.target, [n, out_dim]), device);
-        let (mean, log_std) = models.sampler.decode(s_lat, tokens, readout);
-        let nll = gaussian_nll(mean, log_std.clone(), target);
-        let entropy = gaussian_entropy(log_std);
+        let out = models.sampler.decode(s_lat, input);
+        let nll = out.nll(target);
+        let entropy = out.entropy_bound();
         let w_t = Tensor::<1>::from_data(TensorData::new(weights.clone(), [n]), device);
         let loss = sampler_loss(nll, entropy, w_t, opts.entropy_weight);
         let sampler_loss = scalar(&loss);

@@ -1,0 +1,113 @@
+//! The local geometry a local-points decoder reads: the `k` obstacle
+//! surface points nearest the node being extended, relative to it and
+//! zoomed, so that a gap a few units wide spans the unit range instead of a
+//! few hundredths of the normalised workspace.
+
+use super::Features;
+use silrrt_core::config::Config;
+
+/// Relative positions are multiplied by this in normalised coordinates,
+/// where the 32-wide workspace spans 2: one unit is then 4 workspace units.
+pub const LOCAL_ZOOM: f32 = 4.0;
+
+/// The value a missing point's coordinates take when a cloud has fewer than
+/// `k` points: far away (32 workspace units in every coordinate).
+const FAR: f32 = 8.0 * LOCAL_ZOOM;
+
+/// Appends the `k` points of the normalised cloud `cloud` (rows of
+/// `point_dim`) nearest to `at` (the node's normalised position, at least
+/// `point_dim` long), each as `point_dim` zoomed relative coordinates and
+/// their length: `k · (point_dim + 1)` values. Brute force: a cloud is 1000
+/// points, a few microseconds.
+pub fn push_nearest_points(
+    cloud: &[f32],
+    point_dim: usize,
+    at: &[f32],
+    k: usize,
+    out: &mut Vec<f32>,
+) {
+    if k == 0 {
+        return;
+    }
+    let n = cloud.len() / point_dim.max(1);
+    let mut order: Vec<(f32, usize)> = (0..n)
+        .map(|i| {
+            let p = &cloud[i * point_dim..(i + 1) * point_dim];
+            let d2: f32 = p.iter().zip(at).map(|(a, b)| (a - b) * (a - b)).sum();
+            (d2, i)
+        })
+        .collect();
+    let take = k.min(n);
+    if take > 0 && take < n {
+        order.select_nth_unstable_by(take - 1, |a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+    }
+    order.truncate(take);
+    order.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+    for &(d2, i) in &order {
+        let p = &cloud[i * point_dim..(i + 1) * point_dim];
+        out.extend(p.iter().zip(at).map(|(a, b)| (a - b) * LOCAL_ZOOM));
+        out.push(d2.sqrt() * LOCAL_ZOOM);
+    }
+    for _ in take..k {
+        out.extend(std::iter::repeat_n(FAR, point_dim));
+        out.push(FAR * (point_dim as f32).sqrt());
+    }
+}
+
+/// Appends the local context of `node`: the `k` points of the normalised
+/// surface cloud `cloud` nearest to the node's position (the base, for the
+/// rigid body and the snake), as [`push_nearest_points`] writes them.
+pub fn push_local_context(
+    features: &Features,
+    cloud: &[f32],
+    node: &Config,
+    k: usize,
+    out: &mut Vec<f32>,
+) {
+    if k == 0 {
+        return;
+    }
+    let mut token = Vec::with_capacity(8);
+    features.push_token(node, &mut token);
+    let pd = features.point_dim_of_robot();
+    push_nearest_points(cloud, pd, &token[..pd], k, out);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_nearest_points_come_first_relative_and_zoomed() {
+        // Points at x = 0.0, 0.5, -0.1, 0.9 on the line y = 0.
+        let cloud = [0.0, 0.0, 0.5, 0.0, -0.1, 0.0, 0.9, 0.0];
+        let mut out = Vec::new();
+        push_nearest_points(&cloud, 2, &[0.0, 0.1], 2, &mut out);
+        assert_eq!(out.len(), 2 * 3);
+        // Nearest: (0,0), then (-0.1, 0).
+        let z = LOCAL_ZOOM;
+        let want = [
+            0.0,
+            -0.1 * z,
+            0.1 * z,
+            -0.1 * z,
+            -0.1 * z,
+            0.02f32.sqrt() * z,
+        ];
+        for (a, b) in out.iter().zip(want) {
+            assert!((a - b).abs() < 1e-6, "{out:?}");
+        }
+    }
+
+    #[test]
+    fn a_small_cloud_is_padded_far_away() {
+        let mut out = Vec::new();
+        push_nearest_points(&[0.2, 0.2, 0.2], 3, &[0.0, 0.0, 0.0], 3, &mut out);
+        assert_eq!(out.len(), 3 * 4);
+        assert!((out[0] - 0.2 * LOCAL_ZOOM).abs() < 1e-6);
+        assert!(out[4..].iter().all(|&v| v >= FAR));
+        out.clear();
+        push_nearest_points(&[], 2, &[0.0, 0.0], 0, &mut out);
+        assert!(out.is_empty());
+    }
+}
