@@ -26,9 +26,9 @@ pub struct RunFolders {
 /// Options of every training loop.
 #[derive(clap::Args, Debug, Clone)]
 pub struct LoopArgs {
-    /// Iterations.
-    #[arg(long, default_value_t = TrainOptions::default().iterations)]
-    pub iterations: usize,
+    /// Iterations (default: 5000; `dagger`: 1000 per round).
+    #[arg(long)]
+    pub iterations: Option<usize>,
     /// Seed of initial weights, episodes and batches.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
@@ -53,7 +53,7 @@ impl LoopArgs {
     /// Refuses sizes a loop cannot run with.
     pub fn check(&self) -> Result<()> {
         anyhow::ensure!(
-            self.iterations > 0 && self.batch > 0 && self.checkpoint_every > 0,
+            self.iterations != Some(0) && self.batch > 0 && self.checkpoint_every > 0,
             "--iterations, --batch and --checkpoint-every must be positive"
         );
         anyhow::ensure!(
@@ -64,11 +64,16 @@ impl LoopArgs {
         Ok(())
     }
 
+    /// The iterations asked for, or `default`.
+    pub fn iterations_or(&self, default: usize) -> usize {
+        self.iterations.unwrap_or(default)
+    }
+
     /// The checked options of a supervised loop (`train`, `train-mpnet`).
     pub fn train_options(&self) -> Result<TrainOptions> {
         self.check()?;
         Ok(TrainOptions {
-            iterations: self.iterations,
+            iterations: self.iterations_or(TrainOptions::default().iterations),
             seed: self.seed,
             batch: self.batch,
             clouds_per_batch: self.clouds_per_batch.max(1),

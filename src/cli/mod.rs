@@ -4,6 +4,7 @@ mod args;
 mod bench;
 mod certify;
 mod common;
+mod dagger;
 mod demos;
 mod evaluate;
 mod figure;
@@ -41,6 +42,8 @@ enum Command {
     Check(plan::CheckArgs),
     /// Train the sampler and the estimator on demonstrations.
     Train(train::TrainArgs),
+    /// Failure-driven data: rounds of SIL-RRT* on train problems, expert labels for the hard ones, fine-tuning (resumable).
+    Dagger(dagger::DaggerArgs),
     /// Evaluate a model on a test set against RRT* and BiRRT*.
     Evaluate(evaluate::EvaluateArgs),
     /// Plan, then render the search every N samples into a Rerun `.rrd` (and a PNG).
@@ -69,6 +72,7 @@ pub fn run() -> ExitCode {
         Command::Certify(a) => certify::run(a),
         Command::Check(a) => plan::check(a),
         Command::Train(a) => train::run(a),
+        Command::Dagger(a) => dagger::run(a),
         Command::Evaluate(a) => evaluate::run(a),
         Command::Record(a) => record::run(a),
         Command::Figure(a) => figure::run(a),

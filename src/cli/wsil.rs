@@ -103,7 +103,7 @@ pub fn run(a: WsilArgs) -> Result<()> {
     );
     super::common::check_at_least_one("--collect-extend-steps", Some(a.collect_extend_steps))?;
     let opts = WsilOptions {
-        iterations: l.iterations,
+        iterations: l.iterations_or(WsilOptions::default().iterations),
         seed: l.seed,
         batch: l.batch,
         clouds_per_batch: l.clouds_per_batch.max(1),
@@ -128,7 +128,7 @@ pub fn run(a: WsilArgs) -> Result<()> {
     };
     let rec = Recorder::open("silrrt-wsil", a.rerun.sink().as_ref())?;
     let mut watcher = Watcher {
-        bar: training_bar(l.iterations, "wsil"),
+        bar: training_bar(opts.iterations, "wsil"),
         recording: WsilRecording::new(&rec, opts.log_episode_every),
     };
     let report = wsil(&set, &a.model, &a.out, &opts, &mut watcher)?;

@@ -62,20 +62,31 @@ pub fn load_certificates(set: &ProblemSet, i: usize) -> Result<WorkspaceCertific
     read_json(&certificates_path(set, i))
 }
 
+/// Plans with `planner` over uniform samples and returns the outcome only
+/// when it is solved and the independent validator accepts its path: what a
+/// certificate or an expert label may rest on.
+pub fn plan_validated(
+    scene: &Scene,
+    planner: &dyn Planner,
+    settings: &PlanSettings,
+) -> Option<crate::planner::PlanOutcome> {
+    let out = plan_uniform(scene, planner, settings);
+    let resolution = scene.collision_resolution / MOTION_SUBDIVISION;
+    (out.solved && validate_path(scene, &out.path, resolution).is_ok()).then_some(out)
+}
+
 /// Tries to certify one problem: BiRRT\* (seed 0), then RRT-Connect
 /// (seed 1), each capped at `max_samples`; a path counts only when the
 /// independent validator accepts it.
 pub fn certify_scene(scene: &Scene, scenario: usize, max_samples: usize) -> Certificate {
     let runs: [(&dyn Planner, u64); 2] = [(&bidir::BiRrtStar, 0), (&bidir::RrtConnect, 1)];
-    let resolution = scene.collision_resolution / MOTION_SUBDIVISION;
     for (planner, seed) in runs {
         let settings = PlanSettings {
             max_samples,
             seed,
             ..PlanSettings::default()
         };
-        let out = plan_uniform(scene, planner, &settings);
-        if out.solved && validate_path(scene, &out.path, resolution).is_ok() {
+        if let Some(out) = plan_validated(scene, planner, &settings) {
             return Certificate {
                 scenario,
                 certified: true,

@@ -27,6 +27,8 @@ pub struct TrainingData {
     clouds: Vec<Vec<f32>>,
     /// The set's workspace index of each cloud.
     set_index: Vec<usize>,
+    /// Which of the loaded sets each cloud came from (0 for the first).
+    set_of: Vec<usize>,
     /// The paths batches are drawn from.
     pub buffer: PathBuffer,
     /// When set, every path a sampler batch draws transitions from is first
@@ -190,6 +192,7 @@ impl TrainingData {
             env,
             features,
             points,
+            set_of: vec![0; clouds.len()],
             clouds,
             set_index,
             buffer,
@@ -211,7 +214,7 @@ impl TrainingData {
             return Ok(data);
         }
         let mut paths: Vec<BufferedPath> = data.buffer.iter().cloned().collect();
-        for set in rest {
+        for (k, set) in rest.iter().enumerate() {
             if set.manifest.env != data.env {
                 return Err(SetError::Format {
                     path: set.dir.display().to_string(),
@@ -228,6 +231,8 @@ impl TrainingData {
                 p.workspace += offset;
                 p
             }));
+            data.set_of
+                .extend(std::iter::repeat_n(k + 1, more.clouds.len()));
             data.clouds.extend(more.clouds);
             data.set_index.extend(more.set_index);
         }
@@ -236,6 +241,22 @@ impl TrainingData {
             data.buffer.push(p);
         }
         Ok(data)
+    }
+
+    /// The cloud of workspace `ws` of the `set`-th loaded set, if it was
+    /// loaded (it has demonstrations).
+    pub fn cloud_index(&self, set: usize, ws: usize) -> Option<usize> {
+        (0..self.clouds.len()).find(|&c| self.set_of[c] == set && self.set_index[c] == ws)
+    }
+
+    /// Adds `paths` to the buffer, growing it so that nothing is pushed out.
+    pub fn add_paths(&mut self, paths: impl IntoIterator<Item = BufferedPath>) {
+        let mut all: Vec<BufferedPath> = self.buffer.iter().cloned().collect();
+        all.extend(paths);
+        self.buffer = PathBuffer::new(all.len(), self.clouds.len());
+        for p in all {
+            self.buffer.push(p);
+        }
     }
 
     /// Workspaces with a cloud.
@@ -519,6 +540,7 @@ mod tests {
             points: 4,
             clouds: vec![vec![0.0; 4 * Features::point_dim(&robot)]],
             set_index: vec![0],
+            set_of: vec![0],
             buffer,
             waypoint_spacing: spacing,
             augment: false,

@@ -5,6 +5,7 @@
 
 pub mod augment;
 pub mod buffer;
+pub mod dagger;
 pub mod data;
 pub mod mpnet;
 pub mod wsil;
@@ -217,18 +218,50 @@ pub fn train(
     opts: &TrainOptions,
     on_iteration: OnIteration<'_>,
 ) -> Result<TrainReport, TrainError> {
-    let mut data = TrainingData::load_many(sets)?;
+    let data = TrainingData::load_many(sets)?;
+    let checksum = data_checksum(sets)?;
+    train_data(data, &checksum, None, out, opts, on_iteration)
+}
+
+/// Trains both networks on the paths of `data` (whose checksum names it in
+/// the checkpoint and report), from fresh weights with `opts`' head options,
+/// or, with `start`, from the model in that folder (fine-tuning: its config
+/// wins). Writes the model folder `out`; resumes from `out/checkpoint`.
+pub fn train_data(
+    mut data: TrainingData,
+    checksum: &str,
+    start: Option<&Path>,
+    out: &Path,
+    opts: &TrainOptions,
+    on_iteration: OnIteration<'_>,
+) -> Result<TrainReport, TrainError> {
     data.waypoint_spacing = opts.waypoint_spacing;
     data.augment = opts.augment_symmetry;
-    let checksum = data_checksum(sets)?;
+    let checksum = checksum.to_string();
     let env = data.env;
-    let mut meta = ModelMeta::for_env(env);
-    meta.sampler.components = opts.components.max(1);
-    meta.sampler.local_points = opts.local_points;
     let device = opts.backend.device();
     device.seed(opts.seed);
     let device = device.autodiff();
-    let mut models = Models::init(meta.clone(), &device);
+    let mut models = match start {
+        Some(dir) => {
+            let m = Models::load(dir, &device)?;
+            if m.meta.env != env {
+                return Err(TrainError::ModelEnv {
+                    path: dir.display().to_string(),
+                    model: m.meta.env.name(),
+                    data: env.name(),
+                });
+            }
+            m
+        }
+        None => {
+            let mut meta = ModelMeta::for_env(env);
+            meta.sampler.components = opts.components.max(1);
+            meta.sampler.local_points = opts.local_points;
+            Models::init(meta, &device)
+        }
+    };
+    let meta = models.meta.clone();
     let mut sampler_opt = AdamConfig::new().init();
     let mut estimator_opt = AdamConfig::new().init();
     let mut rng = ChaCha8Rng::seed_from_u64(opts.seed);
