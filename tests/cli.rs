@@ -390,6 +390,12 @@ fn certify_writes_checked_paths_resumes_and_evaluate_reports_certified_success()
     let text = String::from_utf8_lossy(&out.stdout);
     assert!(text.contains("success on certified problems"), "{text}");
     assert!(text.contains("| birrt-star | 10 | "), "{text}");
+    // ... and the learned planner paired with BiRRT* on the same plans.
+    assert!(text.contains("failures removed"), "{text}");
+    assert!(
+        text.contains(&format!("| sil-rrt-star | {certified} | ")),
+        "{text}"
+    );
     // A zero cap is refused, naming the flag.
     let bad = certify(&["--samples", "0"]);
     assert!(!bad.status.success());

@@ -244,11 +244,17 @@ pub fn run(a: BenchArgs) -> Result<()> {
             report.push_str(&format!("| {} | absent: {} | | | | | |\n", ab.name, ab.why));
         }
         report.push('\n');
-        if let Some(rows) = certified_success(&mine, &certified_problems(&set)) {
+        let certificates = certified_problems(&set);
+        if let Some(rows) = certified_success(&mine, &certificates) {
             report.push_str(
                 "Success over all problems and over the certified ones (`silrrt certify`):\n\n",
             );
             report.push_str(&certified_table(&rows));
+            report.push('\n');
+        }
+        if let Some(rows) = silrrt::eval::paired::paired_with_baseline(&mine, &certificates) {
+            report.push_str("Against uniform BiRRT* on the same certified problems and seeds:\n\n");
+            report.push_str(&silrrt::eval::paired::paired_table(&rows));
             report.push('\n');
         }
         let robot = env.robot();

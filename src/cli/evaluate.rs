@@ -81,14 +81,18 @@ pub fn run(a: EvaluateArgs) -> Result<()> {
     let rows = summarize(&records);
     let table = markdown_table(&rows);
     println!("{table}");
-    let certified = silrrt::eval::certified::certified_success(
-        &records,
-        &silrrt::certify::certified_problems(&set),
-    );
+    let certificates = silrrt::certify::certified_problems(&set);
+    let certified = silrrt::eval::certified::certified_success(&records, &certificates);
     if let Some(c) = &certified {
         println!(
             "Success over all problems and over the certified ones:\n\n{}",
             silrrt::eval::certified::certified_table(c)
+        );
+    }
+    if let Some(p) = silrrt::eval::paired::paired_with_baseline(&records, &certificates) {
+        println!(
+            "Against uniform BiRRT* on the same certified problems and seeds:\n\n{}",
+            silrrt::eval::paired::paired_table(&p)
         );
     }
     for r in rows.iter().filter(|r| r.planner == "sil-rrt-star") {

@@ -12,6 +12,7 @@ pub mod budget;
 pub mod certified;
 pub mod csv;
 pub mod optimum;
+pub mod paired;
 
 pub use silrrt_learn::registry::{Learned, PlannerKind};
 

@@ -1,0 +1,180 @@
+//! A learned planner against uniform BiRRT\* on the same problems and seeds:
+//! the share of BiRRT\*'s failures it removes, and both planners' median
+//! samples on the plans both solve. These are issue-level targets of the
+//! learned sampler (docs/experiments/hard-sets.md), so `evaluate` and
+//! `bench` print them beside the success tables.
+
+use super::{PlanRecord, Stats};
+use std::collections::HashMap;
+
+/// The planner every other one is paired with.
+pub const BASELINE: &str = "birrt-star";
+
+/// One planner paired with [`BASELINE`] over the certified problems.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Paired {
+    /// The planner.
+    pub planner: String,
+    /// Plans (problem × seed) both ran on certified problems.
+    pub plans: usize,
+    /// Of them, the baseline's failures ...
+    pub baseline_failures: usize,
+    /// ... and this planner's.
+    pub failures: usize,
+    /// Plans both solved.
+    pub both_solved: usize,
+    /// This planner's median samples on those.
+    pub median_samples: f64,
+    /// The baseline's median samples on those.
+    pub baseline_median_samples: f64,
+}
+
+impl Paired {
+    /// The share of the baseline's failures this planner removes,
+    /// `1 − failures / baseline_failures` (negative when it fails more;
+    /// `None` when the baseline never fails).
+    pub fn failures_removed(&self) -> Option<f64> {
+        (self.baseline_failures > 0)
+            .then(|| 1.0 - self.failures as f64 / self.baseline_failures as f64)
+    }
+}
+
+/// Every planner other than the baseline, paired with it on the plans whose
+/// problem is certified (`Some(true)`); `None` without a baseline or without
+/// certificates.
+pub fn paired_with_baseline(
+    records: &[PlanRecord],
+    certified: &HashMap<(usize, usize), Option<bool>>,
+) -> Option<Vec<Paired>> {
+    let ok = |r: &PlanRecord| matches!(certified.get(&(r.workspace, r.scenario)), Some(Some(true)));
+    let key = |r: &PlanRecord| (r.workspace, r.scenario, r.seed);
+    let base: HashMap<_, &PlanRecord> = records
+        .iter()
+        .filter(|r| r.planner == BASELINE && ok(r))
+        .map(|r| (key(r), r))
+        .collect();
+    if base.is_empty() {
+        return None;
+    }
+    let rows = super::planner_names(records)
+        .into_iter()
+        .filter(|&name| name != BASELINE)
+        .map(|name| {
+            let mut row = Paired {
+                planner: name.to_string(),
+                plans: 0,
+                baseline_failures: 0,
+                failures: 0,
+                both_solved: 0,
+                median_samples: f64::NAN,
+                baseline_median_samples: f64::NAN,
+            };
+            let (mut mine, mut theirs) = (Vec::new(), Vec::new());
+            for r in records.iter().filter(|r| r.planner == name && ok(r)) {
+                let Some(b) = base.get(&key(r)) else {
+                    continue;
+                };
+                row.plans += 1;
+                row.failures += !r.solved as usize;
+                row.baseline_failures += !b.solved as usize;
+                if r.solved && b.solved {
+                    mine.push(r.samples as f64);
+                    theirs.push(b.samples as f64);
+                }
+            }
+            row.both_solved = mine.len();
+            if !mine.is_empty() {
+                row.median_samples = Stats::of(&mine).median;
+                row.baseline_median_samples = Stats::of(&theirs).median;
+            }
+            row
+        })
+        .collect();
+    Some(rows)
+}
+
+/// The rows as a Markdown table.
+pub fn paired_table(rows: &[Paired]) -> String {
+    let mut s = format!(
+        "| planner | plans | failures ({BASELINE} / it) | {BASELINE}'s failures removed | both solved | median samples (it / {BASELINE}) |\n|---|---|---|---|---|---|\n"
+    );
+    for r in rows {
+        let removed = r
+            .failures_removed()
+            .map_or("–".to_string(), |f| format!("{:.1}%", 100.0 * f));
+        s.push_str(&format!(
+            "| {} | {} | {} / {} | {removed} | {} | {} / {} |\n",
+            r.planner,
+            r.plans,
+            r.baseline_failures,
+            r.failures,
+            r.both_solved,
+            r.median_samples,
+            r.baseline_median_samples
+        ));
+    }
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn rec(planner: &str, ws: usize, seed: u64, solved: bool, samples: usize) -> PlanRecord {
+        PlanRecord {
+            planner: planner.into(),
+            workspace: ws,
+            scenario: 0,
+            seed,
+            solved,
+            samples,
+            cost: 1.0,
+            time_ms: 0.1,
+            collision_checks: 1,
+            nodes: 2,
+            encode_ms: 0.0,
+            decode_ms: 0.0,
+            decodes: 0,
+        }
+    }
+
+    #[test]
+    fn failures_and_samples_are_compared_plan_by_plan_on_certified_problems() {
+        let records = vec![
+            // Problem 0: both solve, seeds 0, 1 and 2.
+            rec("birrt-star", 0, 0, true, 100),
+            rec("sil", 0, 0, true, 10),
+            rec("birrt-star", 0, 1, true, 300),
+            rec("sil", 0, 1, true, 30),
+            rec("birrt-star", 0, 2, true, 200),
+            rec("sil", 0, 2, true, 20),
+            // Problem 1: BiRRT* fails twice, the learned planner once.
+            rec("birrt-star", 1, 0, false, 500),
+            rec("sil", 1, 0, true, 40),
+            rec("birrt-star", 1, 1, false, 500),
+            rec("sil", 1, 1, false, 500),
+            // Problem 2 is not certified: left out.
+            rec("birrt-star", 2, 0, false, 500),
+            rec("sil", 2, 0, true, 1),
+        ];
+        let mut cert = HashMap::new();
+        cert.insert((0, 0), Some(true));
+        cert.insert((1, 0), Some(true));
+        cert.insert((2, 0), Some(false));
+        let rows = paired_with_baseline(&records, &cert).unwrap();
+        assert_eq!(rows.len(), 1);
+        let r = &rows[0];
+        assert_eq!((r.plans, r.baseline_failures, r.failures), (5, 2, 1));
+        assert_eq!(r.failures_removed(), Some(0.5));
+        assert_eq!(r.both_solved, 3);
+        assert_eq!((r.median_samples, r.baseline_median_samples), (20.0, 200.0));
+        let t = paired_table(&rows);
+        assert!(
+            t.contains("| sil | 5 | 2 / 1 | 50.0% | 3 | 20 / 200 |"),
+            "{t}"
+        );
+        // No certificates, or no baseline: no table.
+        assert!(paired_with_baseline(&records, &HashMap::new()).is_none());
+        assert!(paired_with_baseline(&records[1..2], &cert).is_none());
+    }
+}
