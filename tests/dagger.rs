@@ -8,7 +8,6 @@ mod common;
 use silrrt::model::Models;
 use silrrt::planner::validate::validate_path;
 use silrrt::train::dagger::RoundLabels;
-use silrrt::train::{TrainOptions, train};
 use std::process::Command;
 
 fn dagger(
@@ -43,15 +42,8 @@ fn dagger(
 #[test]
 fn rounds_label_hard_problems_fine_tune_and_resume() {
     let dir = tempfile::tempdir().unwrap();
-    let set = common::tiny_train_set(dir.path());
-    let base = dir.path().join("base");
-    let opts = TrainOptions {
-        iterations: 2,
-        batch: 8,
-        clouds_per_batch: 2,
-        ..TrainOptions::default()
-    };
-    train(std::slice::from_ref(&set), &base, &opts, &mut |_, _, _| {}).unwrap();
+    let (data, base) = common::tiny_set_and_model(dir.path());
+    let set = silrrt::generate::ProblemSet::open(&data).unwrap();
     let out = dir.path().join("dagger-model");
     let run = dagger("2", &base, &set.dir, &out).output().unwrap();
     assert!(

@@ -6,22 +6,7 @@ mod common;
 
 use silrrt::generate::{Env, ProblemSet};
 use silrrt::model::Models;
-use silrrt::train::{TrainOptions, train};
 use std::process::Command;
-
-fn tiny_set_and_model(dir: &std::path::Path) -> (std::path::PathBuf, std::path::PathBuf) {
-    let set = common::tiny_train_set(dir);
-    let data = set.dir.clone();
-    let base = dir.join("base");
-    let opts = TrainOptions {
-        iterations: 2,
-        batch: 8,
-        clouds_per_batch: 2,
-        ..TrainOptions::default()
-    };
-    train(std::slice::from_ref(&set), &base, &opts, &mut |_, _, _| {}).unwrap();
-    (data, base)
-}
 
 /// `silrrt wsil --env 2d --backend cpu` on these folders; tests add the rest.
 fn wsil_command(model: &std::path::Path, data: &std::path::Path, out: &std::path::Path) -> Command {
@@ -39,7 +24,7 @@ fn wsil_command(model: &std::path::Path, data: &std::path::Path, out: &std::path
 #[test]
 fn a_short_wsil_run_writes_a_model_and_a_rerun_stream() {
     let dir = tempfile::tempdir().unwrap();
-    let (data, base) = tiny_set_and_model(dir.path());
+    let (data, base) = common::tiny_set_and_model(dir.path());
     let out = dir.path().join("tuned");
     let rrd = dir.path().join("wsil.rrd");
     let run = wsil_command(&base, &data, &out)
@@ -105,7 +90,7 @@ fn a_short_wsil_run_writes_a_model_and_a_rerun_stream() {
 #[test]
 fn wsil_refuses_a_negative_waypoint_spacing() {
     let dir = tempfile::tempdir().unwrap();
-    let (data, base) = tiny_set_and_model(dir.path());
+    let (data, base) = common::tiny_set_and_model(dir.path());
     let run = wsil_command(&base, &data, &dir.path().join("x"))
         .args(["--iterations", "2", "--waypoint-spacing=-1"])
         .output()
@@ -119,7 +104,7 @@ fn wsil_refuses_a_negative_waypoint_spacing() {
 #[test]
 fn wsil_refuses_a_model_of_another_environment() {
     let dir = tempfile::tempdir().unwrap();
-    let (data, _) = tiny_set_and_model(dir.path());
+    let (data, _) = common::tiny_set_and_model(dir.path());
     let other = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/assets/models/3d"));
     let run = wsil_command(other, &data, &dir.path().join("x"))
         .args(["--iterations", "2"])
@@ -137,7 +122,7 @@ fn wsil_refuses_a_model_of_another_environment() {
 fn wsil_resumes_from_its_checkpoint() {
     use silrrt::train::wsil::{WsilOptions, WsilTick, wsil};
     let dir = tempfile::tempdir().unwrap();
-    let (data, base) = tiny_set_and_model(dir.path());
+    let (data, base) = common::tiny_set_and_model(dir.path());
     let set = ProblemSet::open(&data).unwrap();
     let out = dir.path().join("tuned");
     let opts = WsilOptions {

@@ -23,6 +23,51 @@ pub struct RunFolders {
     pub out: std::path::PathBuf,
 }
 
+/// The folders of a run that starts from a model (`wsil`, `dagger`).
+#[derive(clap::Args, Debug)]
+pub struct FineTuneFolders {
+    /// The environment (must match the model and the data set).
+    #[arg(long, value_parser = named::<Env>())]
+    pub env: Env,
+    /// The model to start from, e.g. assets/models/2d.
+    #[arg(long)]
+    pub model: std::path::PathBuf,
+    /// A train set with demonstrations: they stay in the training data, and
+    /// its scenarios are where the run plans.
+    #[arg(long)]
+    pub data: std::path::PathBuf,
+    /// Output model folder, e.g. assets/models/2d-wsil.
+    #[arg(long)]
+    pub out: std::path::PathBuf,
+}
+
+impl FineTuneFolders {
+    /// Writes `out/provenance.json` of a run from `model`: the base model and
+    /// its command, the data and its checksum, then `fields`.
+    pub fn write_provenance(
+        &self,
+        seed: u64,
+        checksum: &str,
+        fields: serde_json::Value,
+    ) -> Result<()> {
+        let base = std::fs::read_to_string(self.model.join("provenance.json"))
+            .ok()
+            .and_then(|t| serde_json::from_str::<serde_json::Value>(&t).ok());
+        let mut v = serde_json::json!({
+            "env": self.env.name(),
+            "seed": seed,
+            "base_model": self.model.display().to_string(),
+            "base_model_command": base.as_ref().and_then(|v| v.get("command")).cloned(),
+            "data": self.data.display().to_string(),
+            "data_checksum_sha256": checksum,
+        });
+        if let (Some(obj), serde_json::Value::Object(extra)) = (v.as_object_mut(), fields) {
+            obj.extend(extra);
+        }
+        write_provenance(&self.out, v)
+    }
+}
+
 /// Options of every training loop.
 #[derive(clap::Args, Debug, Clone)]
 pub struct LoopArgs {

@@ -1,32 +1,20 @@
 //! `silrrt dagger`: failure-driven data (DAgger-style rounds of planning,
 //! expert labelling and fine-tuning; see docs/learned-sampler.md).
 
-use super::args::{named, training_bar};
-use super::common::{LoopArgs, open_set, write_provenance};
+use super::args::training_bar;
+use super::common::{FineTuneFolders, LoopArgs, open_set};
 use anyhow::Result;
-use silrrt::generate::Env;
 use silrrt::train::dagger::{DaggerOptions, DaggerRound, DaggerWatcher, dagger};
 use std::path::PathBuf;
 
 /// Arguments of `silrrt dagger`.
 #[derive(clap::Args, Debug)]
 pub struct DaggerArgs {
-    /// The environment (must match the model and the data sets).
-    #[arg(long, value_parser = named::<Env>())]
-    env: Env,
-    /// The model to start from, e.g. assets/models/2d.
-    #[arg(long)]
-    model: PathBuf,
-    /// A train set with demonstrations: its problems are planned and its
-    /// demonstrations stay in the training data.
-    #[arg(long)]
-    data: PathBuf,
+    #[command(flatten)]
+    folders: FineTuneFolders,
     /// More train sets of the same environment (for example a hard one).
     #[arg(long)]
     also_data: Vec<PathBuf>,
-    /// Output model folder; rounds are kept under OUT/dagger/.
-    #[arg(long)]
-    out: PathBuf,
     /// Fine-tuning per round (`--iterations` is per round).
     #[command(flatten)]
     looping: LoopArgs,
@@ -51,9 +39,10 @@ pub struct DaggerArgs {
 }
 
 pub fn run(a: DaggerArgs) -> Result<()> {
-    let mut sets = vec![open_set(&a.data, a.env)?];
+    let f = &a.folders;
+    let mut sets = vec![open_set(&f.data, f.env)?];
     for dir in &a.also_data {
-        sets.push(open_set(dir, a.env)?);
+        sets.push(open_set(dir, f.env)?);
     }
     anyhow::ensure!(
         a.rounds > 0 && a.problems > 0 && a.cap > 0 && a.expert_samples > 0 && a.label_copies > 0,
@@ -78,23 +67,15 @@ pub fn run(a: DaggerArgs) -> Result<()> {
         bar: None,
         iterations: opts.train.iterations,
     };
-    let report = dagger(&sets, &a.model, &a.out, &opts, &mut watcher)?;
+    let report = dagger(&sets, &f.model, &f.out, &opts, &mut watcher)?;
     if let Some(bar) = watcher.bar.take() {
         bar.finish();
     }
-    let base_provenance = std::fs::read_to_string(a.model.join("provenance.json"))
-        .ok()
-        .and_then(|t| serde_json::from_str::<serde_json::Value>(&t).ok());
-    write_provenance(
-        &a.out,
+    f.write_provenance(
+        opts.train.seed,
+        &report.data_checksum_sha256,
         serde_json::json!({
-            "env": a.env.name(),
-            "seed": opts.train.seed,
-            "base_model": a.model.display().to_string(),
-            "base_model_command": base_provenance.as_ref().and_then(|v| v.get("command")).cloned(),
-            "data": a.data.display().to_string(),
             "also_data": a.also_data.iter().map(|p| p.display().to_string()).collect::<Vec<_>>(),
-            "data_checksum_sha256": report.data_checksum_sha256,
             "options": opts,
             "report": report,
         }),
@@ -102,7 +83,7 @@ pub fn run(a: DaggerArgs) -> Result<()> {
     eprintln!(
         "DAgger: {} rounds; wrote {}",
         report.rounds.len(),
-        a.out.display()
+        f.out.display()
     );
     Ok(())
 }

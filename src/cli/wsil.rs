@@ -1,31 +1,17 @@
 //! `silrrt wsil`: weighted self-imitation fine-tuning of a pretrained model.
 
-use super::args::named;
 use super::args::{RerunArgs, training_bar};
-use super::common::{LoopArgs, open_set, write_provenance};
+use super::common::{FineTuneFolders, LoopArgs, open_set};
 use anyhow::Result;
-use silrrt::generate::Env;
 use silrrt::record::Recorder;
 use silrrt::record::wsil::WsilRecording;
 use silrrt::train::wsil::{WsilOptions, WsilTick, WsilWatcher, wsil};
-use std::path::PathBuf;
 
 /// Arguments of `silrrt wsil`; every hyperparameter has docs/protocol.md §5's default.
 #[derive(clap::Args, Debug)]
 pub struct WsilArgs {
-    /// The environment (must match the model and the data set).
-    #[arg(long, value_parser = named::<Env>())]
-    env: Env,
-    /// The pretrained model folder, e.g. assets/models/2d.
-    #[arg(long)]
-    model: PathBuf,
-    /// A train set with demonstrations (fills the buffer first; its
-    /// scenarios are where episodes are collected).
-    #[arg(long)]
-    data: PathBuf,
-    /// Output model folder, e.g. assets/models/2d-wsil.
-    #[arg(long)]
-    out: PathBuf,
+    #[command(flatten)]
+    folders: FineTuneFolders,
     #[command(flatten)]
     looping: LoopArgs,
     /// Buffer capacity, in paths.
@@ -85,7 +71,8 @@ pub struct WsilArgs {
 }
 
 pub fn run(a: WsilArgs) -> Result<()> {
-    let set = open_set(&a.data, a.env)?;
+    let f = &a.folders;
+    let set = open_set(&f.data, f.env)?;
     let l = &a.looping;
     l.check()?;
     anyhow::ensure!(
@@ -131,26 +118,15 @@ pub fn run(a: WsilArgs) -> Result<()> {
         bar: training_bar(opts.iterations, "wsil"),
         recording: WsilRecording::new(&rec, opts.log_episode_every),
     };
-    let report = wsil(&set, &a.model, &a.out, &opts, &mut watcher)?;
+    let report = wsil(&set, &f.model, &f.out, &opts, &mut watcher)?;
     watcher.bar.finish();
     if let Some(p) = rec.finish()? {
         eprintln!("Rerun stream written to {}", p.display());
     }
-    let base_provenance = std::fs::read_to_string(a.model.join("provenance.json"))
-        .ok()
-        .and_then(|t| serde_json::from_str::<serde_json::Value>(&t).ok());
-    write_provenance(
-        &a.out,
-        serde_json::json!({
-            "env": a.env.name(),
-            "seed": l.seed,
-            "base_model": a.model.display().to_string(),
-            "base_model_command": base_provenance.as_ref().and_then(|v| v.get("command")).cloned(),
-            "data": a.data.display().to_string(),
-            "data_checksum_sha256": report.data_checksum_sha256,
-            "options": opts,
-            "report": report,
-        }),
+    f.write_provenance(
+        l.seed,
+        &report.data_checksum_sha256,
+        serde_json::json!({ "options": opts, "report": report }),
     )?;
     eprintln!(
         "WSIL: {} iterations in {:.1} s ({:.1} s per 1000); episodes RRT {}/{} SIL-RRT* {}/{} solved; mean weight {:.3}; wrote {}",
@@ -162,7 +138,7 @@ pub fn run(a: WsilArgs) -> Result<()> {
         report.episodes.sil_solved,
         report.episodes.sil,
         report.mean_weight,
-        a.out.display()
+        f.out.display()
     );
     Ok(())
 }

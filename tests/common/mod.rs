@@ -26,3 +26,19 @@ pub fn tiny_train_set(dir: &Path) -> ProblemSet {
     .unwrap();
     set
 }
+
+/// [`tiny_train_set`] and a model trained on it for 2 iterations in
+/// `dir/base`: the set's folder and the model's.
+#[allow(dead_code)]
+pub fn tiny_set_and_model(dir: &Path) -> (std::path::PathBuf, std::path::PathBuf) {
+    let set = tiny_train_set(dir);
+    let base = dir.join("base");
+    let opts = silrrt::train::TrainOptions {
+        iterations: 2,
+        batch: 8,
+        clouds_per_batch: 2,
+        ..silrrt::train::TrainOptions::default()
+    };
+    silrrt::train::train(std::slice::from_ref(&set), &base, &opts, &mut |_, _, _| {}).unwrap();
+    (set.dir.clone(), base)
+}

@@ -80,21 +80,7 @@ mod tests {
     use super::*;
 
     fn rec(planner: &str, workspace: usize, scenario: usize, solved: bool) -> PlanRecord {
-        PlanRecord {
-            planner: planner.into(),
-            workspace,
-            scenario,
-            seed: 0,
-            solved,
-            samples: 1,
-            cost: 1.0,
-            time_ms: 0.1,
-            collision_checks: 1,
-            nodes: 2,
-            encode_ms: 0.0,
-            decode_ms: 0.0,
-            decodes: 0,
-        }
+        crate::test_record(planner, (workspace, scenario, 0), solved, 1)
     }
 
     #[test]

@@ -60,6 +60,32 @@ pub fn jobs(
 }
 
 /// The planners of `records`, in the order they first appear.
+/// A record with the given identity and outcome and placeholder costs, for
+/// the unit tests of the tables built from records.
+#[cfg(test)]
+pub(crate) fn test_record(
+    planner: &str,
+    (workspace, scenario, seed): (usize, usize, u64),
+    solved: bool,
+    samples: usize,
+) -> PlanRecord {
+    PlanRecord {
+        planner: planner.into(),
+        workspace,
+        scenario,
+        seed,
+        solved,
+        samples,
+        cost: 1.0,
+        time_ms: 0.1,
+        collision_checks: 1,
+        nodes: 2,
+        encode_ms: 0.0,
+        decode_ms: 0.0,
+        decodes: 0,
+    }
+}
+
 pub fn planner_names(records: &[PlanRecord]) -> Vec<&str> {
     let mut names: Vec<&str> = Vec::new();
     for r in records {

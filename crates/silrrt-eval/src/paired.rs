@@ -121,21 +121,7 @@ mod tests {
     use super::*;
 
     fn rec(planner: &str, ws: usize, seed: u64, solved: bool, samples: usize) -> PlanRecord {
-        PlanRecord {
-            planner: planner.into(),
-            workspace: ws,
-            scenario: 0,
-            seed,
-            solved,
-            samples,
-            cost: 1.0,
-            time_ms: 0.1,
-            collision_checks: 1,
-            nodes: 2,
-            encode_ms: 0.0,
-            decode_ms: 0.0,
-            decodes: 0,
-        }
+        crate::test_record(planner, (ws, 0, seed), solved, samples)
     }
 
     #[test]
