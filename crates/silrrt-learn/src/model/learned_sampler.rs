@@ -212,7 +212,13 @@ impl Sampler for LearnedSampler<'_> {
         if components == 0 || mean.len() != components * dims || log_std.len() != mean.len() {
             return Self::uniform(scene, rng);
         }
-        let c = pick_component(&logits, rng.random::<f64>());
+        // One component draws no extra random number, so a single-Gaussian
+        // model plans exactly as before the mixture head existed.
+        let c = if components > 1 {
+            pick_component(&logits, rng.random::<f64>())
+        } else {
+            0
+        };
         let (mean, log_std) = (
             &mean[c * dims..(c + 1) * dims],
             &log_std[c * dims..(c + 1) * dims],
