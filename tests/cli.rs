@@ -401,3 +401,117 @@ fn certify_writes_checked_paths_resumes_and_evaluate_reports_certified_success()
     assert!(!bad.status.success());
     assert!(String::from_utf8_lossy(&bad.stderr).contains("--samples"));
 }
+
+#[test]
+fn train_takes_several_sets_and_the_head_options_and_the_model_plans() {
+    let dir = tempfile::tempdir().unwrap();
+    let (a, b) = (dir.path().join("a"), dir.path().join("b"));
+    for (set, kind) in [(&a, "train"), (&b, "train-hard")] {
+        let out = silrrt()
+            .args(["generate", "--env", "2d", "--set", kind])
+            .args(["--workspaces", "2", "--scenarios", "2", "--out"])
+            .arg(set)
+            .output()
+            .unwrap();
+        expect_success(&out);
+        let out = silrrt()
+            .args(["demos", "--samples", "300", "--set"])
+            .arg(set)
+            .output()
+            .unwrap();
+        expect_success(&out);
+    }
+    let model = dir.path().join("m");
+    let train = |extra: &[&str]| {
+        silrrt()
+            .args([
+                "train",
+                "--env",
+                "2d",
+                "--backend",
+                "cpu",
+                "--iterations",
+                "2",
+            ])
+            .args(["--batch", "8", "--clouds-per-batch", "2", "--data"])
+            .arg(&a)
+            .arg("--also-data")
+            .arg(&b)
+            .arg("--out")
+            .arg(&model)
+            .args(extra)
+            .output()
+            .unwrap()
+    };
+    expect_success(&train(&["--components", "3", "--local-points", "8"]));
+    let meta: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(model.join("model.json")).unwrap()).unwrap();
+    assert_eq!(meta["sampler"]["components"], 3);
+    assert_eq!(meta["sampler"]["local_points"], 8);
+    let prov: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(model.join("provenance.json")).unwrap())
+            .unwrap();
+    assert_eq!(prov["also_data"][0], b.display().to_string());
+    assert_eq!(prov["options"]["components"], 3);
+    // The data of both sets: every demonstration of each is in it.
+    let demos = |s: &std::path::Path| -> usize {
+        (0..2)
+            .map(|i| {
+                let f = s.join(format!("ws-{i:04}/demos.json"));
+                let v: serde_json::Value =
+                    serde_json::from_str(&std::fs::read_to_string(f).unwrap()).unwrap();
+                v["demos"].as_array().unwrap().len()
+            })
+            .sum()
+    };
+    assert_eq!(prov["data_paths"], demos(&a) + demos(&b));
+    // The mixture model plans.
+    let out = silrrt()
+        .args(["plan", "--scene", &root("scenes/2d-forest.json")])
+        .args([
+            "--planner",
+            "sil-rrt-star",
+            "--backend",
+            "cpu",
+            "--json",
+            "--model",
+        ])
+        .arg(&model)
+        .output()
+        .unwrap();
+    expect_success(&out);
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["planner"], "sil-rrt-star");
+    // Bad options are refused by name.
+    let bad = train(&["--components", "0"]);
+    assert!(!bad.status.success());
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("--components"));
+    let other = dir.path().join("3d");
+    let out = silrrt()
+        .args([
+            "generate",
+            "--env",
+            "3d",
+            "--set",
+            "train",
+            "--workspaces",
+            "1",
+            "--out",
+        ])
+        .arg(&other)
+        .output()
+        .unwrap();
+    expect_success(&out);
+    let out = silrrt()
+        .args(["train", "--env", "2d", "--iterations", "1", "--data"])
+        .arg(&a)
+        .arg("--also-data")
+        .arg(&other)
+        .arg("--out")
+        .arg(dir.path().join("x"))
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("3d") && err.contains("--env"), "{err}");
+}
