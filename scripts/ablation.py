@@ -10,8 +10,8 @@ SIL-RRT*'s success per hard-set family (workspace index % 4: wall, bug trap,
 maze, pockets; docs/protocol.md section 2). Prints Markdown tables.
 """
 import json
+import math
 import os
-import statistics
 import sys
 
 FAMILIES = ["wall", "bug trap", "maze", "pockets"]
@@ -38,6 +38,12 @@ def by_planner(records, ok):
     return out
 
 
+def median(values):
+    """The nearest-rank median, as silrrt's own tables compute it."""
+    s = sorted(values)
+    return s[max(math.ceil(0.5 * len(s)), 1) - 1] if s else float("nan")
+
+
 def rate(rs):
     return 100.0 * sum(r["solved"] for r in rs) / max(len(rs), 1)
 
@@ -55,7 +61,7 @@ def main():
         f_sil = sum(not sil[k]["solved"] for k in keys)
         f_bi = sum(not bi[k]["solved"] for k in keys)
         both = [k for k in keys if sil[k]["solved"] and bi[k]["solved"]]
-        med = lambda d: statistics.median(d[k]["samples"] for k in both) if both else float("nan")
+        med = lambda d: median([d[k]["samples"] for k in both])
         removed = 100.0 * (1 - f_sil / f_bi) if f_bi else float("nan")
         print(f"| {name} | {len(keys)} | {rate([sil[k] for k in keys]):.2f}% | {rate([bi[k] for k in keys]):.2f}% "
               f"| {removed:.1f}% | {len(both)} | {med(sil):.0f} / {med(bi):.0f} |")
