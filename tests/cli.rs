@@ -15,6 +15,21 @@ fn expect_success(out: &std::process::Output) {
     );
 }
 
+/// `silrrt generate --env E --set S` of `workspaces` workspaces × 2 scenarios into `out`.
+fn generate(
+    env: &str,
+    set: &str,
+    workspaces: usize,
+    out: &std::path::Path,
+) -> std::process::Output {
+    silrrt()
+        .args(["generate", "--env", env, "--set", set, "--scenarios", "2"])
+        .args(["--workspaces", &workspaces.to_string(), "--out"])
+        .arg(out)
+        .output()
+        .unwrap()
+}
+
 fn root(p: &str) -> String {
     format!("{}/{p}", env!("CARGO_MANIFEST_DIR"))
 }
@@ -133,22 +148,7 @@ fn events_file_is_written() {
 fn generate_then_demos_from_the_command_line() {
     let dir = tempfile::tempdir().unwrap();
     let set = dir.path().join("train");
-    let out = silrrt()
-        .args([
-            "generate",
-            "--env",
-            "3d",
-            "--set",
-            "train",
-            "--workspaces",
-            "2",
-            "--scenarios",
-            "2",
-            "--out",
-        ])
-        .arg(&set)
-        .output()
-        .unwrap();
+    let out = generate("3d", "train", 2, &set);
     expect_success(&out);
     assert!(set.join("ws-0001/scene-01.json").is_file());
     let out = silrrt()
@@ -407,12 +407,7 @@ fn train_takes_several_sets_and_the_head_options_and_the_model_plans() {
     let dir = tempfile::tempdir().unwrap();
     let (a, b) = (dir.path().join("a"), dir.path().join("b"));
     for (set, kind) in [(&a, "train"), (&b, "train-hard")] {
-        let out = silrrt()
-            .args(["generate", "--env", "2d", "--set", kind])
-            .args(["--workspaces", "2", "--scenarios", "2", "--out"])
-            .arg(set)
-            .output()
-            .unwrap();
+        let out = generate("2d", kind, 2, set);
         expect_success(&out);
         let out = silrrt()
             .args(["demos", "--samples", "300", "--set"])
@@ -487,20 +482,7 @@ fn train_takes_several_sets_and_the_head_options_and_the_model_plans() {
     assert!(!bad.status.success());
     assert!(String::from_utf8_lossy(&bad.stderr).contains("--components"));
     let other = dir.path().join("3d");
-    let out = silrrt()
-        .args([
-            "generate",
-            "--env",
-            "3d",
-            "--set",
-            "train",
-            "--workspaces",
-            "1",
-            "--out",
-        ])
-        .arg(&other)
-        .output()
-        .unwrap();
+    let out = generate("3d", "train", 1, &other);
     expect_success(&out);
     let out = silrrt()
         .args(["train", "--env", "2d", "--iterations", "1", "--data"])

@@ -16,26 +16,12 @@ fn dagger(
     data: &std::path::Path,
     out: &std::path::Path,
 ) -> Command {
-    let mut c = Command::new(env!("CARGO_BIN_EXE_silrrt"));
-    c.args([
-        "dagger",
-        "--env",
-        "2d",
-        "--backend",
-        "cpu",
-        "--rounds",
-        rounds,
-    ])
-    .args(["--problems", "6", "--iterations", "3", "--batch", "8"])
-    .args(["--clouds-per-batch", "2", "--expert-samples", "600"])
-    // Every solved problem counts as slow, so that labels are made.
-    .args(["--slow-samples", "0"])
-    .arg("--model")
-    .arg(model)
-    .arg("--data")
-    .arg(data)
-    .arg("--out")
-    .arg(out);
+    let mut c = common::fine_tune_command("dagger", model, data, out);
+    c.args(["--rounds", rounds])
+        .args(["--problems", "6", "--iterations", "3", "--batch", "8"])
+        .args(["--clouds-per-batch", "2", "--expert-samples", "600"])
+        // Every solved problem counts as slow, so that labels are made.
+        .args(["--slow-samples", "0"]);
     c
 }
 

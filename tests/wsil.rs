@@ -10,15 +10,7 @@ use std::process::Command;
 
 /// `silrrt wsil --env 2d --backend cpu` on these folders; tests add the rest.
 fn wsil_command(model: &std::path::Path, data: &std::path::Path, out: &std::path::Path) -> Command {
-    let mut c = Command::new(env!("CARGO_BIN_EXE_silrrt"));
-    c.args(["wsil", "--env", "2d", "--backend", "cpu"])
-        .arg("--model")
-        .arg(model)
-        .arg("--data")
-        .arg(data)
-        .arg("--out")
-        .arg(out);
-    c
+    common::fine_tune_command("wsil", model, data, out)
 }
 
 #[test]

@@ -42,3 +42,23 @@ pub fn tiny_set_and_model(dir: &Path) -> (std::path::PathBuf, std::path::PathBuf
     silrrt::train::train(std::slice::from_ref(&set), &base, &opts, &mut |_, _, _| {}).unwrap();
     (set.dir.clone(), base)
 }
+
+/// `silrrt <command> --env 2d --backend cpu --model M --data D --out O`:
+/// a 2D fine-tuning run (`wsil`, `dagger`) on these folders, on the CPU.
+#[allow(dead_code)]
+pub fn fine_tune_command(
+    command: &str,
+    model: &Path,
+    data: &Path,
+    out: &Path,
+) -> std::process::Command {
+    let mut c = std::process::Command::new(env!("CARGO_BIN_EXE_silrrt"));
+    c.args([command, "--env", "2d", "--backend", "cpu"])
+        .arg("--model")
+        .arg(model)
+        .arg("--data")
+        .arg(data)
+        .arg("--out")
+        .arg(out);
+    c
+}
