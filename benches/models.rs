@@ -118,11 +118,9 @@ fn decoder_heads(c: &mut Criterion) {
                     &device,
                 );
                 let out = net.decode(latents.clone(), input);
-                (
-                    out.logits.into_data(),
-                    out.mean.into_data(),
-                    out.log_std.into_data(),
-                )
+                // As the sampler does: a single Gaussian's logits are not read.
+                let logits = (components > 1).then(|| out.logits.into_data());
+                (logits, out.mean.into_data(), out.log_std.into_data())
             })
         });
     }

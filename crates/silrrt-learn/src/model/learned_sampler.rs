@@ -202,7 +202,12 @@ impl Sampler for LearnedSampler<'_> {
         let pd = Features::point_dim(&scene.robot);
         let input = DecoderInput::from_rows(tokens, readout, local, 1, t, td, k, pd, &self.device);
         let out = self.net.decode(latents, input);
-        let logits: Vec<f32> = out.logits.into_data().try_to_vec().unwrap_or_default();
+        // A single Gaussian's weight is 1: its logits need not be read back.
+        let logits: Vec<f32> = if self.net.components() > 1 {
+            out.logits.into_data().try_to_vec().unwrap_or_default()
+        } else {
+            vec![0.0]
+        };
         let mean: Vec<f32> = out.mean.into_data().try_to_vec().unwrap_or_default();
         let log_std: Vec<f32> = out.log_std.into_data().try_to_vec().unwrap_or_default();
         self.timing.decode += started.elapsed();
