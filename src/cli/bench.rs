@@ -7,7 +7,7 @@ use super::args::named;
 use anyhow::{Context, Result};
 use silrrt::certify::certified_problems;
 use silrrt::eval::budget::success_curve;
-use silrrt::eval::certified::{certified_success, certified_table};
+use silrrt::eval::certified::certified_report;
 use silrrt::eval::csv::{from_csv, to_csv};
 use silrrt::eval::{Job, PlanRecord, jobs, markdown_table, run_jobs, summarize};
 use silrrt::generate::set::generate_set;
@@ -244,19 +244,7 @@ pub fn run(a: BenchArgs) -> Result<()> {
             report.push_str(&format!("| {} | absent: {} | | | | | |\n", ab.name, ab.why));
         }
         report.push('\n');
-        let certificates = certified_problems(&set);
-        if let Some(rows) = certified_success(&mine, &certificates) {
-            report.push_str(
-                "Success over all problems and over the certified ones (`silrrt certify`):\n\n",
-            );
-            report.push_str(&certified_table(&rows));
-            report.push('\n');
-        }
-        if let Some(rows) = silrrt::eval::paired::paired_with_baseline(&mine, &certificates) {
-            report.push_str("Against uniform BiRRT* on the same certified problems and seeds:\n\n");
-            report.push_str(&silrrt::eval::paired::paired_table(&rows));
-            report.push('\n');
-        }
+        report.push_str(&certified_report(&mine, &certified_problems(&set)));
         let robot = env.robot();
         let cap = planners
             .iter()

@@ -81,20 +81,13 @@ pub fn run(a: EvaluateArgs) -> Result<()> {
     let rows = summarize(&records);
     let table = markdown_table(&rows);
     println!("{table}");
-    let certificates = silrrt::certify::certified_problems(&set);
-    let certified = silrrt::eval::certified::certified_success(&records, &certificates);
-    if let Some(c) = &certified {
-        println!(
-            "Success over all problems and over the certified ones:\n\n{}",
-            silrrt::eval::certified::certified_table(c)
-        );
-    }
-    if let Some(p) = silrrt::eval::paired::paired_with_baseline(&records, &certificates) {
-        println!(
-            "Against uniform BiRRT* on the same certified problems and seeds:\n\n{}",
-            silrrt::eval::paired::paired_table(&p)
-        );
-    }
+    print!(
+        "{}",
+        silrrt::eval::certified::certified_report(
+            &records,
+            &silrrt::certify::certified_problems(&set)
+        )
+    );
     for r in rows.iter().filter(|r| r.planner == "sil-rrt-star") {
         println!(
             "sil-rrt-star: encoder {:.3} ms per plan, decoder {:.3} ms per call",

@@ -8,9 +8,7 @@
 
 use crate::config::Config;
 use crate::generate::set::{ProblemSet, SetError, Shard, read_json};
-use crate::generate::{
-    Purpose, draw_scenario, draw_scenario_between, scenario_regions, stream_rng,
-};
+use crate::generate::{Purpose, draw_scenario, scenario_regions, stream_rng};
 use crate::io::write_json_atomic;
 use crate::planner::{PlanSettings, plan_uniform, single};
 use rand::RngExt;
@@ -151,10 +149,7 @@ pub fn workspace_demos(
         let mut scene = set.scene(i, j)?;
         for attempt in 0..=MAX_REPLACEMENTS {
             if attempt > 0 {
-                let (start, goal) = match &regions {
-                    Some(r) => draw_scenario_between(&scene, r, i, &mut replacements)?,
-                    None => draw_scenario(&scene, i, &mut replacements)?,
-                };
+                let (start, goal) = draw_scenario(&scene, regions.as_ref(), i, &mut replacements)?;
                 scene = scene.with_endpoints(start, goal).map_err(|error| {
                     crate::generate::GenerateError::Invalid {
                         workspace: i,

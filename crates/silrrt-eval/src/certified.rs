@@ -20,6 +20,11 @@ pub struct CertifiedSuccess {
     pub certified_success: f64,
 }
 
+/// Whether `r`'s problem is certified (`Some(true)` in `certified`).
+pub fn on_certified(r: &PlanRecord, certified: &HashMap<(usize, usize), Option<bool>>) -> bool {
+    matches!(certified.get(&(r.workspace, r.scenario)), Some(Some(true)))
+}
+
 /// Per planner, in first-appearance order; `None` when no record's problem
 /// has a certificates file (the set was never certified).
 pub fn certified_success(
@@ -41,9 +46,7 @@ pub fn certified_success(
                 let cert: Vec<&PlanRecord> = mine
                     .iter()
                     .copied()
-                    .filter(|r| {
-                        matches!(certified.get(&(r.workspace, r.scenario)), Some(Some(true)))
-                    })
+                    .filter(|r| on_certified(r, certified))
                     .collect();
                 CertifiedSuccess {
                     planner: name.to_string(),
@@ -59,18 +62,45 @@ pub fn certified_success(
 
 /// The rows as a Markdown table.
 pub fn certified_table(rows: &[CertifiedSuccess]) -> String {
-    let mut s = String::from(
-        "| planner | plans | success | plans on certified problems | success on certified problems |\n|---|---|---|---|---|\n",
-    );
-    for r in rows {
-        s.push_str(&format!(
-            "| {} | {} | {:.2}% | {} | {:.2}% |\n",
-            r.planner,
-            r.plans,
-            100.0 * r.success,
-            r.certified_plans,
-            100.0 * r.certified_success
-        ));
+    let header = [
+        "planner",
+        "plans",
+        "success",
+        "plans on certified problems",
+        "success on certified problems",
+    ];
+    super::markdown(
+        &header,
+        rows.iter().map(|r| {
+            vec![
+                r.planner.clone(),
+                r.plans.to_string(),
+                format!("{:.2}%", 100.0 * r.success),
+                r.certified_plans.to_string(),
+                format!("{:.2}%", 100.0 * r.certified_success),
+            ]
+        }),
+    )
+}
+
+/// What `evaluate` and `bench` print after their summary table when the set
+/// has certificates: success over all and over certified problems, then
+/// every planner paired with uniform BiRRT\* ([`super::paired`]). Empty for
+/// a set that was never certified.
+pub fn certified_report(
+    records: &[PlanRecord],
+    certified: &HashMap<(usize, usize), Option<bool>>,
+) -> String {
+    let mut s = String::new();
+    if let Some(rows) = certified_success(records, certified) {
+        s.push_str("Success over all problems and over the certified ones (`silrrt certify`):\n\n");
+        s.push_str(&certified_table(&rows));
+        s.push('\n');
+    }
+    if let Some(rows) = super::paired::paired_with_baseline(records, certified) {
+        s.push_str("Against uniform BiRRT* on the same certified problems and seeds:\n\n");
+        s.push_str(&super::paired::paired_table(&rows));
+        s.push('\n');
     }
     s
 }

@@ -59,7 +59,6 @@ pub fn jobs(
     out
 }
 
-/// The planners of `records`, in the order they first appear.
 /// A record with the given identity and outcome and placeholder costs, for
 /// the unit tests of the tables built from records.
 #[cfg(test)]
@@ -86,6 +85,7 @@ pub(crate) fn test_record(
     }
 }
 
+/// The planners of `records`, in the order they first appear.
 pub fn planner_names(records: &[PlanRecord]) -> Vec<&str> {
     let mut names: Vec<&str> = Vec::new();
     for r in records {
@@ -302,31 +302,50 @@ pub fn summarize(records: &[PlanRecord]) -> Vec<Summary> {
         .collect()
 }
 
-/// The summaries as a Markdown table.
-pub fn markdown_table(rows: &[Summary]) -> String {
-    let mut s = String::from(
-        "| planner | plans | success | samples (mean ± std, median, p90) | path length (mean ± std) | time ms (mean ± std, median, p90) | collision checks |\n|---|---|---|---|---|---|---|\n",
+/// A Markdown table: the header, its rule, one line per row of cells.
+pub fn markdown(header: &[&str], rows: impl IntoIterator<Item = Vec<String>>) -> String {
+    let mut s = format!(
+        "| {} |\n|{}\n",
+        header.join(" | "),
+        "---|".repeat(header.len())
     );
-    for r in rows {
-        s.push_str(&format!(
-            "| {} | {} | {:.2}% | {:.2} ± {:.2}, {:.0}, {:.0} | {:.2} ± {:.2} | {:.3} ± {:.3}, {:.3}, {:.3} | {:.0} |\n",
-            r.planner,
-            r.plans,
-            100.0 * r.success,
-            r.samples.mean,
-            r.samples.std,
-            r.samples.median,
-            r.samples.p90,
-            r.cost.mean,
-            r.cost.std,
-            r.time_ms.mean,
-            r.time_ms.std,
-            r.time_ms.median,
-            r.time_ms.p90,
-            r.collision_checks
-        ));
+    for row in rows {
+        s.push_str(&format!("| {} |\n", row.join(" | ")));
     }
     s
+}
+
+/// The summaries as a Markdown table.
+pub fn markdown_table(rows: &[Summary]) -> String {
+    let header = [
+        "planner",
+        "plans",
+        "success",
+        "samples (mean ± std, median, p90)",
+        "path length (mean ± std)",
+        "time ms (mean ± std, median, p90)",
+        "collision checks",
+    ];
+    markdown(
+        &header,
+        rows.iter().map(|r| {
+            vec![
+                r.planner.clone(),
+                r.plans.to_string(),
+                format!("{:.2}%", 100.0 * r.success),
+                format!(
+                    "{:.2} ± {:.2}, {:.0}, {:.0}",
+                    r.samples.mean, r.samples.std, r.samples.median, r.samples.p90
+                ),
+                format!("{:.2} ± {:.2}", r.cost.mean, r.cost.std),
+                format!(
+                    "{:.3} ± {:.3}, {:.3}, {:.3}",
+                    r.time_ms.mean, r.time_ms.std, r.time_ms.median, r.time_ms.p90
+                ),
+                format!("{:.0}", r.collision_checks),
+            ]
+        }),
+    )
 }
 
 #[cfg(test)]

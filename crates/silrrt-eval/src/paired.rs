@@ -46,7 +46,7 @@ pub fn paired_with_baseline(
     records: &[PlanRecord],
     certified: &HashMap<(usize, usize), Option<bool>>,
 ) -> Option<Vec<Paired>> {
-    let ok = |r: &PlanRecord| matches!(certified.get(&(r.workspace, r.scenario)), Some(Some(true)));
+    let ok = |r: &PlanRecord| super::certified::on_certified(r, certified);
     let key = |r: &PlanRecord| (r.workspace, r.scenario, r.seed);
     let base: HashMap<_, &PlanRecord> = records
         .iter()
@@ -95,25 +95,31 @@ pub fn paired_with_baseline(
 
 /// The rows as a Markdown table.
 pub fn paired_table(rows: &[Paired]) -> String {
-    let mut s = format!(
-        "| planner | plans | failures ({BASELINE} / it) | {BASELINE}'s failures removed | both solved | median samples (it / {BASELINE}) |\n|---|---|---|---|---|---|\n"
-    );
-    for r in rows {
-        let removed = r
-            .failures_removed()
-            .map_or("–".to_string(), |f| format!("{:.1}%", 100.0 * f));
-        s.push_str(&format!(
-            "| {} | {} | {} / {} | {removed} | {} | {} / {} |\n",
-            r.planner,
-            r.plans,
-            r.baseline_failures,
-            r.failures,
-            r.both_solved,
-            r.median_samples,
-            r.baseline_median_samples
-        ));
-    }
-    s
+    let failures = format!("failures ({BASELINE} / it)");
+    let removed = format!("{BASELINE}'s failures removed");
+    let samples = format!("median samples (it / {BASELINE})");
+    let header = [
+        "planner",
+        "plans",
+        &failures,
+        &removed,
+        "both solved",
+        &samples,
+    ];
+    super::markdown(
+        &header,
+        rows.iter().map(|r| {
+            vec![
+                r.planner.clone(),
+                r.plans.to_string(),
+                format!("{} / {}", r.baseline_failures, r.failures),
+                r.failures_removed()
+                    .map_or("–".to_string(), |f| format!("{:.1}%", 100.0 * f)),
+                r.both_solved.to_string(),
+                format!("{} / {}", r.median_samples, r.baseline_median_samples),
+            ]
+        }),
+    )
 }
 
 #[cfg(test)]

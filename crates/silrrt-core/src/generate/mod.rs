@@ -388,35 +388,6 @@ fn draw_valid_where(
     None
 }
 
-/// Draws a scenario of a hard layout: one end in each region (which is the
-/// start is drawn), falling back to anywhere in the workspace for an end
-/// whose region has no free configuration.
-pub fn draw_scenario_between(
-    base: &Scene,
-    regions: &[hard::Region; 2],
-    workspace: usize,
-    rng: &mut ChaCha8Rng,
-) -> Result<(Config, Config), GenerateError> {
-    let (a, b) = if rng.random::<f64>() < 0.5 {
-        (&regions[0], &regions[1])
-    } else {
-        (&regions[1], &regions[0])
-    };
-    let start = draw_valid_where(base, Some(a), None, REGION_DRAWS, rng)
-        .or_else(|| draw_valid(base, None, rng))
-        .ok_or(GenerateError::NoFreeSpace {
-            workspace,
-            what: "start",
-        })?;
-    let goal = draw_valid_where(base, Some(b), Some(&start), REGION_DRAWS, rng)
-        .or_else(|| draw_valid(base, Some(&start), rng))
-        .ok_or(GenerateError::NoFreeSpace {
-            workspace,
-            what: "goal",
-        })?;
-    Ok((start, goal))
-}
-
 /// The obstacles of workspace `index`, and for a hard set the regions its
 /// scenarios join; drawn from the workspace's stream, which continues with
 /// the scenarios.
@@ -451,21 +422,45 @@ pub fn scenario_regions(
     draw_layout(env, set, spec, index, &mut rng).1
 }
 
-/// Draws a start and a goal for `base` (a scene of the workspace).
+/// Draws a start and a goal for `base` (a scene of the workspace). With
+/// the `regions` of a hard layout, one end goes in each (which is the start
+/// is drawn), falling back to anywhere in the workspace for an end whose
+/// region has no free configuration; without, no extra draws are made.
 pub fn draw_scenario(
     base: &Scene,
+    regions: Option<&[hard::Region; 2]>,
     workspace: usize,
     rng: &mut ChaCha8Rng,
 ) -> Result<(Config, Config), GenerateError> {
-    let start = draw_valid(base, None, rng).ok_or(GenerateError::NoFreeSpace {
+    let (a, b) = match regions {
+        Some(r) if rng.random::<f64>() < 0.5 => (Some(&r[0]), Some(&r[1])),
+        Some(r) => (Some(&r[1]), Some(&r[0])),
+        None => (None, None),
+    };
+    let start = draw_end(base, a, None, rng).ok_or(GenerateError::NoFreeSpace {
         workspace,
         what: "start",
     })?;
-    let goal = draw_valid(base, Some(&start), rng).ok_or(GenerateError::NoFreeSpace {
+    let goal = draw_end(base, b, Some(&start), rng).ok_or(GenerateError::NoFreeSpace {
         workspace,
         what: "goal",
     })?;
     Ok((start, goal))
+}
+
+/// One end of a scenario: in `region` when one is given and it has room,
+/// else anywhere.
+fn draw_end(
+    base: &Scene,
+    region: Option<&hard::Region>,
+    away_from: Option<&Config>,
+    rng: &mut ChaCha8Rng,
+) -> Option<Config> {
+    match region {
+        Some(r) => draw_valid_where(base, Some(r), away_from, REGION_DRAWS, rng)
+            .or_else(|| draw_valid(base, away_from, rng)),
+        None => draw_valid(base, away_from, rng),
+    }
 }
 
 /// A scene with the workspace's obstacles and placeholder endpoints, used
@@ -502,10 +497,7 @@ pub fn generate_workspace(
     })?;
     let mut scenes = Vec::with_capacity(spec.scenarios);
     for j in 0..spec.scenarios {
-        let (start, goal) = match &regions {
-            Some(r) => draw_scenario_between(&base, r, index, &mut rng)?,
-            None => draw_scenario(&base, index, &mut rng)?,
-        };
+        let (start, goal) = draw_scenario(&base, regions.as_ref(), index, &mut rng)?;
         let mut parts = base.parts();
         parts.name = format!("{}-{}-ws{index:04}-s{j:02}", env.name(), set.name());
         parts.start = start;

@@ -258,16 +258,12 @@ impl SamplerNet {
 
     /// Whether the decoder attends to local surface points.
     pub fn uses_local_points(&self) -> bool {
-        self.local_cross.is_some()
+        self.local_points > 0
     }
 
     /// Surface points near the extended node the decoder reads (0: none).
     pub fn local_points(&self) -> usize {
-        if self.uses_local_points() {
-            self.local_points
-        } else {
-            0
-        }
+        self.local_points
     }
 
     /// Decodes a batch against `latents: [B, L, width]` (see
