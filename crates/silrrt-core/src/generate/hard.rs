@@ -164,14 +164,26 @@ fn spans_with_gaps(
     let mut solid = Vec::new();
     let mut from = 0.0;
     for j in 0..k {
-        let (lo, hi) = (S * j as f64 / k as f64, S * (j + 1) as f64 / k as f64);
-        let g = gap(rng);
-        let c = lo + g / 2.0 + 1.0 + (hi - lo - g - 2.0).max(0.0) * rng.random::<f64>();
+        let (_, _, g, c) = gap_in_band(rng, j, k, gap);
         solid.push([from, c - g / 2.0]);
         from = c + g / 2.0;
     }
     solid.push([from, S]);
     solid
+}
+
+/// Band `j` of `k` across the workspace, `[lo, hi]`, a gap width `g` drawn
+/// for it, and the gap's centre `c`, at least 1 from the band's ends.
+fn gap_in_band(
+    rng: &mut ChaCha8Rng,
+    j: usize,
+    k: usize,
+    gap: &dyn Fn(&mut ChaCha8Rng) -> f64,
+) -> (f64, f64, f64, f64) {
+    let (lo, hi) = (S * j as f64 / k as f64, S * (j + 1) as f64 / k as f64);
+    let g = gap(rng);
+    let c = lo + g / 2.0 + 1.0 + (hi - lo - g - 2.0).max(0.0) * rng.random::<f64>();
+    (lo, hi, g, c)
 }
 
 fn wall_2d(
@@ -198,9 +210,7 @@ fn wall_at_3d(
     let mut out = Vec::new();
     let (x0, x1) = (x - WALL / 2.0, x + WALL / 2.0);
     for j in 0..k {
-        let (lo, hi) = (S * j as f64 / k as f64, S * (j + 1) as f64 / k as f64);
-        let g = gap(rng);
-        let yc = lo + g / 2.0 + 1.0 + (hi - lo - g - 2.0).max(0.0) * rng.random::<f64>();
+        let (lo, hi, g, yc) = gap_in_band(rng, j, k, gap);
         let zc = g / 2.0 + 1.0 + (S - g - 2.0) * rng.random::<f64>();
         let (ya, yb, za, zb) = (yc - g / 2.0, yc + g / 2.0, zc - g / 2.0, zc + g / 2.0);
         out.extend(box3([x0, lo, 0.0], [x1, ya, S]));
