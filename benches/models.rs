@@ -95,10 +95,19 @@ fn decoder_heads(c: &mut Criterion) {
         .collect();
     let tokens: Vec<f32> = (0..12).map(|i| i as f32 / 12.0).collect();
     let readout = vec![0f32, 0.0, 1.0, 0.0, 0.0, 0.0];
-    for (components, k) in [(1, 0), (4, 0), (1, 16), (4, 16), (8, 16)] {
+    use silrrt::model::LocalAttention::{Joint, Separate};
+    for (components, k, how) in [
+        (1, 0, Joint),
+        (4, 0, Joint),
+        (1, 16, Joint),
+        (4, 16, Joint),
+        (4, 16, Separate),
+        (8, 16, Joint),
+    ] {
         let mut meta = ModelMeta::for_env(silrrt::generate::Env::TwoD);
         meta.sampler.components = components;
         meta.sampler.local_points = k;
+        meta.sampler.local_attention = how;
         let net = meta.sampler.init(&device);
         let cloud = Tensor::<3>::from_data(TensorData::new(points.clone(), [1, 1000, 2]), &device);
         let latents = net.encode(cloud);

@@ -13,6 +13,7 @@ use silrrt::model::{DecoderInput, SamplerNet};
 use silrrt::model::{ModelMeta, Models};
 use silrrt::planner::PlanSettings;
 use silrrt::planner::validate::validate_path;
+use silrrt::registry::{ModelRole, model_folder};
 
 fn cpu() -> Device {
     let d = Device::flex();
@@ -357,20 +358,24 @@ fn sil_rrt_star_paths_are_valid_on_shipped_scenes() {
     for entry in std::fs::read_dir(dir).unwrap() {
         let scene = Scene::load(entry.unwrap().path()).unwrap();
         let env = Env::of_robot(&scene.robot);
-        // The shipped model: fixed weights, so the plan is reproducible.
-        let m = Models::load(std::path::Path::new(models).join(env.name()), &dev).unwrap();
-        let (out, timing) = plan_sil_rrt_star(
-            &scene,
-            &m.sampler,
-            m.meta.sampler.context_nodes,
-            &dev,
-            DEFAULT_UNIFORM_MIX,
-            &settings,
-        );
-        assert!(out.solved, "{}", scene.name);
-        assert_eq!(out.planner, "sil-rrt-star");
-        validate_path(&scene, &out.path, scene.collision_resolution / 2.0).unwrap();
-        assert!(timing.decodes > 0);
+        // The shipped models, the default and the paper-faithful one: fixed
+        // weights, so the plans are reproducible.
+        for role in [ModelRole::Pretrained, ModelRole::Paper] {
+            let folder = std::path::Path::new(models).join(model_folder(env, role));
+            let m = Models::load(&folder, &dev).unwrap();
+            let (out, timing) = plan_sil_rrt_star(
+                &scene,
+                &m.sampler,
+                m.meta.sampler.context_nodes,
+                &dev,
+                DEFAULT_UNIFORM_MIX,
+                &settings,
+            );
+            assert!(out.solved, "{} with {}", scene.name, folder.display());
+            assert_eq!(out.planner, "sil-rrt-star");
+            validate_path(&scene, &out.path, scene.collision_resolution / 2.0).unwrap();
+            assert!(timing.decodes > 0);
+        }
         // An untrained network (its weights come from burn's global seed,
         // which parallel tests share, so they differ between runs) may fail
         // to solve, but whatever path it returns is valid: validity is the

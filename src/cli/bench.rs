@@ -62,7 +62,7 @@ pub struct BenchArgs {
     #[arg(
         long,
         value_delimiter = ',',
-        default_value = "rrt-star,birrt-star,sil-rrt-star,sil-rrt-star-wsil,mpnet-nr"
+        default_value = "rrt-star,birrt-star,sil-rrt-star-paper,sil-rrt-star-wsil,sil-rrt-star,mpnet-nr"
     )]
     planners: Vec<String>,
     /// Seeds per problem (0, 1, ...).
@@ -147,7 +147,8 @@ pub fn run(a: BenchArgs) -> Result<()> {
         };
         let mut planners = Vec::new();
         let mut absent = Vec::new();
-        let (mut pretrained, mut wsil, mut mpnet) = (None, None, None);
+        let mut samplers: Vec<(ModelRole, Models)> = Vec::new();
+        let mut mpnet = None;
         for name in &a.planners {
             let Some(p) = PlannerKind::from_name(name) else {
                 absent.push(Absent {
@@ -164,14 +165,8 @@ pub fn run(a: BenchArgs) -> Result<()> {
                         .map(|m| mpnet = Some(m))
                         .map_err(|e| format!("no MPNet model ({e})"))
                 }
-                Some(role) => {
-                    let slot = if role == ModelRole::Wsil {
-                        &mut wsil
-                    } else {
-                        &mut pretrained
-                    };
-                    load(a.models.join(model_folder(env, role))).map(|m| *slot = m)
-                }
+                Some(role) => load(a.models.join(model_folder(env, role)))
+                    .map(|m| samplers.extend(m.map(|m| (role, m)))),
             };
             match loaded {
                 Ok(()) => planners.push(p),
@@ -181,9 +176,11 @@ pub fn run(a: BenchArgs) -> Result<()> {
                 }),
             }
         }
+        let sampler = |role| samplers.iter().find(|(r, _)| *r == role).map(|(_, m)| m);
         let learned = Learned {
-            pretrained: pretrained.as_ref(),
-            wsil: wsil.as_ref(),
+            pretrained: sampler(ModelRole::Pretrained),
+            paper: sampler(ModelRole::Paper),
+            wsil: sampler(ModelRole::Wsil),
             mpnet: mpnet.as_ref(),
             device: &device,
             uniform_mix: a.uniform_mix,

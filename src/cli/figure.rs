@@ -84,7 +84,8 @@ pub fn run(a: FigureArgs) -> Result<()> {
         }];
         for col in &columns {
             let role = col.model();
-            if let Some(role @ (ModelRole::Pretrained | ModelRole::Wsil)) = role {
+            if let Some(role @ (ModelRole::Pretrained | ModelRole::Paper | ModelRole::Wsil)) = role
+            {
                 let model_dir = default_model_dir(env, role);
                 if !model_dir.join("model.json").exists() {
                     bail!(

@@ -20,7 +20,8 @@ pub struct GuiArgs {
     #[arg(long)]
     scene: Option<PathBuf>,
     /// The planner selected at start (rrt, rrt-star, birrt-star,
-    /// rrt-connect, sil-rrt-star, sil-rrt-star-wsil, mpnet-nr).
+    /// rrt-connect, sil-rrt-star, sil-rrt-star-paper, sil-rrt-star-wsil,
+    /// mpnet-nr).
     #[arg(long)]
     planner: Option<String>,
     /// Model folder for the learned planners.

@@ -19,8 +19,8 @@ use std::path::PathBuf;
 #[derive(clap::Args, Debug, Clone)]
 pub struct ModelArgs {
     /// Model folder (default: the shipped one for the scene's robot:
-    /// assets/models/<env>, <env>-wsil for sil-rrt-star-wsil, <env>-mpnet
-    /// for mpnet-nr).
+    /// assets/models/<env>, <env>-paper for sil-rrt-star-paper, <env>-wsil
+    /// for sil-rrt-star-wsil, <env>-mpnet for mpnet-nr).
     #[arg(long)]
     pub model: Option<PathBuf>,
     /// Backend that runs the model.
@@ -79,8 +79,7 @@ pub fn run_planner(
         }
         Some(role) => {
             sampler = model.load(&scene.robot, role, &device)?;
-            learned.pretrained = Some(&sampler);
-            learned.wsil = Some(&sampler);
+            learned = learned.with_every_sampler(&sampler);
         }
     }
     Ok(registry::plan(scene, planner, settings, Some(&learned))?.0)

@@ -34,6 +34,10 @@ pub struct TrainArgs {
     /// (0: the paper's global-only decoder).
     #[arg(long, default_value_t = silrrt::train::TrainOptions::default().local_points)]
     local_points: usize,
+    /// How the decoder reads the local points: `joint` (beside the latents,
+    /// in the one cross-attention) or `separate` (a block of their own).
+    #[arg(long, default_value = "joint")]
+    local_attention: silrrt::model::LocalAttention,
     /// Log the losses to Rerun.
     #[command(flatten)]
     rerun: RerunArgs,
@@ -61,6 +65,7 @@ pub fn run(a: TrainArgs) -> Result<()> {
         augment_symmetry: a.augment_symmetry,
         components: a.components,
         local_points: a.local_points,
+        local_attention: a.local_attention,
         ..a.looping.train_options()?
     };
     let bar = training_bar(opts.iterations, "train");

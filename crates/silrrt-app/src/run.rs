@@ -95,13 +95,12 @@ pub fn plan(
                 check_mpnet_env(m, &dir, &scene.robot)?;
                 learned.mpnet = Some(m);
             }
-            ModelRole::Pretrained | ModelRole::Wsil => {
+            ModelRole::Pretrained | ModelRole::Paper | ModelRole::Wsil => {
                 let m = cached(&mut cache.sampler, &dir, settings.backend, || {
                     Models::load(&dir, &device)
                 })?;
                 m.check_env(&scene.robot)?;
-                learned.pretrained = Some(m);
-                learned.wsil = Some(m);
+                learned = learned.with_every_sampler(m);
             }
         }
     }

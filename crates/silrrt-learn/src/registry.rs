@@ -35,8 +35,12 @@ pub enum PlannerKind {
     BirrtStar,
     /// RRT-Connect.
     RrtConnect,
-    /// BiRRT\* with the learned sampler (the pretrained model).
+    /// BiRRT\* with the learned sampler (the shipped model: the mixture
+    /// head with local points, trained on the hard sets too).
     SilRrtStar,
+    /// SIL-RRT\* with the paper-faithful model (one Gaussian, global-only
+    /// decoder, trained on the train set alone), for the reproduction.
+    SilRrtStarPaper,
     /// SIL-RRT\* with the WSIL-tuned model.
     SilRrtStarWsil,
     /// MPNet with neural replanning.
@@ -48,6 +52,9 @@ pub enum PlannerKind {
 pub enum ModelRole {
     /// The sampler and estimator trained on demonstrations (`assets/models/<env>`).
     Pretrained,
+    /// The paper's network trained on the train set alone
+    /// (`assets/models/<env>-paper`).
+    Paper,
     /// The same, fine-tuned by WSIL (`assets/models/<env>-wsil`).
     Wsil,
     /// The MPNet baseline (`assets/models/<env>-mpnet`).
@@ -59,6 +66,7 @@ impl ModelRole {
     fn folder_suffix(self) -> &'static str {
         match self {
             ModelRole::Pretrained => "",
+            ModelRole::Paper => "-paper",
             ModelRole::Wsil => "-wsil",
             ModelRole::Mpnet => "-mpnet",
         }
@@ -87,6 +95,7 @@ impl Named for PlannerKind {
             PlannerKind::BirrtStar => "birrt-star",
             PlannerKind::RrtConnect => "rrt-connect",
             PlannerKind::SilRrtStar => "sil-rrt-star",
+            PlannerKind::SilRrtStarPaper => "sil-rrt-star-paper",
             PlannerKind::SilRrtStarWsil => "sil-rrt-star-wsil",
             PlannerKind::MpnetNr => "mpnet-nr",
         }
@@ -95,12 +104,13 @@ impl Named for PlannerKind {
 
 impl PlannerKind {
     /// Every planner, classic ones first.
-    pub const ALL: [PlannerKind; 7] = [
+    pub const ALL: [PlannerKind; 8] = [
         PlannerKind::Rrt,
         PlannerKind::RrtStar,
         PlannerKind::BirrtStar,
         PlannerKind::RrtConnect,
         PlannerKind::SilRrtStar,
+        PlannerKind::SilRrtStarPaper,
         PlannerKind::SilRrtStarWsil,
         PlannerKind::MpnetNr,
     ];
@@ -138,6 +148,7 @@ impl PlannerKind {
     pub fn model(self) -> Option<ModelRole> {
         match self {
             PlannerKind::SilRrtStar => Some(ModelRole::Pretrained),
+            PlannerKind::SilRrtStarPaper => Some(ModelRole::Paper),
             PlannerKind::SilRrtStarWsil => Some(ModelRole::Wsil),
             PlannerKind::MpnetNr => Some(ModelRole::Mpnet),
             _ => None,
@@ -245,6 +256,8 @@ impl Default for MpnetLimits {
 pub struct Learned<'a> {
     /// The pretrained model (`sil-rrt-star`).
     pub pretrained: Option<&'a Models>,
+    /// The paper-faithful model (`sil-rrt-star-paper`).
+    pub paper: Option<&'a Models>,
     /// The WSIL-tuned model (`sil-rrt-star-wsil`).
     pub wsil: Option<&'a Models>,
     /// The MPNet model (`mpnet-nr`).
@@ -262,12 +275,32 @@ impl<'a> Learned<'a> {
     pub fn none(device: &'a Device) -> Learned<'a> {
         Learned {
             pretrained: None,
+            paper: None,
             wsil: None,
             mpnet: None,
             device,
             uniform_mix: crate::model::learned_sampler::DEFAULT_UNIFORM_MIX,
             mpnet_limits: MpnetLimits::default(),
         }
+    }
+
+    /// The sampler model of a role, if loaded (`None` for MPNet's role).
+    pub fn sampler(&self, role: ModelRole) -> Option<&'a Models> {
+        match role {
+            ModelRole::Pretrained => self.pretrained,
+            ModelRole::Paper => self.paper,
+            ModelRole::Wsil => self.wsil,
+            ModelRole::Mpnet => None,
+        }
+    }
+
+    /// Plans every sampler role with `models` (a `--model` folder given by
+    /// hand stands for whichever learned planner was asked for).
+    pub fn with_every_sampler(mut self, models: &'a Models) -> Learned<'a> {
+        self.pretrained = Some(models);
+        self.paper = Some(models);
+        self.wsil = Some(models);
+        self
     }
 }
 
@@ -302,13 +335,8 @@ pub fn plan(
                 NetTiming::default(),
             ))
         }
-        ModelRole::Pretrained | ModelRole::Wsil => {
-            let models = if role == ModelRole::Wsil {
-                learned.wsil
-            } else {
-                learned.pretrained
-            }
-            .ok_or_else(|| no_model(role))?;
+        ModelRole::Pretrained | ModelRole::Paper | ModelRole::Wsil => {
+            let models = learned.sampler(role).ok_or_else(|| no_model(role))?;
             check_uniform_mix(learned.uniform_mix)?;
             Ok(plan_sil_rrt_star(
                 scene,
@@ -373,6 +401,10 @@ mod tests {
             default_model_dir(Env::TwoD, ModelRole::Pretrained),
             Path::new("assets/models/2d")
         );
+        assert_eq!(
+            default_model_dir(Env::Snake, ModelRole::Paper),
+            Path::new("assets/models/snake-paper")
+        );
     }
 
     #[test]
@@ -388,6 +420,7 @@ mod tests {
         let learned = Learned::none(&device);
         for k in [
             PlannerKind::SilRrtStar,
+            PlannerKind::SilRrtStarPaper,
             PlannerKind::SilRrtStarWsil,
             PlannerKind::MpnetNr,
         ] {

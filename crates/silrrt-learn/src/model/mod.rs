@@ -22,5 +22,5 @@ pub use backend::BackendKind;
 pub use estimator_net::{EstimatorConfig, EstimatorNet};
 pub use features::Features;
 pub use learned_sampler::LearnedSampler;
-pub use sampler_net::{DecoderInput, Mixture, SamplerConfig, SamplerNet};
+pub use sampler_net::{DecoderInput, LocalAttention, Mixture, SamplerConfig, SamplerNet};
 pub use store::{ModelError, ModelMeta, Models};

@@ -8,7 +8,9 @@
 //!   obstacle" where one Gaussian would put its mean on the obstacle;
 //! - `local_points > 0`: the tokens also attend to the surface points
 //!   nearest the node being extended ([`super::local`]), a detail the 32
-//!   global latents can lose.
+//!   global latents can lose. [`LocalAttention`] says how: beside the
+//!   latents in the one cross-attention (`joint`, the cheaper), or in a
+//!   cross-attention block of their own after it (`separate`).
 //!
 //! With the defaults (1 component, no local points) the network is the
 //! paper's, and the weight files of such models are unchanged.
@@ -62,6 +64,33 @@ pub struct SamplerConfig {
     /// to (0: none, the paper's global-only decoder).
     #[config(default = 0)]
     pub local_points: usize,
+    /// How the tokens attend to the local points (unused without them).
+    #[config(default = "LocalAttention::Joint")]
+    pub local_attention: LocalAttention,
+}
+
+/// How a local-points decoder reads the points near the extended node.
+#[derive(Config, Debug, Copy, PartialEq, Eq)]
+pub enum LocalAttention {
+    /// The embedded points join the latents as keys and values of the one
+    /// cross-attention: no extra block, so little extra time per draw.
+    Joint,
+    /// A second cross-attention block, to the points alone, after the one
+    /// to the latents (the first design; it costs a whole block per draw).
+    Separate,
+}
+
+impl std::str::FromStr for LocalAttention {
+    type Err = String;
+
+    /// `joint` or `separate`, as the `--local-attention` flag takes them.
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s {
+            "joint" => Ok(LocalAttention::Joint),
+            "separate" => Ok(LocalAttention::Separate),
+            _ => Err(format!("expected joint or separate, got {s:?}")),
+        }
+    }
 }
 
 impl SamplerConfig {
@@ -74,7 +103,11 @@ impl SamplerConfig {
             format!("mixture-{}", self.components)
         };
         if self.local_points > 0 {
-            format!("{head}+local-{}", self.local_points)
+            let how = match self.local_attention {
+                LocalAttention::Joint => "",
+                LocalAttention::Separate => "-separate",
+            };
+            format!("{head}+local-{}{how}", self.local_points)
         } else {
             head
         }
@@ -86,6 +119,7 @@ impl SamplerConfig {
         let k = self.components.max(1);
         let linear = |i, o| LinearConfig::new(i, o).init(device);
         let local = self.local_points > 0;
+        let separate = local && self.local_attention == LocalAttention::Separate;
         SamplerNet {
             encoder: PerceiverEncoder::new(
                 self.point_dim,
@@ -104,7 +138,7 @@ impl SamplerConfig {
             cross: CrossBlock::new(w, self.heads, device),
             local_embed1: local.then(|| linear(self.point_dim + 1, w)),
             local_embed2: local.then(|| linear(w, w)),
-            local_cross: local.then(|| CrossBlock::new(w, self.heads, device)),
+            local_cross: separate.then(|| CrossBlock::new(w, self.heads, device)),
             blocks: (0..self.decoder_blocks)
                 .map(|_| SelfBlock::new(w, self.heads, device))
                 .collect(),
@@ -273,15 +307,21 @@ impl SamplerNet {
         let [b, t, _] = input.tokens.dims();
         let pos = self.position.val().narrow(0, 0, t).unsqueeze::<3>();
         let mut x = self.token_embed.forward(input.tokens) + pos;
-        x = self.cross.forward(x, latents);
-        if let (Some(e1), Some(e2), Some(cross), Some(local)) = (
-            &self.local_embed1,
-            &self.local_embed2,
-            &self.local_cross,
-            input.local,
-        ) {
-            let points = e2.forward(self.act.forward(e1.forward(local)));
-            x = cross.forward(x, points);
+        let points = match (&self.local_embed1, &self.local_embed2, input.local) {
+            (Some(e1), Some(e2), Some(local)) => {
+                Some(e2.forward(self.act.forward(e1.forward(local))))
+            }
+            _ => None,
+        };
+        match (points, &self.local_cross) {
+            (Some(points), Some(cross)) => {
+                x = self.cross.forward(x, latents);
+                x = cross.forward(x, points);
+            }
+            (Some(points), None) => {
+                x = self.cross.forward(x, Tensor::cat(vec![latents, points], 1))
+            }
+            (None, _) => x = self.cross.forward(x, latents),
         }
         let mask = generate_autoregressive_mask(b, t, &x.device());
         for blk in &self.blocks {
@@ -419,23 +459,33 @@ mod tests {
             .with_components(4)
             .with_local_points(16);
         assert_eq!(rich.head_name(), "mixture-4+local-16");
-        let net = rich.init(&d);
-        assert!(net.uses_local_points());
-        let lat = net.encode(Tensor::random([1, 30, 2], Distribution::Default, &d));
-        let input = DecoderInput::from_rows(
-            vec![0.1; 12],
-            vec![0.0, 1.0, 0.0, 0.0, 0.0, 0.0],
-            vec![0.2; 16 * 3],
-            1,
-            6,
-            2,
-            16,
-            2,
-            &d,
-        );
-        let out = net.decode(lat, input);
-        assert_eq!(out.logits.dims(), [1, 4]);
-        assert_eq!(out.mean.dims(), [1, 4, 2]);
-        assert_eq!(out.component(3).0.dims(), [1, 2]);
+        let separate = rich.clone().with_local_attention(LocalAttention::Separate);
+        assert_eq!(separate.head_name(), "mixture-4+local-16-separate");
+        for config in [rich, separate] {
+            let net = config.init(&d);
+            assert!(net.uses_local_points());
+            let lat = net.encode(Tensor::random([1, 30, 2], Distribution::Default, &d));
+            let input = |local: f32| {
+                DecoderInput::from_rows(
+                    vec![0.1; 12],
+                    vec![0.0, 1.0, 0.0, 0.0, 0.0, 0.0],
+                    vec![local; 16 * 3],
+                    1,
+                    6,
+                    2,
+                    16,
+                    2,
+                    &d,
+                )
+            };
+            let out = net.decode(lat.clone(), input(0.2));
+            assert_eq!(out.logits.dims(), [1, 4]);
+            assert_eq!(out.mean.dims(), [1, 4, 2]);
+            assert_eq!(out.component(3).0.dims(), [1, 2]);
+            // The local points reach the output.
+            let other = net.decode(lat, input(-0.7));
+            let (a, b) = (out.mean.into_data(), other.mean.into_data());
+            assert_ne!(a, b, "{:?}", config.local_attention);
+        }
     }
 }

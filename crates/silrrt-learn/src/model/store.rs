@@ -27,8 +27,9 @@ pub struct ModelMeta {
     pub version: u32,
     /// The environment the model was trained for.
     pub env: Env,
-    /// The sampler's hyper-parameters (`components` and `local_points`,
-    /// added later, read as the paper's 1 and 0 when absent).
+    /// The sampler's hyper-parameters (`components`, `local_points` and
+    /// `local_attention`, added later, read as the paper's 1 and 0, and as
+    /// the first `Separate` design, when absent).
     #[serde(deserialize_with = "sampler_config_with_defaults")]
     pub sampler: SamplerConfig,
     /// The estimator's hyper-parameters.
@@ -46,6 +47,9 @@ where
     if let Some(map) = value.as_object_mut() {
         map.entry("components").or_insert(1.into());
         map.entry("local_points").or_insert(0.into());
+        // Local-points models from before the joint design had a block of
+        // their own for the points.
+        map.entry("local_attention").or_insert("Separate".into());
     }
     serde_json::from_value(value).map_err(serde::de::Error::custom)
 }
@@ -269,10 +273,15 @@ mod tests {
         let sampler = v["sampler"].as_object_mut().unwrap();
         assert!(sampler.remove("components").is_some());
         assert!(sampler.remove("local_points").is_some());
+        assert!(sampler.remove("local_attention").is_some());
         let meta: ModelMeta = serde_json::from_value(v).unwrap();
         assert_eq!(meta.sampler.components, 1);
         assert_eq!(meta.sampler.local_points, 0);
         assert_eq!(meta.sampler.head_name(), "gaussian");
+        assert_eq!(
+            meta.sampler.local_attention,
+            crate::model::sampler_net::LocalAttention::Separate
+        );
     }
 
     #[test]

@@ -12,7 +12,7 @@ pub mod wsil;
 
 use crate::checkpoint::{Checkpoint, RunState};
 use crate::model::store::ModelError;
-use crate::model::{BackendKind, DecoderInput, ModelMeta, Models};
+use crate::model::{BackendKind, DecoderInput, LocalAttention, ModelMeta, Models};
 use burn::optim::{AdamConfig, GradientsParams};
 use burn::tensor::{Device, Int, Tensor, TensorData};
 use data::TrainingData;
@@ -60,10 +60,18 @@ pub struct TrainOptions {
     /// to (0: the paper's global-only decoder); older runs read as 0.
     #[serde(default)]
     pub local_points: usize,
+    /// How the decoder reads the local points; runs saved before this
+    /// option used the first design, `Separate`.
+    #[serde(default = "separate")]
+    pub local_attention: LocalAttention,
 }
 
 fn one() -> usize {
     1
+}
+
+fn separate() -> LocalAttention {
+    LocalAttention::Separate
 }
 
 impl Default for TrainOptions {
@@ -80,6 +88,7 @@ impl Default for TrainOptions {
             augment_symmetry: false,
             components: 1,
             local_points: 0,
+            local_attention: LocalAttention::Joint,
         }
     }
 }
@@ -258,6 +267,7 @@ pub fn train_data(
             let mut meta = ModelMeta::for_env(env);
             meta.sampler.components = opts.components.max(1);
             meta.sampler.local_points = opts.local_points;
+            meta.sampler.local_attention = opts.local_attention;
             Models::init(meta, &device)
         }
     };
