@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The ablation of docs/experiments/hard-sets.md for one environment: the
 # sets it needs, one model per variant (data, mixture head, local points,
-# both, then DAgger on both), and each model's evaluation on the validation
-# sets. Every step is skipped when its output exists, so a killed run is
+# both, both with the separate local block, then DAgger on both), and each
+# model's evaluation on the validation sets. Every step is skipped when its output exists, so a killed run is
 # resumed by running it again.
 #
 #   scripts/hard-ablation.sh ENV [OUT_DIR] [TRIALS]
@@ -24,13 +24,13 @@ done
 for set in train train-hard; do "$silrrt" demos --set "$sets/$env-$set"; done
 for set in validation validation-hard; do "$silrrt" certify --set "$sets/$env-$set"; done
 
-# name components local-points
-variants=("g 1 0" "m4 4 0" "l16 1 16" "m4l16 4 16")
+# name components local-points local-attention
+variants=("g 1 0 joint" "m4 4 0 joint" "l16 1 16 joint" "m4l16 4 16 joint" "m4l16s 4 16 separate")
 for v in "${variants[@]}"; do
-  read -r name k l <<<"$v"
+  read -r name k l how <<<"$v"
   [ -f "$out/$name/sampler.bpk" ] || "$silrrt" train --env "$env" --data "$sets/$env-train" \
     --also-data "$sets/$env-train-hard" --iterations 5000 --seed 0 --backend cpu \
-    --components "$k" --local-points "$l" --out "$out/$name"
+    --components "$k" --local-points "$l" --local-attention "$how" --out "$out/$name"
 done
 [ -f "$out/m4l16-dagger/provenance.json" ] || "$silrrt" dagger --env "$env" --model "$out/m4l16" \
   --data "$sets/$env-train" --also-data "$sets/$env-train-hard" --out "$out/m4l16-dagger" \
@@ -38,14 +38,14 @@ done
   --label-copies 4 --iterations 1000 --seed 0 --backend cpu
 
 evaluate() { # name model-dir
-  [ -f "$out/vh-$1.json" ] || "$silrrt" evaluate --set "$sets/$env-validation-hard" ${2:+--model "$2"} \
+  [ -f "$out/vh-$1.json" ] || "$silrrt" evaluate --set "$sets/$env-validation-hard" --model "$2" \
     --trials "$trials" --max-samples 500 --backend cpu --records "$out/vh-$1.json" > "$out/vh-$1.log"
-  [ -f "$out/v-$1.json" ] || "$silrrt" evaluate --set "$sets/$env-validation" ${2:+--model "$2"} \
+  [ -f "$out/v-$1.json" ] || "$silrrt" evaluate --set "$sets/$env-validation" --model "$2" \
     --trials "$trials" --backend cpu --records "$out/v-$1.json" > "$out/v-$1.log"
 }
-evaluate paper ""
-for name in g m4 l16 m4l16 m4l16-dagger; do evaluate "$name" "$out/$name"; done
+evaluate paper "assets/models/$env-paper"
+for name in g m4 l16 m4l16 m4l16s m4l16-dagger; do evaluate "$name" "$out/$name"; done
 
 runs=""
-for name in paper g m4 l16 m4l16 m4l16-dagger; do runs="$runs $name=$out/vh-$name.json"; done
+for name in paper g m4 l16 m4l16 m4l16s m4l16-dagger; do runs="$runs $name=$out/vh-$name.json"; done
 echo "summary: scripts/ablation.py $sets/$env-validation-hard$runs"
