@@ -433,3 +433,45 @@ fn training_resumes_from_its_checkpoint_and_writes_a_loadable_model() {
     let m = Models::load(&out, &cpu()).unwrap();
     assert_eq!(m.meta.env, Env::TwoD);
 }
+
+#[test]
+fn a_stalled_tree_resamples_its_cached_mixture_and_plans_exactly_as_without() {
+    use silrrt::model::LearnedSampler;
+    use silrrt::planner::Planner;
+    use silrrt::planner::bidir::SilRrtStar;
+    let dev = cpu();
+    let root = env!("CARGO_MANIFEST_DIR");
+    let scene = Scene::load(format!("{root}/scenes/2d-two-rooms.json")).unwrap();
+    let m = Models::load(format!("{root}/assets/models/2d"), &dev).unwrap();
+    let (mut reused, mut saved_calls) = (0, 0);
+    for seed in 0..4 {
+        let settings = PlanSettings {
+            max_samples: 300,
+            seed,
+            ..PlanSettings::default()
+        };
+        let run = |reuse: bool| {
+            let mut s = LearnedSampler::new(
+                &m.sampler,
+                m.meta.sampler.context_nodes,
+                dev.clone(),
+                DEFAULT_UNIFORM_MIX,
+            );
+            s.reuse_decoded = reuse;
+            let out = SilRrtStar.plan(&scene, &mut s, &settings);
+            (out, s.timing)
+        };
+        let ((a, ta), (b, tb)) = (run(true), run(false));
+        assert_eq!(a.path, b.path, "seed {seed}");
+        assert_eq!((a.samples, a.solved), (b.samples, b.solved), "seed {seed}");
+        assert_eq!(tb.reused, 0);
+        assert_eq!(ta.decodes + ta.reused, tb.decodes, "seed {seed}");
+        reused += ta.reused;
+        saved_calls += tb.decodes - ta.decodes;
+    }
+    // A wall between two rooms stalls the trees: some draws are re-samples.
+    assert!(
+        reused > 0 && saved_calls == reused,
+        "{reused} {saved_calls}"
+    );
+}

@@ -90,8 +90,10 @@ pub fn run(a: EvaluateArgs) -> Result<()> {
     );
     for r in rows.iter().filter(|r| r.planner == "sil-rrt-star") {
         println!(
-            "sil-rrt-star: encoder {:.3} ms per plan, decoder {:.3} ms per call",
-            r.encode_ms, r.decode_ms_per_call
+            "sil-rrt-star: encoder {:.3} ms per plan, decoder {:.3} ms per call; {:.1}% of learned draws re-sampled a stalled tree's mixture",
+            r.encode_ms,
+            r.decode_ms_per_call,
+            100.0 * r.reused_share
         );
     }
     if a.update_provenance {

@@ -5,7 +5,7 @@
 use super::PlanRecord;
 
 /// The header line.
-pub const HEADER: &str = "planner,workspace,scenario,seed,solved,samples,cost,time_ms,collision_checks,nodes,encode_ms,decode_ms,decodes";
+pub const HEADER: &str = "planner,workspace,scenario,seed,solved,samples,cost,time_ms,collision_checks,nodes,encode_ms,decode_ms,decodes,reused_draws";
 
 /// The records as CSV text (header included).
 pub fn to_csv(records: &[PlanRecord]) -> String {
@@ -14,7 +14,7 @@ pub fn to_csv(records: &[PlanRecord]) -> String {
     s.push('\n');
     for r in records {
         s.push_str(&format!(
-            "{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
             r.planner,
             r.workspace,
             r.scenario,
@@ -27,7 +27,8 @@ pub fn to_csv(records: &[PlanRecord]) -> String {
             r.nodes,
             r.encode_ms,
             r.decode_ms,
-            r.decodes
+            r.decodes,
+            r.reused_draws
         ));
     }
     s
@@ -35,7 +36,8 @@ pub fn to_csv(records: &[PlanRecord]) -> String {
 
 fn parse_line(line: &str) -> Option<PlanRecord> {
     let f: Vec<&str> = line.trim().split(',').collect();
-    if f.len() != 13 || f[0].is_empty() {
+    // Files written before the last column have 13.
+    if !(13..=14).contains(&f.len()) || f[0].is_empty() {
         return None;
     }
     Some(PlanRecord {
@@ -56,6 +58,10 @@ fn parse_line(line: &str) -> Option<PlanRecord> {
         encode_ms: f[10].parse().ok()?,
         decode_ms: f[11].parse().ok()?,
         decodes: f[12].parse().ok()?,
+        reused_draws: match f.get(13) {
+            Some(v) => v.parse().ok()?,
+            None => 0,
+        },
     })
 }
 
@@ -95,7 +101,8 @@ mod tests {
             nodes: 20,
             encode_ms: 0.0,
             decode_ms: 0.0,
-            decodes: 0,
+            decodes: 4,
+            reused_draws: 3,
         }
     }
 
@@ -111,5 +118,14 @@ mod tests {
         text.push_str("rrt-star,4,0,0,1,1");
         let (back, bad) = from_csv(&text);
         assert_eq!((back.len(), bad), (2, 1));
+    }
+
+    #[test]
+    fn a_line_from_before_the_reused_column_reads_as_none_reused() {
+        let old = "rrt-star,3,1,2,1,17,12.5,0.25,99,20,0,0,4";
+        let (back, bad) = from_csv(old);
+        assert_eq!(bad, 0);
+        assert_eq!(back[0].decodes, 4);
+        assert_eq!(back[0].reused_draws, 0);
     }
 }

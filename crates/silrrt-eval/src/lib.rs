@@ -82,6 +82,7 @@ pub(crate) fn test_record(
         encode_ms: 0.0,
         decode_ms: 0.0,
         decodes: 0,
+        reused_draws: 0,
     }
 }
 
@@ -125,6 +126,10 @@ pub struct PlanRecord {
     pub decode_ms: f64,
     /// Decoder calls.
     pub decodes: u32,
+    /// Learned draws that re-sampled a tree's cached mixture instead of
+    /// calling the decoder (records written before this field read as 0).
+    #[serde(default)]
+    pub reused_draws: u32,
 }
 
 /// Departures from docs/protocol.md §3's settings that `silrrt evaluate` can ask
@@ -215,6 +220,7 @@ impl PlanRecord {
             encode_ms: timing.encode.as_secs_f64() * 1e3,
             decode_ms: timing.decode.as_secs_f64() * 1e3,
             decodes: timing.decodes,
+            reused_draws: timing.reused,
         }
     }
 }
@@ -274,6 +280,9 @@ pub struct Summary {
     pub encode_ms: f64,
     /// Decoder time per call, ms (learned planners).
     pub decode_ms_per_call: f64,
+    /// The share of learned draws that re-sampled a cached mixture instead
+    /// of calling the decoder (0 when there were none).
+    pub reused_share: f64,
 }
 
 /// Summarises records per planner, in first-seen order.
@@ -285,6 +294,7 @@ pub fn summarize(records: &[PlanRecord]) -> Vec<Summary> {
             let ok: Vec<&PlanRecord> = all.iter().copied().filter(|r| r.solved).collect();
             let f = |g: fn(&PlanRecord) -> f64| ok.iter().map(|r| g(r)).collect::<Vec<f64>>();
             let decodes: u32 = all.iter().map(|r| r.decodes).sum();
+            let reused: u32 = all.iter().map(|r| r.reused_draws).sum();
             Summary {
                 planner: name.to_string(),
                 plans: all.len(),
@@ -297,6 +307,7 @@ pub fn summarize(records: &[PlanRecord]) -> Vec<Summary> {
                 encode_ms: all.iter().map(|r| r.encode_ms).sum::<f64>() / all.len().max(1) as f64,
                 decode_ms_per_call: all.iter().map(|r| r.decode_ms).sum::<f64>()
                     / decodes.max(1) as f64,
+                reused_share: reused as f64 / (decodes + reused).max(1) as f64,
             }
         })
         .collect()

@@ -5,6 +5,11 @@
 //! node). A draw from a mixture picks a component by its weight, then
 //! samples it. A uniform draw is mixed in with a fixed probability, which
 //! keeps the planner probabilistically complete.
+//!
+//! A tree whose last extension added nothing asks again with the same
+//! target and branch, so each tree keeps its last decoded mixture and
+//! re-samples it (with the current stall widening) instead of running the
+//! decoder again: the draws, and so the plan, are the same for a seed.
 
 use super::local::push_local_context;
 use super::{DecoderInput, Features, SamplerNet};
@@ -33,6 +38,20 @@ pub struct NetTiming {
     pub decode: Duration,
     /// Decoder calls.
     pub decodes: u32,
+    /// Learned draws that re-sampled a tree's cached mixture instead of
+    /// calling the decoder (its input had not changed).
+    pub reused: u32,
+}
+
+/// A tree's last decoded mixture and the decoder input it came from.
+#[derive(Clone, Debug, PartialEq)]
+struct DecodedDraw {
+    /// The decoder's token rows (target, then branch): with the scene's
+    /// latents, all the decoder reads.
+    tokens: Vec<f32>,
+    logits: Vec<f32>,
+    mean: Vec<f32>,
+    log_std: Vec<f32>,
 }
 
 /// Samples from the sampler network.
@@ -57,6 +76,12 @@ pub struct LearnedSampler<'m> {
     /// Per tree: the newest node at the last draw, and how many draws in a
     /// row found it unchanged.
     stall: [(Option<Config>, u32); 2],
+    /// Whether a draw with the same decoder input as its tree's last one
+    /// re-samples that mixture (true; false runs the decoder every time,
+    /// which tests use to check that nothing else changes).
+    pub reuse_decoded: bool,
+    /// Per tree: the last decoded mixture.
+    decoded: [Option<DecodedDraw>; 2],
 }
 
 /// The default [`LearnedSampler::stall_growth`]: after `n` draws in a row
@@ -89,6 +114,50 @@ impl<'m> LearnedSampler<'m> {
             stall_growth: DEFAULT_STALL_GROWTH,
             local_points: net.local_points(),
             stall: [(None, 0), (None, 0)],
+            reuse_decoded: true,
+            decoded: [None, None],
+        }
+    }
+
+    /// Runs the decoder on one query and reads its mixture back.
+    fn decode(
+        &self,
+        features: &Features,
+        latents: Tensor<3>,
+        tokens: Vec<f32>,
+        readout: Vec<f32>,
+        newest: &Config,
+        scene: &Scene,
+    ) -> DecodedDraw {
+        let td = Features::token_dim(&scene.robot);
+        let t = self.context_nodes + 1;
+        let k = self.local_points;
+        let mut local = Vec::new();
+        push_local_context(features, &self.cloud, newest, k, &mut local);
+        let pd = Features::point_dim(&scene.robot);
+        let input = DecoderInput::from_rows(
+            tokens.clone(),
+            readout,
+            local,
+            1,
+            t,
+            td,
+            k,
+            pd,
+            &self.device,
+        );
+        let out = self.net.decode(latents, input);
+        // A single Gaussian's weight is 1: its logits need not be read back.
+        let logits: Vec<f32> = if self.net.components() > 1 {
+            out.logits.into_data().try_to_vec().unwrap_or_default()
+        } else {
+            vec![0.0]
+        };
+        DecodedDraw {
+            tokens,
+            logits,
+            mean: out.mean.into_data().try_to_vec().unwrap_or_default(),
+            log_std: out.log_std.into_data().try_to_vec().unwrap_or_default(),
         }
     }
 
@@ -134,6 +203,7 @@ impl Sampler for LearnedSampler<'_> {
     fn begin(&mut self, scene: &Scene) {
         self.timing = NetTiming::default();
         self.stall = [(None, 0), (None, 0)];
+        self.decoded = [None, None];
         let features = Features::new(scene.robot, scene.bounds);
         self.features = Some(features);
         let cloud = scene_cloud(scene);
@@ -171,8 +241,8 @@ impl Sampler for LearnedSampler<'_> {
         // A draw whose tree still has the same newest node means the last
         // extension of this tree added nothing: the tree is stalled.
         let newest = request.branch[request.branch.len() - 1];
-        let stall =
-            &mut self.stall[(request.side == silrrt_core::planner::TreeSide::Backward) as usize];
+        let side = (request.side == silrrt_core::planner::TreeSide::Backward) as usize;
+        let stall = &mut self.stall[side];
         stall.1 = if stall.0 == Some(newest) {
             stall.1 + 1
         } else {
@@ -196,22 +266,28 @@ impl Sampler for LearnedSampler<'_> {
             &mut tokens,
             &mut readout,
         );
-        let k = self.local_points;
-        let mut local = Vec::new();
-        push_local_context(&features, &self.cloud, &newest, k, &mut local);
-        let pd = Features::point_dim(&scene.robot);
-        let input = DecoderInput::from_rows(tokens, readout, local, 1, t, td, k, pd, &self.device);
-        let out = self.net.decode(latents, input);
-        // A single Gaussian's weight is 1: its logits need not be read back.
-        let logits: Vec<f32> = if self.net.components() > 1 {
-            out.logits.into_data().try_to_vec().unwrap_or_default()
-        } else {
-            vec![0.0]
+        let cached = self.decoded[side]
+            .as_ref()
+            .filter(|d| self.reuse_decoded && d.tokens == tokens);
+        let draw = match cached {
+            Some(d) => {
+                self.timing.reused += 1;
+                d.clone()
+            }
+            None => {
+                let d = self.decode(&features, latents, tokens, readout, &newest, scene);
+                self.timing.decode += started.elapsed();
+                self.timing.decodes += 1;
+                self.decoded[side] = Some(d.clone());
+                d
+            }
         };
-        let mean: Vec<f32> = out.mean.into_data().try_to_vec().unwrap_or_default();
-        let log_std: Vec<f32> = out.log_std.into_data().try_to_vec().unwrap_or_default();
-        self.timing.decode += started.elapsed();
-        self.timing.decodes += 1;
+        let DecodedDraw {
+            logits,
+            mean,
+            log_std,
+            ..
+        } = draw;
         let dims = scene.robot.dims();
         let components = logits.len();
         if components == 0 || mean.len() != components * dims || log_std.len() != mean.len() {
