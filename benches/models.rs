@@ -67,16 +67,14 @@ fn networks(
     });
     let latents = m.sampler.encode(cloud());
     let tokens: Vec<f32> = (0..12).map(|i| i as f32 / 12.0).collect();
+    // As the planner asks: the target and two branch nodes, the newest last.
     g.bench_function("decoder_per_sample", |b| {
         b.iter(|| {
-            let t = Tensor::<3>::from_data(TensorData::new(tokens.clone(), [1, 6, 2]), device);
-            let r = Tensor::<3>::from_data(
-                TensorData::new(vec![0f32, 0.0, 1.0, 0.0, 0.0, 0.0], [1, 6, 1]),
-                device,
-            );
+            let t =
+                Tensor::<3>::from_data(TensorData::new(tokens[..6].to_vec(), [1, 3, 2]), device);
             let input = DecoderInput {
                 tokens: t,
-                readout: r,
+                readout: None,
                 local: None,
             };
             let out = m.sampler.decode(latents.clone(), input);
@@ -94,15 +92,20 @@ fn decoder_heads(c: &mut Criterion) {
         .map(|i| ((i * 37 % 101) as f32 / 50.0) - 1.0)
         .collect();
     let tokens: Vec<f32> = (0..12).map(|i| i as f32 / 12.0).collect();
-    let readout = vec![0f32, 0.0, 1.0, 0.0, 0.0, 0.0];
+    let one_hot = vec![0f32, 0.0, 1.0, 0.0, 0.0, 0.0];
     use silrrt::model::LocalAttention::{Joint, Separate};
-    for (components, k, how) in [
-        (1, 0, Joint),
-        (4, 0, Joint),
-        (1, 16, Joint),
-        (4, 16, Joint),
-        (4, 16, Separate),
-        (8, 16, Joint),
+    // The first row is the decoder pass the planner made before 2026-12-15
+    // (padded to 6 tokens, a one-hot readout): the reference of the cost
+    // target. The others are the pass it makes now (the target and two
+    // branch nodes, the last token read).
+    for (components, k, how, padded) in [
+        (1, 0, Joint, true),
+        (1, 0, Joint, false),
+        (4, 0, Joint, false),
+        (1, 16, Joint, false),
+        (4, 16, Joint, false),
+        (4, 16, Separate, false),
+        (8, 16, Joint, false),
     ] {
         let mut meta = ModelMeta::for_env(silrrt::generate::Env::TwoD);
         meta.sampler.components = components;
@@ -111,16 +114,26 @@ fn decoder_heads(c: &mut Criterion) {
         let net = meta.sampler.init(&device);
         let cloud = Tensor::<3>::from_data(TensorData::new(points.clone(), [1, 1000, 2]), &device);
         let latents = net.encode(cloud);
-        g.bench_function(meta.sampler.head_name(), |b| {
+        let name = if padded {
+            format!("{}, padded", meta.sampler.head_name())
+        } else {
+            meta.sampler.head_name()
+        };
+        let (rows, readout, t) = if padded {
+            (tokens.clone(), one_hot.clone(), 6)
+        } else {
+            (tokens[..6].to_vec(), Vec::new(), 3)
+        };
+        g.bench_function(name, |b| {
             b.iter(|| {
                 let mut local = Vec::new();
-                push_nearest_points(&points, 2, &tokens[2..4], k, &mut local);
+                push_nearest_points(&points, 2, &tokens[4..6], k, &mut local);
                 let input = DecoderInput::from_rows(
-                    tokens.clone(),
+                    rows.clone(),
                     readout.clone(),
                     local,
                     1,
-                    6,
+                    t,
                     2,
                     k,
                     2,

@@ -49,7 +49,7 @@ fn decode(
 ) -> (Tensor<2>, Tensor<2>) {
     let input = DecoderInput {
         tokens,
-        readout: ro,
+        readout: Some(ro),
         local: None,
     };
     net.decode(lat, input).component(0)
@@ -107,6 +107,49 @@ fn causal_decoder_ignores_tokens_after_the_readout() {
 }
 
 #[test]
+fn a_planners_unpadded_query_reads_what_the_padded_one_hot_readout_reads() {
+    use silrrt::model::LocalAttention;
+    let dev = cpu();
+    for (components, k, how) in [
+        (1, 0, LocalAttention::Joint),
+        (4, 16, LocalAttention::Joint),
+        (4, 16, LocalAttention::Separate),
+    ] {
+        let mut meta = ModelMeta::for_env(Env::TwoD);
+        meta.sampler.components = components;
+        meta.sampler.local_points = k;
+        meta.sampler.local_attention = how;
+        let m = Models::init(meta, &dev);
+        let lat = m.sampler.encode(t3([1, 30, 2], &dev));
+        let local = (k > 0).then(|| t3([1, k, 3], &dev));
+        // The newest node at position 2: padded to 6 tokens, or cut after it.
+        let padded = DecoderInput {
+            tokens: t3([1, 6, 2], &dev),
+            readout: Some(readout(1, 6, 2, &dev)),
+            local: local.clone(),
+        };
+        let cut = DecoderInput {
+            tokens: t3([1, 6, 2], &dev).narrow(1, 0, 3),
+            readout: None,
+            local,
+        };
+        let (a, b) = (
+            m.sampler.decode(lat.clone(), padded),
+            m.sampler.decode(lat, cut),
+        );
+        for (x, y) in [
+            (to_vec(a.mean), to_vec(b.mean)),
+            (to_vec(a.log_std), to_vec(b.log_std)),
+            (to_vec(a.logits), to_vec(b.logits)),
+        ] {
+            for (p, q) in x.iter().zip(&y) {
+                assert!((p - q).abs() < 1e-5, "{components} {k} {how:?}: {p} vs {q}");
+            }
+        }
+    }
+}
+
+#[test]
 fn nll_falls_by_half_on_a_tiny_set() {
     let dev = cpu().autodiff();
     let meta = ModelMeta::for_env(Env::TwoD);
@@ -124,7 +167,7 @@ fn nll_falls_by_half_on_a_tiny_set() {
         let lat = m.sampler.encode(points.clone()).select(0, idx());
         let input = DecoderInput {
             tokens: tokens.clone(),
-            readout: ro.clone(),
+            readout: Some(ro.clone()),
             local: None,
         };
         m.sampler.decode(lat, input).nll(target.clone()).mean()
@@ -183,7 +226,7 @@ fn a_mixture_with_local_points_learns_and_survives_save_and_load() {
         let lat = m.sampler.encode(points.clone()).select(0, idx());
         let input = DecoderInput {
             tokens: tokens.clone(),
-            readout: ro.clone(),
+            readout: Some(ro.clone()),
             local: Some(local.clone()),
         };
         m.sampler.decode(lat, input)
@@ -222,7 +265,7 @@ fn a_mixture_with_local_points_learns_and_survives_save_and_load() {
         let lat = m.sampler.encode(t3([1, 30, 2], &plain));
         let input = DecoderInput {
             tokens: t3([1, 6, 2], &plain),
-            readout: readout(1, 6, 3, &plain),
+            readout: Some(readout(1, 6, 3, &plain)),
             local: Some(local.clone()),
         };
         let o = m.sampler.decode(lat, input);

@@ -125,19 +125,18 @@ impl<'m> LearnedSampler<'m> {
         features: &Features,
         latents: Tensor<3>,
         tokens: Vec<f32>,
-        readout: Vec<f32>,
         newest: &Config,
         scene: &Scene,
     ) -> DecodedDraw {
         let td = Features::token_dim(&scene.robot);
-        let t = self.context_nodes + 1;
+        let t = tokens.len() / td;
         let k = self.local_points;
         let mut local = Vec::new();
         push_local_context(features, &self.cloud, newest, k, &mut local);
         let pd = Features::point_dim(&scene.robot);
         let input = DecoderInput::from_rows(
             tokens.clone(),
-            readout,
+            Vec::new(),
             local,
             1,
             t,
@@ -176,8 +175,26 @@ pub fn scene_cloud(scene: &Scene) -> PointCloud {
     PointCloud::sample(scene.bounds.dims, &scene.obstacles, CLOUD_POINTS, &mut rng)
 }
 
-/// Builds the decoder inputs for one query: tokens `[1, T, token_dim]` and
-/// the one-hot readout `[1, T, 1]` at the newest node.
+/// A planner's query for the decoder: the target's token, then those of the
+/// last `context_nodes` nodes of the branch, ending at the newest node, so
+/// that the decoder reads its last token (no padding, no readout vector).
+pub fn query_tokens(
+    features: &Features,
+    target: &Config,
+    branch: &[Config],
+    context_nodes: usize,
+    tokens: &mut Vec<f32>,
+) {
+    let branch = &branch[branch.len().saturating_sub(context_nodes)..];
+    features.push_token(target, tokens);
+    for q in branch {
+        features.push_token(q, tokens);
+    }
+}
+
+/// Builds the decoder inputs of one training query: tokens `[1, T,
+/// token_dim]`, padded to `T = context_nodes + 1`, and the one-hot readout
+/// `[1, T, 1]` at the newest node.
 pub fn decoder_inputs(
     features: &Features,
     target: &Config,
@@ -255,16 +272,13 @@ impl Sampler for LearnedSampler<'_> {
         }
         let started = Instant::now();
         let td = Features::token_dim(&scene.robot);
-        let t = self.context_nodes + 1;
-        let (mut tokens, mut readout) = (Vec::with_capacity(t * td), Vec::with_capacity(t));
-        decoder_inputs(
+        let mut tokens = Vec::with_capacity((self.context_nodes + 1) * td);
+        query_tokens(
             &features,
             request.target,
             request.branch,
             self.context_nodes,
-            td,
             &mut tokens,
-            &mut readout,
         );
         let cached = self.decoded[side]
             .as_ref()
@@ -275,7 +289,7 @@ impl Sampler for LearnedSampler<'_> {
                 d.clone()
             }
             None => {
-                let d = self.decode(&features, latents, tokens, readout, &newest, scene);
+                let d = self.decode(&features, latents, tokens, &newest, scene);
                 self.timing.decode += started.elapsed();
                 self.timing.decodes += 1;
                 self.decoded[side] = Some(d.clone());

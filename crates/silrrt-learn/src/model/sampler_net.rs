@@ -189,8 +189,10 @@ pub struct DecoderInput {
     /// `[B, T, token_dim]`: the target first, then the branch nodes (oldest
     /// first, padded at the end).
     pub tokens: Tensor<3>,
-    /// `[B, T, 1]`: one-hot at the newest node.
-    pub readout: Tensor<3>,
+    /// `[B, T, 1]`: one-hot at the newest node; `None` when the tokens end
+    /// at the newest node (a planner's query, unpadded), so the last token
+    /// is read. The decoder is causal, so both read the same output.
+    pub readout: Option<Tensor<3>>,
     /// `[B, k, point_dim + 1]`: the nearest surface points, relative to the
     /// newest node (see [`super::local`]); `None` for a global-only decoder.
     pub local: Option<Tensor<3>>,
@@ -199,7 +201,7 @@ pub struct DecoderInput {
 impl DecoderInput {
     /// Builds the tensors from flat rows of `queries` queries with `t` tokens
     /// of `token_dim` and, when `local` is not empty, `local_points` rows of
-    /// `point_dim + 1` each.
+    /// `point_dim + 1` each. An empty `readout` reads each query's last token.
     #[allow(clippy::too_many_arguments)]
     pub fn from_rows(
         tokens: Vec<f32>,
@@ -220,7 +222,8 @@ impl DecoderInput {
         });
         DecoderInput {
             tokens: Tensor::from_data(TensorData::new(tokens, [queries, t, token_dim]), device),
-            readout: Tensor::from_data(TensorData::new(readout, [queries, t, 1]), device),
+            readout: (!readout.is_empty())
+                .then(|| Tensor::from_data(TensorData::new(readout, [queries, t, 1]), device)),
             local,
         }
     }
@@ -327,8 +330,13 @@ impl SamplerNet {
         for blk in &self.blocks {
             x = blk.forward(x, Some(mask.clone()));
         }
-        let x = self.norm.forward(x);
-        let h = (x * input.readout).sum_dim(1).squeeze_dim::<2>(1);
+        let h = match input.readout {
+            Some(r) => (self.norm.forward(x) * r).sum_dim(1).squeeze_dim::<2>(1),
+            None => {
+                let [_, _, w] = x.dims();
+                self.norm.forward(x.narrow(1, t - 1, 1)).reshape([b, w])
+            }
+        };
         let k = self.components;
         let mean = self
             .mean2
