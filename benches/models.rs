@@ -10,6 +10,7 @@
 use burn::tensor::{Device, Tensor, TensorData};
 use criterion::{Criterion, criterion_group, criterion_main};
 use silrrt::Scene;
+use silrrt::model::latent_cache::LatentCache;
 use silrrt::model::learned_sampler::{DEFAULT_UNIFORM_MIX, plan_sil_rrt_star};
 use silrrt::model::local::push_nearest_points;
 use silrrt::model::{DecoderInput, ModelMeta, Models};
@@ -46,6 +47,29 @@ fn models(c: &mut Criterion) {
                 &device,
                 DEFAULT_UNIFORM_MIX,
                 &settings,
+                None,
+            )
+        })
+    });
+    // The same plans with the scene's latents from a cache, as `evaluate`,
+    // `bench` and the workbench plan: the encoder runs once in all.
+    let cache = LatentCache::default();
+    g.bench_function("sil_rrt_star_plan_cached_latents/2d-forest", |b| {
+        b.iter(|| {
+            seed += 1;
+            let settings = PlanSettings {
+                max_samples: 200,
+                seed,
+                ..PlanSettings::default()
+            };
+            plan_sil_rrt_star(
+                &scene,
+                &m.sampler,
+                5,
+                &device,
+                DEFAULT_UNIFORM_MIX,
+                &settings,
+                Some((&cache, 0)),
             )
         })
     });

@@ -413,6 +413,7 @@ fn sil_rrt_star_paths_are_valid_on_shipped_scenes() {
                 &dev,
                 DEFAULT_UNIFORM_MIX,
                 &settings,
+                None,
             );
             assert!(out.solved, "{} with {}", scene.name, folder.display());
             assert_eq!(out.planner, "sil-rrt-star");
@@ -428,7 +429,7 @@ fn sil_rrt_star_paths_are_valid_on_shipped_scenes() {
             max_samples: 2000,
             ..settings.clone()
         };
-        let (out, _) = plan_sil_rrt_star(&scene, &m.sampler, 5, &dev, 0.1, &short);
+        let (out, _) = plan_sil_rrt_star(&scene, &m.sampler, 5, &dev, 0.1, &short, None);
         if out.solved {
             validate_path(&scene, &out.path, scene.collision_resolution / 2.0).unwrap();
         }
@@ -517,4 +518,42 @@ fn a_stalled_tree_resamples_its_cached_mixture_and_plans_exactly_as_without() {
         reused > 0 && saved_calls == reused,
         "{reused} {saved_calls}"
     );
+}
+
+#[test]
+fn plans_on_the_same_obstacles_share_cached_latents_and_plan_as_without() {
+    use silrrt::model::latent_cache::LatentCache;
+    let dev = cpu();
+    let root = env!("CARGO_MANIFEST_DIR");
+    let scene = Scene::load(format!("{root}/scenes/rigid-slot.json")).unwrap();
+    let m = Models::load(format!("{root}/assets/models/rigid"), &dev).unwrap();
+    let cache = LatentCache::default();
+    let plan = |seed, cache: Option<(&LatentCache, u8)>| {
+        let settings = PlanSettings {
+            max_samples: 200,
+            seed,
+            ..PlanSettings::default()
+        };
+        let ctx = m.meta.sampler.context_nodes;
+        plan_sil_rrt_star(
+            &scene,
+            &m.sampler,
+            ctx,
+            &dev,
+            DEFAULT_UNIFORM_MIX,
+            &settings,
+            cache,
+        )
+    };
+    let (first, t1) = plan(1, Some((&cache, 0)));
+    assert!(t1.encode > std::time::Duration::ZERO);
+    // Another plan on the same obstacles: no encoder.
+    let (second, t2) = plan(2, Some((&cache, 0)));
+    assert_eq!(t2.encode, std::time::Duration::ZERO);
+    assert_eq!(cache.len(), 1);
+    for (seed, cached) in [(1, first), (2, second)] {
+        let (fresh, _) = plan(seed, None);
+        assert_eq!(cached.path, fresh.path, "seed {seed}");
+        assert_eq!(cached.samples, fresh.samples, "seed {seed}");
+    }
 }

@@ -54,6 +54,8 @@ pub fn run(a: EvaluateArgs) -> Result<()> {
     let device = a.model.backend.device();
     let models = a.model.load(&robot, ModelRole::Pretrained, &device)?;
     let seeds: Vec<u64> = (0..a.trials).collect();
+    // A set's scenarios share their workspace's obstacles: encode each once.
+    let latent_cache = silrrt::model::latent_cache::LatentCache::default();
     let planners = [
         PlannerKind::SilRrtStar,
         PlannerKind::RrtStar,
@@ -66,6 +68,7 @@ pub fn run(a: EvaluateArgs) -> Result<()> {
         Some(&Learned {
             pretrained: Some(&models),
             uniform_mix: a.model.uniform_mix,
+            latent_cache: Some(&latent_cache),
             ..Learned::none(&device)
         }),
         a.workspaces,

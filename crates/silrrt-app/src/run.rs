@@ -8,6 +8,7 @@ use silrrt_core::planner::events::SearchEvent;
 use silrrt_core::planner::replay::SearchSnapshot;
 use silrrt_core::planner::{PlanOutcome, PlanSettings};
 use silrrt_core::scene::Scene;
+use silrrt_learn::model::latent_cache::LatentCache;
 use silrrt_learn::model::learned_sampler::DEFAULT_UNIFORM_MIX;
 use silrrt_learn::model::mpnet::Mpnet;
 use silrrt_learn::model::{BackendKind, ModelError, Models};
@@ -52,10 +53,12 @@ impl Default for RunSettings {
     }
 }
 
-/// Models loaded once and kept while their folder and backend stay the same.
+/// Models loaded once and kept while their folder and backend stay the same;
+/// a sampler model with the latents of the scenes it planned on, so that a
+/// re-plan on unchanged obstacles does not encode them again.
 #[derive(Default)]
 pub struct ModelCache {
-    sampler: Option<(PathBuf, BackendKind, Models)>,
+    sampler: Option<(PathBuf, BackendKind, (Models, LatentCache))>,
     mpnet: Option<(PathBuf, BackendKind, Mpnet)>,
 }
 
@@ -96,11 +99,12 @@ pub fn plan(
                 learned.mpnet = Some(m);
             }
             ModelRole::Pretrained | ModelRole::Paper | ModelRole::Wsil => {
-                let m = cached(&mut cache.sampler, &dir, settings.backend, || {
-                    Models::load(&dir, &device)
+                let (m, latents) = cached(&mut cache.sampler, &dir, settings.backend, || {
+                    Models::load(&dir, &device).map(|m| (m, LatentCache::default()))
                 })?;
                 m.check_env(&scene.robot)?;
                 learned = learned.with_every_sampler(m);
+                learned.latent_cache = Some(latents);
             }
         }
     }

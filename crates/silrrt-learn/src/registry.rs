@@ -7,6 +7,7 @@
 //! sample cap ([`PlannerKind::protocol_cap`], `docs/protocol.md` §3), and
 //! the check of the learned planners' options ([`check_uniform_mix`]).
 
+use crate::model::latent_cache::LatentCache;
 use crate::model::learned_sampler::{NetTiming, plan_sil_rrt_star};
 use crate::model::mpnet::Mpnet;
 use crate::model::mpnet_planner::{MpnetSettings, plan_mpnet_nr};
@@ -268,6 +269,9 @@ pub struct Learned<'a> {
     pub uniform_mix: f64,
     /// MPNetNR's limits.
     pub mpnet_limits: MpnetLimits,
+    /// Where plans on the same obstacles share the encoder's output, when
+    /// the models above keep their weights while it lives.
+    pub latent_cache: Option<&'a LatentCache>,
 }
 
 impl<'a> Learned<'a> {
@@ -281,6 +285,7 @@ impl<'a> Learned<'a> {
             device,
             uniform_mix: crate::model::learned_sampler::DEFAULT_UNIFORM_MIX,
             mpnet_limits: MpnetLimits::default(),
+            latent_cache: None,
         }
     }
 
@@ -345,6 +350,7 @@ pub fn plan(
                 learned.device,
                 learned.uniform_mix,
                 settings,
+                learned.latent_cache.map(|c| (c, role as u8)),
             ))
         }
     }

@@ -11,6 +11,7 @@
 //! re-samples it (with the current stall widening) instead of running the
 //! decoder again: the draws, and so the plan, are the same for a seed.
 
+use super::latent_cache::{LatentCache, SceneEncoding};
 use super::local::push_local_context;
 use super::{DecoderInput, Features, SamplerNet};
 use burn::tensor::{Device, Tensor, TensorData};
@@ -32,7 +33,8 @@ pub const DEFAULT_UNIFORM_MIX: f64 = 0.3;
 /// Time spent in the networks during one plan.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct NetTiming {
-    /// Encoder time (once per plan).
+    /// Encoder time (once per plan; zero when the scene's latents came
+    /// from a [`LatentCache`]).
     pub encode: Duration,
     /// Total decoder time.
     pub decode: Duration,
@@ -62,9 +64,12 @@ pub struct LearnedSampler<'m> {
     pub uniform_mix: f64,
     context_nodes: usize,
     features: Option<Features>,
-    latents: Option<Tensor<3>>,
-    /// The plan's normalised surface cloud (for local-points decoders).
-    cloud: Vec<f32>,
+    /// The plan's latents and normalised surface cloud (the cloud for
+    /// local-points decoders).
+    encoded: Option<std::sync::Arc<SceneEncoding>>,
+    /// Where plans on the same obstacles share their encoding, and this
+    /// network's tag in it.
+    latent_cache: Option<(&'m LatentCache, u8)>,
     /// Network time of the current plan.
     pub timing: NetTiming,
     /// Factor by which the std grows per consecutive draw that left the
@@ -108,8 +113,8 @@ impl<'m> LearnedSampler<'m> {
             uniform_mix,
             context_nodes,
             features: None,
-            latents: None,
-            cloud: Vec::new(),
+            encoded: None,
+            latent_cache: None,
             timing: NetTiming::default(),
             stall_growth: DEFAULT_STALL_GROWTH,
             local_points: net.local_points(),
@@ -117,6 +122,37 @@ impl<'m> LearnedSampler<'m> {
             reuse_decoded: true,
             decoded: [None, None],
         }
+    }
+
+    /// Takes the scene's encoding from `cache` (under this network's tag
+    /// `network`) when it holds one, and leaves it there otherwise.
+    pub fn with_latent_cache(mut self, cache: &'m LatentCache, network: u8) -> Self {
+        self.latent_cache = Some((cache, network));
+        self
+    }
+
+    /// The scene's normalised surface cloud and its latents, computed now.
+    fn encode(&self, scene: &Scene, features: &Features) -> Option<SceneEncoding> {
+        let cloud = scene_cloud(scene);
+        if cloud.surface.is_empty() {
+            return None;
+        }
+        let mut pts = Vec::with_capacity(cloud.surface.len());
+        for p in cloud.surface.chunks(cloud.dims) {
+            features.push_point(p, &mut pts);
+        }
+        let n = cloud.surface_len();
+        let x = Tensor::<3>::from_data(
+            TensorData::new(pts.clone(), [1, n, cloud.dims]),
+            &self.device,
+        );
+        let latents = self.net.encode(x);
+        // Force the computation now, so the encoder's time is counted here.
+        let _ = latents.clone().slice([0..1, 0..1, 0..1]).into_data();
+        Some(SceneEncoding {
+            latents,
+            cloud: pts,
+        })
     }
 
     /// Runs the decoder on one query and reads its mixture back.
@@ -132,7 +168,8 @@ impl<'m> LearnedSampler<'m> {
         let t = tokens.len() / td;
         let k = self.local_points;
         let mut local = Vec::new();
-        push_local_context(features, &self.cloud, newest, k, &mut local);
+        let cloud = self.encoded.as_ref().map_or(&[][..], |e| &e.cloud[..]);
+        push_local_context(features, cloud, newest, k, &mut local);
         let pd = Features::point_dim(&scene.robot);
         let input = DecoderInput::from_rows(
             tokens.clone(),
@@ -223,33 +260,39 @@ impl Sampler for LearnedSampler<'_> {
         self.decoded = [None, None];
         let features = Features::new(scene.robot, scene.bounds);
         self.features = Some(features);
-        let cloud = scene_cloud(scene);
-        if cloud.surface.is_empty() {
-            // No obstacles: nothing to condition on; every draw is uniform.
-            self.latents = None;
-            return;
-        }
-        let started = Instant::now();
-        let mut pts = Vec::with_capacity(cloud.surface.len());
-        for p in cloud.surface.chunks(cloud.dims) {
-            features.push_point(p, &mut pts);
-        }
-        let n = cloud.surface_len();
-        let x = Tensor::<3>::from_data(
-            TensorData::new(pts.clone(), [1, n, cloud.dims]),
-            &self.device,
-        );
-        self.cloud = pts;
-        let latents = self.net.encode(x);
-        // Force the computation now, so the encoder's time is counted here.
-        let _ = latents.clone().slice([0..1, 0..1, 0..1]).into_data();
-        self.latents = Some(latents);
-        self.timing.encode = started.elapsed();
+        // No obstacles: nothing to condition on; every draw is uniform.
+        self.encoded = if scene.obstacles.is_empty() {
+            None
+        } else {
+            let started = Instant::now();
+            match self.latent_cache {
+                Some((cache, network)) => {
+                    let (e, hit) = cache.get_or_encode(network, scene, || {
+                        self.encode(scene, &features).unwrap_or(SceneEncoding {
+                            latents: Tensor::zeros([1, 1, 1], &self.device),
+                            cloud: Vec::new(),
+                        })
+                    });
+                    if !hit {
+                        self.timing.encode = started.elapsed();
+                    }
+                    Some(e).filter(|e| !e.cloud.is_empty())
+                }
+                None => {
+                    let e = self.encode(scene, &features).map(std::sync::Arc::new);
+                    self.timing.encode = started.elapsed();
+                    e
+                }
+            }
+        };
     }
 
     fn sample(&mut self, request: &SampleRequest<'_>, rng: &mut PlanRng) -> Sample {
         let scene = request.scene;
-        let (Some(features), Some(latents)) = (self.features, self.latents.clone()) else {
+        let (Some(features), Some(latents)) = (
+            self.features,
+            self.encoded.as_ref().map(|e| e.latents.clone()),
+        ) else {
             return Self::uniform(scene, rng);
         };
         if request.branch.is_empty() {
@@ -359,7 +402,8 @@ pub fn standard_normal(rng: &mut PlanRng) -> f64 {
 }
 
 /// Plans with SIL-RRT* (BiRRT* over the learned sampler) and returns the
-/// outcome with the networks' share of the time.
+/// outcome with the networks' share of the time. With a latent cache (and
+/// the network's tag in it), plans on the same obstacles encode them once.
 pub fn plan_sil_rrt_star(
     scene: &Scene,
     net: &SamplerNet,
@@ -367,9 +411,13 @@ pub fn plan_sil_rrt_star(
     device: &Device,
     uniform_mix: f64,
     settings: &silrrt_core::planner::PlanSettings,
+    latent_cache: Option<(&LatentCache, u8)>,
 ) -> (silrrt_core::planner::PlanOutcome, NetTiming) {
     use silrrt_core::planner::Planner;
     let mut sampler = LearnedSampler::new(net, context_nodes, device.clone(), uniform_mix);
+    if let Some((cache, network)) = latent_cache {
+        sampler = sampler.with_latent_cache(cache, network);
+    }
     let out = silrrt_core::planner::bidir::SilRrtStar.plan(scene, &mut sampler, settings);
     (out, sampler.timing)
 }

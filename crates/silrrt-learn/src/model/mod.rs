@@ -11,6 +11,7 @@ pub mod blocks;
 pub mod encoder;
 pub mod estimator_net;
 pub mod features;
+pub mod latent_cache;
 pub mod learned_sampler;
 pub mod local;
 pub mod mpnet;

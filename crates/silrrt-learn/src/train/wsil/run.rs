@@ -239,6 +239,9 @@ impl<'a> WsilRun<'a> {
                     &self.plain,
                     self.opts.uniform_mix,
                     &settings,
+                    // The weights change after every episode: no latents
+                    // to share between episodes.
+                    None,
                 )
                 .0
             };
