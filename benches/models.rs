@@ -11,7 +11,7 @@ use burn::tensor::{Device, Tensor, TensorData};
 use criterion::{Criterion, criterion_group, criterion_main};
 use silrrt::Scene;
 use silrrt::model::latent_cache::LatentCache;
-use silrrt::model::learned_sampler::{DEFAULT_UNIFORM_MIX, plan_sil_rrt_star};
+use silrrt::model::learned_sampler::{DEFAULT_UNIFORM_MIX, plan_sil_rrt_star, read_mixture};
 use silrrt::model::local::push_nearest_points;
 use silrrt::model::{DecoderInput, ModelMeta, Models};
 use silrrt::planner::PlanSettings;
@@ -164,9 +164,13 @@ fn decoder_heads(c: &mut Criterion) {
                     &device,
                 );
                 let out = net.decode(latents.clone(), input);
-                // As the sampler does: a single Gaussian's logits are not read.
-                let logits = (components > 1).then(|| out.logits.into_data());
-                (logits, out.mean.into_data(), out.log_std.into_data())
+                if padded {
+                    // Mean and log-std read back apart, as the sampler did.
+                    black_box((out.mean.into_data(), out.log_std.into_data()));
+                    None
+                } else {
+                    read_mixture(out)
+                }
             })
         });
     }

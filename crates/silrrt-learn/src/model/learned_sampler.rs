@@ -13,7 +13,7 @@
 
 use super::latent_cache::{LatentCache, SceneEncoding};
 use super::local::push_local_context;
-use super::{DecoderInput, Features, SamplerNet};
+use super::{DecoderInput, Features, Mixture, SamplerNet};
 use burn::tensor::{Device, Tensor, TensorData};
 use rand::{RngExt, SeedableRng};
 use silrrt_core::config::Config;
@@ -183,17 +183,12 @@ impl<'m> LearnedSampler<'m> {
             &self.device,
         );
         let out = self.net.decode(latents, input);
-        // A single Gaussian's weight is 1: its logits need not be read back.
-        let logits: Vec<f32> = if self.net.components() > 1 {
-            out.logits.into_data().try_to_vec().unwrap_or_default()
-        } else {
-            vec![0.0]
-        };
+        let (logits, mean, log_std) = read_mixture(out).unwrap_or_default();
         DecodedDraw {
             tokens,
             logits,
-            mean: out.mean.into_data().try_to_vec().unwrap_or_default(),
-            log_std: out.log_std.into_data().try_to_vec().unwrap_or_default(),
+            mean,
+            log_std,
         }
     }
 
@@ -376,6 +371,28 @@ impl Sampler for LearnedSampler<'_> {
             }),
         }
     }
+}
+
+/// Reads a single query's mixture back in one transfer: its logits (`[0]`
+/// for a single Gaussian, whose weight is 1 and whose logits are not read),
+/// means and log-stds, each flat. `None` if the backend returned something
+/// of another size.
+#[allow(clippy::type_complexity)]
+pub fn read_mixture(out: Mixture) -> Option<(Vec<f32>, Vec<f32>, Vec<f32>)> {
+    let [_, k, d] = out.mean.dims();
+    let flat = |t: Tensor<3>| t.reshape([1, k * d]);
+    let mut parts = vec![flat(out.mean), flat(out.log_std)];
+    if k > 1 {
+        parts.insert(0, out.logits);
+    }
+    let all: Vec<f32> = Tensor::cat(parts, 1).into_data().try_to_vec().ok()?;
+    let skip = if k > 1 { k } else { 0 };
+    if all.len() != skip + 2 * k * d {
+        return None;
+    }
+    let logits = if k > 1 { all[..k].to_vec() } else { vec![0.0] };
+    let (mean, log_std) = all[skip..].split_at(k * d);
+    Some((logits, mean.to_vec(), log_std.to_vec()))
 }
 
 /// The component a uniform draw `u` in [0, 1) picks from a mixture with
