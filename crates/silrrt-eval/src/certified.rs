@@ -101,6 +101,16 @@ pub fn certified_report(
         s.push_str("Against uniform BiRRT* on the same certified problems and seeds:\n\n");
         s.push_str(&super::paired::paired_table(&rows));
         s.push('\n');
+        let on: Vec<&PlanRecord> = records
+            .iter()
+            .filter(|r| on_certified(r, certified))
+            .collect();
+        s.push_str(
+            "Success within a wall-clock budget, certified problems (first solution; a plan \
+             stopped by its sample cap is a failure at every budget):\n\n",
+        );
+        s.push_str(&super::budget::time_budget_table(&on));
+        s.push('\n');
     }
     s
 }

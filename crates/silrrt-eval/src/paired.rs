@@ -1,6 +1,8 @@
 //! A learned planner against uniform BiRRT\* on the same problems and seeds:
-//! the share of BiRRT\*'s failures it removes, and both planners' median
-//! samples on the plans both solve. These are issue-level targets of the
+//! the share of BiRRT\*'s failures it removes, both planners' median samples
+//! and median time to the first solution on the plans both solve, and the
+//! median times again where BiRRT\* needed more than
+//! [`SLOW_BASELINE_SAMPLES`], the problems where samples are dear. These are issue-level targets of the
 //! learned sampler (docs/experiments/hard-sets.md), so `evaluate` and
 //! `bench` print them beside the success tables.
 
@@ -9,6 +11,10 @@ use std::collections::HashMap;
 
 /// The planner every other one is paired with.
 pub const BASELINE: &str = "birrt-star";
+
+/// A plan the baseline solves with more samples than this is a slow one:
+/// where a learned sampler's fewer samples should buy time.
+pub const SLOW_BASELINE_SAMPLES: usize = 100;
 
 /// One planner paired with [`BASELINE`] over the certified problems.
 #[derive(Clone, Debug, PartialEq)]
@@ -27,6 +33,17 @@ pub struct Paired {
     pub median_samples: f64,
     /// The baseline's median samples on those.
     pub baseline_median_samples: f64,
+    /// This planner's median time to its first solution on those, ms.
+    pub median_time_ms: f64,
+    /// The baseline's.
+    pub baseline_median_time_ms: f64,
+    /// Plans both solved where the baseline needed more than
+    /// [`SLOW_BASELINE_SAMPLES`].
+    pub slow_plans: usize,
+    /// This planner's median time on those, ms.
+    pub slow_median_time_ms: f64,
+    /// The baseline's.
+    pub slow_baseline_median_time_ms: f64,
 }
 
 impl Paired {
@@ -68,8 +85,15 @@ pub fn paired_with_baseline(
                 both_solved: 0,
                 median_samples: f64::NAN,
                 baseline_median_samples: f64::NAN,
+                median_time_ms: f64::NAN,
+                baseline_median_time_ms: f64::NAN,
+                slow_plans: 0,
+                slow_median_time_ms: f64::NAN,
+                slow_baseline_median_time_ms: f64::NAN,
             };
             let (mut mine, mut theirs) = (Vec::new(), Vec::new());
+            let (mut my_ms, mut their_ms) = (Vec::new(), Vec::new());
+            let (mut my_slow_ms, mut their_slow_ms) = (Vec::new(), Vec::new());
             for r in records.iter().filter(|r| r.planner == name && ok(r)) {
                 let Some(b) = base.get(&key(r)) else {
                     continue;
@@ -80,12 +104,25 @@ pub fn paired_with_baseline(
                 if r.solved && b.solved {
                     mine.push(r.samples as f64);
                     theirs.push(b.samples as f64);
+                    my_ms.push(r.time_ms);
+                    their_ms.push(b.time_ms);
+                    if b.samples > SLOW_BASELINE_SAMPLES {
+                        my_slow_ms.push(r.time_ms);
+                        their_slow_ms.push(b.time_ms);
+                    }
                 }
             }
             row.both_solved = mine.len();
             if !mine.is_empty() {
                 row.median_samples = Stats::of(&mine).median;
                 row.baseline_median_samples = Stats::of(&theirs).median;
+                row.median_time_ms = Stats::of(&my_ms).median;
+                row.baseline_median_time_ms = Stats::of(&their_ms).median;
+            }
+            row.slow_plans = my_slow_ms.len();
+            if !my_slow_ms.is_empty() {
+                row.slow_median_time_ms = Stats::of(&my_slow_ms).median;
+                row.slow_baseline_median_time_ms = Stats::of(&their_slow_ms).median;
             }
             row
         })
@@ -98,6 +135,9 @@ pub fn paired_table(rows: &[Paired]) -> String {
     let failures = format!("failures ({BASELINE} / it)");
     let removed = format!("{BASELINE}'s failures removed");
     let samples = format!("median samples (it / {BASELINE})");
+    let ms = format!("median ms to first solution (it / {BASELINE})");
+    let slow = format!("both solved, {BASELINE} > {SLOW_BASELINE_SAMPLES} samples");
+    let slow_ms = format!("median ms on those (it / {BASELINE})");
     let header = [
         "planner",
         "plans",
@@ -105,7 +145,17 @@ pub fn paired_table(rows: &[Paired]) -> String {
         &removed,
         "both solved",
         &samples,
+        &ms,
+        &slow,
+        &slow_ms,
     ];
+    let pair = |a: f64, b: f64| {
+        if a.is_nan() {
+            "–".to_string()
+        } else {
+            format!("{a:.3} / {b:.3}")
+        }
+    };
     super::markdown(
         &header,
         rows.iter().map(|r| {
@@ -117,6 +167,9 @@ pub fn paired_table(rows: &[Paired]) -> String {
                     .map_or("–".to_string(), |f| format!("{:.1}%", 100.0 * f)),
                 r.both_solved.to_string(),
                 format!("{} / {}", r.median_samples, r.baseline_median_samples),
+                pair(r.median_time_ms, r.baseline_median_time_ms),
+                r.slow_plans.to_string(),
+                pair(r.slow_median_time_ms, r.slow_baseline_median_time_ms),
             ]
         }),
     )
@@ -126,8 +179,11 @@ pub fn paired_table(rows: &[Paired]) -> String {
 mod tests {
     use super::*;
 
+    /// A record whose time is 0.01 ms per sample.
     fn rec(planner: &str, ws: usize, seed: u64, solved: bool, samples: usize) -> PlanRecord {
-        crate::test_record(planner, (ws, 0, seed), solved, samples)
+        let mut r = crate::test_record(planner, (ws, 0, seed), solved, samples);
+        r.time_ms = samples as f64 * 0.01;
+        r
     }
 
     #[test]
@@ -160,9 +216,16 @@ mod tests {
         assert_eq!(r.failures_removed(), Some(0.5));
         assert_eq!(r.both_solved, 3);
         assert_eq!((r.median_samples, r.baseline_median_samples), (20.0, 200.0));
+        assert_eq!((r.median_time_ms, r.baseline_median_time_ms), (0.2, 2.0));
+        // BiRRT* needed more than 100 samples on seeds 1 and 2 of problem 0.
+        assert_eq!(r.slow_plans, 2);
+        assert!((r.slow_median_time_ms - 0.2).abs() < 1e-12, "{r:?}");
+        assert_eq!(r.slow_baseline_median_time_ms, 2.0);
         let t = paired_table(&rows);
         assert!(
-            t.contains("| sil | 5 | 2 / 1 | 50.0% | 3 | 20 / 200 |"),
+            t.contains(
+                "| sil | 5 | 2 / 1 | 50.0% | 3 | 20 / 200 | 0.200 / 2.000 | 2 | 0.200 / 2.000 |"
+            ),
             "{t}"
         );
         // No certificates, or no baseline: no table.
