@@ -10,7 +10,8 @@
 use burn::tensor::{Device, Tensor, TensorData};
 use criterion::{Criterion, criterion_group, criterion_main};
 use silrrt::Scene;
-use silrrt::model::latent_cache::LatentCache;
+use silrrt::model::cpu_decoder::CpuDecoder;
+use silrrt::model::inference_cache::InferenceCache;
 use silrrt::model::learned_sampler::{DEFAULT_UNIFORM_MIX, plan_sil_rrt_star, read_mixture};
 use silrrt::model::local::push_nearest_points;
 use silrrt::model::{DecoderInput, ModelMeta, Models};
@@ -53,7 +54,7 @@ fn models(c: &mut Criterion) {
     });
     // The same plans with the scene's latents from a cache, as `evaluate`,
     // `bench` and the workbench plan: the encoder runs once in all.
-    let cache = LatentCache::default();
+    let cache = InferenceCache::default();
     g.bench_function("sil_rrt_star_plan_cached_latents/2d-forest", |b| {
         b.iter(|| {
             seed += 1;
@@ -173,6 +174,18 @@ fn decoder_heads(c: &mut Criterion) {
                 }
             })
         });
+        if !padded {
+            // The same draw by the CPU decoder the planner runs on `flex`.
+            let fast = CpuDecoder::of(&net);
+            let ctx = fast.context(&latents);
+            g.bench_function(format!("{}, cpu decoder", meta.sampler.head_name()), |b| {
+                b.iter(|| {
+                    let mut local = Vec::new();
+                    push_nearest_points(&points, 2, &tokens[4..6], k, &mut local);
+                    fast.decode(&ctx, &rows, &local)
+                })
+            });
+        }
     }
     g.finish();
 }

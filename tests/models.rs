@@ -522,13 +522,13 @@ fn a_stalled_tree_resamples_its_cached_mixture_and_plans_exactly_as_without() {
 
 #[test]
 fn plans_on_the_same_obstacles_share_cached_latents_and_plan_as_without() {
-    use silrrt::model::latent_cache::LatentCache;
+    use silrrt::model::inference_cache::InferenceCache;
     let dev = cpu();
     let root = env!("CARGO_MANIFEST_DIR");
     let scene = Scene::load(format!("{root}/scenes/rigid-slot.json")).unwrap();
     let m = Models::load(format!("{root}/assets/models/rigid"), &dev).unwrap();
-    let cache = LatentCache::default();
-    let plan = |seed, cache: Option<(&LatentCache, u8)>| {
+    let cache = InferenceCache::default();
+    let plan = |seed, cache: Option<(&InferenceCache, u8)>| {
         let settings = PlanSettings {
             max_samples: 200,
             seed,
@@ -555,5 +555,68 @@ fn plans_on_the_same_obstacles_share_cached_latents_and_plan_as_without() {
         let (fresh, _) = plan(seed, None);
         assert_eq!(cached.path, fresh.path, "seed {seed}");
         assert_eq!(cached.samples, fresh.samples, "seed {seed}");
+    }
+}
+
+#[test]
+fn the_cpu_decoder_gives_burns_mixture_within_1e_5() {
+    use silrrt::model::LocalAttention;
+    use silrrt::model::cpu_decoder::CpuDecoder;
+    use silrrt::model::learned_sampler::read_mixture;
+    let dev = cpu();
+    let root = env!("CARGO_MANIFEST_DIR");
+    let mut nets = Vec::new();
+    for (components, k, how) in [
+        (1, 0, LocalAttention::Joint),
+        (4, 16, LocalAttention::Joint),
+        (4, 16, LocalAttention::Separate),
+    ] {
+        let mut meta = ModelMeta::for_env(Env::TwoD);
+        meta.sampler.components = components;
+        meta.sampler.local_points = k;
+        meta.sampler.local_attention = how;
+        nets.push(Models::init(meta, &dev));
+    }
+    // Trained weights too: the paper's head, and both local designs.
+    for folder in ["2d-paper", "2d", "3d", "snake"] {
+        nets.push(Models::load(format!("{root}/assets/models/{folder}"), &dev).unwrap());
+    }
+    for m in &nets {
+        let s = &m.meta.sampler;
+        let (pd, td, k) = (s.point_dim, s.token_dim, s.local_points);
+        let lat = m.sampler.encode(t3([1, 40, pd], &dev));
+        let fast = CpuDecoder::of(&m.sampler);
+        let ctx = fast.context(&lat);
+        for t in [1, 3, 6] {
+            let tokens: Vec<f32> = (0..t * td)
+                .map(|i| ((i * 7 % 11) as f32 - 5.0) / 6.0)
+                .collect();
+            let local: Vec<f32> = (0..k * (pd + 1))
+                .map(|i| ((i * 5 % 13) as f32 - 6.0) / 4.0)
+                .collect();
+            let input = DecoderInput::from_rows(
+                tokens.clone(),
+                Vec::new(),
+                local.clone(),
+                1,
+                t,
+                td,
+                k,
+                pd,
+                &dev,
+            );
+            let burn = read_mixture(m.sampler.decode(lat.clone(), input)).unwrap();
+            let mine = fast.decode(&ctx, &tokens, &local);
+            for (a, b) in [(&burn.0, &mine.0), (&burn.1, &mine.1), (&burn.2, &mine.2)] {
+                assert_eq!(a.len(), b.len(), "{}", s.head_name());
+                for (x, y) in a.iter().zip(b) {
+                    assert!(
+                        (x - y).abs() <= 1e-5 * (1.0 + x.abs()),
+                        "{} t={t}: burn {x} vs cpu {y}",
+                        s.head_name()
+                    );
+                }
+            }
+        }
     }
 }

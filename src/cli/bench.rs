@@ -177,7 +177,7 @@ pub fn run(a: BenchArgs) -> Result<()> {
             }
         }
         let sampler = |role| samplers.iter().find(|(r, _)| *r == role).map(|(_, m)| m);
-        let latent_cache = silrrt::model::latent_cache::LatentCache::default();
+        let inference_cache = silrrt::model::inference_cache::InferenceCache::default();
         let learned = Learned {
             pretrained: sampler(ModelRole::Pretrained),
             paper: sampler(ModelRole::Paper),
@@ -186,7 +186,7 @@ pub fn run(a: BenchArgs) -> Result<()> {
             device: &device,
             uniform_mix: a.uniform_mix,
             mpnet_limits: MpnetLimits::default(),
-            latent_cache: Some(&latent_cache),
+            inference_cache: Some(&inference_cache),
         };
         let env_dir = a.out.join(env.name());
         let csv_path = env_dir.join("records.csv");

@@ -55,7 +55,7 @@ pub fn run(a: EvaluateArgs) -> Result<()> {
     let models = a.model.load(&robot, ModelRole::Pretrained, &device)?;
     let seeds: Vec<u64> = (0..a.trials).collect();
     // A set's scenarios share their workspace's obstacles: encode each once.
-    let latent_cache = silrrt::model::latent_cache::LatentCache::default();
+    let inference_cache = silrrt::model::inference_cache::InferenceCache::default();
     let planners = [
         PlannerKind::SilRrtStar,
         PlannerKind::RrtStar,
@@ -68,7 +68,7 @@ pub fn run(a: EvaluateArgs) -> Result<()> {
         Some(&Learned {
             pretrained: Some(&models),
             uniform_mix: a.model.uniform_mix,
-            latent_cache: Some(&latent_cache),
+            inference_cache: Some(&inference_cache),
             ..Learned::none(&device)
         }),
         a.workspaces,

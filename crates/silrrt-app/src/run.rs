@@ -8,7 +8,7 @@ use silrrt_core::planner::events::SearchEvent;
 use silrrt_core::planner::replay::SearchSnapshot;
 use silrrt_core::planner::{PlanOutcome, PlanSettings};
 use silrrt_core::scene::Scene;
-use silrrt_learn::model::latent_cache::LatentCache;
+use silrrt_learn::model::inference_cache::InferenceCache;
 use silrrt_learn::model::learned_sampler::DEFAULT_UNIFORM_MIX;
 use silrrt_learn::model::mpnet::Mpnet;
 use silrrt_learn::model::{BackendKind, ModelError, Models};
@@ -58,7 +58,7 @@ impl Default for RunSettings {
 /// re-plan on unchanged obstacles does not encode them again.
 #[derive(Default)]
 pub struct ModelCache {
-    sampler: Option<(PathBuf, BackendKind, (Models, LatentCache))>,
+    sampler: Option<(PathBuf, BackendKind, (Models, InferenceCache))>,
     mpnet: Option<(PathBuf, BackendKind, Mpnet)>,
 }
 
@@ -100,11 +100,11 @@ pub fn plan(
             }
             ModelRole::Pretrained | ModelRole::Paper | ModelRole::Wsil => {
                 let (m, latents) = cached(&mut cache.sampler, &dir, settings.backend, || {
-                    Models::load(&dir, &device).map(|m| (m, LatentCache::default()))
+                    Models::load(&dir, &device).map(|m| (m, InferenceCache::default()))
                 })?;
                 m.check_env(&scene.robot)?;
                 learned = learned.with_every_sampler(m);
-                learned.latent_cache = Some(latents);
+                learned.inference_cache = Some(latents);
             }
         }
     }

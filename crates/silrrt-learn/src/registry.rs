@@ -7,7 +7,7 @@
 //! sample cap ([`PlannerKind::protocol_cap`], `docs/protocol.md` §3), and
 //! the check of the learned planners' options ([`check_uniform_mix`]).
 
-use crate::model::latent_cache::LatentCache;
+use crate::model::inference_cache::InferenceCache;
 use crate::model::learned_sampler::{NetTiming, plan_sil_rrt_star};
 use crate::model::mpnet::Mpnet;
 use crate::model::mpnet_planner::{MpnetSettings, plan_mpnet_nr};
@@ -271,7 +271,7 @@ pub struct Learned<'a> {
     pub mpnet_limits: MpnetLimits,
     /// Where plans on the same obstacles share the encoder's output, when
     /// the models above keep their weights while it lives.
-    pub latent_cache: Option<&'a LatentCache>,
+    pub inference_cache: Option<&'a InferenceCache>,
 }
 
 impl<'a> Learned<'a> {
@@ -285,7 +285,7 @@ impl<'a> Learned<'a> {
             device,
             uniform_mix: crate::model::learned_sampler::DEFAULT_UNIFORM_MIX,
             mpnet_limits: MpnetLimits::default(),
-            latent_cache: None,
+            inference_cache: None,
         }
     }
 
@@ -350,7 +350,7 @@ pub fn plan(
                 learned.device,
                 learned.uniform_mix,
                 settings,
-                learned.latent_cache.map(|c| (c, role as u8)),
+                learned.inference_cache.map(|c| (c, role as u8)),
             ))
         }
     }

@@ -25,6 +25,11 @@ impl FeedForward {
         }
     }
 
+    /// Its norm and two layers, for [`super::cpu_decoder`].
+    pub(crate) fn parts(&self) -> (&LayerNorm, &Linear, &Linear) {
+        (&self.norm, &self.up, &self.down)
+    }
+
     /// `x + MLP(norm(x))`.
     pub fn forward(&self, x: Tensor<3>) -> Tensor<3> {
         let h = self.down.forward(
@@ -61,6 +66,11 @@ impl CrossBlock {
         }
     }
 
+    /// Its norms, attention and MLP, for [`super::cpu_decoder`].
+    pub(crate) fn parts(&self) -> (&LayerNorm, &LayerNorm, &MultiHeadAttention, &FeedForward) {
+        (&self.norm_q, &self.norm_kv, &self.attn, &self.ff)
+    }
+
     /// `x: [B, Lq, d]` attends to `context: [B, Lk, d]`.
     pub fn forward(&self, x: Tensor<3>, context: Tensor<3>) -> Tensor<3> {
         let kv = self.norm_kv.forward(context);
@@ -86,6 +96,11 @@ impl SelfBlock {
             attn: mha(d, heads, device),
             ff: FeedForward::new(d, device),
         }
+    }
+
+    /// Its norm, attention and MLP, for [`super::cpu_decoder`].
+    pub(crate) fn parts(&self) -> (&LayerNorm, &MultiHeadAttention, &FeedForward) {
+        (&self.norm, &self.attn, &self.ff)
     }
 
     /// `x: [B, L, d]`; `mask: [B, L, L]` with `true` where a query must not look.

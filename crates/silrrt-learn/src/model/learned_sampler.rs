@@ -11,7 +11,8 @@
 //! re-samples it (with the current stall widening) instead of running the
 //! decoder again: the draws, and so the plan, are the same for a seed.
 
-use super::latent_cache::{LatentCache, SceneEncoding};
+use super::cpu_decoder::CpuDecoder;
+use super::inference_cache::{InferenceCache, SceneEncoding};
 use super::local::push_local_context;
 use super::{DecoderInput, Features, Mixture, SamplerNet};
 use burn::tensor::{Device, Tensor, TensorData};
@@ -20,6 +21,7 @@ use silrrt_core::config::Config;
 use silrrt_core::generate::{CLOUD_POINTS, PointCloud};
 use silrrt_core::planner::{Gaussian, PlanRng, Sample, SampleRequest, Sampler};
 use silrrt_core::scene::Scene;
+use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 /// The default probability of a uniform draw instead of a learned one.
@@ -34,7 +36,7 @@ pub const DEFAULT_UNIFORM_MIX: f64 = 0.3;
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct NetTiming {
     /// Encoder time (once per plan; zero when the scene's latents came
-    /// from a [`LatentCache`]).
+    /// from a [`InferenceCache`]).
     pub encode: Duration,
     /// Total decoder time.
     pub decode: Duration,
@@ -69,7 +71,7 @@ pub struct LearnedSampler<'m> {
     encoded: Option<std::sync::Arc<SceneEncoding>>,
     /// Where plans on the same obstacles share their encoding, and this
     /// network's tag in it.
-    latent_cache: Option<(&'m LatentCache, u8)>,
+    inference_cache: Option<(&'m InferenceCache, u8)>,
     /// Network time of the current plan.
     pub timing: NetTiming,
     /// Factor by which the std grows per consecutive draw that left the
@@ -87,6 +89,12 @@ pub struct LearnedSampler<'m> {
     pub reuse_decoded: bool,
     /// Per tree: the last decoded mixture.
     decoded: [Option<DecodedDraw>; 2],
+    /// Whether draws on burn's CPU backend run the decoder by
+    /// [`CpuDecoder`] (true) or through burn (false; same mixtures within
+    /// 1e-5, about four times slower).
+    pub use_cpu_decoder: bool,
+    /// The CPU decoder of this plan, when it runs.
+    cpu: Option<Arc<CpuDecoder>>,
 }
 
 /// The default [`LearnedSampler::stall_growth`]: after `n` draws in a row
@@ -114,20 +122,22 @@ impl<'m> LearnedSampler<'m> {
             context_nodes,
             features: None,
             encoded: None,
-            latent_cache: None,
+            inference_cache: None,
             timing: NetTiming::default(),
             stall_growth: DEFAULT_STALL_GROWTH,
             local_points: net.local_points(),
             stall: [(None, 0), (None, 0)],
             reuse_decoded: true,
             decoded: [None, None],
+            use_cpu_decoder: true,
+            cpu: None,
         }
     }
 
     /// Takes the scene's encoding from `cache` (under this network's tag
     /// `network`) when it holds one, and leaves it there otherwise.
-    pub fn with_latent_cache(mut self, cache: &'m LatentCache, network: u8) -> Self {
-        self.latent_cache = Some((cache, network));
+    pub fn with_inference_cache(mut self, cache: &'m InferenceCache, network: u8) -> Self {
+        self.inference_cache = Some((cache, network));
         self
     }
 
@@ -150,6 +160,7 @@ impl<'m> LearnedSampler<'m> {
         // Force the computation now, so the encoder's time is counted here.
         let _ = latents.clone().slice([0..1, 0..1, 0..1]).into_data();
         Some(SceneEncoding {
+            cpu: self.cpu.as_ref().map(|d| d.context(&latents)),
             latents,
             cloud: pts,
         })
@@ -171,19 +182,27 @@ impl<'m> LearnedSampler<'m> {
         let cloud = self.encoded.as_ref().map_or(&[][..], |e| &e.cloud[..]);
         push_local_context(features, cloud, newest, k, &mut local);
         let pd = Features::point_dim(&scene.robot);
-        let input = DecoderInput::from_rows(
-            tokens.clone(),
-            Vec::new(),
-            local,
-            1,
-            t,
-            td,
-            k,
-            pd,
-            &self.device,
-        );
-        let out = self.net.decode(latents, input);
-        let (logits, mean, log_std) = read_mixture(out).unwrap_or_default();
+        let cpu = self
+            .cpu
+            .as_ref()
+            .zip(self.encoded.as_ref().and_then(|e| e.cpu.as_ref()));
+        let (logits, mean, log_std) = match cpu {
+            Some((dec, ctx)) => dec.decode(ctx, &tokens, &local),
+            None => {
+                let input = DecoderInput::from_rows(
+                    tokens.clone(),
+                    Vec::new(),
+                    local,
+                    1,
+                    t,
+                    td,
+                    k,
+                    pd,
+                    &self.device,
+                );
+                read_mixture(self.net.decode(latents, input)).unwrap_or_default()
+            }
+        };
         DecodedDraw {
             tokens,
             logits,
@@ -255,17 +274,24 @@ impl Sampler for LearnedSampler<'_> {
         self.decoded = [None, None];
         let features = Features::new(scene.robot, scene.bounds);
         self.features = Some(features);
+        self.cpu = (self.use_cpu_decoder && self.device == Device::flex()).then(|| {
+            match self.inference_cache {
+                Some((cache, network)) => cache.cpu_decoder(network, self.net),
+                None => Arc::new(CpuDecoder::of(self.net)),
+            }
+        });
         // No obstacles: nothing to condition on; every draw is uniform.
         self.encoded = if scene.obstacles.is_empty() {
             None
         } else {
             let started = Instant::now();
-            match self.latent_cache {
+            match self.inference_cache {
                 Some((cache, network)) => {
                     let (e, hit) = cache.get_or_encode(network, scene, || {
                         self.encode(scene, &features).unwrap_or(SceneEncoding {
                             latents: Tensor::zeros([1, 1, 1], &self.device),
                             cloud: Vec::new(),
+                            cpu: None,
                         })
                     });
                     if !hit {
@@ -428,12 +454,12 @@ pub fn plan_sil_rrt_star(
     device: &Device,
     uniform_mix: f64,
     settings: &silrrt_core::planner::PlanSettings,
-    latent_cache: Option<(&LatentCache, u8)>,
+    inference_cache: Option<(&InferenceCache, u8)>,
 ) -> (silrrt_core::planner::PlanOutcome, NetTiming) {
     use silrrt_core::planner::Planner;
     let mut sampler = LearnedSampler::new(net, context_nodes, device.clone(), uniform_mix);
-    if let Some((cache, network)) = latent_cache {
-        sampler = sampler.with_latent_cache(cache, network);
+    if let Some((cache, network)) = inference_cache {
+        sampler = sampler.with_inference_cache(cache, network);
     }
     let out = silrrt_core::planner::bidir::SilRrtStar.plan(scene, &mut sampler, settings);
     (out, sampler.timing)

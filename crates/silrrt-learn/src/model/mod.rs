@@ -8,10 +8,11 @@
 
 pub mod backend;
 pub mod blocks;
+pub mod cpu_decoder;
 pub mod encoder;
 pub mod estimator_net;
 pub mod features;
-pub mod latent_cache;
+pub mod inference_cache;
 pub mod learned_sampler;
 pub mod local;
 pub mod mpnet;

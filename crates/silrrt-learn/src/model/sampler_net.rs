@@ -282,7 +282,41 @@ impl Mixture {
     }
 }
 
+/// The decoder's layers, borrowed for [`super::cpu_decoder`].
+pub(crate) struct DecoderParts<'a> {
+    pub token_embed: &'a Linear,
+    pub position: &'a Param<Tensor<2>>,
+    pub cross: &'a CrossBlock,
+    pub local_embed: Option<(&'a Linear, &'a Linear)>,
+    pub local_cross: Option<&'a CrossBlock>,
+    pub blocks: &'a [SelfBlock],
+    pub norm: &'a LayerNorm,
+    pub mean: (&'a Linear, &'a Linear),
+    pub std: (&'a Linear, &'a Linear),
+    pub weight: Option<(&'a Linear, &'a Linear)>,
+    pub log_std_range: (f64, f64),
+    pub components: usize,
+}
+
 impl SamplerNet {
+    /// The decoder's layers, for [`super::cpu_decoder::CpuDecoder::of`].
+    pub(crate) fn parts(&self) -> DecoderParts<'_> {
+        DecoderParts {
+            token_embed: &self.token_embed,
+            position: &self.position,
+            cross: &self.cross,
+            local_embed: self.local_embed1.as_ref().zip(self.local_embed2.as_ref()),
+            local_cross: self.local_cross.as_ref(),
+            blocks: &self.blocks,
+            norm: &self.norm,
+            mean: (&self.mean1, &self.mean2),
+            std: (&self.std1, &self.std2),
+            weight: self.weight1.as_ref().zip(self.weight2.as_ref()),
+            log_std_range: (self.log_std_min, self.log_std_max),
+            components: self.components,
+        }
+    }
+
     /// Encodes point clouds `[W, N, point_dim]` into latents `[W, L, width]`.
     pub fn encode(&self, points: Tensor<3>) -> Tensor<3> {
         self.encoder.forward(points)

@@ -1,6 +1,8 @@
-//! The encoder's output kept by scene content, so that plans on the same
+//! What a planner keeps between plans while a network's weights are fixed:
+//! the encoder's output by scene content, so that plans on the same
 //! obstacles (the benchmark's scenarios of one workspace, `evaluate`'s
-//! seeds, the workbench's re-plans) encode them once.
+//! seeds, the workbench's re-plans) encode them once, and the network's
+//! [`CpuDecoder`], copied out of burn once.
 //!
 //! The key is everything the encoding depends on: the network (a tag the
 //! owner gives each of its networks), the robot (it fixes the
@@ -10,6 +12,8 @@
 //! `evaluate` and the workbench hold one beside their loaded models, and
 //! training and WSIL, whose weights change, plan without one.
 
+use super::cpu_decoder::{CpuContext, CpuDecoder};
+use super::sampler_net::SamplerNet;
 use burn::tensor::Tensor;
 use silrrt_core::geometry::{Bounds, Obstacle};
 use silrrt_core::robot::Robot;
@@ -19,7 +23,7 @@ use std::sync::{Arc, Mutex};
 
 /// How many scenes a model's cache keeps by default: a benchmark set's
 /// workspace at a time needs one, and the workbench a few.
-pub const DEFAULT_LATENT_CACHE_SCENES: usize = 64;
+pub const DEFAULT_INFERENCE_CACHE_SCENES: usize = 64;
 
 /// What a plan needs from the encoder for one scene.
 #[derive(Clone, Debug)]
@@ -29,6 +33,8 @@ pub struct SceneEncoding {
     /// The normalised surface cloud (rows of the point dimension), which a
     /// local-points decoder searches.
     pub cloud: Vec<f32>,
+    /// The latents' keys and values for the CPU decoder, when one runs.
+    pub cpu: Option<CpuContext>,
 }
 
 /// What the encoding of a scene depends on.
@@ -54,24 +60,38 @@ impl SceneKey {
 /// A bounded cache of scene encodings, least recently used out first; safe
 /// to share between the threads that plan in parallel.
 #[derive(Debug)]
-pub struct LatentCache {
+pub struct InferenceCache {
     capacity: usize,
     entries: Mutex<VecDeque<(SceneKey, Arc<SceneEncoding>)>>,
+    decoders: Mutex<Vec<(u8, Arc<CpuDecoder>)>>,
 }
 
-impl Default for LatentCache {
+impl Default for InferenceCache {
     fn default() -> Self {
-        LatentCache::new(DEFAULT_LATENT_CACHE_SCENES)
+        InferenceCache::new(DEFAULT_INFERENCE_CACHE_SCENES)
     }
 }
 
-impl LatentCache {
+impl InferenceCache {
     /// An empty cache of at most `capacity` scenes (0 keeps none).
-    pub fn new(capacity: usize) -> LatentCache {
-        LatentCache {
+    pub fn new(capacity: usize) -> InferenceCache {
+        InferenceCache {
             capacity,
             entries: Mutex::new(VecDeque::new()),
+            decoders: Mutex::new(Vec::new()),
         }
+    }
+
+    /// The CPU decoder of the owner's network `network` (`net`), copied out
+    /// on first use.
+    pub fn cpu_decoder(&self, network: u8, net: &SamplerNet) -> Arc<CpuDecoder> {
+        let mut d = self.decoders.lock().unwrap_or_else(|e| e.into_inner());
+        if let Some((_, dec)) = d.iter().find(|(n, _)| *n == network) {
+            return dec.clone();
+        }
+        let dec = Arc::new(CpuDecoder::of(net));
+        d.push((network, dec.clone()));
+        dec
     }
 
     /// The scene's encoding by the owner's network `network`, and whether
@@ -154,12 +174,13 @@ mod tests {
         SceneEncoding {
             latents: Tensor::full([1, 2, 2], v, &Device::flex()),
             cloud: vec![v],
+            cpu: None,
         }
     }
 
     #[test]
     fn the_same_obstacles_hit_and_others_miss() {
-        let cache = LatentCache::new(2);
+        let cache = InferenceCache::new(2);
         let (a, b, c) = (scene(5.0), scene(6.0), scene(7.0));
         assert!(!cache.get_or_encode(0, &a, || encoding(1.0)).1);
         // Another start or goal on the same obstacles is a hit.
@@ -180,7 +201,7 @@ mod tests {
 
     #[test]
     fn a_cache_of_no_scenes_always_encodes() {
-        let cache = LatentCache::new(0);
+        let cache = InferenceCache::new(0);
         let a = scene(5.0);
         assert!(!cache.get_or_encode(0, &a, || encoding(1.0)).1);
         assert!(!cache.get_or_encode(0, &a, || encoding(1.0)).1);
