@@ -32,48 +32,39 @@ fn models(c: &mut Criterion) {
     let m = Models::load(&dir, &device).expect("shipped model");
     networks(&mut g, &m, &device);
     let scene = Scene::load(root("scenes/2d-forest.json")).expect("shipped scene");
-    let mut seed = 0;
-    g.bench_function("sil_rrt_star_plan/2d-forest", |b| {
-        b.iter(|| {
-            seed += 1;
-            let settings = PlanSettings {
-                max_samples: 200,
-                seed,
-                ..PlanSettings::default()
-            };
-            plan_sil_rrt_star(
-                &scene,
-                &m.sampler,
-                5,
-                &device,
-                DEFAULT_UNIFORM_MIX,
-                &settings,
-                None,
-            )
-        })
-    });
-    // The same plans with the scene's latents from a cache, as `evaluate`,
-    // `bench` and the workbench plan: the encoder runs once in all.
+    // Plans on one scene, a new seed each; without a cache the encoder runs
+    // every plan, with one (as `evaluate`, `bench` and the workbench plan)
+    // once in all.
     let cache = InferenceCache::default();
-    g.bench_function("sil_rrt_star_plan_cached_latents/2d-forest", |b| {
-        b.iter(|| {
-            seed += 1;
-            let settings = PlanSettings {
-                max_samples: 200,
-                seed,
-                ..PlanSettings::default()
-            };
-            plan_sil_rrt_star(
-                &scene,
-                &m.sampler,
-                5,
-                &device,
-                DEFAULT_UNIFORM_MIX,
-                &settings,
-                Some((&cache, 0)),
-            )
-        })
-    });
+    let mut seed = 0;
+    for (name, cache) in [
+        ("sil_rrt_star_plan/2d-forest", None),
+        (
+            "sil_rrt_star_plan_cached_latents/2d-forest",
+            Some((&cache, 0)),
+        ),
+    ] {
+        g.bench_function(name, |b| {
+            b.iter(|| {
+                seed += 1;
+                let settings = PlanSettings {
+                    max_samples: 200,
+                    seed,
+                    ..PlanSettings::default()
+                };
+                let ctx = m.meta.sampler.context_nodes;
+                plan_sil_rrt_star(
+                    &scene,
+                    &m.sampler,
+                    ctx,
+                    &device,
+                    DEFAULT_UNIFORM_MIX,
+                    &settings,
+                    cache,
+                )
+            })
+        });
+    }
     g.finish();
 }
 

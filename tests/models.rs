@@ -106,20 +106,33 @@ fn causal_decoder_ignores_tokens_after_the_readout() {
     }
 }
 
-#[test]
-fn a_planners_unpadded_query_reads_what_the_padded_one_hot_readout_reads() {
+/// Fresh 2D networks of the three decoder designs: the paper's head, and a
+/// mixture of 4 with 16 local points beside the latents and in their own
+/// block.
+fn fresh_head_variants(dev: &Device) -> Vec<Models> {
     use silrrt::model::LocalAttention;
-    let dev = cpu();
-    for (components, k, how) in [
+    [
         (1, 0, LocalAttention::Joint),
         (4, 16, LocalAttention::Joint),
         (4, 16, LocalAttention::Separate),
-    ] {
+    ]
+    .into_iter()
+    .map(|(components, k, how)| {
         let mut meta = ModelMeta::for_env(Env::TwoD);
         meta.sampler.components = components;
         meta.sampler.local_points = k;
         meta.sampler.local_attention = how;
-        let m = Models::init(meta, &dev);
+        Models::init(meta, dev)
+    })
+    .collect()
+}
+
+#[test]
+fn a_planners_unpadded_query_reads_what_the_padded_one_hot_readout_reads() {
+    let dev = cpu();
+    for m in fresh_head_variants(&dev) {
+        let s = &m.meta.sampler;
+        let (components, k, how) = (s.components, s.local_points, s.local_attention);
         let lat = m.sampler.encode(t3([1, 30, 2], &dev));
         let local = (k > 0).then(|| t3([1, k, 3], &dev));
         // The newest node at position 2: padded to 6 tokens, or cut after it.
@@ -560,23 +573,11 @@ fn plans_on_the_same_obstacles_share_cached_latents_and_plan_as_without() {
 
 #[test]
 fn the_cpu_decoder_gives_burns_mixture_within_1e_5() {
-    use silrrt::model::LocalAttention;
     use silrrt::model::cpu_decoder::CpuDecoder;
     use silrrt::model::learned_sampler::read_mixture;
     let dev = cpu();
     let root = env!("CARGO_MANIFEST_DIR");
-    let mut nets = Vec::new();
-    for (components, k, how) in [
-        (1, 0, LocalAttention::Joint),
-        (4, 16, LocalAttention::Joint),
-        (4, 16, LocalAttention::Separate),
-    ] {
-        let mut meta = ModelMeta::for_env(Env::TwoD);
-        meta.sampler.components = components;
-        meta.sampler.local_points = k;
-        meta.sampler.local_attention = how;
-        nets.push(Models::init(meta, &dev));
-    }
+    let mut nets = fresh_head_variants(&dev);
     // Trained weights too: the paper's head, and both local designs.
     for folder in ["2d-paper", "2d", "3d", "snake"] {
         nets.push(Models::load(format!("{root}/assets/models/{folder}"), &dev).unwrap());
