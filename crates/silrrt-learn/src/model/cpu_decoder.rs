@@ -127,19 +127,24 @@ impl Attention {
         }
     }
 
-    /// One query row against key and value rows (each `[n][d]`, flat).
-    fn attend(&self, q: &[f32], keys: &[f32], vals: &[f32]) -> Vec<f32> {
+    /// One query row against key and value rows, each given as segments
+    /// of `[n][d]` rows (flat), read one after the other: the latents'
+    /// precomputed rows and the local points' rows need no joining copy.
+    fn attend<'a>(&self, q: &[f32], keys: &[&'a [f32]], vals: &[&'a [f32]]) -> Vec<f32> {
         let d = q.len();
         let dk = d / self.heads;
-        let n = keys.len() / d;
+        let rows = |segments: &[&'a [f32]]| -> Vec<&'a [f32]> {
+            segments.iter().flat_map(|s| s.chunks(d)).collect()
+        };
+        let (keys, vals) = (rows(keys), rows(vals));
         let scale = 1.0 / (dk as f32).sqrt();
         let mut ctx = vec![0.0; d];
-        let mut w = vec![0.0; n];
+        let mut w = vec![0.0; keys.len()];
         for h in 0..self.heads {
             let qs = &q[h * dk..(h + 1) * dk];
             let mut top = f32::NEG_INFINITY;
-            for (j, wj) in w.iter_mut().enumerate() {
-                let ks = &keys[j * d + h * dk..j * d + (h + 1) * dk];
+            for (wj, k) in w.iter_mut().zip(&keys) {
+                let ks = &k[h * dk..(h + 1) * dk];
                 *wj = qs.iter().zip(ks).map(|(a, b)| a * b).sum::<f32>() * scale;
                 top = top.max(*wj);
             }
@@ -149,8 +154,8 @@ impl Attention {
                 total += *wj;
             }
             let out = &mut ctx[h * dk..(h + 1) * dk];
-            for (j, wj) in w.iter().enumerate() {
-                let vs = &vals[j * d + h * dk..j * d + (h + 1) * dk];
+            for (wj, v) in w.iter().zip(&vals) {
+                let vs = &v[h * dk..(h + 1) * dk];
                 for (o, v) in out.iter_mut().zip(vs) {
                     *o += wj / total * v;
                 }
@@ -216,7 +221,7 @@ impl Cross {
         }
     }
 
-    fn forward(&self, x: &mut [Vec<f32>], keys: &[f32], vals: &[f32]) {
+    fn forward(&self, x: &mut [Vec<f32>], keys: &[&[f32]], vals: &[&[f32]]) {
         for row in x.iter_mut() {
             let h = self
                 .attn
@@ -259,7 +264,7 @@ impl Causal {
             let q = self.attn.q.row(&normed[i]);
             let h = self
                 .attn
-                .attend(&q, &keys[..(i + 1) * d], &vals[..(i + 1) * d]);
+                .attend(&q, &[&keys[..(i + 1) * d]], &[&vals[..(i + 1) * d]]);
             x[i].iter_mut().zip(h).for_each(|(a, b)| *a += b);
             self.ff.residual(&mut x[i]);
         }
@@ -368,17 +373,18 @@ impl CpuDecoder {
         });
         match (&points, &self.local_cross) {
             (Some(points), Some(local_cross)) => {
-                self.cross.forward(&mut x, &ctx.keys, &ctx.vals);
+                self.cross.forward(&mut x, &[&ctx.keys], &[&ctx.vals]);
                 let (mut k, mut v) = (Vec::new(), Vec::new());
                 local_cross.push_context(points, w, &mut k, &mut v);
-                local_cross.forward(&mut x, &k, &v);
+                local_cross.forward(&mut x, &[&k], &[&v]);
             }
             (Some(points), None) => {
-                let (mut k, mut v) = (ctx.keys.clone(), ctx.vals.clone());
+                let (mut k, mut v) = (Vec::new(), Vec::new());
                 self.cross.push_context(points, w, &mut k, &mut v);
-                self.cross.forward(&mut x, &k, &v);
+                self.cross
+                    .forward(&mut x, &[&ctx.keys, &k], &[&ctx.vals, &v]);
             }
-            (None, _) => self.cross.forward(&mut x, &ctx.keys, &ctx.vals),
+            (None, _) => self.cross.forward(&mut x, &[&ctx.keys], &[&ctx.vals]),
         }
         let last = x.len().saturating_sub(1);
         let n = self.blocks.len();

@@ -62,7 +62,7 @@ impl SceneKey {
 #[derive(Debug)]
 pub struct InferenceCache {
     capacity: usize,
-    entries: Mutex<VecDeque<(SceneKey, Arc<SceneEncoding>)>>,
+    entries: Mutex<VecDeque<(SceneKey, Option<Arc<SceneEncoding>>)>>,
     decoders: Mutex<Vec<(u8, Arc<CpuDecoder>)>>,
 }
 
@@ -94,21 +94,21 @@ impl InferenceCache {
         dec
     }
 
-    /// The scene's encoding by the owner's network `network`, and whether
-    /// it came from the cache; `encode` runs only on a miss. Two threads
-    /// that miss on the same scene at once both encode it (the same
-    /// result); one entry is kept.
+    /// The scene's encoding by the owner's network `network` (`None` for a
+    /// scene with nothing to encode), and whether it came from the cache;
+    /// `encode` runs only on a miss. Two threads that miss on the same
+    /// scene at once both encode it (the same result); one entry is kept.
     pub fn get_or_encode(
         &self,
         network: u8,
         scene: &Scene,
-        encode: impl FnOnce() -> SceneEncoding,
-    ) -> (Arc<SceneEncoding>, bool) {
+        encode: impl FnOnce() -> Option<SceneEncoding>,
+    ) -> (Option<Arc<SceneEncoding>>, bool) {
         let key = SceneKey::of(network, scene);
         if let Some(hit) = self.take(&key) {
             return (hit, true);
         }
-        let fresh = Arc::new(encode());
+        let fresh = encode().map(Arc::new);
         self.put(key, fresh.clone());
         (fresh, false)
     }
@@ -123,14 +123,14 @@ impl InferenceCache {
         self.len() == 0
     }
 
-    fn lock(&self) -> std::sync::MutexGuard<'_, VecDeque<(SceneKey, Arc<SceneEncoding>)>> {
+    fn lock(&self) -> std::sync::MutexGuard<'_, VecDeque<(SceneKey, Option<Arc<SceneEncoding>>)>> {
         // A panic elsewhere cannot leave the queue half-written: every
         // change is one push or remove.
         self.entries.lock().unwrap_or_else(|e| e.into_inner())
     }
 
     /// Finds an entry and moves it to the front.
-    fn take(&self, key: &SceneKey) -> Option<Arc<SceneEncoding>> {
+    fn take(&self, key: &SceneKey) -> Option<Option<Arc<SceneEncoding>>> {
         let mut q = self.lock();
         let at = q.iter().position(|(k, _)| k == key)?;
         let entry = q.remove(at)?;
@@ -139,7 +139,7 @@ impl InferenceCache {
         Some(hit)
     }
 
-    fn put(&self, key: SceneKey, value: Arc<SceneEncoding>) {
+    fn put(&self, key: SceneKey, value: Option<Arc<SceneEncoding>>) {
         if self.capacity == 0 {
             return;
         }
@@ -170,12 +170,12 @@ mod tests {
         .unwrap()
     }
 
-    fn encoding(v: f32) -> SceneEncoding {
-        SceneEncoding {
+    fn encoding(v: f32) -> Option<SceneEncoding> {
+        Some(SceneEncoding {
             latents: Tensor::full([1, 2, 2], v, &Device::flex()),
             cloud: vec![v],
             cpu: None,
-        }
+        })
     }
 
     #[test]
@@ -187,14 +187,14 @@ mod tests {
         let mut moved = a.clone();
         moved.start[0] = 2.0;
         let (hit, was) = cache.get_or_encode(0, &moved, || panic!("must not encode"));
-        assert!(was && hit.cloud == vec![1.0]);
+        assert!(was && hit.is_some_and(|h| h.cloud == vec![1.0]));
         assert!(!cache.get_or_encode(0, &b, || encoding(2.0)).1);
         // A third scene pushes out the least recently used, `a`.
         assert!(!cache.get_or_encode(0, &c, || encoding(3.0)).1);
         assert_eq!(cache.len(), 2);
         assert!(cache.get_or_encode(0, &b, || encoding(9.0)).1);
         let (again, was) = cache.get_or_encode(0, &a, || encoding(4.0));
-        assert!(!was && again.cloud == vec![4.0]);
+        assert!(!was && again.is_some_and(|h| h.cloud == vec![4.0]));
         // Another network's encoding of the same scene is its own.
         assert!(!cache.get_or_encode(1, &a, || encoding(5.0)).1);
     }

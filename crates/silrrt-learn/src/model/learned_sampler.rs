@@ -48,7 +48,7 @@ pub struct NetTiming {
 }
 
 /// A tree's last decoded mixture and the decoder input it came from.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Debug)]
 struct DecodedDraw {
     /// The decoder's token rows (target, then branch): with the scene's
     /// latents, all the decoder reads.
@@ -68,7 +68,7 @@ pub struct LearnedSampler<'m> {
     features: Option<Features>,
     /// The plan's latents and normalised surface cloud (the cloud for
     /// local-points decoders).
-    encoded: Option<std::sync::Arc<SceneEncoding>>,
+    encoded: Option<Arc<SceneEncoding>>,
     /// Where plans on the same obstacles share their encoding, and this
     /// network's tag in it.
     inference_cache: Option<(&'m InferenceCache, u8)>,
@@ -256,14 +256,11 @@ pub fn decoder_inputs(
     readout: &mut Vec<f32>,
 ) {
     let t = context_nodes + 1;
-    let branch = &branch[branch.len().saturating_sub(context_nodes)..];
-    features.push_token(target, tokens);
-    for q in branch {
-        features.push_token(q, tokens);
-    }
-    tokens.resize(tokens.len() + (t - 1 - branch.len()) * token_dim, 0.0);
+    let used = branch.len().min(context_nodes);
+    query_tokens(features, target, branch, context_nodes, tokens);
+    tokens.resize(tokens.len() + (t - 1 - used) * token_dim, 0.0);
     for i in 0..t {
-        readout.push(if i == branch.len() { 1.0 } else { 0.0 });
+        readout.push(if i == used { 1.0 } else { 0.0 });
     }
 }
 
@@ -285,26 +282,16 @@ impl Sampler for LearnedSampler<'_> {
             None
         } else {
             let started = Instant::now();
-            match self.inference_cache {
+            let (encoded, hit) = match self.inference_cache {
                 Some((cache, network)) => {
-                    let (e, hit) = cache.get_or_encode(network, scene, || {
-                        self.encode(scene, &features).unwrap_or(SceneEncoding {
-                            latents: Tensor::zeros([1, 1, 1], &self.device),
-                            cloud: Vec::new(),
-                            cpu: None,
-                        })
-                    });
-                    if !hit {
-                        self.timing.encode = started.elapsed();
-                    }
-                    Some(e).filter(|e| !e.cloud.is_empty())
+                    cache.get_or_encode(network, scene, || self.encode(scene, &features))
                 }
-                None => {
-                    let e = self.encode(scene, &features).map(std::sync::Arc::new);
-                    self.timing.encode = started.elapsed();
-                    e
-                }
+                None => (self.encode(scene, &features).map(Arc::new), false),
+            };
+            if !hit {
+                self.timing.encode = started.elapsed();
             }
+            encoded
         };
     }
 
@@ -344,28 +331,26 @@ impl Sampler for LearnedSampler<'_> {
             self.context_nodes,
             &mut tokens,
         );
-        let cached = self.decoded[side]
+        let same_input = self.decoded[side]
             .as_ref()
-            .filter(|d| self.reuse_decoded && d.tokens == tokens);
-        let draw = match cached {
-            Some(d) => {
-                self.timing.reused += 1;
-                d.clone()
-            }
-            None => {
-                let d = self.decode(&features, latents, tokens, &newest, scene);
-                self.timing.decode += started.elapsed();
-                self.timing.decodes += 1;
-                self.decoded[side] = Some(d.clone());
-                d
-            }
-        };
-        let DecodedDraw {
+            .is_some_and(|d| self.reuse_decoded && d.tokens == tokens);
+        if same_input {
+            self.timing.reused += 1;
+        } else {
+            let d = self.decode(&features, latents, tokens, &newest, scene);
+            self.timing.decode += started.elapsed();
+            self.timing.decodes += 1;
+            self.decoded[side] = Some(d);
+        }
+        let Some(DecodedDraw {
             logits,
             mean,
             log_std,
             ..
-        } = draw;
+        }) = &self.decoded[side]
+        else {
+            return Self::uniform(scene, rng);
+        };
         let dims = scene.robot.dims();
         let components = logits.len();
         if components == 0 || mean.len() != components * dims || log_std.len() != mean.len() {
@@ -374,7 +359,7 @@ impl Sampler for LearnedSampler<'_> {
         // One component draws no extra random number, so a single-Gaussian
         // model plans exactly as before the mixture head existed.
         let c = if components > 1 {
-            pick_component(&logits, rng.random::<f64>())
+            pick_component(logits, rng.random::<f64>())
         } else {
             0
         };
@@ -445,8 +430,9 @@ pub fn standard_normal(rng: &mut PlanRng) -> f64 {
 }
 
 /// Plans with SIL-RRT* (BiRRT* over the learned sampler) and returns the
-/// outcome with the networks' share of the time. With a latent cache (and
-/// the network's tag in it), plans on the same obstacles encode them once.
+/// outcome with the networks' share of the time. With an inference cache
+/// (and the network's tag in it), plans on the same obstacles encode them
+/// once, and the CPU decoder's weights are copied out once.
 pub fn plan_sil_rrt_star(
     scene: &Scene,
     net: &SamplerNet,

@@ -261,8 +261,12 @@ fn collect(
     let mut rng = ChaCha8Rng::seed_from_u64(opts.train.seed ^ (0xda66e7 + round as u64));
     let picked =
         rand::seq::index::sample(&mut rng, problems.len(), opts.problems.min(problems.len()));
+    // The model's weights are fixed for the round: its plans share one
+    // inference cache (latents by scene, the CPU decoder's weights).
+    let cache = crate::model::inference_cache::InferenceCache::default();
     let learned = Learned {
         pretrained: Some(model),
+        inference_cache: Some(&cache),
         ..Learned::none(device)
     };
     let mut labels = Vec::new();
