@@ -497,3 +497,22 @@ fn train_takes_several_sets_and_the_head_options_and_the_model_plans() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("3d") && err.contains("--env"), "{err}");
 }
+
+#[test]
+fn the_paper_faithful_planner_plans_with_its_shipped_model_under_its_own_name() {
+    let out = silrrt()
+        .args(["plan", "--scene", &root("scenes/2d-forest.json")])
+        .args([
+            "--planner",
+            "sil-rrt-star-paper",
+            "--backend",
+            "cpu",
+            "--json",
+        ])
+        .output()
+        .unwrap();
+    expect_success(&out);
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["planner"], "sil-rrt-star-paper");
+    assert_eq!(v["solved"], true);
+}

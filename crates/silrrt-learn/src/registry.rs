@@ -343,7 +343,7 @@ pub fn plan(
         ModelRole::Pretrained | ModelRole::Paper | ModelRole::Wsil => {
             let models = learned.sampler(role).ok_or_else(|| no_model(role))?;
             check_uniform_mix(learned.uniform_mix)?;
-            Ok(plan_sil_rrt_star(
+            let (mut out, timing) = plan_sil_rrt_star(
                 scene,
                 &models.sampler,
                 models.meta.sampler.context_nodes,
@@ -351,7 +351,11 @@ pub fn plan(
                 learned.uniform_mix,
                 settings,
                 learned.inference_cache.map(|c| (c, role as u8)),
-            ))
+            );
+            // The outcome is named by the planner asked for: the paper-faithful
+            // and WSIL models plan the same algorithm under their own names.
+            out.planner = kind.name().to_string();
+            Ok((out, timing))
         }
     }
 }
