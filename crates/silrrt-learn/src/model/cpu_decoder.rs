@@ -15,13 +15,20 @@
 //! ε = 1e-5), `Gelu` (the erf form) and multi-head attention (scores over
 //! √d_k, masked scores left out, which is what burn's −10⁴ fill gives after
 //! the softmax).
+//!
+//! The arithmetic is in [`super::cpu_kernels`]. Every activation is a flat
+//! buffer of rows, kept per thread between draws ([`Work`]), so a draw
+//! allocates nothing; keys are kept transposed (`[width][rows]`), so that a
+//! head's scores are one more row-times-matrix product.
 
 use super::blocks::{CrossBlock, FeedForward, SelfBlock};
+use super::cpu_kernels::{gelu, layer_norm, product, softmax};
 use super::sampler_net::SamplerNet;
 use burn::module::Param;
 use burn::nn::attention::MultiHeadAttention;
 use burn::nn::{LayerNorm, Linear};
 use burn::tensor::Tensor;
+use std::cell::RefCell;
 
 /// The epsilon of burn's `LayerNormConfig` default, which the blocks use.
 const LAYER_NORM_EPSILON: f32 = 1e-5;
@@ -37,14 +44,19 @@ fn param<const D: usize>(p: &Param<Tensor<D>>) -> Vec<f32> {
     values(p.val())
 }
 
-/// `y = x·W + b` for one row.
+/// Resizes `buf` to `n` values (it keeps its capacity between draws).
+fn sized(buf: &mut Vec<f32>, n: usize) -> &mut [f32] {
+    buf.resize(n, 0.0);
+    &mut buf[..n]
+}
+
+/// `y = x·W + b`, row by row.
 #[derive(Clone, Debug)]
 struct Dense {
     /// `[d_in][d_out]`, row-major.
     w: Vec<f32>,
     b: Vec<f32>,
     d_in: usize,
-    d_out: usize,
 }
 
 impl Dense {
@@ -54,29 +66,22 @@ impl Dense {
             w: param(&l.weight),
             b: l.bias.as_ref().map_or(vec![0.0; d_out], param),
             d_in,
-            d_out,
         }
     }
 
-    fn apply(&self, x: &[f32], y: &mut Vec<f32>) {
-        y.clear();
-        y.extend_from_slice(&self.b);
-        for (i, &xi) in x.iter().enumerate().take(self.d_in) {
-            let row = &self.w[i * self.d_out..(i + 1) * self.d_out];
-            for (yo, &w) in y.iter_mut().zip(row) {
-                *yo += xi * w;
-            }
-        }
+    fn d_out(&self) -> usize {
+        self.b.len()
     }
 
-    fn row(&self, x: &[f32]) -> Vec<f32> {
-        let mut y = Vec::with_capacity(self.d_out);
-        self.apply(x, &mut y);
-        y
+    /// `y` becomes the rows of `x` (rows of `d_in`) through the layer.
+    fn rows(&self, x: &[f32], y: &mut Vec<f32>) {
+        let n = x.len() / self.d_in.max(1);
+        let y = sized(y, n * self.d_out());
+        product(x, self.d_in, &self.w, self.d_out(), &self.b, y);
     }
 }
 
-/// Layer norm over one row.
+/// Layer norm over rows.
 #[derive(Clone, Debug)]
 struct Norm {
     gamma: Vec<f32>,
@@ -90,20 +95,45 @@ impl Norm {
         Norm { gamma, beta }
     }
 
-    fn row(&self, x: &[f32]) -> Vec<f32> {
-        let n = x.len() as f32;
-        let mean = x.iter().sum::<f32>() / n;
-        let var = x.iter().map(|v| (v - mean) * (v - mean)).sum::<f32>() / n;
-        let inv = 1.0 / (var + LAYER_NORM_EPSILON).sqrt();
-        x.iter()
-            .zip(self.gamma.iter().zip(&self.beta))
-            .map(|(v, (g, b))| (v - mean) * inv * g + b)
-            .collect()
+    fn rows(&self, x: &[f32], y: &mut Vec<f32>) {
+        let y = sized(y, x.len());
+        layer_norm(x, &self.gamma, &self.beta, LAYER_NORM_EPSILON, y);
     }
 }
 
-fn gelu(x: f32) -> f32 {
-    0.5 * x * (1.0 + libm::erff(x / std::f32::consts::SQRT_2))
+/// Adds `b` to `a`, value by value.
+fn add_into(a: &mut [f32], b: &[f32]) {
+    a.iter_mut().zip(b).for_each(|(x, y)| *x += y);
+}
+
+/// Writes the transpose of `rows` (`n` rows of `d`) into `out` (`d` rows of `n`).
+fn transpose(rows: &[f32], d: usize, out: &mut Vec<f32>) {
+    let n = rows.len() / d.max(1);
+    let out = sized(out, n * d);
+    for (j, r) in rows.chunks_exact(d).enumerate() {
+        for (c, &v) in r.iter().enumerate() {
+            out[c * n + j] = v;
+        }
+    }
+}
+
+/// Keys and values an attention reads: `kt` is `[width][stride]` (keys
+/// transposed), of which the first `n` columns are used; `v` is `n` rows of
+/// `width`.
+#[derive(Clone, Copy)]
+struct Keys<'a> {
+    kt: &'a [f32],
+    stride: usize,
+    n: usize,
+    v: &'a [f32],
+}
+
+/// The buffers one attention row needs besides its keys.
+#[derive(Default)]
+struct AttendWork {
+    scores: Vec<f32>,
+    zeros: Vec<f32>,
+    carry: Vec<f32>,
 }
 
 /// Multi-head attention's four projections.
@@ -127,42 +157,74 @@ impl Attention {
         }
     }
 
-    /// One query row against key and value rows, each given as segments
-    /// of `[n][d]` rows (flat), read one after the other: the latents'
-    /// precomputed rows and the local points' rows need no joining copy.
-    fn attend<'a>(&self, q: &[f32], keys: &[&'a [f32]], vals: &[&'a [f32]]) -> Vec<f32> {
+    /// One query row `q` against the key segments, read one after the
+    /// other (the latents' precomputed keys and a draw's own need no
+    /// joining copy); the heads' outputs, before the output projection, go
+    /// to `out`.
+    fn attend(&self, q: &[f32], segments: &[Keys], w: &mut AttendWork, out: &mut [f32]) {
         let d = q.len();
-        let dk = d / self.heads;
-        let rows = |segments: &[&'a [f32]]| -> Vec<&'a [f32]> {
-            segments.iter().flat_map(|s| s.chunks(d)).collect()
-        };
-        let (keys, vals) = (rows(keys), rows(vals));
+        let dk = d / self.heads.max(1);
+        let total: usize = segments.iter().map(|s| s.n).sum();
+        let longest = segments.iter().map(|s| s.n).max().unwrap_or(0).max(dk);
+        if w.zeros.len() < longest {
+            w.zeros.resize(longest, 0.0);
+        }
         let scale = 1.0 / (dk as f32).sqrt();
-        let mut ctx = vec![0.0; d];
-        let mut w = vec![0.0; keys.len()];
         for h in 0..self.heads {
             let qs = &q[h * dk..(h + 1) * dk];
-            let mut top = f32::NEG_INFINITY;
-            for (wj, k) in w.iter_mut().zip(&keys) {
-                let ks = &k[h * dk..(h + 1) * dk];
-                *wj = qs.iter().zip(ks).map(|(a, b)| a * b).sum::<f32>() * scale;
-                top = top.max(*wj);
+            let scores = sized(&mut w.scores, total);
+            let mut at = 0;
+            for s in segments {
+                product(
+                    qs,
+                    dk,
+                    &s.kt[h * dk * s.stride..],
+                    s.stride,
+                    &w.zeros[..s.n],
+                    &mut scores[at..at + s.n],
+                );
+                at += s.n;
             }
-            let mut total = 0.0;
-            for wj in w.iter_mut() {
-                *wj = (*wj - top).exp();
-                total += *wj;
-            }
-            let out = &mut ctx[h * dk..(h + 1) * dk];
-            for (wj, v) in w.iter().zip(&vals) {
-                let vs = &v[h * dk..(h + 1) * dk];
-                for (o, v) in out.iter_mut().zip(vs) {
-                    *o += wj / total * v;
-                }
+            softmax(scores, scale);
+            let oh = &mut out[h * dk..(h + 1) * dk];
+            oh.fill(0.0);
+            let mut at = 0;
+            for s in segments {
+                let carry = sized(&mut w.carry, dk);
+                carry.copy_from_slice(oh);
+                product(&scores[at..at + s.n], s.n, &s.v[h * dk..], d, carry, oh);
+                at += s.n;
             }
         }
-        self.o.row(&ctx)
     }
+}
+
+/// The buffers of one draw, kept per thread so that a draw allocates
+/// nothing once the first has sized them.
+#[derive(Default)]
+struct Work {
+    /// The residual stream, `[tokens][width]`.
+    x: Vec<f32>,
+    normed: Vec<f32>,
+    q: Vec<f32>,
+    heads: Vec<f32>,
+    projected: Vec<f32>,
+    hidden: Vec<f32>,
+    /// A draw's own keys (the local points', or the tokens' in a causal
+    /// block), as rows, transposed, and their values.
+    k_rows: Vec<f32>,
+    kt: Vec<f32>,
+    v: Vec<f32>,
+    /// The local points: their embedding, and their keys and values.
+    points: Vec<f32>,
+    points_kt: Vec<f32>,
+    points_v: Vec<f32>,
+    attend: AttendWork,
+    out: Vec<f32>,
+}
+
+thread_local! {
+    static WORK: RefCell<Work> = RefCell::new(Work::default());
 }
 
 /// `x + MLP(norm(x))`.
@@ -183,12 +245,35 @@ impl Mlp {
         }
     }
 
-    fn residual(&self, x: &mut [f32]) {
-        let mut h = self.up.row(&self.norm.row(x));
-        h.iter_mut().for_each(|v| *v = gelu(*v));
-        for (xi, d) in x.iter_mut().zip(self.down.row(&h)) {
-            *xi += d;
-        }
+    /// Adds the MLP of every row of `x` to it.
+    fn residual(
+        &self,
+        x: &mut [f32],
+        normed: &mut Vec<f32>,
+        hidden: &mut Vec<f32>,
+        out: &mut Vec<f32>,
+    ) {
+        self.norm.rows(x, normed);
+        self.up.rows(normed, hidden);
+        gelu(hidden);
+        self.down.rows(hidden, out);
+        add_into(x, out);
+    }
+}
+
+/// A two-layer GELU head.
+#[derive(Clone, Debug)]
+struct Head(Dense, Dense);
+
+impl Head {
+    fn of(a: &Linear, b: &Linear) -> Head {
+        Head(Dense::of(a), Dense::of(b))
+    }
+
+    fn rows(&self, x: &[f32], hidden: &mut Vec<f32>, y: &mut Vec<f32>) {
+        self.0.rows(x, hidden);
+        gelu(hidden);
+        self.1.rows(hidden, y);
     }
 }
 
@@ -212,24 +297,47 @@ impl Cross {
         }
     }
 
-    /// Appends the keys and values of context rows (`[n][d]`, flat).
-    fn push_context(&self, rows: &[f32], d: usize, keys: &mut Vec<f32>, vals: &mut Vec<f32>) {
-        for r in rows.chunks(d) {
-            let n = self.norm_kv.row(r);
-            keys.extend(self.attn.k.row(&n));
-            vals.extend(self.attn.v.row(&n));
-        }
+    /// The transposed keys and the values of context rows (`[n][width]`).
+    fn context(
+        &self,
+        rows: &[f32],
+        d: usize,
+        normed: &mut Vec<f32>,
+        k_rows: &mut Vec<f32>,
+        kt: &mut Vec<f32>,
+        v: &mut Vec<f32>,
+    ) {
+        self.norm_kv.rows(rows, normed);
+        self.attn.k.rows(normed, k_rows);
+        transpose(k_rows, d, kt);
+        self.attn.v.rows(normed, v);
     }
 
-    fn forward(&self, x: &mut [Vec<f32>], keys: &[&[f32]], vals: &[&[f32]]) {
-        for row in x.iter_mut() {
-            let h = self
-                .attn
-                .attend(&self.attn.q.row(&self.norm_q.row(row)), keys, vals);
-            row.iter_mut().zip(h).for_each(|(a, b)| *a += b);
-            self.ff.residual(row);
+    /// Every row of `w.x` attends to `segments`, then through the MLP.
+    fn forward(&self, segments: &[Keys], w: &mut WorkRows) {
+        let d = self.norm_q.gamma.len();
+        self.norm_q.rows(w.x, w.normed);
+        self.attn.q.rows(w.normed, w.q);
+        let heads = sized(w.heads, w.x.len());
+        for (qr, hr) in w.q.chunks_exact(d).zip(heads.chunks_exact_mut(d)) {
+            self.attn.attend(qr, segments, w.attend, hr);
         }
+        self.attn.o.rows(heads, w.projected);
+        add_into(w.x, w.projected);
+        self.ff.residual(w.x, w.normed, w.hidden, w.projected);
     }
+}
+
+/// The parts of [`Work`] a block's forward pass writes (the rest hold the
+/// keys it reads).
+struct WorkRows<'a> {
+    x: &'a mut [f32],
+    normed: &'a mut Vec<f32>,
+    q: &'a mut Vec<f32>,
+    heads: &'a mut Vec<f32>,
+    projected: &'a mut Vec<f32>,
+    hidden: &'a mut Vec<f32>,
+    attend: &'a mut AttendWork,
 }
 
 /// A causal self-attention block.
@@ -252,47 +360,59 @@ impl Causal {
 
     /// Row `i` attends to rows `0..=i`; only the rows from `first` on are
     /// updated (the last block needs the last row alone).
-    fn forward(&self, x: &mut [Vec<f32>], first: usize) {
-        let normed: Vec<Vec<f32>> = x.iter().map(|r| self.norm.row(r)).collect();
-        let (mut keys, mut vals) = (Vec::new(), Vec::new());
-        for n in &normed {
-            keys.extend(self.attn.k.row(n));
-            vals.extend(self.attn.v.row(n));
+    fn forward(&self, work: &mut Work, first: usize) {
+        let d = self.norm.gamma.len();
+        let t = work.x.len() / d.max(1);
+        self.norm.rows(&work.x, &mut work.normed);
+        self.attn.k.rows(&work.normed, &mut work.k_rows);
+        transpose(&work.k_rows, d, &mut work.kt);
+        self.attn.v.rows(&work.normed, &mut work.v);
+        self.attn.q.rows(&work.normed[first * d..], &mut work.q);
+        let heads = sized(&mut work.heads, (t - first) * d);
+        for (r, (qr, hr)) in work
+            .q
+            .chunks_exact(d)
+            .zip(heads.chunks_exact_mut(d))
+            .enumerate()
+        {
+            let keys = Keys {
+                kt: &work.kt,
+                stride: t,
+                n: first + r + 1,
+                v: &work.v,
+            };
+            self.attn.attend(qr, &[keys], &mut work.attend, hr);
         }
-        let d = normed.first().map_or(0, Vec::len);
-        for i in first..x.len() {
-            let q = self.attn.q.row(&normed[i]);
-            let h = self
-                .attn
-                .attend(&q, &[&keys[..(i + 1) * d]], &[&vals[..(i + 1) * d]]);
-            x[i].iter_mut().zip(h).for_each(|(a, b)| *a += b);
-            self.ff.residual(&mut x[i]);
-        }
+        self.attn.o.rows(heads, &mut work.projected);
+        let rows = &mut work.x[first * d..];
+        add_into(rows, &work.projected);
+        self.ff.residual(
+            rows,
+            &mut work.normed,
+            &mut work.hidden,
+            &mut work.projected,
+        );
     }
 }
 
-/// A two-layer GELU head.
-#[derive(Clone, Debug)]
-struct Head(Dense, Dense);
-
-impl Head {
-    fn of(a: &Linear, b: &Linear) -> Head {
-        Head(Dense::of(a), Dense::of(b))
-    }
-
-    fn row(&self, x: &[f32]) -> Vec<f32> {
-        let mut h = self.0.row(x);
-        h.iter_mut().for_each(|v| *v = gelu(*v));
-        self.1.row(&h)
-    }
-}
-
-/// What the decoder reads of one scene's latents: their keys and values in
-/// the first cross-attention, computed once per scene.
+/// What the decoder reads of one scene's latents: their keys (transposed)
+/// and values in the first cross-attention, computed once per scene.
 #[derive(Clone, Debug)]
 pub struct CpuContext {
-    keys: Vec<f32>,
-    vals: Vec<f32>,
+    kt: Vec<f32>,
+    v: Vec<f32>,
+    n: usize,
+}
+
+impl CpuContext {
+    fn keys(&self) -> Keys<'_> {
+        Keys {
+            kt: &self.kt,
+            stride: self.n,
+            n: self.n,
+            v: &self.v,
+        }
+    }
 }
 
 /// The decoder of one network, copied out of burn.
@@ -339,10 +459,15 @@ impl CpuDecoder {
     /// The latents' keys and values (`latents`: `[1, L, width]`).
     pub fn context(&self, latents: &Tensor<3>) -> CpuContext {
         let rows = values(latents.clone());
-        let (mut keys, mut vals) = (Vec::new(), Vec::new());
+        let (mut normed, mut k_rows, mut kt, mut v) =
+            (Vec::new(), Vec::new(), Vec::new(), Vec::new());
         self.cross
-            .push_context(&rows, self.width, &mut keys, &mut vals);
-        CpuContext { keys, vals }
+            .context(&rows, self.width, &mut normed, &mut k_rows, &mut kt, &mut v);
+        CpuContext {
+            kt,
+            v,
+            n: rows.len() / self.width.max(1),
+        }
     }
 
     /// The mixture for one query: `tokens` (`t` rows of the token width,
@@ -356,52 +481,94 @@ impl CpuDecoder {
         tokens: &[f32],
         local: &[f32],
     ) -> (Vec<f32>, Vec<f32>, Vec<f32>) {
+        WORK.with(|work| match work.try_borrow_mut() {
+            Ok(mut work) => self.decode_with(ctx, tokens, local, &mut work),
+            // Only a decode inside a decode on one thread could get here.
+            Err(_) => self.decode_with(ctx, tokens, local, &mut Work::default()),
+        })
+    }
+
+    fn decode_with(
+        &self,
+        ctx: &CpuContext,
+        tokens: &[f32],
+        local: &[f32],
+        work: &mut Work,
+    ) -> (Vec<f32>, Vec<f32>, Vec<f32>) {
         let w = self.width;
-        let td = self.token_embed.d_in;
-        let mut x: Vec<Vec<f32>> = tokens
-            .chunks(td)
-            .enumerate()
-            .map(|(t, tok)| {
-                let mut r = self.token_embed.row(tok);
-                let pos = &self.position[t * w..(t + 1) * w];
-                r.iter_mut().zip(pos).for_each(|(a, b)| *a += b);
-                r
-            })
-            .collect();
-        let points: Option<Vec<f32>> = self.local_embed.as_ref().and_then(|e| {
-            (!local.is_empty()).then(|| local.chunks(e.0.d_in).flat_map(|p| e.row(p)).collect())
-        });
-        match (&points, &self.local_cross) {
-            (Some(points), Some(local_cross)) => {
-                self.cross.forward(&mut x, &[&ctx.keys], &[&ctx.vals]);
-                let (mut k, mut v) = (Vec::new(), Vec::new());
-                local_cross.push_context(points, w, &mut k, &mut v);
-                local_cross.forward(&mut x, &[&k], &[&v]);
+        self.token_embed.rows(tokens, &mut work.x);
+        add_into(&mut work.x, &self.position);
+        let t = work.x.len() / w.max(1);
+        let has_points = match &self.local_embed {
+            Some(embed) if !local.is_empty() => {
+                embed.rows(local, &mut work.hidden, &mut work.points);
+                let cross = self.local_cross.as_ref().unwrap_or(&self.cross);
+                cross.context(
+                    &work.points,
+                    w,
+                    &mut work.normed,
+                    &mut work.k_rows,
+                    &mut work.points_kt,
+                    &mut work.points_v,
+                );
+                true
             }
-            (Some(points), None) => {
-                let (mut k, mut v) = (Vec::new(), Vec::new());
-                self.cross.push_context(points, w, &mut k, &mut v);
-                self.cross
-                    .forward(&mut x, &[&ctx.keys, &k], &[&ctx.vals, &v]);
+            _ => false,
+        };
+        let Work {
+            x,
+            normed,
+            q,
+            heads,
+            projected,
+            hidden,
+            points_kt,
+            points_v,
+            attend,
+            ..
+        } = work;
+        let mut rows = WorkRows {
+            x,
+            normed,
+            q,
+            heads,
+            projected,
+            hidden,
+            attend,
+        };
+        let points = Keys {
+            kt: points_kt,
+            stride: points_v.len() / w.max(1),
+            n: points_v.len() / w.max(1),
+            v: points_v,
+        };
+        match (has_points, &self.local_cross) {
+            (true, Some(local_cross)) => {
+                self.cross.forward(&[ctx.keys()], &mut rows);
+                local_cross.forward(&[points], &mut rows);
             }
-            (None, _) => self.cross.forward(&mut x, &[&ctx.keys], &[&ctx.vals]),
+            (true, None) => self.cross.forward(&[ctx.keys(), points], &mut rows),
+            (false, _) => self.cross.forward(&[ctx.keys()], &mut rows),
         }
-        let last = x.len().saturating_sub(1);
+        let last = t.saturating_sub(1);
         let n = self.blocks.len();
         for (b, blk) in self.blocks.iter().enumerate() {
-            blk.forward(&mut x, if b + 1 == n { last } else { 0 });
+            blk.forward(work, if b + 1 == n { last } else { 0 });
         }
-        let h = self.norm.row(&x[last]);
+        let row = &work.x[last * w..(last + 1) * w];
+        self.norm.rows(row, &mut work.normed);
         let (lo, hi) = self.log_std_range;
-        let mean = self.mean.row(&h);
-        let log_std = self
-            .log_std
-            .row(&h)
-            .into_iter()
-            .map(|v| v.clamp(lo, hi))
-            .collect();
+        self.mean
+            .rows(&work.normed, &mut work.hidden, &mut work.out);
+        let mean = work.out.clone();
+        self.log_std
+            .rows(&work.normed, &mut work.hidden, &mut work.out);
+        let log_std = work.out.iter().map(|v| v.clamp(lo, hi)).collect();
         let logits = match &self.weight {
-            Some(head) if self.components > 1 => head.row(&h),
+            Some(head) if self.components > 1 => {
+                head.rows(&work.normed, &mut work.hidden, &mut work.out);
+                work.out.clone()
+            }
             _ => vec![0.0],
         };
         (logits, mean, log_std)

@@ -17,8 +17,10 @@ const FAR: f32 = 8.0 * LOCAL_ZOOM;
 /// Appends the `k` points of the normalised cloud `cloud` (rows of
 /// `point_dim`) nearest to `at` (the node's normalised position, at least
 /// `point_dim` long), each as `point_dim` zoomed relative coordinates and
-/// their length: `k · (point_dim + 1)` values. Brute force: a cloud is 1000
-/// points, a few microseconds.
+/// their length: `k · (point_dim + 1)` values, nearest first (ties by the
+/// point's index). Brute force over the cloud (1000 points), keeping the
+/// best `k` in a sorted list that most points leave at one comparison: a
+/// few microseconds, and no allocation beyond the list.
 pub fn push_nearest_points(
     cloud: &[f32],
     point_dim: usize,
@@ -29,26 +31,25 @@ pub fn push_nearest_points(
     if k == 0 {
         return;
     }
-    let n = cloud.len() / point_dim.max(1);
-    let mut order: Vec<(f32, usize)> = (0..n)
-        .map(|i| {
-            let p = &cloud[i * point_dim..(i + 1) * point_dim];
-            let d2: f32 = p.iter().zip(at).map(|(a, b)| (a - b) * (a - b)).sum();
-            (d2, i)
-        })
-        .collect();
-    let take = k.min(n);
-    if take > 0 && take < n {
-        order.select_nth_unstable_by(take - 1, |a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+    let pd = point_dim.max(1);
+    // (squared distance, index), sorted by distance then index.
+    let mut best: Vec<(f32, usize)> = Vec::with_capacity(k + 1);
+    for (i, p) in cloud.chunks_exact(pd).enumerate() {
+        let d2: f32 = p.iter().zip(at).map(|(a, b)| (a - b) * (a - b)).sum();
+        if best.len() == k && best[k - 1].0.total_cmp(&d2).is_le() {
+            continue;
+        }
+        // Later points go after earlier ones at the same distance.
+        let at = best.partition_point(|b| b.0.total_cmp(&d2).is_le());
+        best.insert(at, (d2, i));
+        best.truncate(k);
     }
-    order.truncate(take);
-    order.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
-    for &(d2, i) in &order {
-        let p = &cloud[i * point_dim..(i + 1) * point_dim];
+    for &(d2, i) in &best {
+        let p = &cloud[i * pd..(i + 1) * pd];
         out.extend(p.iter().zip(at).map(|(a, b)| (a - b) * LOCAL_ZOOM));
         out.push(d2.sqrt() * LOCAL_ZOOM);
     }
-    for _ in take..k {
+    for _ in best.len()..k {
         out.extend(std::iter::repeat_n(FAR, point_dim));
         out.push(FAR * (point_dim as f32).sqrt());
     }
@@ -96,6 +97,39 @@ mod tests {
         ];
         for (a, b) in out.iter().zip(want) {
             assert!((a - b).abs() < 1e-6, "{out:?}");
+        }
+    }
+
+    #[test]
+    fn the_kept_points_are_those_a_full_sort_gives_first() {
+        // A cloud with repeated distances (ties broken by index).
+        let cloud: Vec<f32> = (0..300)
+            .flat_map(|i| {
+                [
+                    ((i * 37 % 17) as f32 - 8.0) / 8.0,
+                    ((i * 11 % 5) as f32) / 4.0,
+                ]
+            })
+            .collect();
+        let at = [0.1, 0.3];
+        let mut order: Vec<(f32, usize)> = cloud
+            .chunks(2)
+            .enumerate()
+            .map(|(i, p)| ((p[0] - at[0]).powi(2) + (p[1] - at[1]).powi(2), i))
+            .collect();
+        order.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+        for k in [1, 16, 40] {
+            let mut out = Vec::new();
+            push_nearest_points(&cloud, 2, &at, k, &mut out);
+            let mut want = Vec::new();
+            for &(d2, i) in &order[..k] {
+                want.extend([
+                    (cloud[2 * i] - at[0]) * LOCAL_ZOOM,
+                    (cloud[2 * i + 1] - at[1]) * LOCAL_ZOOM,
+                ]);
+                want.push(d2.sqrt() * LOCAL_ZOOM);
+            }
+            assert_eq!(out, want, "k = {k}");
         }
     }
 

@@ -9,6 +9,7 @@
 pub mod backend;
 pub mod blocks;
 pub mod cpu_decoder;
+pub mod cpu_kernels;
 pub mod encoder;
 pub mod estimator_net;
 pub mod features;

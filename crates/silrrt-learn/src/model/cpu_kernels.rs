@@ -1,0 +1,344 @@
+//! The arithmetic of the CPU decoder ([`super::cpu_decoder`]): a
+//! row-times-matrix product, layer norm, GELU and softmax, each compiled
+//! for AVX2 with FMA, for AVX, for SSE4.1 and for NEON beside the portable
+//! build, and chosen at run time by `multiversion`.
+//!
+//! Why: the decoder's layers are 64 wide, so a general matrix library
+//! spends more on packing than on arithmetic, and `libm`'s `erff` and
+//! `expf` are scalar calls with branches, one per activation. Here a row's
+//! accumulators stay in registers while each weight is read once, the sums
+//! of a norm run in eight lanes, and `exp` and `erf` are branch-free
+//! polynomials that the compiler vectorises. Their accuracy (a few 1e-7)
+//! is tested against `libm` below; the decoder as a whole is tested
+//! against burn to 1e-5 (`tests/models.rs`).
+
+use multiversion::multiversion;
+use multiversion::target::target_cfg_f;
+
+/// `a·b + c`, fused where the selected target has FMA (one rounding, and
+/// one instruction), else a multiply and an add: `f32::mul_add` without
+/// hardware FMA is a slow software routine.
+#[inline(always)]
+fn madd<const FUSED: bool>(a: f32, b: f32, c: f32) -> f32 {
+    if FUSED { a.mul_add(b, c) } else { a * b + c }
+}
+
+/// One tile of the product: `R` rows by `N` output columns, held in `R·N`
+/// accumulators (eight AVX registers for the shapes used), so that each
+/// weight is read once for `R` rows.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn tile<const R: usize, const N: usize, const FUSED: bool>(
+    x: &[f32],
+    d_in: usize,
+    w: &[f32],
+    stride: usize,
+    col: usize,
+    bias: &[f32],
+    y: &mut [f32],
+    d_out: usize,
+) {
+    let rows: [&[f32]; R] = std::array::from_fn(|r| &x[r * d_in..(r + 1) * d_in]);
+    let mut acc = [[0.0f32; N]; R];
+    for a in acc.iter_mut() {
+        a.copy_from_slice(&bias[col..col + N]);
+    }
+    for i in 0..d_in {
+        let wrow = &w[i * stride + col..i * stride + col + N];
+        for (a, xr) in acc.iter_mut().zip(rows) {
+            let xi = xr[i];
+            for (av, &wv) in a.iter_mut().zip(wrow) {
+                *av = madd::<FUSED>(xi, wv, *av);
+            }
+        }
+    }
+    for (r, a) in acc.iter().enumerate() {
+        y[r * d_out + col..r * d_out + col + N].copy_from_slice(a);
+    }
+}
+
+/// All output columns of `R` rows: tiles `N` wide, then 4, then 1.
+#[inline(always)]
+fn row_block<const R: usize, const N: usize, const FUSED: bool>(
+    x: &[f32],
+    d_in: usize,
+    w: &[f32],
+    stride: usize,
+    bias: &[f32],
+    y: &mut [f32],
+) {
+    let d_out = bias.len();
+    let mut col = 0;
+    while col + N <= d_out {
+        tile::<R, N, FUSED>(x, d_in, w, stride, col, bias, y, d_out);
+        col += N;
+    }
+    while col + 4 <= d_out {
+        tile::<R, 4, FUSED>(x, d_in, w, stride, col, bias, y, d_out);
+        col += 4;
+    }
+    while col < d_out {
+        tile::<R, 1, FUSED>(x, d_in, w, stride, col, bias, y, d_out);
+        col += 1;
+    }
+}
+
+#[inline(always)]
+fn product_rows<const FUSED: bool>(
+    x: &[f32],
+    d_in: usize,
+    w: &[f32],
+    stride: usize,
+    bias: &[f32],
+    y: &mut [f32],
+) {
+    let d_out = bias.len();
+    if d_in == 0 || d_out == 0 {
+        return;
+    }
+    let n = (x.len() / d_in).min(y.len() / d_out);
+    let mut r = 0;
+    while r + 4 <= n {
+        let (xs, ys) = (&x[r * d_in..], &mut y[r * d_out..]);
+        row_block::<4, 16, FUSED>(xs, d_in, w, stride, bias, ys);
+        r += 4;
+    }
+    while r + 2 <= n {
+        let (xs, ys) = (&x[r * d_in..], &mut y[r * d_out..]);
+        row_block::<2, 32, FUSED>(xs, d_in, w, stride, bias, ys);
+        r += 2;
+    }
+    if r < n {
+        let (xs, ys) = (&x[r * d_in..], &mut y[r * d_out..]);
+        row_block::<1, 64, FUSED>(xs, d_in, w, stride, bias, ys);
+    }
+}
+
+/// `y[r] = x[r]·W + bias` for every row `r`.
+///
+/// `x` holds rows of `d_in` and `y` rows of `bias.len()`; row `i` of `W`
+/// starts at `w[i * stride]` and its first `bias.len()` values are used
+/// (so a slice of `W`'s columns is passed by offsetting `w`).
+#[multiversion(targets("x86_64+avx2+fma", "x86_64+avx", "x86_64+sse4.1", "aarch64+neon"))]
+pub fn product(x: &[f32], d_in: usize, w: &[f32], stride: usize, bias: &[f32], y: &mut [f32]) {
+    if target_cfg_f!(target_feature = "fma") {
+        product_rows::<true>(x, d_in, w, stride, bias, y)
+    } else {
+        product_rows::<false>(x, d_in, w, stride, bias, y)
+    }
+}
+
+/// The sum of `v`, in eight lanes (the order differs from a left-to-right
+/// sum by rounding only, and the lanes vectorise).
+#[inline(always)]
+fn lane_sum(v: impl Iterator<Item = f32>) -> f32 {
+    let mut lanes = [0.0f32; 8];
+    for (i, x) in v.enumerate() {
+        lanes[i % 8] += x;
+    }
+    ((lanes[0] + lanes[4]) + (lanes[1] + lanes[5]))
+        + ((lanes[2] + lanes[6]) + (lanes[3] + lanes[7]))
+}
+
+#[inline(always)]
+fn lane_sum_slice(v: &[f32]) -> f32 {
+    let mut lanes = [0.0f32; 8];
+    let chunks = v.chunks_exact(8);
+    let tail: f32 = chunks.remainder().iter().sum();
+    for c in chunks {
+        for (l, &x) in lanes.iter_mut().zip(c) {
+            *l += x;
+        }
+    }
+    lane_sum(lanes.into_iter()) + tail
+}
+
+/// Layer norm of every row of `x` (rows of `gamma.len()`) into `y`, with
+/// burn's biased variance and `epsilon`.
+#[multiversion(targets("x86_64+avx2+fma", "x86_64+avx", "x86_64+sse4.1", "aarch64+neon"))]
+pub fn layer_norm(x: &[f32], gamma: &[f32], beta: &[f32], epsilon: f32, y: &mut [f32]) {
+    let d = gamma.len();
+    if d == 0 {
+        return;
+    }
+    let mut centred = [0.0f32; 256];
+    for (xr, yr) in x.chunks_exact(d).zip(y.chunks_exact_mut(d)) {
+        let mean = lane_sum_slice(xr) / d as f32;
+        // Rows wider than the stack buffer take the slower path.
+        if d <= centred.len() {
+            let c = &mut centred[..d];
+            for (ci, &v) in c.iter_mut().zip(xr) {
+                *ci = (v - mean) * (v - mean);
+            }
+            let var = lane_sum_slice(c) / d as f32;
+            let inv = 1.0 / (var + epsilon).sqrt();
+            for (o, (&v, (&g, &b))) in yr.iter_mut().zip(xr.iter().zip(gamma.iter().zip(beta))) {
+                *o = (v - mean) * inv * g + b;
+            }
+        } else {
+            let var = lane_sum(xr.iter().map(|&v| (v - mean) * (v - mean))) / d as f32;
+            let inv = 1.0 / (var + epsilon).sqrt();
+            for (o, (&v, (&g, &b))) in yr.iter_mut().zip(xr.iter().zip(gamma.iter().zip(beta))) {
+                *o = (v - mean) * inv * g + b;
+            }
+        }
+    }
+}
+
+/// `eˣ` for `x ≤ 0` (larger arguments are clamped to 0): `2ⁿ·p(r)` with
+/// `n = round(x·log₂e)`, `r = x − n·ln 2` in two parts, and `p` the Taylor
+/// polynomial of degree 7 (relative error under 2e-7 on `|r| ≤ ln2/2`).
+/// Below −87 it returns about 1.6e-38, not 0, which no caller can tell
+/// apart.
+#[inline(always)]
+fn exp_nonpositive(x: f32) -> f32 {
+    const LOG2E: f32 = std::f32::consts::LOG2_E;
+    const LN2_HI: f32 = 0.693_359_4;
+    const LN2_LO: f32 = -2.121_944_4e-4;
+    // 1.5·2²³: adding and subtracting it rounds to the nearest integer.
+    const ROUND: f32 = 12_582_912.0;
+    let x = x.clamp(-87.0, 0.0);
+    let n = (x * LOG2E + ROUND) - ROUND;
+    let r = (x - n * LN2_HI) - n * LN2_LO;
+    let mut p = 1.0 / 5040.0;
+    for c in [
+        1.0 / 720.0,
+        1.0 / 120.0,
+        1.0 / 24.0,
+        1.0 / 6.0,
+        0.5,
+        1.0,
+        1.0,
+    ] {
+        p = p * r + c;
+    }
+    let scale = f32::from_bits(((n as i32 + 127) as u32) << 23);
+    p * scale
+}
+
+/// `erf(x)` by Abramowitz and Stegun's 7.1.26 (absolute error under
+/// 1.5e-7), branch-free.
+#[inline(always)]
+fn erf(x: f32) -> f32 {
+    const P: f32 = 0.327_591_1;
+    const A: [f32; 5] = [
+        0.254_829_6,
+        -0.284_496_74,
+        1.421_413_8,
+        -1.453_152,
+        1.061_405_4,
+    ];
+    let ax = x.abs();
+    let t = 1.0 / (1.0 + P * ax);
+    let mut poly = A[4];
+    for &a in A[..4].iter().rev() {
+        poly = poly * t + a;
+    }
+    let y = 1.0 - poly * t * exp_nonpositive(-ax * ax);
+    y.copysign(x)
+}
+
+/// GELU in the erf form, `x·(1 + erf(x/√2))/2`, in place.
+#[multiversion(targets("x86_64+avx2+fma", "x86_64+avx", "x86_64+sse4.1", "aarch64+neon"))]
+pub fn gelu(x: &mut [f32]) {
+    for v in x.iter_mut() {
+        *v = 0.5 * *v * (1.0 + erf(*v * std::f32::consts::FRAC_1_SQRT_2));
+    }
+}
+
+/// The softmax of `x` in place, `x` first multiplied by `scale`.
+#[multiversion(targets("x86_64+avx2+fma", "x86_64+avx", "x86_64+sse4.1", "aarch64+neon"))]
+pub fn softmax(x: &mut [f32], scale: f32) {
+    let top = x.iter().fold(f32::NEG_INFINITY, |m, &v| m.max(v));
+    for v in x.iter_mut() {
+        *v = exp_nonpositive((*v - top) * scale);
+    }
+    let inv = 1.0 / lane_sum_slice(x);
+    for v in x.iter_mut() {
+        *v *= inv;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn grid(lo: f32, hi: f32, n: usize) -> impl Iterator<Item = f32> {
+        (0..=n).map(move |i| lo + (hi - lo) * i as f32 / n as f32)
+    }
+
+    #[test]
+    fn exp_matches_libm_in_relative_error() {
+        for x in grid(-87.0, 0.0, 20_000) {
+            let (a, b) = (exp_nonpositive(x), libm::expf(x));
+            assert!((a - b).abs() <= 3e-7 * b, "exp({x}): {a} vs {b}");
+        }
+        assert_eq!(exp_nonpositive(0.0), 1.0);
+        assert!(exp_nonpositive(-1e4) < 1e-37);
+    }
+
+    #[test]
+    fn gelu_matches_the_libm_erf_form() {
+        let xs: Vec<f32> = grid(-12.0, 12.0, 24_001).collect();
+        let mut ours = xs.clone();
+        gelu(&mut ours);
+        for (&x, &g) in xs.iter().zip(&ours) {
+            let want = 0.5 * x * (1.0 + libm::erff(x / std::f32::consts::SQRT_2));
+            assert!(
+                (g - want).abs() <= 3e-7 * (1.0 + x.abs()),
+                "gelu({x}): {g} vs {want}"
+            );
+        }
+    }
+
+    #[test]
+    fn the_product_matches_a_plain_loop_for_every_tile_shape() {
+        // 64 + 16 + 4 + 3 output columns, taken from a wider matrix.
+        let (d_in, d_out, stride) = (5, 87, 90);
+        let w: Vec<f32> = (0..d_in * stride)
+            .map(|i| ((i * 7 % 13) as f32 - 6.0) / 5.0)
+            .collect();
+        let bias: Vec<f32> = (0..d_out).map(|j| j as f32 / 10.0).collect();
+        // 7 rows: a tile of four, one of two and one alone.
+        let rows = 7;
+        let x: Vec<f32> = (0..rows * d_in).map(|i| (i % 9) as f32 - 3.5).collect();
+        let mut y = vec![0.0; rows * d_out];
+        product(&x, d_in, &w[2..], stride, &bias, &mut y);
+        for r in 0..rows {
+            for j in 0..d_out {
+                let want: f32 = bias[j]
+                    + (0..d_in)
+                        .map(|i| x[r * d_in + i] * w[2 + i * stride + j])
+                        .sum::<f32>();
+                assert!((y[r * d_out + j] - want).abs() < 1e-4, "row {r} col {j}");
+            }
+        }
+    }
+
+    #[test]
+    fn layer_norm_and_softmax_match_their_definitions() {
+        let x: Vec<f32> = (0..2 * 19).map(|i| (i as f32 * 0.37).sin() * 3.0).collect();
+        let gamma: Vec<f32> = (0..19).map(|i| 1.0 + i as f32 / 19.0).collect();
+        let beta = vec![0.25; 19];
+        let mut y = vec![0.0; x.len()];
+        layer_norm(&x, &gamma, &beta, 1e-5, &mut y);
+        for (xr, yr) in x.chunks(19).zip(y.chunks(19)) {
+            let mean = xr.iter().sum::<f32>() / 19.0;
+            let var = xr.iter().map(|v| (v - mean).powi(2)).sum::<f32>() / 19.0;
+            for j in 0..19 {
+                let want = (xr[j] - mean) / (var + 1e-5).sqrt() * gamma[j] + beta[j];
+                assert!((yr[j] - want).abs() < 1e-5);
+            }
+        }
+        let mut s = vec![1.0, 3.0, -2.0, 0.5];
+        softmax(&mut s, 0.5);
+        let e: Vec<f32> = [1.0f32, 3.0, -2.0, 0.5]
+            .iter()
+            .map(|v| (v * 0.5).exp())
+            .collect();
+        let total: f32 = e.iter().sum();
+        for (a, b) in s.iter().zip(&e) {
+            assert!((a - b / total).abs() < 1e-6);
+        }
+    }
+}
