@@ -187,7 +187,8 @@ pub fn layer_norm(x: &[f32], gamma: &[f32], beta: &[f32], epsilon: f32, y: &mut 
 
 /// `eˣ` for `x ≤ 0` (larger arguments are clamped to 0): `2ⁿ·p(r)` with
 /// `n = round(x·log₂e)`, `r = x − n·ln 2` in two parts, and `p` the Taylor
-/// polynomial of degree 7 (relative error under 2e-7 on `|r| ≤ ln2/2`).
+/// polynomial of degree 6 (truncation error under 1.3e-7 of the value on
+/// `|r| ≤ ln2/2`).
 /// Below −87 it returns about 1.6e-38, not 0, which no caller can tell
 /// apart.
 #[inline(always)]
@@ -200,16 +201,8 @@ fn exp_nonpositive(x: f32) -> f32 {
     let x = x.clamp(-87.0, 0.0);
     let n = (x * LOG2E + ROUND) - ROUND;
     let r = (x - n * LN2_HI) - n * LN2_LO;
-    let mut p = 1.0 / 5040.0;
-    for c in [
-        1.0 / 720.0,
-        1.0 / 120.0,
-        1.0 / 24.0,
-        1.0 / 6.0,
-        0.5,
-        1.0,
-        1.0,
-    ] {
+    let mut p = 1.0 / 720.0;
+    for c in [1.0 / 120.0, 1.0 / 24.0, 1.0 / 6.0, 0.5, 1.0, 1.0] {
         p = p * r + c;
     }
     let scale = f32::from_bits(((n as i32 + 127) as u32) << 23);
@@ -249,7 +242,20 @@ pub fn gelu(x: &mut [f32]) {
 /// The softmax of `x` in place, `x` first multiplied by `scale`.
 #[multiversion(targets("x86_64+avx2+fma", "x86_64+avx", "x86_64+sse4.1", "aarch64+neon"))]
 pub fn softmax(x: &mut [f32], scale: f32) {
-    let top = x.iter().fold(f32::NEG_INFINITY, |m, &v| m.max(v));
+    // The maximum in eight lanes: a left-to-right fold would be a chain of
+    // dependent comparisons.
+    let mut lanes = [f32::NEG_INFINITY; 8];
+    let chunks = x.chunks_exact(8);
+    let mut top = chunks
+        .remainder()
+        .iter()
+        .fold(f32::NEG_INFINITY, |m, &v| m.max(v));
+    for c in chunks {
+        for (l, &v) in lanes.iter_mut().zip(c) {
+            *l = l.max(v);
+        }
+    }
+    top = lanes.iter().fold(top, |m, &v| m.max(v));
     for v in x.iter_mut() {
         *v = exp_nonpositive((*v - top) * scale);
     }
