@@ -92,3 +92,107 @@ fn bench_resumes_after_a_cut_records_file() {
     let (records, bad) = from_csv(&std::fs::read_to_string(&path).unwrap());
     assert_eq!((records.len(), bad), (20, 0));
 }
+
+/// OMPL's own parser of benchmark logs: `$OMPL_BENCHMARK_STATISTICS`, or
+/// Debian's (`ompl-demos`). `.ci/run` provides it and sets
+/// `SILRRT_REQUIRE_OMPL_STATISTICS`, so that there a missing script fails.
+fn ompl_statistics_script() -> Option<std::path::PathBuf> {
+    let script = std::env::var_os("OMPL_BENCHMARK_STATISTICS")
+        .map(std::path::PathBuf::from)
+        .or_else(|| Some("/usr/bin/ompl_benchmark_statistics".into()))
+        .filter(|p| p.is_file());
+    if script.is_none() {
+        assert!(
+            std::env::var_os("SILRRT_REQUIRE_OMPL_STATISTICS").is_none(),
+            "ompl_benchmark_statistics not found (set OMPL_BENCHMARK_STATISTICS)"
+        );
+        eprintln!("skipped: no ompl_benchmark_statistics on this machine");
+    }
+    script
+}
+
+#[test]
+fn ompls_script_turns_the_benchmark_logs_into_a_planner_arena_database() {
+    let Some(script) = ompl_statistics_script() else {
+        return;
+    };
+    let dir = tempfile::tempdir().unwrap();
+    let (sets, out, logs) = (
+        dir.path().join("sets"),
+        dir.path().join("out"),
+        dir.path().join("ompl"),
+    );
+    let run = Command::new(env!("CARGO_BIN_EXE_silrrt"))
+        .args(["bench", "--env", "2d", "--set", "test", "--workspaces", "2"])
+        .args(["--trials", "2", "--planners", "birrt-star,rrt-connect"])
+        .arg("--sets")
+        .arg(&sets)
+        .arg("--out")
+        .arg(&out)
+        .arg("--ompl-log")
+        .arg(&logs)
+        .output()
+        .unwrap();
+    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    let db = dir.path().join("bench.db");
+    let parsed = Command::new("python3")
+        .arg(&script)
+        .arg(logs.join("2d.log"))
+        .arg("-d")
+        .arg(&db)
+        .output()
+        .unwrap();
+    assert!(
+        parsed.status.success(),
+        "{}{}",
+        String::from_utf8_lossy(&parsed.stdout),
+        String::from_utf8_lossy(&parsed.stderr)
+    );
+    // Read the database back with Python's sqlite3: one JSON row per run.
+    let query = r#"
+import json, sqlite3, sys
+c = sqlite3.connect(sys.argv[1]).cursor()
+print(json.dumps({
+  "experiments": c.execute("select name, runcount, environment, problems, seeds from experiments").fetchall(),
+  "runs": c.execute("select p.name, r.workspace, r.scenario, r.seed, r.time, r.solved, r.solution_length, r.samples, r.collision_checks, r.graph_states, r.correct_solution from runs r join plannerConfigs p on r.plannerid = p.id").fetchall(),
+}))
+"#;
+    let read = Command::new("python3")
+        .args(["-c", query])
+        .arg(&db)
+        .output()
+        .unwrap();
+    assert!(read.status.success(), "{}", String::from_utf8_lossy(&read.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&read.stdout).unwrap();
+    // 2 workspaces × 10 scenarios × 2 seeds per planner.
+    assert_eq!(
+        v["experiments"],
+        serde_json::json!([["silrrt-2d-test", 40, "2d", 20, 2]])
+    );
+    let (records, _) = from_csv(&std::fs::read_to_string(out.join("2d/records.csv")).unwrap());
+    let runs = v["runs"].as_array().unwrap();
+    assert_eq!((runs.len(), records.len()), (80, 80));
+    for row in runs {
+        let r = records
+            .iter()
+            .find(|r| {
+                r.planner == row[0]
+                    && r.workspace as u64 == row[1]
+                    && r.scenario as u64 == row[2]
+                    && r.seed == row[3]
+            })
+            .unwrap_or_else(|| panic!("no record for {row}"));
+        assert!((row[4].as_f64().unwrap() - r.time_ms / 1e3).abs() < 1e-12);
+        assert_eq!(row[5], r.solved as u8);
+        assert_eq!(row[7], r.samples as u64);
+        assert_eq!(row[8], r.collision_checks);
+        assert_eq!(row[9], r.nodes as u64);
+        if r.solved {
+            assert!((row[6].as_f64().unwrap() - r.cost).abs() < 1e-9);
+            // Every solved path passes the validator.
+            assert_eq!(row[10], 1, "{row}");
+        } else {
+            assert!(row[6].is_null() && row[10].is_null(), "{row}");
+        }
+    }
+}

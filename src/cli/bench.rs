@@ -92,6 +92,11 @@ pub struct BenchArgs {
     /// Plans between two writes of records.csv.
     #[arg(long, default_value_t = 2000)]
     chunk: usize,
+    /// Also write one OMPL benchmark log per environment here
+    /// (`<env>.log`), for `ompl_benchmark_statistics.py` and Planner Arena
+    /// (docs/benchmark.md).
+    #[arg(long)]
+    ompl_log: Option<PathBuf>,
 }
 
 /// A planner that will not run, and why.
@@ -132,6 +137,7 @@ pub fn run(a: BenchArgs) -> Result<()> {
     let mut report = String::new();
     let mut panels = Vec::new();
     for env in a.env.envs() {
+        let env_started = (Instant::now(), std::time::SystemTime::now());
         let set = open_or_generate(
             &a.sets.join(format!("{}-{set_name}", env.name())),
             env,
@@ -228,6 +234,14 @@ pub fn run(a: BenchArgs) -> Result<()> {
                 .position(|p| p.name() == r.planner)
                 .unwrap_or(usize::MAX)
         });
+        if let Some(dir) = &a.ompl_log {
+            let path = dir.join(format!("{}.log", env.name()));
+            let log = ompl_log_of(&a, env, &planners, &mine, env_started);
+            std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+            silrrt::io::write_atomic(&path, log.as_bytes())
+                .with_context(|| format!("writing {}", path.display()))?;
+            eprintln!("wrote {}", path.display());
+        }
         let refs = references(&set, &env_dir, &wanted)?;
         let table = markdown_table(&summarize(&mine)) + &ratio_table(&planners, &mine, &refs, env);
         report.push_str(&format!(
@@ -371,6 +385,73 @@ fn ratio_table(
         ));
     }
     s
+}
+
+/// One environment's records as an OMPL benchmark log. The total time is
+/// this run's wall time for the environment (records resumed from an
+/// earlier run took theirs then).
+fn ompl_log_of(
+    a: &BenchArgs,
+    env: Env,
+    planners: &[PlannerKind],
+    records: &[PlanRecord],
+    (started, date): (Instant, std::time::SystemTime),
+) -> String {
+    use silrrt::eval::ompl_log::{OmplExperiment, OmplPlanner, ompl_log};
+    let robot = env.robot();
+    let problems = records
+        .iter()
+        .filter(|r| planners.first().is_some_and(|p| p.name() == r.planner))
+        .count()
+        / (a.trials as usize).max(1);
+    let experiment = OmplExperiment {
+        name: format!("silrrt-{}-{}", env.name(), a.set.name()),
+        version: env!("CARGO_PKG_VERSION").into(),
+        properties: vec![
+            ("environment".into(), "VARCHAR(16)".into(), env.name().into()),
+            ("problem_set".into(), "VARCHAR(32)".into(), a.set.name().into()),
+            ("problems".into(), "INTEGER".into(), problems.to_string()),
+            ("seeds".into(), "INTEGER".into(), a.trials.to_string()),
+        ],
+        hostname: std::fs::read_to_string("/proc/sys/kernel/hostname")
+            .map(|h| h.trim().to_string())
+            .unwrap_or_else(|_| "unknown".into()),
+        date: httpdate::fmt_http_date(date),
+        setup: format!(
+            "{}\n{} set of {}: {problems} problems, seeds 0 to {}; each run stops at its first solution \
+             or its sample cap (docs/protocol.md section 3); time in seconds, solution length in \
+             the robot's metric; correct solution is silrrt's independent path validator",
+            super::common::command_line(),
+            a.set.name(),
+            env.name(),
+            a.trials - 1
+        ),
+        cpuinfo: machine(),
+        seed: 0,
+        total_time_s: started.elapsed().as_secs_f64(),
+    };
+    let ompl_planners: Vec<OmplPlanner> = planners
+        .iter()
+        .map(|p| {
+            let mut settings = vec![(
+                "max samples INTEGER".to_string(),
+                p.protocol_cap(&robot).to_string(),
+            )];
+            if let Some(role) = p.model() {
+                let folder = a.models.join(model_folder(env, role));
+                settings.push(("model VARCHAR".into(), folder.display().to_string()));
+                if role != ModelRole::Mpnet {
+                    settings.push(("uniform mix REAL".into(), a.uniform_mix.to_string()));
+                }
+            }
+            OmplPlanner {
+                name: p.name().to_string(),
+                settings,
+                runs: records.iter().filter(|r| r.planner == p.name()).collect(),
+            }
+        })
+        .collect();
+    ompl_log(&experiment, &ompl_planners)
 }
 
 /// The machine in words: cores and CPU model.

@@ -83,6 +83,7 @@ mod tests {
             decode_ms: 0.0,
             decodes: 0,
             reused_draws: 0,
+            correct: None,
         };
         let recs = vec![r(1, true), r(3, true), r(5, false), r(3, true)];
         let c = success_curve(&recs, "p", 5);

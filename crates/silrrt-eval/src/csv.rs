@@ -5,7 +5,7 @@
 use super::PlanRecord;
 
 /// The header line.
-pub const HEADER: &str = "planner,workspace,scenario,seed,solved,samples,cost,time_ms,collision_checks,nodes,encode_ms,decode_ms,decodes,reused_draws";
+pub const HEADER: &str = "planner,workspace,scenario,seed,solved,samples,cost,time_ms,collision_checks,nodes,encode_ms,decode_ms,decodes,reused_draws,correct";
 
 /// The records as CSV text (header included).
 pub fn to_csv(records: &[PlanRecord]) -> String {
@@ -14,7 +14,7 @@ pub fn to_csv(records: &[PlanRecord]) -> String {
     s.push('\n');
     for r in records {
         s.push_str(&format!(
-            "{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
             r.planner,
             r.workspace,
             r.scenario,
@@ -28,7 +28,12 @@ pub fn to_csv(records: &[PlanRecord]) -> String {
             r.encode_ms,
             r.decode_ms,
             r.decodes,
-            r.reused_draws
+            r.reused_draws,
+            match r.correct {
+                Some(true) => "1",
+                Some(false) => "0",
+                None => "",
+            }
         ));
     }
     s
@@ -36,8 +41,8 @@ pub fn to_csv(records: &[PlanRecord]) -> String {
 
 fn parse_line(line: &str) -> Option<PlanRecord> {
     let f: Vec<&str> = line.trim().split(',').collect();
-    // Files written before the last column have 13.
-    if !(13..=14).contains(&f.len()) || f[0].is_empty() {
+    // Files written before the last two columns have 13 or 14.
+    if !(13..=15).contains(&f.len()) || f[0].is_empty() {
         return None;
     }
     Some(PlanRecord {
@@ -61,6 +66,12 @@ fn parse_line(line: &str) -> Option<PlanRecord> {
         reused_draws: match f.get(13) {
             Some(v) => v.parse().ok()?,
             None => 0,
+        },
+        correct: match f.get(14).copied() {
+            Some("1") => Some(true),
+            Some("0") => Some(false),
+            Some("") | None => None,
+            Some(_) => return None,
         },
     })
 }
@@ -103,6 +114,7 @@ mod tests {
             decode_ms: 0.0,
             decodes: 4,
             reused_draws: 3,
+            correct: solved.then_some(true),
         }
     }
 
@@ -127,5 +139,11 @@ mod tests {
         assert_eq!(bad, 0);
         assert_eq!(back[0].decodes, 4);
         assert_eq!(back[0].reused_draws, 0);
+        assert_eq!(back[0].correct, None);
+        let before_correct = "rrt-star,3,1,2,1,17,12.5,0.25,99,20,0,0,4,3";
+        assert_eq!(from_csv(before_correct).0[0].correct, None);
+        let audited_false = "rrt-star,3,1,2,1,17,12.5,0.25,99,20,0,0,4,3,0";
+        assert_eq!(from_csv(audited_false).0[0].correct, Some(false));
+        assert_eq!(from_csv("rrt-star,3,1,2,1,17,12.5,0.25,99,20,0,0,4,3,x").1, 1);
     }
 }

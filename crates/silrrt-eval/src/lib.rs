@@ -11,6 +11,7 @@ use silrrt_core::planner::PlanSettings;
 pub mod budget;
 pub mod certified;
 pub mod csv;
+pub mod ompl_log;
 pub mod optimum;
 pub mod paired;
 
@@ -83,6 +84,7 @@ pub(crate) fn test_record(
         decode_ms: 0.0,
         decodes: 0,
         reused_draws: 0,
+        correct: solved.then_some(true),
     }
 }
 
@@ -130,6 +132,11 @@ pub struct PlanRecord {
     /// calling the decoder (records written before this field read as 0).
     #[serde(default)]
     pub reused_draws: u32,
+    /// Whether the independent validator (`validate_path`, at the
+    /// certificates' resolution) accepts the solved path: `None` for an
+    /// unsolved plan and for records written before this field.
+    #[serde(default)]
+    pub correct: Option<bool>,
 }
 
 /// Departures from docs/protocol.md §3's settings that `silrrt evaluate` can ask
@@ -196,7 +203,13 @@ fn run_job(
             path: set.dir.display().to_string(),
             message: e.to_string(),
         })?;
-    Ok(PlanRecord::of(job, &out, timing))
+    let mut record = PlanRecord::of(job, &out, timing);
+    // Audited after the plan, so the time above does not include it.
+    let resolution = scene.collision_resolution / silrrt_core::robot::checker::MOTION_SUBDIVISION;
+    record.correct = out
+        .solved
+        .then(|| silrrt_core::planner::validate::validate_path(&scene, &out.path, resolution).is_ok());
+    Ok(record)
 }
 
 impl PlanRecord {
@@ -221,6 +234,7 @@ impl PlanRecord {
             decode_ms: timing.decode.as_secs_f64() * 1e3,
             decodes: timing.decodes,
             reused_draws: timing.reused,
+            correct: None,
         }
     }
 }
