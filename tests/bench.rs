@@ -133,7 +133,11 @@ fn ompls_script_turns_the_benchmark_logs_into_a_planner_arena_database() {
         .arg(&logs)
         .output()
         .unwrap();
-    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
     let db = dir.path().join("bench.db");
     let parsed = Command::new("python3")
         .arg(&script)
@@ -162,7 +166,11 @@ print(json.dumps({
         .arg(&db)
         .output()
         .unwrap();
-    assert!(read.status.success(), "{}", String::from_utf8_lossy(&read.stderr));
+    assert!(
+        read.status.success(),
+        "{}",
+        String::from_utf8_lossy(&read.stderr)
+    );
     let v: serde_json::Value = serde_json::from_slice(&read.stdout).unwrap();
     // 2 workspaces × 10 scenarios × 2 seeds per planner.
     assert_eq!(

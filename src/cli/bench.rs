@@ -408,8 +408,16 @@ fn ompl_log_of(
         name: format!("silrrt-{}-{}", env.name(), a.set.name()),
         version: env!("CARGO_PKG_VERSION").into(),
         properties: vec![
-            ("environment".into(), "VARCHAR(16)".into(), env.name().into()),
-            ("problem_set".into(), "VARCHAR(32)".into(), a.set.name().into()),
+            (
+                "environment".into(),
+                "VARCHAR(16)".into(),
+                env.name().into(),
+            ),
+            (
+                "problem_set".into(),
+                "VARCHAR(32)".into(),
+                a.set.name().into(),
+            ),
             ("problems".into(), "INTEGER".into(), problems.to_string()),
             ("seeds".into(), "INTEGER".into(), a.trials.to_string()),
         ],

@@ -144,6 +144,9 @@ mod tests {
         assert_eq!(from_csv(before_correct).0[0].correct, None);
         let audited_false = "rrt-star,3,1,2,1,17,12.5,0.25,99,20,0,0,4,3,0";
         assert_eq!(from_csv(audited_false).0[0].correct, Some(false));
-        assert_eq!(from_csv("rrt-star,3,1,2,1,17,12.5,0.25,99,20,0,0,4,3,x").1, 1);
+        assert_eq!(
+            from_csv("rrt-star,3,1,2,1,17,12.5,0.25,99,20,0,0,4,3,x").1,
+            1
+        );
     }
 }

@@ -78,7 +78,11 @@ fn run_values(r: &PlanRecord) -> [String; 10] {
     [
         real(r.time_ms / 1e3),
         (r.solved as u8).to_string(),
-        if r.solved { real(r.cost) } else { String::new() },
+        if r.solved {
+            real(r.cost)
+        } else {
+            String::new()
+        },
         r.samples.to_string(),
         r.collision_checks.to_string(),
         r.nodes.to_string(),
@@ -112,7 +116,11 @@ pub fn ompl_log(exp: &OmplExperiment, planners: &[OmplPlanner]) -> String {
         s.push_str("<<<|\n");
         for line in text.lines() {
             // A line starting with the end marker would end the block early.
-            let line = if line.starts_with("|>>>") { " |>>>" } else { line };
+            let line = if line.starts_with("|>>>") {
+                " |>>>"
+            } else {
+                line
+            };
             s.push_str(line);
             s.push('\n');
         }
@@ -190,7 +198,10 @@ mod tests {
         assert_eq!(lines[4], "Running on box");
         assert!(lines[5].starts_with("Starting at "));
         // The setup block cannot be closed by its own text.
-        assert_eq!(&lines[6..10], ["<<<|", "silrrt bench --env 2d", " |>>>", "|>>>"]);
+        assert_eq!(
+            &lines[6..10],
+            ["<<<|", "silrrt bench --env 2d", " |>>>", "|>>>"]
+        );
         assert_eq!(lines.iter().filter(|l| **l == "|>>>").count(), 2);
         assert!(log.contains("\n2 runs per planner\n1.5 seconds spent to collect the data\n0 enum types\n1 planners\nbirrt-star\n1 common properties\nmax samples INTEGER = 500\n10 properties for each run\ntime REAL\n"));
         let runs_at = lines.iter().position(|l| *l == "2 runs").unwrap();

@@ -28,11 +28,12 @@ pub enum PathError {
         radius: f64,
     },
     /// An edge is invalid.
-    #[error("edge {edge} is invalid at t = {t}: {reason}")]
+    #[error("edge {edge} is invalid{}: {reason}", where_along(*.t))]
     InvalidEdge {
         /// The edge index (waypoint `edge` to `edge + 1`).
         edge: usize,
-        /// Where along it.
+        /// Where along it; NaN for the point robots, whose edges are tested
+        /// as whole segments.
         t: f64,
         /// Why.
         reason: Invalidity,
@@ -40,6 +41,15 @@ pub enum PathError {
     /// A single-waypoint path whose waypoint is invalid.
     #[error("waypoint 0 is invalid: {0}")]
     InvalidWaypoint(Invalidity),
+}
+
+/// " at t = …" for a sampled edge, nothing for a whole-segment test.
+fn where_along(t: f64) -> String {
+    if t.is_nan() {
+        String::new()
+    } else {
+        format!(" at t = {t}")
+    }
 }
 
 /// Checks that `path` starts at the start, ends in the goal region, and that
@@ -76,4 +86,29 @@ pub fn validate_path(scene: &Scene, path: &[Config], resolution: f64) -> Result<
         .map_err(|(t, reason)| PathError::InvalidEdge { edge, t, reason })?;
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn an_edge_error_says_where_along_only_for_sampled_edges() {
+        let at = |t| {
+            PathError::InvalidEdge {
+                edge: 3,
+                t,
+                reason: Invalidity::NonFinite(1),
+            }
+            .to_string()
+        };
+        assert_eq!(
+            at(0.25),
+            "edge 3 is invalid at t = 0.25: coordinate 1 is not finite"
+        );
+        assert_eq!(
+            at(f64::NAN),
+            "edge 3 is invalid: coordinate 1 is not finite"
+        );
+    }
 }
