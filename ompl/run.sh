@@ -38,12 +38,7 @@ for s in $SCENES; do
   for p in rrt-star rrt-connect; do
     # One process plans every seed, as ompl_bench does, so neither side pays
     # process start-up per plan.
-    "$SILRRT" plan --scene "$s" --planner "$p" --seed 0 --trials "$SEEDS" --max-samples 100000 --json |
-      python3 -c "
-import json, sys
-for k, line in enumerate(sys.stdin):
-    d = json.loads(line)
-    print('$s,silrrt-$p,%d,%d,%s,%s,%d' % (k, d['solved'], d['time_ms'], d['cost'] if d['cost'] is not None else 'nan', d['collision_checks']))" >> "$CSV"
+    scripts/plan-runs.sh "$SILRRT" "$s" "$p" "$SEEDS" >> "$CSV"
   done
 done
 python3 ompl/summarize.py "$CSV" "$AUDIT" > "$RESULTS/results.md.tmp"

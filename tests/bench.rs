@@ -111,6 +111,16 @@ fn ompl_statistics_script() -> Option<std::path::PathBuf> {
     script
 }
 
+/// Fails with the command's output unless it exited with success.
+fn assert_ran(out: &std::process::Output) {
+    assert!(
+        out.status.success(),
+        "{}{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
 #[test]
 fn ompls_script_turns_the_benchmark_logs_into_a_planner_arena_database() {
     let Some(script) = ompl_statistics_script() else {
@@ -133,11 +143,7 @@ fn ompls_script_turns_the_benchmark_logs_into_a_planner_arena_database() {
         .arg(&logs)
         .output()
         .unwrap();
-    assert!(
-        run.status.success(),
-        "{}",
-        String::from_utf8_lossy(&run.stderr)
-    );
+    assert_ran(&run);
     let db = dir.path().join("bench.db");
     let parsed = Command::new("python3")
         .arg(&script)
@@ -146,12 +152,7 @@ fn ompls_script_turns_the_benchmark_logs_into_a_planner_arena_database() {
         .arg(&db)
         .output()
         .unwrap();
-    assert!(
-        parsed.status.success(),
-        "{}{}",
-        String::from_utf8_lossy(&parsed.stdout),
-        String::from_utf8_lossy(&parsed.stderr)
-    );
+    assert_ran(&parsed);
     // Read the database back with Python's sqlite3: one JSON row per run.
     let query = r#"
 import json, sqlite3, sys
@@ -166,11 +167,7 @@ print(json.dumps({
         .arg(&db)
         .output()
         .unwrap();
-    assert!(
-        read.status.success(),
-        "{}",
-        String::from_utf8_lossy(&read.stderr)
-    );
+    assert_ran(&read);
     let v: serde_json::Value = serde_json::from_slice(&read.stdout).unwrap();
     // 2 workspaces × 10 scenarios × 2 seeds per planner.
     assert_eq!(

@@ -36,12 +36,7 @@ for s in $SCENES; do
   if [ -f "$PATHS" ]; then "$SILRRT" check "$s" --paths "$PATHS" >> "$AUDIT" 2>&1 || true; fi
   for p in rrt-connect rrt-star; do
     # One process plans every seed, as VAMP's loop does.
-    "$SILRRT" plan --scene "$s" --planner "$p" --seed 0 --trials "$SEEDS" --max-samples 100000 --json |
-      python3 -c "
-import json, sys
-for k, line in enumerate(sys.stdin):
-    d = json.loads(line)
-    print('$s,silrrt-$p,%d,%d,%s,%s,%d' % (k, d['solved'], d['time_ms'], d['cost'] if d['cost'] is not None else 'nan', d['collision_checks']))" >> "$CSV"
+    scripts/plan-runs.sh "$SILRRT" "$s" "$p" "$SEEDS" >> "$CSV"
   done
 done
 python3 bench/vamp/summarize.py "$CSV" "$AUDIT" "$SEEDS" > "$RESULTS/results.md.tmp"
