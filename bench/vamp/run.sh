@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # VAMP side by side: installs vamp-planner with pip if it is missing, then
 # runs VAMP's RRT-Connect and AORRTC (sphere robot at a tiny radius) and
-# silrrt's RRT-Connect and RRT* on the 3D scenes (scenes/3d-*.json) and on
+# silrrt's RRT-Connect (also with --straight-line-first) and RRT* on the 3D scenes (scenes/3d-*.json) and on
 # the first WORKSPACES workspaces of the 3D test set, SEEDS runs each, every
 # run to its first solution. Every VAMP path is audited by silrrt's
 # validator. Writes results/<date>-vamp/results.md (RESULTS=DIR for another).
@@ -38,6 +38,8 @@ for s in $SCENES; do
     # One process plans every seed, as VAMP's loop does.
     scripts/plan-runs.sh "$SILRRT" "$s" "$p" "$SEEDS" >> "$CSV"
   done
+  # Our RRT-Connect with VAMP's first move: the straight line before the search.
+  scripts/plan-runs.sh "$SILRRT" "$s" rrt-connect "$SEEDS" rrt-connect-line --straight-line-first >> "$CSV"
 done
 python3 bench/vamp/summarize.py "$CSV" "$AUDIT" "$SEEDS" > "$RESULTS/results.md.tmp"
 mv "$RESULTS/results.md.tmp" "$RESULTS/results.md"

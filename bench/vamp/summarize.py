@@ -40,12 +40,13 @@ for (scene, planner), rs in sorted(by.items()):
     c = statistics.median(float(r["cost"]) for r in ok) if ok else float("nan")
     med[(scene, planner)] = t
     print(f"| {scene} | {len(problems[scene])} | {planner} | {len(ok)}/{len(rs)} | {t:.3f} | {c:.2f} |")
-print("\n| scene | our RRT-Connect / VAMP RRTC, median time |")
-print("|---|---|")
+print("\n| scene | our RRT-Connect / VAMP RRTC, median time | the same with --straight-line-first |")
+print("|---|---|---|")
 for scene in sorted(problems):
     a = med.get((scene, "silrrt-rrt-connect"), float("nan"))
+    line = med.get((scene, "silrrt-rrt-connect-line"), float("nan"))
     b = med.get((scene, "vamp-rrtc"), float("nan"))
-    print(f"| {scene} | {a / b:.2f}× |")
+    print(f"| {scene} | {a / b:.2f}× | {line / b:.2f}× |")
 # The audit: per scene, `silrrt check` lists each invalid path by its line
 # in the paths file, where the first SEEDS lines are RRTC's solutions and the
 # rest AORRTC's (every run solved; an unsolved run writes no line, which

@@ -115,6 +115,10 @@ pub struct PlanArgs {
     /// the planner's own, 2 for SIL-RRT* and 1 for BiRRT* and RRT-Connect).
     #[arg(long)]
     extend_steps: Option<usize>,
+    /// Bidirectional planners: try the straight motion from the start to
+    /// the goal first, as VAMP's RRTC does (off in the benchmark).
+    #[arg(long)]
+    straight_line_first: bool,
     /// Print exactly one JSON object on stdout.
     #[arg(long)]
     json: bool,
@@ -151,6 +155,7 @@ pub fn run(a: PlanArgs) -> Result<()> {
         seed: a.seed,
         record_events: a.events.is_some(),
         extend_steps: a.extend_steps,
+        straight_line_first: a.straight_line_first,
     };
     anyhow::ensure!(a.trials >= 1, "--trials must be at least 1");
     for k in 1..a.trials {

@@ -129,6 +129,11 @@ fn grow_both(
     if scene.in_goal(&scene.start) {
         return s.finish(name, vec![scene.start], 1);
     }
+    // An anytime run returns it too: it is the shortest path to the goal
+    // itself.
+    if settings.straight_line_first && s.checker.motion_valid(&scene.start, &scene.goal) {
+        return s.finish(name, vec![scene.start, scene.goal], 2);
+    }
     let mut fwd = s.tree(scene.start);
     let mut bwd = s.tree(scene.goal);
     let mut joins: Vec<Join> = Vec::new();
@@ -204,7 +209,7 @@ fn grow_both(
 mod tests {
     use super::*;
     use crate::config::Config;
-    use crate::planner::{PlanRng, Sample, SampleRequest};
+    use crate::planner::{PlanRng, Sample, SampleRequest, UniformSampler};
 
     /// Always draws the same configuration.
     struct Fixed(Config);
@@ -219,10 +224,14 @@ mod tests {
     }
 
     fn scene(ball_x: f64) -> Scene {
+        scene_with_ball(ball_x, 1.0)
+    }
+
+    fn scene_with_ball(ball_x: f64, ball_y: f64) -> Scene {
         let json = format!(
             r#"{{"version": 1, "name": "t", "robot": {{"kind": "point2d"}},
             "bounds": {{"min": [0, 0], "max": [32, 32]}},
-            "obstacles": [{{"ball": {{"center": [{ball_x}, 1], "radius": 0.5}}}}],
+            "obstacles": [{{"ball": {{"center": [{ball_x}, {ball_y}], "radius": 0.5}}}}],
             "start": [1, 1], "goal": [30, 30]}}"#
         );
         Scene::from_json("t.json", &json).unwrap()
@@ -283,5 +292,32 @@ mod tests {
             first_extension(&BiRrtStar, &scene(28.0), [4.0, 1.0], Some(4)),
             2
         );
+    }
+
+    #[test]
+    fn the_straight_line_first_returns_a_free_line_and_changes_nothing_else() {
+        let with = |on: bool, scene: &Scene| {
+            let settings = PlanSettings {
+                straight_line_first: on,
+                max_samples: 2000,
+                ..PlanSettings::default()
+            };
+            RrtConnect.plan(scene, &mut UniformSampler, &settings)
+        };
+        // Start (1, 1) to goal (30, 30) clears a ball at (28, 1).
+        let free = with(true, &scene(28.0));
+        assert!(free.solved);
+        assert_eq!(
+            (free.samples, free.path.len(), free.collision_checks),
+            (0, 2, 1)
+        );
+        // Off, the same problem grows trees.
+        assert!(with(false, &scene(28.0)).samples > 0);
+        // A ball on the line: the same search as without, one check more.
+        let blocked = scene_with_ball(15.5, 15.5);
+        let (a, b) = (with(true, &blocked), with(false, &blocked));
+        assert!(a.solved && a.samples > 0);
+        assert_eq!((a.path.clone(), a.samples), (b.path.clone(), b.samples));
+        assert_eq!(a.collision_checks, b.collision_checks + 1);
     }
 }

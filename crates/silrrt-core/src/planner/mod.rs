@@ -44,6 +44,12 @@ pub struct PlanSettings {
     /// for BiRRT\* and RRT-Connect; [`bidir::SIL_EXTEND_STEPS`] for
     /// SIL-RRT\*). Single-tree planners always take one step.
     pub extend_steps: Option<usize>,
+    /// Bidirectional planners: try the straight motion from the start to
+    /// the goal before growing any tree, and return it when it is valid (no
+    /// sample drawn). VAMP's RRTC does this. Off by default, so that the
+    /// benchmark's planners stay the classic ones (docs/benchmark.md,
+    /// "Side by side with VAMP").
+    pub straight_line_first: bool,
 }
 
 impl PlanSettings {
@@ -64,6 +70,7 @@ impl Default for PlanSettings {
             goal_bias: 0.05,
             max_samples: 200,
             anytime: false,
+            straight_line_first: false,
             seed: 0,
             record_events: false,
             extend_steps: None,
