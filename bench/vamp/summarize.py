@@ -39,7 +39,7 @@ for (scene, planner), rs in sorted(by.items()):
     t = statistics.median(float(r["time_ms"]) for r in ok) if ok else float("nan")
     c = statistics.median(float(r["cost"]) for r in ok) if ok else float("nan")
     med[(scene, planner)] = t
-    print(f"| {scene} | {len(problems[scene])} | {planner} | {len(ok)}/{len(rs)} | {t:.3f} | {c:.2f} |")
+    print(f"| {scene} | {len(problems[scene])} | {planner} | {len(ok)}/{len(rs)} | {t:.4g} | {c:.2f} |")
 print("\n| scene | our RRT-Connect / VAMP RRTC, median time | the same with --straight-line-first |")
 print("|---|---|---|")
 for scene in sorted(problems):
