@@ -200,4 +200,58 @@ print(json.dumps({
             assert!(row[6].is_null() && row[10].is_null(), "{row}");
         }
     }
+
+    // Anytime runs: their cost over time becomes the progress table.
+    let anytime_out = dir.path().join("anytime");
+    let run = Command::new(env!("CARGO_BIN_EXE_silrrt"))
+        .args(["bench", "--env", "2d", "--set", "test", "--workspaces", "1"])
+        .args(["--trials", "1", "--planners", "birrt-star", "--anytime"])
+        .arg("--sets")
+        .arg(&sets)
+        .arg("--out")
+        .arg(&anytime_out)
+        .arg("--ompl-log")
+        .arg(anytime_out.join("ompl"))
+        .output()
+        .unwrap();
+    assert_ran(&run);
+    let db = dir.path().join("anytime.db");
+    let parsed = Command::new("python3")
+        .arg(&script)
+        .arg(anytime_out.join("ompl/2d.log"))
+        .arg("-d")
+        .arg(&db)
+        .output()
+        .unwrap();
+    assert_ran(&parsed);
+    let query = r#"
+import json, sqlite3, sys
+c = sqlite3.connect(sys.argv[1]).cursor()
+print(json.dumps({
+  "solved": c.execute("select count(*) from runs where solved = 1").fetchone()[0],
+  "progress": c.execute("select runid, time, best_cost from progress order by runid, time").fetchall(),
+}))
+"#;
+    let read = Command::new("python3")
+        .args(["-c", query])
+        .arg(&db)
+        .output()
+        .unwrap();
+    assert_ran(&read);
+    let v: serde_json::Value = serde_json::from_slice(&read.stdout).unwrap();
+    let progress = v["progress"].as_array().unwrap();
+    let runs: std::collections::BTreeSet<u64> =
+        progress.iter().map(|p| p[0].as_u64().unwrap()).collect();
+    assert_eq!(runs.len() as u64, v["solved"].as_u64().unwrap());
+    // Refinement finds more than one solution somewhere in 10 problems.
+    assert!(progress.len() > runs.len(), "{progress:?}");
+    for w in progress.windows(2) {
+        if w[0][0] == w[1][0] {
+            assert!(w[1][1].as_f64() > w[0][1].as_f64(), "time goes forward");
+            assert!(
+                w[1][2].as_f64() < w[0][2].as_f64(),
+                "each new best is lower"
+            );
+        }
+    }
 }

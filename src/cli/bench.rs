@@ -97,6 +97,12 @@ pub struct BenchArgs {
     /// (docs/benchmark.md).
     #[arg(long)]
     ompl_log: Option<PathBuf>,
+    /// Let the anytime planners (RRT*, BiRRT*, SIL-RRT*) refine until their
+    /// sample cap instead of stopping at the first solution; each run's
+    /// best cost over time goes to the records and, as OMPL progress
+    /// properties, to the OMPL logs. Records go to `records-anytime.csv`.
+    #[arg(long)]
+    anytime: bool,
 }
 
 /// A planner that will not run, and why.
@@ -195,7 +201,11 @@ pub fn run(a: BenchArgs) -> Result<()> {
             inference_cache: Some(&inference_cache),
         };
         let env_dir = a.out.join(env.name());
-        let csv_path = env_dir.join("records.csv");
+        let csv_path = env_dir.join(if a.anytime {
+            "records-anytime.csv"
+        } else {
+            "records.csv"
+        });
         let (mut records, bad) = match std::fs::read_to_string(&csv_path) {
             Ok(text) => from_csv(&text),
             Err(_) => (Vec::new(), 0),
@@ -217,7 +227,11 @@ pub fn run(a: BenchArgs) -> Result<()> {
             wanted.len() - todo.len()
         );
         for chunk in todo.chunks(a.chunk.max(1)) {
-            records.extend(run_jobs(&set, chunk, Some(&learned), Default::default())?);
+            let overrides = silrrt::eval::PlanOverrides {
+                anytime: a.anytime,
+                ..Default::default()
+            };
+            records.extend(run_jobs(&set, chunk, Some(&learned), overrides)?);
             silrrt::io::write_atomic(&csv_path, to_csv(&records).as_bytes())
                 .with_context(|| format!("writing {}", csv_path.display()))?;
         }
@@ -452,10 +466,12 @@ fn ompl_log_of(
                     settings.push(("uniform mix REAL".into(), a.uniform_mix.to_string()));
                 }
             }
+            settings.push(("anytime BOOLEAN".into(), (a.anytime as u8).to_string()));
             OmplPlanner {
                 name: p.name().to_string(),
                 settings,
                 runs: records.iter().filter(|r| r.planner == p.name()).collect(),
+                progress: a.anytime,
             }
         })
         .collect();

@@ -75,6 +75,7 @@ pub fn run(a: EvaluateArgs) -> Result<()> {
         PlanOverrides {
             extend_steps: a.extend_steps,
             max_samples: a.max_samples,
+            anytime: false,
         },
     )?;
     if let Some(p) = &a.records {

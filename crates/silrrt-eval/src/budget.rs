@@ -84,6 +84,7 @@ mod tests {
             decodes: 0,
             reused_draws: 0,
             correct: None,
+            progress: Vec::new(),
         };
         let recs = vec![r(1, true), r(3, true), r(5, false), r(3, true)];
         let c = success_curve(&recs, "p", 5);

@@ -5,7 +5,7 @@
 use super::PlanRecord;
 
 /// The header line.
-pub const HEADER: &str = "planner,workspace,scenario,seed,solved,samples,cost,time_ms,collision_checks,nodes,encode_ms,decode_ms,decodes,reused_draws,correct";
+pub const HEADER: &str = "planner,workspace,scenario,seed,solved,samples,cost,time_ms,collision_checks,nodes,encode_ms,decode_ms,decodes,reused_draws,correct,progress";
 
 /// The records as CSV text (header included).
 pub fn to_csv(records: &[PlanRecord]) -> String {
@@ -14,7 +14,7 @@ pub fn to_csv(records: &[PlanRecord]) -> String {
     s.push('\n');
     for r in records {
         s.push_str(&format!(
-            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
             r.planner,
             r.workspace,
             r.scenario,
@@ -33,7 +33,12 @@ pub fn to_csv(records: &[PlanRecord]) -> String {
                 Some(true) => "1",
                 Some(false) => "0",
                 None => "",
-            }
+            },
+            r.progress
+                .iter()
+                .map(|(ms, cost)| format!("{ms}:{cost}"))
+                .collect::<Vec<_>>()
+                .join("|")
         ));
     }
     s
@@ -41,8 +46,8 @@ pub fn to_csv(records: &[PlanRecord]) -> String {
 
 fn parse_line(line: &str) -> Option<PlanRecord> {
     let f: Vec<&str> = line.trim().split(',').collect();
-    // Files written before the last two columns have 13 or 14.
-    if !(13..=15).contains(&f.len()) || f[0].is_empty() {
+    // Files written before the last three columns have 13 to 15.
+    if !(13..=16).contains(&f.len()) || f[0].is_empty() {
         return None;
     }
     Some(PlanRecord {
@@ -72,6 +77,16 @@ fn parse_line(line: &str) -> Option<PlanRecord> {
             Some("0") => Some(false),
             Some("") | None => None,
             Some(_) => return None,
+        },
+        progress: match f.get(15).copied() {
+            None | Some("") => Vec::new(),
+            Some(text) => text
+                .split('|')
+                .map(|p| {
+                    let (ms, cost) = p.split_once(':')?;
+                    Some((ms.parse().ok()?, cost.parse().ok()?))
+                })
+                .collect::<Option<Vec<_>>>()?,
         },
     })
 }
@@ -115,6 +130,11 @@ mod tests {
             decodes: 4,
             reused_draws: 3,
             correct: solved.then_some(true),
+            progress: if solved {
+                vec![(0.1, 14.0), (0.25, 12.5)]
+            } else {
+                Vec::new()
+            },
         }
     }
 
@@ -148,5 +168,8 @@ mod tests {
             from_csv("rrt-star,3,1,2,1,17,12.5,0.25,99,20,0,0,4,3,x").1,
             1
         );
+        assert!(from_csv(before_correct).0[0].progress.is_empty());
+        let bad_progress = "rrt-star,3,1,2,1,17,12.5,0.25,99,20,0,0,4,3,1,0.1:x";
+        assert_eq!(from_csv(bad_progress).1, 1);
     }
 }

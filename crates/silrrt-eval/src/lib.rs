@@ -85,6 +85,7 @@ pub(crate) fn test_record(
         decodes: 0,
         reused_draws: 0,
         correct: solved.then_some(true),
+        progress: Vec::new(),
     }
 }
 
@@ -137,6 +138,10 @@ pub struct PlanRecord {
     /// unsolved plan and for records written before this field.
     #[serde(default)]
     pub correct: Option<bool>,
+    /// (ms since the plan started, best cost) at each new best solution
+    /// (one entry for a first-solution run; empty when unsolved).
+    #[serde(default)]
+    pub progress: Vec<(f64, f64)>,
 }
 
 /// Departures from docs/protocol.md §3's settings that `silrrt evaluate` can ask
@@ -149,6 +154,9 @@ pub struct PlanOverrides {
     pub extend_steps: Option<usize>,
     /// Replaces [`PlannerKind::protocol_cap`] for every planner (`None`: the cap).
     pub max_samples: Option<usize>,
+    /// Keep refining until the cap (the anytime planners: RRT\*, BiRRT\*,
+    /// SIL-RRT\*); each record's progress is then its cost over time.
+    pub anytime: bool,
 }
 
 /// Runs every planner on every scenario of `set` with each seed (see
@@ -196,6 +204,7 @@ fn run_job(
             .unwrap_or_else(|| job.planner.protocol_cap(&scene.robot)),
         seed: job.seed,
         extend_steps: overrides.extend_steps,
+        anytime: overrides.anytime,
         ..PlanSettings::default()
     };
     let (out, timing) = silrrt_learn::registry::plan(&scene, job.planner, &settings, learned)
@@ -235,6 +244,7 @@ impl PlanRecord {
             decodes: timing.decodes,
             reused_draws: timing.reused,
             correct: None,
+            progress: out.progress.clone(),
         }
     }
 }

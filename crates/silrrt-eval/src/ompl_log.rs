@@ -9,8 +9,10 @@
 //! total time, enum types), then per planner its name, its common
 //! properties, the typed names of the per-run properties, and one line per
 //! run of values each followed by `; `, an empty value standing for NULL.
-//! A planner's block ends with `.`: silrrt's benchmark runs stop at their
-//! first solution (docs/protocol.md §3), so there is no progress data.
+//! With progress (`bench --anytime`), a planner's runs are followed by the
+//! progress properties (`time REAL`, `best cost REAL`) and one line per run
+//! of `time,cost,;` samples, each run's cost over time. A planner's block
+//! ends with `.`.
 
 use super::PlanRecord;
 use std::fmt::Write;
@@ -48,6 +50,8 @@ pub struct OmplPlanner<'a> {
     pub settings: Vec<(String, String)>,
     /// Its runs.
     pub runs: Vec<&'a PlanRecord>,
+    /// Whether to write the runs' cost over time (anytime runs).
+    pub progress: bool,
 }
 
 /// The per-run properties, with their SQL types, in the order their values
@@ -155,6 +159,20 @@ pub fn ompl_log(exp: &OmplExperiment, planners: &[OmplPlanner]) -> String {
             }
             s.push('\n');
         }
+        if p.progress {
+            // Seconds, as the runs' `time`.
+            let _ = writeln!(
+                s,
+                "2 progress properties for each run\ntime REAL\nbest cost REAL"
+            );
+            let _ = writeln!(s, "{} runs", p.runs.len());
+            for r in &p.runs {
+                for (ms, cost) in &r.progress {
+                    let _ = write!(s, "{},{},;", real(ms / 1e3), real(*cost));
+                }
+                s.push('\n');
+            }
+        }
         s.push_str(".\n");
     }
     s
@@ -188,6 +206,7 @@ mod tests {
             name: "birrt-star".into(),
             settings: vec![("max samples INTEGER".into(), "500".into())],
             runs: vec![&solved, &failed],
+            progress: false,
         }];
         let log = ompl_log(&experiment(), &planners);
         let lines: Vec<&str> = log.lines().collect();
@@ -214,5 +233,26 @@ mod tests {
         assert_eq!(second[..7], ["0.0001", "0", "", "500", "1", "2", ""]);
         assert_eq!(lines[runs_at + 3], ".");
         assert_eq!(lines.len(), runs_at + 4);
+    }
+
+    #[test]
+    fn anytime_runs_add_their_cost_over_time() {
+        let mut solved = crate::test_record("birrt-star", (0, 1, 2), true, 7);
+        solved.progress = vec![(0.5, 30.0), (2.0, 25.5)];
+        let mut failed = crate::test_record("birrt-star", (1, 0, 0), false, 500);
+        failed.progress.clear();
+        let planners = [OmplPlanner {
+            name: "birrt-star".into(),
+            settings: Vec::new(),
+            runs: vec![&solved, &failed],
+            progress: true,
+        }];
+        let log = ompl_log(&experiment(), &planners);
+        let tail = &log[log.find("2 progress properties").unwrap()..];
+        // Seconds, each sample `time,cost,` and `;`; an unsolved run has none.
+        assert_eq!(
+            tail,
+            "2 progress properties for each run\ntime REAL\nbest cost REAL\n2 runs\n0.0005,30,;0.002,25.5,;\n\n.\n"
+        );
     }
 }

@@ -127,11 +127,13 @@ fn grow_both(
     let mut s = Search::new(scene, settings);
     sampler.begin(scene);
     if scene.in_goal(&scene.start) {
+        s.record_solution(0.0);
         return s.finish(name, vec![scene.start], 1);
     }
     // An anytime run returns it too: it is the shortest path to the goal
     // itself.
     if settings.straight_line_first && s.checker.motion_valid(&scene.start, &scene.goal) {
+        s.record_solution(s.robot.distance(&scene.start, &scene.goal));
         return s.finish(name, vec![scene.start, scene.goal], 2);
     }
     let mut fwd = s.tree(scene.start);
@@ -180,8 +182,7 @@ fn grow_both(
             .fold(f64::INFINITY, f64::min);
         if now < best - 1e-12 {
             best = now;
-            let samples = s.samples as u32;
-            s.log.push(|| SearchEvent::Solution { cost: now, samples });
+            s.record_solution(now);
         }
         if !settings.anytime {
             break;

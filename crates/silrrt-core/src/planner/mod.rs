@@ -100,6 +100,11 @@ pub struct PlanOutcome {
     /// The search, when recording was asked for.
     #[serde(skip)]
     pub events: Vec<SearchEvent>,
+    /// (ms since the plan started, best cost) at each new best solution:
+    /// one entry for a first-solution run, the cost-over-time curve of an
+    /// anytime one.
+    #[serde(skip)]
+    pub progress: Vec<(f64, f64)>,
 }
 
 /// A planner. Implementations are stateless; all per-plan state lives in the call.

@@ -23,6 +23,8 @@ pub(crate) struct Search<'s> {
     pub rng: PlanRng,
     pub log: EventLog,
     pub samples: usize,
+    /// (ms since the plan started, best cost) at each improvement.
+    progress: Vec<(f64, f64)>,
     started: Instant,
     near: Vec<(f64, u32)>,
     order: Vec<(f64, u32)>,
@@ -39,6 +41,7 @@ impl<'s> Search<'s> {
             rng: PlanRng::seed_from_u64(settings.seed),
             log: EventLog::new(settings.record_events),
             samples: 0,
+            progress: Vec::new(),
             started: Instant::now(),
             near: Vec::with_capacity(64),
             order: Vec::with_capacity(64),
@@ -253,6 +256,15 @@ impl<'s> Search<'s> {
         joined
     }
 
+    /// Notes a new best solution: in the outcome's progress (with the time)
+    /// and in the event log.
+    pub fn record_solution(&mut self, cost: f64) {
+        let ms = self.started.elapsed().as_secs_f64() * 1e3;
+        self.progress.push((ms, cost));
+        let samples = self.samples as u32;
+        self.log.push(|| SearchEvent::Solution { cost, samples });
+    }
+
     /// Builds the outcome; `path` empty means unsolved.
     pub fn finish(self, planner: &str, path: Vec<Config>, nodes: usize) -> PlanOutcome {
         let solved = !path.is_empty();
@@ -267,6 +279,7 @@ impl<'s> Search<'s> {
             nodes,
             time_ms: self.started.elapsed().as_secs_f64() * 1e3,
             events: self.log.into_events(),
+            progress: self.progress,
         }
     }
 }

@@ -62,6 +62,7 @@ fn grow(
     let mut s = Search::new(scene, settings);
     sampler.begin(scene);
     if scene.in_goal(&scene.start) {
+        s.record_solution(0.0);
         return s.finish(name, vec![scene.start], 1);
     }
     let mut tree = s.tree(scene.start);
@@ -101,8 +102,7 @@ fn grow(
             .fold(f64::INFINITY, f64::min);
         if now < best - 1e-12 {
             best = now;
-            let samples = s.samples as u32;
-            s.log.push(|| SearchEvent::Solution { cost: now, samples });
+            s.record_solution(now);
         }
     }
     let best_node = goal_nodes
@@ -112,8 +112,7 @@ fn grow(
     let path = best_node.map(|g| tree.branch(g)).unwrap_or_default();
     if !settings.anytime && !path.is_empty() {
         let cost = tree.cost(best_node.unwrap_or(0));
-        let samples = s.samples as u32;
-        s.log.push(|| SearchEvent::Solution { cost, samples });
+        s.record_solution(cost);
     }
     let nodes = tree.len();
     s.finish(name, path, nodes)

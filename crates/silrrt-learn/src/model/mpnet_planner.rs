@@ -169,15 +169,18 @@ pub fn plan_mpnet_nr(
     } else {
         Vec::new()
     };
+    let cost = solved.then(|| path_cost(&scene.robot, &path));
+    let time_ms = started.elapsed().as_secs_f64() * 1e3;
     PlanOutcome {
         planner: "mpnet-nr".into(),
         solved,
-        cost: solved.then(|| path_cost(&scene.robot, &path)),
+        cost,
         nodes: path.len(),
         samples: run.calls,
         collision_checks: run.checker.checks(),
-        time_ms: started.elapsed().as_secs_f64() * 1e3,
+        time_ms,
         path,
         events: Vec::new(),
+        progress: cost.map(|c| (time_ms, c)).into_iter().collect(),
     }
 }
