@@ -121,38 +121,53 @@ fn assert_ran(out: &std::process::Output) {
     );
 }
 
+/// Runs `silrrt bench` on the 2D test set with `args`, writing its OMPL log
+/// under `out/ompl`, then OMPL's script on that log into `db`, and returns
+/// what the Python `query` (given the database's path) prints as JSON.
+fn bench_into_database(
+    script: &std::path::Path,
+    sets: &std::path::Path,
+    out: &std::path::Path,
+    args: &[&str],
+    query: &str,
+) -> serde_json::Value {
+    let run = Command::new(env!("CARGO_BIN_EXE_silrrt"))
+        .args(["bench", "--env", "2d", "--set", "test"])
+        .args(args)
+        .arg("--sets")
+        .arg(sets)
+        .arg("--out")
+        .arg(out)
+        .arg("--ompl-log")
+        .arg(out.join("ompl"))
+        .output()
+        .unwrap();
+    assert_ran(&run);
+    let db = out.join("bench.db");
+    let parsed = Command::new("python3")
+        .arg(script)
+        .arg(out.join("ompl/2d.log"))
+        .arg("-d")
+        .arg(&db)
+        .output()
+        .unwrap();
+    assert_ran(&parsed);
+    let read = Command::new("python3")
+        .args(["-c", query])
+        .arg(&db)
+        .output()
+        .unwrap();
+    assert_ran(&read);
+    serde_json::from_slice(&read.stdout).unwrap()
+}
+
 #[test]
 fn ompls_script_turns_the_benchmark_logs_into_a_planner_arena_database() {
     let Some(script) = ompl_statistics_script() else {
         return;
     };
     let dir = tempfile::tempdir().unwrap();
-    let (sets, out, logs) = (
-        dir.path().join("sets"),
-        dir.path().join("out"),
-        dir.path().join("ompl"),
-    );
-    let run = Command::new(env!("CARGO_BIN_EXE_silrrt"))
-        .args(["bench", "--env", "2d", "--set", "test", "--workspaces", "2"])
-        .args(["--trials", "2", "--planners", "birrt-star,rrt-connect"])
-        .arg("--sets")
-        .arg(&sets)
-        .arg("--out")
-        .arg(&out)
-        .arg("--ompl-log")
-        .arg(&logs)
-        .output()
-        .unwrap();
-    assert_ran(&run);
-    let db = dir.path().join("bench.db");
-    let parsed = Command::new("python3")
-        .arg(&script)
-        .arg(logs.join("2d.log"))
-        .arg("-d")
-        .arg(&db)
-        .output()
-        .unwrap();
-    assert_ran(&parsed);
+    let (sets, out) = (dir.path().join("sets"), dir.path().join("out"));
     // Read the database back with Python's sqlite3: one JSON row per run.
     let query = r#"
 import json, sqlite3, sys
@@ -162,13 +177,15 @@ print(json.dumps({
   "runs": c.execute("select p.name, r.workspace, r.scenario, r.seed, r.time, r.solved, r.solution_length, r.samples, r.collision_checks, r.graph_states, r.correct_solution from runs r join plannerConfigs p on r.plannerid = p.id").fetchall(),
 }))
 "#;
-    let read = Command::new("python3")
-        .args(["-c", query])
-        .arg(&db)
-        .output()
-        .unwrap();
-    assert_ran(&read);
-    let v: serde_json::Value = serde_json::from_slice(&read.stdout).unwrap();
+    let args = [
+        "--workspaces",
+        "2",
+        "--trials",
+        "2",
+        "--planners",
+        "birrt-star,rrt-connect",
+    ];
+    let v = bench_into_database(&script, &sets, &out, &args, query);
     // 2 workspaces × 10 scenarios × 2 seeds per planner.
     assert_eq!(
         v["experiments"],
@@ -203,27 +220,6 @@ print(json.dumps({
 
     // Anytime runs: their cost over time becomes the progress table.
     let anytime_out = dir.path().join("anytime");
-    let run = Command::new(env!("CARGO_BIN_EXE_silrrt"))
-        .args(["bench", "--env", "2d", "--set", "test", "--workspaces", "1"])
-        .args(["--trials", "1", "--planners", "birrt-star", "--anytime"])
-        .arg("--sets")
-        .arg(&sets)
-        .arg("--out")
-        .arg(&anytime_out)
-        .arg("--ompl-log")
-        .arg(anytime_out.join("ompl"))
-        .output()
-        .unwrap();
-    assert_ran(&run);
-    let db = dir.path().join("anytime.db");
-    let parsed = Command::new("python3")
-        .arg(&script)
-        .arg(anytime_out.join("ompl/2d.log"))
-        .arg("-d")
-        .arg(&db)
-        .output()
-        .unwrap();
-    assert_ran(&parsed);
     let query = r#"
 import json, sqlite3, sys
 c = sqlite3.connect(sys.argv[1]).cursor()
@@ -232,13 +228,16 @@ print(json.dumps({
   "progress": c.execute("select runid, time, best_cost from progress order by runid, time").fetchall(),
 }))
 "#;
-    let read = Command::new("python3")
-        .args(["-c", query])
-        .arg(&db)
-        .output()
-        .unwrap();
-    assert_ran(&read);
-    let v: serde_json::Value = serde_json::from_slice(&read.stdout).unwrap();
+    let args = [
+        "--workspaces",
+        "1",
+        "--trials",
+        "1",
+        "--planners",
+        "birrt-star",
+        "--anytime",
+    ];
+    let v = bench_into_database(&script, &sets, &anytime_out, &args, query);
     let progress = v["progress"].as_array().unwrap();
     let runs: std::collections::BTreeSet<u64> =
         progress.iter().map(|p| p[0].as_u64().unwrap()).collect();
