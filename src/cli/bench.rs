@@ -248,9 +248,14 @@ pub fn run(a: BenchArgs) -> Result<()> {
                 .position(|p| p.name() == r.planner)
                 .unwrap_or(usize::MAX)
         });
+        let problems = mine
+            .iter()
+            .filter(|r| planners.first().is_some_and(|p| p.name() == r.planner))
+            .count()
+            / seeds.len();
         if let Some(dir) = &a.ompl_log {
             let path = dir.join(format!("{}.log", env.name()));
-            let log = ompl_log_of(&a, env, &planners, &mine, env_started);
+            let log = ompl_log_of(&a, env, &planners, &mine, problems, env_started);
             std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
             silrrt::io::write_atomic(&path, log.as_bytes())
                 .with_context(|| format!("writing {}", path.display()))?;
@@ -259,12 +264,8 @@ pub fn run(a: BenchArgs) -> Result<()> {
         let refs = references(&set, &env_dir, &wanted)?;
         let table = markdown_table(&summarize(&mine)) + &ratio_table(&planners, &mine, &refs, env);
         report.push_str(&format!(
-            "## {} ({set_name} set, {} problems × {} seeds)\n\n{table}",
+            "## {} ({set_name} set, {problems} problems × {} seeds)\n\n{table}",
             env.name(),
-            mine.iter()
-                .filter(|r| planners.first().is_some_and(|p| p.name() == r.planner))
-                .count()
-                / seeds.len(),
             seeds.len()
         ));
         for ab in &absent {
@@ -409,15 +410,16 @@ fn ompl_log_of(
     env: Env,
     planners: &[PlannerKind],
     records: &[PlanRecord],
+    problems: usize,
     (started, date): (Instant, std::time::SystemTime),
 ) -> String {
     use silrrt::eval::ompl_log::{OmplExperiment, OmplPlanner, ompl_log};
     let robot = env.robot();
-    let problems = records
-        .iter()
-        .filter(|r| planners.first().is_some_and(|p| p.name() == r.planner))
-        .count()
-        / (a.trials as usize).max(1);
+    let stops = if a.anytime {
+        "the anytime planners refine to their sample cap, the others stop at their first solution"
+    } else {
+        "each run stops at its first solution or its sample cap"
+    };
     let experiment = OmplExperiment {
         name: format!("silrrt-{}-{}", env.name(), a.set.name()),
         version: env!("CARGO_PKG_VERSION").into(),
@@ -440,9 +442,9 @@ fn ompl_log_of(
             .unwrap_or_else(|_| "unknown".into()),
         date: httpdate::fmt_http_date(date),
         setup: format!(
-            "{}\n{} set of {}: {problems} problems, seeds 0 to {}; each run stops at its first solution \
-             or its sample cap (docs/protocol.md section 3); time in seconds, solution length in \
-             the robot's metric; correct solution is silrrt's independent path validator",
+            "{}\n{} set of {}: {problems} problems, seeds 0 to {}; {stops} (docs/protocol.md \
+             section 3); time in seconds, solution length in the robot's metric; correct solution \
+             is silrrt's independent path validator",
             super::common::command_line(),
             a.set.name(),
             env.name(),

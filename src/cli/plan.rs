@@ -253,12 +253,11 @@ pub fn check(a: CheckArgs) -> Result<()> {
 /// the invalid ones; an error when any is invalid.
 fn check_paths(scene_file: &std::path::Path, paths: &std::path::Path) -> Result<()> {
     use silrrt::config::Config;
-    use silrrt::planner::validate::validate_path;
-    use silrrt::robot::checker::MOTION_SUBDIVISION;
+    use silrrt::planner::validate::{planner_resolution, validate_path};
     let scene = Scene::load(scene_file)?;
     let text = std::fs::read_to_string(paths)
         .with_context(|| format!("{}: cannot read", paths.display()))?;
-    let resolution = scene.collision_resolution / MOTION_SUBDIVISION;
+    let resolution = planner_resolution(&scene);
     let dims = scene.robot.dims();
     let (mut total, mut invalid) = (0usize, 0usize);
     for (line_no, line) in text

@@ -8,9 +8,8 @@
 use crate::config::Config;
 use crate::generate::set::{ProblemSet, SetError, Shard, read_json};
 use crate::io::write_json_atomic;
-use crate::planner::validate::validate_path;
+use crate::planner::validate::{planner_resolution, validate_path};
 use crate::planner::{PlanSettings, Planner, bidir, plan_uniform};
-use crate::robot::checker::MOTION_SUBDIVISION;
 use crate::scene::Scene;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -71,8 +70,8 @@ pub fn plan_validated(
     settings: &PlanSettings,
 ) -> Option<crate::planner::PlanOutcome> {
     let out = plan_uniform(scene, planner, settings);
-    let resolution = scene.collision_resolution / MOTION_SUBDIVISION;
-    (out.solved && validate_path(scene, &out.path, resolution).is_ok()).then_some(out)
+    (out.solved && validate_path(scene, &out.path, planner_resolution(scene)).is_ok())
+        .then_some(out)
 }
 
 /// Tries to certify one problem: BiRRT\* (seed 0), then RRT-Connect
@@ -211,8 +210,7 @@ mod tests {
             c.certified && c.cost.is_some() && c.path.len() >= 2,
             "{c:?}"
         );
-        let resolution = open.collision_resolution / MOTION_SUBDIVISION;
-        assert!(validate_path(&open, &c.path, resolution).is_ok());
+        assert!(validate_path(&open, &c.path, planner_resolution(&open)).is_ok());
 
         let shut = scene(
             "unsolvable-2d.json",

@@ -214,9 +214,9 @@ fn run_job(
         })?;
     let mut record = PlanRecord::of(job, &out, timing);
     // Audited after the plan, so the time above does not include it.
-    let resolution = scene.collision_resolution / silrrt_core::robot::checker::MOTION_SUBDIVISION;
     record.correct = out.solved.then(|| {
-        silrrt_core::planner::validate::validate_path(&scene, &out.path, resolution).is_ok()
+        use silrrt_core::planner::validate::{planner_resolution, validate_path};
+        validate_path(&scene, &out.path, planner_resolution(&scene)).is_ok()
     });
     Ok(record)
 }

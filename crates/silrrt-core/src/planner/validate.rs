@@ -3,6 +3,7 @@
 
 use crate::config::Config;
 use crate::robot::audit::{self, Invalidity};
+use crate::robot::checker::MOTION_SUBDIVISION;
 use crate::scene::Scene;
 
 /// Why a path is invalid.
@@ -50,6 +51,13 @@ fn where_along(t: f64) -> String {
     } else {
         format!(" at t = {t}")
     }
+}
+
+/// The step at which the planners check a motion (the scene's collision
+/// resolution over [`MOTION_SUBDIVISION`]): the resolution an audit of
+/// their paths uses.
+pub fn planner_resolution(scene: &Scene) -> f64 {
+    scene.collision_resolution / MOTION_SUBDIVISION
 }
 
 /// Checks that `path` starts at the start, ends in the goal region, and that

@@ -220,7 +220,6 @@ struct Work {
     points_kt: Vec<f32>,
     points_v: Vec<f32>,
     attend: AttendWork,
-    out: Vec<f32>,
 }
 
 thread_local! {
@@ -558,17 +557,16 @@ impl CpuDecoder {
         let row = &work.x[last * w..(last + 1) * w];
         self.norm.rows(row, &mut work.normed);
         let (lo, hi) = self.log_std_range;
-        self.mean
-            .rows(&work.normed, &mut work.hidden, &mut work.out);
-        let mean = work.out.clone();
-        self.log_std
-            .rows(&work.normed, &mut work.hidden, &mut work.out);
-        let log_std = work.out.iter().map(|v| v.clamp(lo, hi)).collect();
+        let head = |h: &Head, hidden: &mut Vec<f32>| {
+            let mut out = Vec::new();
+            h.rows(&work.normed, hidden, &mut out);
+            out
+        };
+        let mean = head(&self.mean, &mut work.hidden);
+        let mut log_std = head(&self.log_std, &mut work.hidden);
+        log_std.iter_mut().for_each(|v| *v = v.clamp(lo, hi));
         let logits = match &self.weight {
-            Some(head) if self.components > 1 => {
-                head.rows(&work.normed, &mut work.hidden, &mut work.out);
-                work.out.clone()
-            }
+            Some(h) if self.components > 1 => head(h, &mut work.hidden),
             _ => vec![0.0],
         };
         (logits, mean, log_std)

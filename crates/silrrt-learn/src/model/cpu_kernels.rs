@@ -128,29 +128,24 @@ pub fn product(x: &[f32], d_in: usize, w: &[f32], stride: usize, bias: &[f32], y
     }
 }
 
-/// The sum of `v`, in eight lanes (the order differs from a left-to-right
-/// sum by rounding only, and the lanes vectorise).
+/// `v` reduced by `op` in eight lanes after mapping each value by `f`: the
+/// lanes vectorise, and the order differs from a left-to-right reduction by
+/// rounding only (a sum) or not at all (a maximum).
 #[inline(always)]
-fn lane_sum(v: impl Iterator<Item = f32>) -> f32 {
-    let mut lanes = [0.0f32; 8];
-    for (i, x) in v.enumerate() {
-        lanes[i % 8] += x;
-    }
-    ((lanes[0] + lanes[4]) + (lanes[1] + lanes[5]))
-        + ((lanes[2] + lanes[6]) + (lanes[3] + lanes[7]))
-}
-
-#[inline(always)]
-fn lane_sum_slice(v: &[f32]) -> f32 {
-    let mut lanes = [0.0f32; 8];
+fn lanes(v: &[f32], init: f32, f: impl Fn(f32) -> f32, op: impl Fn(f32, f32) -> f32) -> f32 {
+    let mut l = [init; 8];
     let chunks = v.chunks_exact(8);
-    let tail: f32 = chunks.remainder().iter().sum();
+    let tail = chunks.remainder().iter().fold(init, |a, &x| op(a, f(x)));
     for c in chunks {
-        for (l, &x) in lanes.iter_mut().zip(c) {
-            *l += x;
+        for (a, &x) in l.iter_mut().zip(c) {
+            *a = op(*a, f(x));
         }
     }
-    lane_sum(lanes.into_iter()) + tail
+    let all = op(
+        op(op(l[0], l[4]), op(l[1], l[5])),
+        op(op(l[2], l[6]), op(l[3], l[7])),
+    );
+    op(all, tail)
 }
 
 /// Layer norm of every row of `x` (rows of `gamma.len()`) into `y`, with
@@ -161,26 +156,13 @@ pub fn layer_norm(x: &[f32], gamma: &[f32], beta: &[f32], epsilon: f32, y: &mut 
     if d == 0 {
         return;
     }
-    let mut centred = [0.0f32; 256];
+    let add = |a: f32, b: f32| a + b;
     for (xr, yr) in x.chunks_exact(d).zip(y.chunks_exact_mut(d)) {
-        let mean = lane_sum_slice(xr) / d as f32;
-        // Rows wider than the stack buffer take the slower path.
-        if d <= centred.len() {
-            let c = &mut centred[..d];
-            for (ci, &v) in c.iter_mut().zip(xr) {
-                *ci = (v - mean) * (v - mean);
-            }
-            let var = lane_sum_slice(c) / d as f32;
-            let inv = 1.0 / (var + epsilon).sqrt();
-            for (o, (&v, (&g, &b))) in yr.iter_mut().zip(xr.iter().zip(gamma.iter().zip(beta))) {
-                *o = (v - mean) * inv * g + b;
-            }
-        } else {
-            let var = lane_sum(xr.iter().map(|&v| (v - mean) * (v - mean))) / d as f32;
-            let inv = 1.0 / (var + epsilon).sqrt();
-            for (o, (&v, (&g, &b))) in yr.iter_mut().zip(xr.iter().zip(gamma.iter().zip(beta))) {
-                *o = (v - mean) * inv * g + b;
-            }
+        let mean = lanes(xr, 0.0, |v| v, add) / d as f32;
+        let var = lanes(xr, 0.0, |v| (v - mean) * (v - mean), add) / d as f32;
+        let inv = 1.0 / (var + epsilon).sqrt();
+        for (o, (&v, (&g, &b))) in yr.iter_mut().zip(xr.iter().zip(gamma.iter().zip(beta))) {
+            *o = (v - mean) * inv * g + b;
         }
     }
 }
@@ -242,24 +224,12 @@ pub fn gelu(x: &mut [f32]) {
 /// The softmax of `x` in place, `x` first multiplied by `scale`.
 #[multiversion(targets("x86_64+avx2+fma", "x86_64+avx", "x86_64+sse4.1", "aarch64+neon"))]
 pub fn softmax(x: &mut [f32], scale: f32) {
-    // The maximum in eight lanes: a left-to-right fold would be a chain of
-    // dependent comparisons.
-    let mut lanes = [f32::NEG_INFINITY; 8];
-    let chunks = x.chunks_exact(8);
-    let mut top = chunks
-        .remainder()
-        .iter()
-        .fold(f32::NEG_INFINITY, |m, &v| m.max(v));
-    for c in chunks {
-        for (l, &v) in lanes.iter_mut().zip(c) {
-            *l = l.max(v);
-        }
-    }
-    top = lanes.iter().fold(top, |m, &v| m.max(v));
+    // In lanes: a left-to-right fold would be a chain of dependent steps.
+    let top = lanes(x, f32::NEG_INFINITY, |v| v, f32::max);
     for v in x.iter_mut() {
         *v = exp_nonpositive((*v - top) * scale);
     }
-    let inv = 1.0 / lane_sum_slice(x);
+    let inv = 1.0 / lanes(x, 0.0, |v| v, |a, b| a + b);
     for v in x.iter_mut() {
         *v *= inv;
     }
