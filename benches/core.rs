@@ -1,4 +1,5 @@
-//! Planning-core micro-benchmarks: collision checks per robot, nearest
+//! Planning-core micro-benchmarks: collision checks per robot, point-robot
+//! motion checks, nearest
 //! neighbour query + insert, and time to first solution of RRT-Connect and
 //! RRT* on a 2D and a 3D shipped scene. Run with `cargo bench --bench core`.
 
@@ -40,11 +41,47 @@ fn collision_checks(c: &mut Criterion) {
     g.finish();
 }
 
+/// Motion checks of the point robots: segments of at most one step (2.0)
+/// from random points, the planners' commonest query.
+fn motion_checks(c: &mut Criterion) {
+    let mut g = c.benchmark_group("motion_check");
+    const N: usize = 1000;
+    g.throughput(Throughput::Elements(N as u64));
+    for env in [Env::TwoD, Env::ThreeD] {
+        for set in [SetKind::Test, SetKind::TestHard] {
+            let ws = generate_workspace(env, set, &set.spec(), 0).expect("workspace");
+            let scene = &ws.scenes[0];
+            let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
+            let motions: Vec<_> = (0..N)
+                .map(|_| {
+                    let a = scene.robot.sample_uniform(&scene.bounds, &mut rng);
+                    let b = scene.robot.sample_uniform(&scene.bounds, &mut rng);
+                    let t = (2.0 / scene.robot.distance(&a, &b)).min(1.0);
+                    (a, scene.robot.interpolate(&a, &b, t))
+                })
+                .collect();
+            g.bench_function(format!("{}/{}", env.name(), set.name()), |b| {
+                b.iter(|| {
+                    let mut checker = scene.checker();
+                    let mut free = 0;
+                    for (a, z) in &motions {
+                        free += checker.motion_valid(black_box(a), black_box(z)) as usize;
+                    }
+                    free
+                })
+            });
+        }
+    }
+    g.finish();
+}
+
 fn nearest_neighbour(c: &mut Criterion) {
     let mut g = c.benchmark_group("nearest_plus_insert");
     const BATCH: usize = 100;
     g.throughput(Throughput::Elements(BATCH as u64));
     for (env, size) in [
+        (Env::ThreeD, 30),
+        (Env::ThreeD, 300),
         (Env::TwoD, 1000),
         (Env::TwoD, 10_000),
         (Env::Snake, 1000),
@@ -105,5 +142,11 @@ fn first_solution(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, collision_checks, nearest_neighbour, first_solution);
+criterion_group!(
+    benches,
+    collision_checks,
+    motion_checks,
+    nearest_neighbour,
+    first_solution
+);
 criterion_main!(benches);

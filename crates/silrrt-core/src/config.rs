@@ -51,6 +51,13 @@ impl Config {
         &self.coords[..self.dims as usize]
     }
 
+    /// All [`MAX_DIMS`] slots, for fixed-size loops over the first `dims`
+    /// (the slots past them hold no coordinate).
+    #[inline]
+    pub fn slots(&self) -> &[f64; MAX_DIMS] {
+        &self.coords
+    }
+
     /// The coordinates as a mutable slice.
     pub fn as_mut_slice(&mut self) -> &mut [f64] {
         &mut self.coords[..self.dims as usize]

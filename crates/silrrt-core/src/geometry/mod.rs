@@ -1,7 +1,9 @@
-//! Geometry shared by robots and scenes: angles, obstacles, and the parry
-//! collision world built once per scene.
+//! Geometry shared by robots and scenes: angles, obstacles, and the
+//! collision world built once per scene (parry shapes, and the point robots'
+//! vectorised lanes).
 
 pub mod angle;
+pub mod lanes;
 pub mod obstacle;
 pub mod world;
 

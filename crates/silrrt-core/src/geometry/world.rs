@@ -1,16 +1,19 @@
 //! The collision world: every obstacle of a scene as parry shapes, built once.
 //!
 //! Two query paths exist on purpose:
-//! - the *fast* path (`*_free`) goes through one parry [`Compound`], whose BVH
-//!   prunes obstacles, and is what planners call;
+//! - the *fast* path (`*_free`) is what planners call. Points and segments
+//!   (the point robots) go through [`ObstacleLanes`], exact tests of four
+//!   obstacles at once; rectangles (the rigid body, the snake's links) go
+//!   through one parry [`Compound`], whose BVH prunes obstacles;
 //! - the *audit* path (`first_hit_*`) tests obstacles one by one with a
 //!   different parry query, and is what the path validator and the scene
 //!   loader's diagnostics call. Keeping them apart lets the validator catch a
 //!   bug in the fast path.
 
+use super::lanes::ObstacleLanes;
 use super::obstacle::Obstacle;
 use parry2d::shape::{Compound as Compound2, SharedShape as Shared2};
-use parry3d::shape::{Compound as Compound3, SharedShape as Shared3};
+use parry3d::shape::SharedShape as Shared3;
 
 /// A 2D pose (translation and angle), in parry's f64 types.
 pub type Pose2 = parry2d::math::Pose;
@@ -22,6 +25,10 @@ pub type Vec2 = parry2d::math::Vector;
 pub type Vec3 = parry3d::math::Vector;
 
 /// Obstacles as parry shapes, with a BVH-backed compound for fast queries.
+///
+/// One world exists per scene, so the variants' difference in size (the 2D
+/// compound) costs nothing worth a box.
+#[allow(clippy::large_enum_variant)]
 pub enum CollisionWorld {
     /// A 2D workspace.
     Planar {
@@ -29,13 +36,15 @@ pub enum CollisionWorld {
         compound: Option<Compound2>,
         /// Each obstacle with its pose, in scene order.
         parts: Vec<(Pose2, Shared2)>,
+        /// All obstacles, laid out for point and segment tests.
+        lanes: ObstacleLanes<2>,
     },
-    /// A 3D workspace.
+    /// A 3D workspace (only the point robot moves in one).
     Spatial {
-        /// All obstacles in one compound; `None` when there are none.
-        compound: Option<Compound3>,
         /// Each obstacle with its pose, in scene order.
         parts: Vec<(Pose3, Shared3)>,
+        /// All obstacles, laid out for point and segment tests.
+        lanes: ObstacleLanes<3>,
     },
 }
 
@@ -48,11 +57,16 @@ impl CollisionWorld {
         if dims == 2 {
             let parts: Vec<(Pose2, Shared2)> = obstacles.iter().filter_map(part2).collect();
             let compound = (!parts.is_empty()).then(|| Compound2::new(parts.clone()));
-            CollisionWorld::Planar { compound, parts }
+            let lanes = ObstacleLanes::build(obstacles);
+            CollisionWorld::Planar {
+                compound,
+                parts,
+                lanes,
+            }
         } else {
             let parts: Vec<(Pose3, Shared3)> = obstacles.iter().filter_map(part3).collect();
-            let compound = (!parts.is_empty()).then(|| Compound3::new(parts.clone()));
-            CollisionWorld::Spatial { compound, parts }
+            let lanes = ObstacleLanes::build(obstacles);
+            CollisionWorld::Spatial { parts, lanes }
         }
     }
 
@@ -71,38 +85,35 @@ impl CollisionWorld {
 
     fn planar(&self) -> (Option<&Compound2>, &[(Pose2, Shared2)]) {
         match self {
-            CollisionWorld::Planar { compound, parts } => (compound.as_ref(), parts),
+            CollisionWorld::Planar {
+                compound, parts, ..
+            } => (compound.as_ref(), parts),
             CollisionWorld::Spatial { .. } => (None, &[]),
         }
     }
 
-    fn spatial(&self) -> (Option<&Compound3>, &[(Pose3, Shared3)]) {
+    fn spatial_parts(&self) -> &[(Pose3, Shared3)] {
         match self {
-            CollisionWorld::Spatial { compound, parts } => (compound.as_ref(), parts),
-            CollisionWorld::Planar { .. } => (None, &[]),
+            CollisionWorld::Spatial { parts, .. } => parts,
+            CollisionWorld::Planar { .. } => &[],
         }
     }
 
     // ---- fast path -------------------------------------------------------
 
-    /// Whether a 2D point touches no obstacle.
+    /// Whether a 2D point touches no obstacle (true in a 3D world).
     pub fn point2_free(&self, p: Vec2) -> bool {
-        use parry2d::query::PointQuery;
-        match self.planar().0 {
-            Some(c) => !c.contains_point(&Pose2::identity(), p),
-            None => true,
+        match self {
+            CollisionWorld::Planar { lanes, .. } => lanes.point_free([p.x, p.y]),
+            CollisionWorld::Spatial { .. } => true,
         }
     }
 
     /// Whether the 2D segment `a`–`b` touches no obstacle (exact test).
     pub fn segment2_free(&self, a: Vec2, b: Vec2) -> bool {
-        use parry2d::query::{Ray, RayCast};
-        match self.planar().0 {
-            Some(c) => {
-                let ray = Ray::new(a, b - a);
-                !c.intersects_ray(&Pose2::identity(), &ray, 1.0)
-            }
-            None => true,
+        match self {
+            CollisionWorld::Planar { lanes, .. } => lanes.segment_free([a.x, a.y], [b.x, b.y]),
+            CollisionWorld::Spatial { .. } => true,
         }
     }
 
@@ -117,24 +128,21 @@ impl CollisionWorld {
             .unwrap_or(true)
     }
 
-    /// Whether a 3D point touches no obstacle.
+    /// Whether a 3D point touches no obstacle (true in a 2D world).
     pub fn point3_free(&self, p: Vec3) -> bool {
-        use parry3d::query::PointQuery;
-        match self.spatial().0 {
-            Some(c) => !c.contains_point(&Pose3::identity(), p),
-            None => true,
+        match self {
+            CollisionWorld::Spatial { lanes, .. } => lanes.point_free([p.x, p.y, p.z]),
+            CollisionWorld::Planar { .. } => true,
         }
     }
 
     /// Whether the 3D segment `a`–`b` touches no obstacle (exact test).
     pub fn segment3_free(&self, a: Vec3, b: Vec3) -> bool {
-        use parry3d::query::{Ray, RayCast};
-        match self.spatial().0 {
-            Some(c) => {
-                let ray = Ray::new(a, b - a);
-                !c.intersects_ray(&Pose3::identity(), &ray, 1.0)
+        match self {
+            CollisionWorld::Spatial { lanes, .. } => {
+                lanes.segment_free([a.x, a.y, a.z], [b.x, b.y, b.z])
             }
-            None => true,
+            CollisionWorld::Planar { .. } => true,
         }
     }
 
@@ -178,7 +186,7 @@ impl CollisionWorld {
     }
 
     fn first_hit3(&self, pose: &Pose3, shape: &dyn parry3d::shape::Shape) -> Option<usize> {
-        self.spatial().1.iter().position(|(p, s)| {
+        self.spatial_parts().iter().position(|(p, s)| {
             parry3d::query::intersection_test(pose, shape, p, s.as_ref())
                 .map(|r| r.intersecting)
                 .unwrap_or(true)

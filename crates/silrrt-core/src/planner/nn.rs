@@ -18,6 +18,10 @@ const NONE: u32 = u32::MAX;
 #[derive(Clone, Debug)]
 pub struct KdTree {
     kinds: [CoordKind; MAX_DIMS],
+    /// Each coordinate's weight in the metric (1 for positions).
+    weights: [f64; MAX_DIMS],
+    /// Whether some coordinate is a heading, whose difference wraps.
+    wraps: bool,
     dims: usize,
     points: Vec<Config>,
     left: Vec<u32>,
@@ -43,8 +47,17 @@ impl KdTree {
     /// An empty tree for configurations of `dims` coordinates of these kinds,
     /// with room for `capacity` points before it reallocates.
     pub fn new(kinds: [CoordKind; MAX_DIMS], dims: usize, capacity: usize) -> Self {
+        let weights = std::array::from_fn(|i| match kinds[i] {
+            CoordKind::Linear => 1.0,
+            CoordKind::Circular(w) | CoordKind::Joint(w) => w,
+        });
+        let wraps = kinds[..dims]
+            .iter()
+            .any(|k| matches!(k, CoordKind::Circular(_)));
         KdTree {
             kinds,
+            weights,
+            wraps,
             dims,
             points: Vec::with_capacity(capacity),
             left: Vec::with_capacity(capacity),
@@ -71,13 +84,52 @@ impl KdTree {
     }
 
     /// Squared metric distance.
+    #[inline]
     pub fn distance_sq(&self, a: &Config, b: &Config) -> f64 {
         let mut s = 0.0;
-        for i in 0..self.dims {
-            let d = coord_delta(self.kinds[i], a[i], b[i]);
-            s += d * d;
+        if self.wraps {
+            for i in 0..self.dims {
+                let d = coord_delta(self.kinds[i], a[i], b[i]);
+                s += d * d;
+            }
+        } else {
+            // No heading: a weighted difference per coordinate, no branch
+            // (the same values as `coord_delta`, bit for bit).
+            for i in 0..self.dims {
+                let d = self.weights[i] * (b[i] - a[i]);
+                s += d * d;
+            }
         }
         s
+    }
+
+    /// The nearest of a few points (at least one) by one pass, the first
+    /// of equals. Without a heading the distance is a fixed-size loop per
+    /// dimension count, which the compiler unrolls.
+    fn nearest_by_scan(&self, q: &Config) -> (f64, u32) {
+        match (self.wraps, self.dims) {
+            (false, 2) => self.scan_with(q, weighted_sq::<2>),
+            (false, 3) => self.scan_with(q, weighted_sq::<3>),
+            (false, 5) => self.scan_with(q, weighted_sq::<5>),
+            _ => self.scan_with(q, |_, a, b| self.distance_sq(a, b)),
+        }
+    }
+
+    #[inline(always)]
+    fn scan_with(
+        &self,
+        q: &Config,
+        dist: impl Fn(&[f64; MAX_DIMS], &Config, &Config) -> f64,
+    ) -> (f64, u32) {
+        let w = &self.weights;
+        let mut best = (dist(w, q, &self.points[0]), 0);
+        for (i, p) in self.points.iter().enumerate().skip(1) {
+            let d = dist(w, q, p);
+            if d < best.0 {
+                best = (d, i as u32);
+            }
+        }
+        best
     }
 
     /// Inserts a point and returns its index. Circular coordinates must be
@@ -134,6 +186,11 @@ impl KdTree {
     /// Branch-and-bound search filling `best` (sorted, `len` used entries).
     fn search(&mut self, q: &Config, best: &mut [(f64, u32)], len: &mut usize) {
         if self.points.is_empty() || best.is_empty() {
+            return;
+        }
+        if self.points.len() < LINEAR_SCAN_BELOW && best.len() == 1 {
+            best[0] = self.nearest_by_scan(q);
+            *len = 1;
             return;
         }
         if self.points.len() < LINEAR_SCAN_BELOW {
@@ -219,6 +276,19 @@ impl KdTree {
         }
         self.stack = stack;
     }
+}
+
+/// The squared weighted distance over the first `N` coordinates, in the
+/// same order of operations as [`KdTree::distance_sq`] (bit for bit equal).
+#[inline(always)]
+fn weighted_sq<const N: usize>(w: &[f64; MAX_DIMS], a: &Config, b: &Config) -> f64 {
+    let (a, b) = (a.slots(), b.slots());
+    let mut s = 0.0;
+    for i in 0..N {
+        let d = w[i] * (b[i] - a[i]);
+        s += d * d;
+    }
+    s
 }
 
 /// The weighted distance from `x` to the interval `[lo, hi]` along one axis

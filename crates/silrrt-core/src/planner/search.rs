@@ -11,8 +11,12 @@ use crate::scene::Scene;
 use rand::SeedableRng;
 use std::time::Instant;
 
-/// Trees reserve room for at most this many nodes up front.
-const MAX_PREALLOCATED_NODES: usize = 1 << 16;
+/// Trees reserve room for at most this many nodes up front and grow past it
+/// when they must. Most plans end with a few dozen nodes; reserving for the
+/// cap (up to 65 536 nodes, 5 MB a tree) cost a fresh mapping and its page
+/// faults per plan, about a tenth of a 3D RRT-Connect plan
+/// (`cargo bench --bench core -- first_solution`).
+const MAX_PREALLOCATED_NODES: usize = 1 << 10;
 
 /// Per-plan state: checker, generator, log, counters and scratch buffers.
 pub(crate) struct Search<'s> {

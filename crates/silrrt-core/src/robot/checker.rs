@@ -1,5 +1,5 @@
 //! The planners' collision checker: configuration and motion validity
-//! through the scene's BVH-backed compound, with a counter of checks.
+//! through the scene's collision world, with a counter of checks.
 
 use super::{Robot, body::Body};
 use crate::config::Config;
