@@ -9,12 +9,12 @@ use silrrt::certify::certified_problems;
 use silrrt::eval::budget::success_curve;
 use silrrt::eval::certified::certified_report;
 use silrrt::eval::csv::{from_csv, to_csv};
+use silrrt::eval::lineup::Lineup;
 use silrrt::eval::{Job, PlanRecord, jobs, markdown_table, run_jobs, summarize};
-use silrrt::generate::set::generate_set;
-use silrrt::generate::{Env, ProblemSet, SetKind, Shard};
+use silrrt::generate::{Env, ProblemSet, SetKind};
+use silrrt::model::BackendKind;
 use silrrt::model::learned_sampler::DEFAULT_UNIFORM_MIX;
-use silrrt::model::{BackendKind, Models};
-use silrrt::registry::{Learned, ModelRole, MpnetLimits, PlannerKind, model_folder};
+use silrrt::registry::{ModelRole, PlannerKind, model_folder};
 use silrrt::render::chart::{Panel, Series, line_chart};
 use std::collections::{HashMap, HashSet};
 use std::path::{Path, PathBuf};
@@ -105,18 +105,12 @@ pub struct BenchArgs {
     anytime: bool,
 }
 
-/// A planner that will not run, and why.
-struct Absent {
-    name: String,
-    why: String,
-}
-
 fn open_or_generate(dir: &Path, env: Env, kind: SetKind) -> Result<ProblemSet> {
-    if !dir.join("manifest.json").is_file() {
-        eprintln!("generating {} ...", dir.display());
-        generate_set(dir, env, kind, kind.spec(), Shard::ALL)?;
+    let (set, generated) = silrrt::generate::set::open_or_generate(dir, env, kind)?;
+    if generated {
+        eprintln!("generated {}", dir.display());
     }
-    Ok(ProblemSet::open(dir)?)
+    Ok(set)
 }
 
 fn key(r: &PlanRecord) -> (String, usize, usize, u64) {
@@ -149,57 +143,10 @@ pub fn run(a: BenchArgs) -> Result<()> {
             env,
             a.set,
         )?;
-        let load = |dir: PathBuf| -> Result<Option<Models>, String> {
-            if !dir.join("model.json").is_file() {
-                return Err(format!("no model at {}", dir.display()));
-            }
-            Models::load(&dir, &device)
-                .map(Some)
-                .map_err(|e| e.to_string())
-        };
-        let mut planners = Vec::new();
-        let mut absent = Vec::new();
-        let mut samplers: Vec<(ModelRole, Models)> = Vec::new();
-        let mut mpnet = None;
-        for name in &a.planners {
-            let Some(p) = PlannerKind::from_name(name) else {
-                absent.push(Absent {
-                    name: name.clone(),
-                    why: "unknown planner".into(),
-                });
-                continue;
-            };
-            let loaded = match p.model() {
-                None => Ok(()),
-                Some(ModelRole::Mpnet) => {
-                    let dir = a.models.join(model_folder(env, ModelRole::Mpnet));
-                    silrrt::model::mpnet::Mpnet::load(&dir, &device)
-                        .map(|m| mpnet = Some(m))
-                        .map_err(|e| format!("no MPNet model ({e})"))
-                }
-                Some(role) => load(a.models.join(model_folder(env, role)))
-                    .map(|m| samplers.extend(m.map(|m| (role, m)))),
-            };
-            match loaded {
-                Ok(()) => planners.push(p),
-                Err(why) => absent.push(Absent {
-                    name: name.clone(),
-                    why,
-                }),
-            }
-        }
-        let sampler = |role| samplers.iter().find(|(r, _)| *r == role).map(|(_, m)| m);
+        let lineup = Lineup::load(&a.planners, env, &a.models, &device);
+        let (planners, absent) = (&lineup.planners, &lineup.absent);
         let inference_cache = silrrt::model::inference_cache::InferenceCache::default();
-        let learned = Learned {
-            pretrained: sampler(ModelRole::Pretrained),
-            paper: sampler(ModelRole::Paper),
-            wsil: sampler(ModelRole::Wsil),
-            mpnet: mpnet.as_ref(),
-            device: &device,
-            uniform_mix: a.uniform_mix,
-            mpnet_limits: MpnetLimits::default(),
-            inference_cache: Some(&inference_cache),
-        };
+        let learned = lineup.learned(&device, a.uniform_mix, Some(&inference_cache));
         let env_dir = a.out.join(env.name());
         let csv_path = env_dir.join(if a.anytime {
             "records-anytime.csv"
@@ -213,7 +160,7 @@ pub fn run(a: BenchArgs) -> Result<()> {
         if bad > 0 {
             eprintln!("{}: ignored {bad} unreadable line(s)", csv_path.display());
         }
-        let wanted = jobs(&set, &planners, &seeds, workspaces);
+        let wanted = jobs(&set, planners, &seeds, workspaces);
         let done: HashSet<_> = records.iter().map(key).collect();
         let todo: Vec<Job> = wanted
             .iter()
@@ -255,20 +202,20 @@ pub fn run(a: BenchArgs) -> Result<()> {
             / seeds.len();
         if let Some(dir) = &a.ompl_log {
             let path = dir.join(format!("{}.log", env.name()));
-            let log = ompl_log_of(&a, env, &planners, &mine, problems, env_started);
+            let log = ompl_log_of(&a, env, planners, &mine, problems, env_started);
             std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
             silrrt::io::write_atomic(&path, log.as_bytes())
                 .with_context(|| format!("writing {}", path.display()))?;
             eprintln!("wrote {}", path.display());
         }
         let refs = references(&set, &env_dir, &wanted)?;
-        let table = markdown_table(&summarize(&mine)) + &ratio_table(&planners, &mine, &refs, env);
+        let table = markdown_table(&summarize(&mine)) + &ratio_table(planners, &mine, &refs, env);
         report.push_str(&format!(
             "## {} ({set_name} set, {problems} problems × {} seeds)\n\n{table}",
             env.name(),
             seeds.len()
         ));
-        for ab in &absent {
+        for ab in absent {
             report.push_str(&format!("| {} | absent: {} | | | | | |\n", ab.name, ab.why));
         }
         report.push('\n');

@@ -11,6 +11,7 @@ use silrrt_core::planner::PlanSettings;
 pub mod budget;
 pub mod certified;
 pub mod csv;
+pub mod lineup;
 pub mod ompl_log;
 pub mod optimum;
 pub mod paired;

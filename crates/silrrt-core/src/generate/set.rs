@@ -165,6 +165,20 @@ fn workspace_dir(dir: &Path, i: usize) -> PathBuf {
     dir.join(format!("ws-{i:04}"))
 }
 
+/// Opens the set in `dir`, first generating the whole set there (docs/protocol.md
+/// §2's sizes and seed) when it has no manifest; says whether it did.
+pub fn open_or_generate(
+    dir: &Path,
+    env: Env,
+    kind: SetKind,
+) -> Result<(ProblemSet, bool), SetError> {
+    let generate = !dir.join("manifest.json").is_file();
+    if generate {
+        generate_set(dir, env, kind, kind.spec(), Shard::ALL)?;
+    }
+    Ok((ProblemSet::open(dir)?, generate))
+}
+
 /// Writes one workspace's files atomically (points last, which marks the
 /// workspace complete).
 pub fn write_workspace(dir: &Path, ws: &Workspace) -> Result<(), SetError> {
