@@ -641,3 +641,54 @@ fn the_cpu_decoder_gives_burns_mixture_within_1e_5() {
         }
     }
 }
+
+#[test]
+fn a_mixture_query_gives_the_gaussians_a_draw_samples_from() {
+    use rand::SeedableRng;
+    use silrrt::model::learned_sampler::LearnedSampler;
+    use silrrt::planner::{PlanRng, SampleRequest, Sampler, TreeSide};
+    let dev = cpu();
+    let scene = Scene::load(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/scenes/2d-forest.json"
+    ))
+    .unwrap();
+    let folder = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/assets/models"))
+        .join(model_folder(Env::TwoD, ModelRole::Pretrained));
+    let m = Models::load(&folder, &dev).unwrap();
+    let k = m.meta.sampler.context_nodes;
+    let branch = [scene.start];
+    let mixture =
+        LearnedSampler::new(&m.sampler, k, dev.clone(), 0.0).mixture(&scene, &scene.goal, &branch);
+    assert!(!mixture.is_empty());
+    let total: f64 = mixture.iter().map(|c| c.weight).sum();
+    assert!((total - 1.0).abs() < 1e-9, "weights sum to {total}");
+    // A learned draw (no uniform mix, no stall) samples one of them.
+    let mut sampler = LearnedSampler::new(&m.sampler, k, dev.clone(), 0.0);
+    sampler.begin(&scene);
+    let request = SampleRequest {
+        scene: &scene,
+        side: TreeSide::Forward,
+        target: &scene.goal,
+        branch: &branch,
+    };
+    let drawn = sampler
+        .sample(&request, &mut PlanRng::seed_from_u64(7))
+        .gaussian
+        .expect("a learned draw");
+    let close = |a: &silrrt::Config, b: &silrrt::Config| {
+        a.as_slice()
+            .iter()
+            .zip(b.as_slice())
+            .all(|(x, y)| (x - y).abs() < 1e-9)
+    };
+    assert!(
+        mixture
+            .iter()
+            .any(|c| close(&c.gaussian.mean, &drawn.mean) && close(&c.gaussian.std, &drawn.std)),
+        "{drawn:?} is not one of {mixture:?}"
+    );
+    // No branch to extend: every draw is uniform.
+    let none = LearnedSampler::new(&m.sampler, k, dev, 0.0).mixture(&scene, &scene.goal, &[]);
+    assert!(none.is_empty());
+}

@@ -32,6 +32,16 @@ use std::time::{Duration, Instant};
 /// first 10 workspaces, where BiRRT* gave 95%.
 pub const DEFAULT_UNIFORM_MIX: f64 = 0.3;
 
+/// One component of a learned draw's mixture: its weight and its Gaussian
+/// in configuration space.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Component {
+    /// The softmax weight (1 for a single-Gaussian head).
+    pub weight: f64,
+    /// Mean configuration and standard deviation per coordinate.
+    pub gaussian: Gaussian,
+}
+
 /// Time spent in the networks during one plan.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct NetTiming {
@@ -209,6 +219,47 @@ impl<'m> LearnedSampler<'m> {
             mean,
             log_std,
         }
+    }
+
+    /// The mixture a learned draw for this query samples from, in
+    /// configuration space (before any stall widening): the scene is encoded
+    /// (or taken from the inference cache), then the decoder runs once on
+    /// `target` and `branch` (the tree's newest branch, ending at the node
+    /// being extended). Empty when every draw would be uniform: no obstacles
+    /// to condition on, or an empty branch. For studying and plotting the
+    /// distribution (the Python package's `Model.mixture`).
+    pub fn mixture(&mut self, scene: &Scene, target: &Config, branch: &[Config]) -> Vec<Component> {
+        self.begin(scene);
+        let (Some(features), Some(encoded), Some(&newest)) =
+            (self.features, self.encoded.clone(), branch.last())
+        else {
+            return Vec::new();
+        };
+        let td = Features::token_dim(&scene.robot);
+        let mut tokens = Vec::with_capacity((self.context_nodes + 1) * td);
+        query_tokens(&features, target, branch, self.context_nodes, &mut tokens);
+        let d = self.decode(&features, encoded.latents.clone(), tokens, &newest, scene);
+        let dims = scene.robot.dims();
+        let top = d.logits.iter().copied().fold(f32::NEG_INFINITY, f32::max);
+        let w: Vec<f64> = d.logits.iter().map(|&l| ((l - top) as f64).exp()).collect();
+        let total: f64 = w.iter().sum();
+        (0..d.logits.len())
+            .filter(|c| d.mean.len() >= (c + 1) * dims && d.log_std.len() >= (c + 1) * dims)
+            .map(|c| {
+                let mean = &d.mean[c * dims..(c + 1) * dims];
+                let mut std = Config::zeros(dims);
+                for i in 0..dims {
+                    std[i] = (d.log_std[c * dims + i] as f64).exp() * features.offset_scale(i);
+                }
+                Component {
+                    weight: w[c] / total,
+                    gaussian: Gaussian {
+                        mean: features.apply_offset(&newest, mean),
+                        std,
+                    },
+                }
+            })
+            .collect()
     }
 
     fn uniform(scene: &Scene, rng: &mut PlanRng) -> Sample {
