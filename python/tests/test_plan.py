@@ -1,0 +1,121 @@
+"""Plans: every planner's path passes the independent audit, results have numpy shapes, bad
+arguments raise, the shipped model plans, and plans run in parallel threads."""
+
+import concurrent.futures
+import os
+import pickle
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import silrrt
+from conftest import ROOT, SCENES
+
+CLASSIC = ["rrt", "rrt-star", "birrt-star", "rrt-connect"]
+
+
+@pytest.mark.parametrize("path", SCENES, ids=lambda p: p.stem)
+@pytest.mark.parametrize("planner", CLASSIC)
+def test_classic_plans_are_valid(path, planner):
+    s = silrrt.Scene.load(str(path))
+    r = silrrt.plan(s, planner, seed=3, max_samples=20_000)
+    assert r.solved, r
+    assert r.path.shape[1] == s.dims and r.path.dtype == np.float64
+    assert np.allclose(r.path[0], s.start)
+    assert silrrt.validate(s, r.path) is None
+    assert r.cost > 0 and r.samples > 0 and r.collision_checks > 0 and r.nodes > 1 and r.time_ms > 0
+    # The same seed gives the same plan.
+    again = silrrt.plan(str(path), planner, seed=3, max_samples=20_000)
+    assert np.array_equal(again.path, r.path) and again.samples == r.samples
+
+
+def test_an_unsolved_plan_has_an_empty_path():
+    s = silrrt.Scene.load(str(ROOT / "scenes" / "2d-two-rooms.json"))
+    r = silrrt.plan(s, "rrt", seed=0, max_samples=1)
+    assert not r.solved and r.cost is None and r.path.shape == (0, 2)
+
+
+@pytest.mark.parametrize("planner", ["sil-rrt-star", "sil-rrt-star-paper"])
+def test_the_shipped_model_plans_valid_paths(planner):
+    for path in SCENES:
+        s = silrrt.Scene.load(str(path))
+        r = silrrt.plan(s, planner, seed=0, max_samples=20_000)
+        assert r.solved and r.planner == planner, (path, r)
+        assert silrrt.validate(s, r.path) is None
+
+
+def test_a_model_object_plans_and_gives_its_mixture():
+    s = silrrt.Scene.load(str(ROOT / "scenes" / "rigid-slot.json"))
+    m = silrrt.Model(env="rigid")
+    r = silrrt.plan(s, "sil-rrt-star", seed=1, model=m, max_samples=20_000)
+    assert r.solved and silrrt.validate(s, r.path) is None
+    mix = m.mixture(s, s.goal, np.stack([s.start]))
+    k = m.components
+    assert mix["weights"].shape == (k,) and mix["means"].shape == (k, 3) and mix["stds"].shape == (k, 3)
+    assert abs(mix["weights"].sum() - 1.0) < 1e-9 and (mix["stds"] > 0).all()
+    assert m.mixture(s, s.goal, np.zeros((0, 3)))["weights"].shape == (0,)
+    assert pickle.loads(pickle.dumps(m)).path == m.path
+
+
+def test_events_are_records():
+    s = silrrt.Scene.load(str(SCENES[0]))
+    r = silrrt.plan(s, "birrt-star", seed=0, events=True)
+    assert isinstance(r.events, list) and len(r.events) > r.samples
+    assert silrrt.plan(s, "birrt-star", seed=0).events is None
+    assert r.progress.shape == (1, 2)
+
+
+def test_bad_arguments_raise(tmp_path):
+    s = silrrt.Scene.load(str(SCENES[0]))
+    with pytest.raises(silrrt.PlanError, match="planner: expected one of"):
+        silrrt.plan(s, "birrt")
+    with pytest.raises(silrrt.PlanError, match="step_size"):
+        silrrt.plan(s, "rrt", step_size=-1.0)
+    with pytest.raises(silrrt.PlanError, match="uniform"):
+        silrrt.plan(s, "sil-rrt-star", uniform_mix=2.0)
+    with pytest.raises(silrrt.ModelError, match=str(tmp_path)):
+        silrrt.plan(s, "sil-rrt-star", model=str(tmp_path))
+    (tmp_path / "model.json").write_text("{ corrupt")
+    with pytest.raises(silrrt.ModelError, match="model.json"):
+        silrrt.Model(path=str(tmp_path))
+    with pytest.raises(silrrt.ModelError, match="cannot plan for a 2d scene"):
+        silrrt.plan(s, "sil-rrt-star", model=silrrt.Model(env="3d"))
+
+
+def test_the_gil_is_released_while_planning():
+    """While a long plan runs on another thread, this thread keeps running Python."""
+    s = silrrt.Scene.load(str(ROOT / "scenes" / "rigid-warehouse.json"))
+    done = threading.Event()
+    ticks = 0
+
+    def work():
+        silrrt.plan(s, "rrt-star", seed=0, max_samples=3000, anytime=True)
+        done.set()
+
+    t = threading.Thread(target=work)
+    t.start()
+    while not done.is_set():
+        ticks += 1
+    t.join()
+    assert ticks > 1000, ticks
+
+
+@pytest.mark.skipif((os.cpu_count() or 1) < 2, reason="needs two cores")
+def test_a_thread_pool_plans_faster_on_two_cores():
+    s = silrrt.Scene.load(str(ROOT / "scenes" / "rigid-warehouse.json"))
+    seeds = list(range(12))
+
+    def one(seed):
+        return silrrt.plan(s, "rrt-star", seed=seed, max_samples=3000, anytime=True).cost
+
+    started = time.perf_counter()
+    alone = [one(k) for k in seeds]
+    serial = time.perf_counter() - started
+    with concurrent.futures.ThreadPoolExecutor(2) as pool:
+        started = time.perf_counter()
+        pooled = list(pool.map(one, seeds))
+        parallel = time.perf_counter() - started
+    assert pooled == alone
+    assert serial / parallel > 1.3, f"speed-up {serial / parallel:.2f}"
