@@ -1,6 +1,7 @@
 //! The layering of docs/architecture.md, checked on the dependency graph:
 //! the planning core builds without the GPU, UI, recording, learning and
-//! command-line crates, and the renderer without the learned parts.
+//! command-line crates, the renderer without the learned parts, and the
+//! Python package (python/) without the renderer, the workbench or Rerun.
 
 use std::process::Command;
 
@@ -89,6 +90,28 @@ fn the_renderer_and_the_learned_parts_do_not_know_each_other() {
             "silrrt-render",
         ],
     );
+}
+
+#[test]
+fn the_python_package_builds_on_core_learn_and_eval_only() {
+    assert_none_of(
+        "silrrt-py",
+        &[
+            "silrrt-render",
+            "silrrt-record",
+            "silrrt-app",
+            "re_sdk",
+            "rerun",
+            "egui",
+            "winit",
+            "clap",
+            "image",
+        ],
+    );
+    let deps = dependencies("silrrt-py");
+    for d in ["silrrt-core", "silrrt-learn", "silrrt-eval", "pyo3", "numpy"] {
+        assert!(deps.iter().any(|x| x == d), "silrrt-py lacks {d}: {deps:?}");
+    }
 }
 
 #[test]
