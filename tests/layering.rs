@@ -109,7 +109,13 @@ fn the_python_package_builds_on_core_learn_and_eval_only() {
         ],
     );
     let deps = dependencies("silrrt-py");
-    for d in ["silrrt-core", "silrrt-learn", "silrrt-eval", "pyo3", "numpy"] {
+    for d in [
+        "silrrt-core",
+        "silrrt-learn",
+        "silrrt-eval",
+        "pyo3",
+        "numpy",
+    ] {
         assert!(deps.iter().any(|x| x == d), "silrrt-py lacks {d}: {deps:?}");
     }
 }

@@ -280,6 +280,18 @@ impl PyModel {
         Ok(d)
     }
 
+    /// The model as a callable: `model(scene, target, branch)` is
+    /// [`mixture`](Self::mixture).
+    fn __call__<'py>(
+        &self,
+        py: Python<'py>,
+        scene: &Bound<'py, PyAny>,
+        target: Vec<f64>,
+        branch: Vec<Vec<f64>>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        self.mixture(py, scene, target, branch)
+    }
+
     fn __repr__(&self) -> String {
         format!("Model({:?}, env={:?})", self.path(), self.env())
     }

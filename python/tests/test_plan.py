@@ -56,6 +56,8 @@ def test_a_model_object_plans_and_gives_its_mixture():
     assert mix["weights"].shape == (k,) and mix["means"].shape == (k, 3) and mix["stds"].shape == (k, 3)
     assert abs(mix["weights"].sum() - 1.0) < 1e-9 and (mix["stds"] > 0).all()
     assert m.mixture(s, s.goal, np.zeros((0, 3)))["weights"].shape == (0,)
+    called = m(s, s.goal, [s.start])
+    assert all(np.array_equal(called[k], mix[k]) for k in ("weights", "means", "stds"))
     assert pickle.loads(pickle.dumps(m)).path == m.path
 
 

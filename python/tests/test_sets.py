@@ -82,3 +82,42 @@ def test_bench_rows_and_their_shards_agree(small_set, tmp_path):
     assert without_timing(first) == without_timing([r for r in rows if r["workspace"] == 0])
     _rows, absent = silrrt.bench_workspaces(f"{sets}/2d-test", planners, [0])
     assert absent == [("no-such-planner", "unknown planner")]
+
+
+def silrrt_binary():
+    import os
+    import pathlib
+
+    path = os.environ.get("SILRRT_BIN") or os.path.join(
+        os.environ.get("CARGO_TARGET_DIR", os.path.expanduser("~/.cache/silrrt-target")), "release", "silrrt"
+    )
+    if not pathlib.Path(path).is_file():
+        if os.environ.get("CI"):
+            raise AssertionError(f"no silrrt binary at {path} (CI builds it with cargo test)")
+        pytest.skip(f"no silrrt binary at {path}")
+    return path
+
+
+def test_bench_rows_are_the_command_lines_records(small_set, tmp_path):
+    import csv
+    import shutil
+    import subprocess
+
+    sets = tmp_path / "sets"
+    shutil.copytree(small_set.path, sets / "2d-test")
+    planners = ["birrt-star", "sil-rrt-star"]
+    subprocess.run(
+        [silrrt_binary(), "bench", "--env", "2d", "--set", "test", "--planners", ",".join(planners),
+         "--trials", "2", "--sets", str(sets), "--out", str(tmp_path / "out")],
+        check=True, capture_output=True,
+    )
+    with open(tmp_path / "out" / "2d" / "records.csv") as f:
+        cli = {(r["planner"], int(r["workspace"]), int(r["scenario"]), int(r["seed"])): r for r in csv.DictReader(f)}
+    rows = silrrt.bench("2d", "test", planners, seeds=[0, 1], sets=str(sets))
+    assert len(rows) == len(cli) == 3 * 2 * 2 * 2
+    for r in rows:
+        c = cli[(r["planner"], r["workspace"], r["scenario"], r["seed"])]
+        assert (r["solved"], r["samples"], r["collision_checks"], r["nodes"]) == (
+            c["solved"] == "1", int(c["samples"]), int(c["collision_checks"]), int(c["nodes"])
+        )
+        assert (r["cost"] is None and c["cost"] == "NaN") or abs(r["cost"] - float(c["cost"])) < 1e-9
