@@ -3,15 +3,15 @@
 //! [`bench_workspaces`], in this process or on an executor's workers, and
 //! merges them.
 
+use crate::args::{backend_arg, env_arg, set_arg};
 use crate::convert;
 use crate::errors;
-use crate::model::{backend_arg, default_models_dir, env_arg};
+use crate::model::default_models_dir;
 use crate::sets::PyProblemSet;
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
+use silrrt_core::generate::ProblemSet;
 use silrrt_core::generate::set::open_or_generate as open_or_generate_set;
-use silrrt_core::generate::{ProblemSet, SetKind};
-use silrrt_core::named::Named;
 use silrrt_eval::lineup::Lineup;
 use silrrt_eval::{PlanOverrides, jobs, run_jobs};
 use silrrt_learn::model::inference_cache::InferenceCache;
@@ -28,12 +28,7 @@ pub fn open_or_generate(
     path: PathBuf,
 ) -> PyResult<PyProblemSet> {
     let env = env_arg(env)?;
-    let kind = SetKind::from_name(set).ok_or_else(|| {
-        errors::SetError::new_err(format!(
-            "set: expected one of {}, got {set:?}",
-            SetKind::names().join(", ")
-        ))
-    })?;
+    let kind = set_arg(set)?;
     let dir = path.clone();
     py.detach(move || open_or_generate_set(&dir, env, kind))
         .map_err(errors::set)?;

@@ -5,6 +5,7 @@
 //! executors). Errors arrive as the exceptions of [`errors`], with the Rust
 //! message unchanged.
 
+mod args;
 mod bench;
 mod convert;
 mod errors;

@@ -2,6 +2,7 @@
 //! planning (`silrrt.plan(..., model=m)`) and for studying the learned
 //! sampler's distribution (`Model.mixture`).
 
+use crate::args::{backend_arg, env_arg, planner_arg};
 use crate::convert;
 use crate::errors;
 use crate::scene::scene_arg;
@@ -11,7 +12,6 @@ use numpy::ndarray::{Array1, Array2};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
 use silrrt_core::generate::Env;
-use silrrt_core::named::Named;
 use silrrt_learn::model::inference_cache::InferenceCache;
 use silrrt_learn::model::learned_sampler::LearnedSampler;
 use silrrt_learn::model::mpnet::Mpnet;
@@ -112,36 +112,6 @@ impl LoadedModel {
             None => learned,
         }
     }
-}
-
-/// A backend name: "cpu", "wgpu" or "auto".
-pub fn backend_arg(name: &str) -> PyResult<BackendKind> {
-    BackendKind::from_name(name).ok_or_else(|| {
-        errors::PlanError::new_err(format!(
-            "backend: expected one of {}, got {name:?}",
-            BackendKind::names().join(", ")
-        ))
-    })
-}
-
-/// A planner name, as on the command line.
-pub fn planner_arg(name: &str) -> PyResult<PlannerKind> {
-    PlannerKind::from_name(name).ok_or_else(|| {
-        errors::PlanError::new_err(format!(
-            "planner: expected one of {}, got {name:?}",
-            PlannerKind::names().join(", ")
-        ))
-    })
-}
-
-/// An environment name: "2d", "rigid", "3d" or "snake".
-pub fn env_arg(name: &str) -> PyResult<Env> {
-    Env::from_name(name).ok_or_else(|| {
-        errors::SetError::new_err(format!(
-            "env: expected one of {}, got {name:?}",
-            Env::names().join(", ")
-        ))
-    })
 }
 
 /// A model folder loaded for planning and for the sampler's distribution.

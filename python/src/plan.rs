@@ -2,9 +2,10 @@
 //! planner through the planner registry, with the GIL released while it
 //! runs, and the independent audit of a path.
 
+use crate::args::{backend_arg, planner_arg};
 use crate::convert;
 use crate::errors;
-use crate::model::{LoadedModel, PyModel, backend_arg, default_models_dir, planner_arg};
+use crate::model::{LoadedModel, PyModel, default_models_dir};
 use crate::scene::scene_arg;
 use numpy::PyArray2;
 use pyo3::prelude::*;

@@ -2,17 +2,16 @@
 //! seeded problem sets on disk, their scenes, point clouds and
 //! demonstrations as numpy arrays.
 
+use crate::args::{env_arg, set_arg};
 use crate::convert;
 use crate::errors;
-use crate::model::env_arg;
 use crate::scene::PyScene;
 use pyo3::exceptions::PyIndexError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList, PyTuple};
 use silrrt_core::demos::{DemoOptions, load_demos, run_demos};
 use silrrt_core::generate::set::generate_set;
-use silrrt_core::generate::{ProblemSet, SetKind, Shard};
-use silrrt_core::named::Named;
+use silrrt_core::generate::{ProblemSet, Shard};
 use std::path::PathBuf;
 use std::sync::Arc;
 
@@ -223,12 +222,7 @@ pub fn generate(
     scenarios: Option<usize>,
 ) -> PyResult<PyProblemSet> {
     let env = env_arg(env)?;
-    let kind = SetKind::from_name(set).ok_or_else(|| {
-        errors::SetError::new_err(format!(
-            "set: expected one of {}, got {set:?}",
-            SetKind::names().join(", ")
-        ))
-    })?;
+    let kind = set_arg(set)?;
     let mut spec = kind.spec();
     if let Some(w) = workspaces {
         spec.workspaces = w;

@@ -431,14 +431,15 @@ mod tests {
     use crate::geometry::world::{Vec2, Vec3};
     use proptest::prelude::*;
 
+    /// Uniform draws in [0, 1) from a seeded generator.
+    fn draws(seed: u64) -> impl FnMut() -> f64 {
+        use rand::{RngExt, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+        move || rng.random::<f64>()
+    }
+
     fn obstacles2(n: usize, seed: u64) -> Vec<Obstacle> {
-        let mut s = seed;
-        let mut next = move || {
-            s = s
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (s >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut next = draws(seed);
         (0..n)
             .map(|i| {
                 if i % 3 == 0 {
@@ -458,13 +459,7 @@ mod tests {
     }
 
     fn obstacles3(n: usize, seed: u64) -> Vec<Obstacle> {
-        let mut s = seed ^ 0x9e37_79b9_7f4a_7c15;
-        let mut next = move || {
-            s = s
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (s >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut next = draws(seed);
         (0..n)
             .map(|i| {
                 if i % 3 == 0 {
