@@ -8,42 +8,33 @@ use silrrt_core::named::Named;
 use silrrt_learn::model::BackendKind;
 use silrrt_learn::registry::PlannerKind;
 
+/// `name` as a `T`, or the message listing `T`'s names (`what` names the
+/// argument).
+fn named<T: Named>(what: &str, name: &str) -> Result<T, String> {
+    T::from_name(name).ok_or_else(|| {
+        format!(
+            "{what}: expected one of {}, got {name:?}",
+            T::names().join(", ")
+        )
+    })
+}
+
 /// A backend name: "cpu", "wgpu" or "auto".
 pub fn backend_arg(name: &str) -> PyResult<BackendKind> {
-    BackendKind::from_name(name).ok_or_else(|| {
-        errors::PlanError::new_err(format!(
-            "backend: expected one of {}, got {name:?}",
-            BackendKind::names().join(", ")
-        ))
-    })
+    named("backend", name).map_err(errors::PlanError::new_err)
 }
 
 /// A planner name, as on the command line.
 pub fn planner_arg(name: &str) -> PyResult<PlannerKind> {
-    PlannerKind::from_name(name).ok_or_else(|| {
-        errors::PlanError::new_err(format!(
-            "planner: expected one of {}, got {name:?}",
-            PlannerKind::names().join(", ")
-        ))
-    })
+    named("planner", name).map_err(errors::PlanError::new_err)
 }
 
 /// An environment name: "2d", "rigid", "3d" or "snake".
 pub fn env_arg(name: &str) -> PyResult<Env> {
-    Env::from_name(name).ok_or_else(|| {
-        errors::SetError::new_err(format!(
-            "env: expected one of {}, got {name:?}",
-            Env::names().join(", ")
-        ))
-    })
+    named("env", name).map_err(errors::SetError::new_err)
 }
 
 /// A problem set's name: "test", "validation-hard", ...
 pub fn set_arg(name: &str) -> PyResult<SetKind> {
-    SetKind::from_name(name).ok_or_else(|| {
-        errors::SetError::new_err(format!(
-            "set: expected one of {}, got {name:?}",
-            SetKind::names().join(", ")
-        ))
-    })
+    named("set", name).map_err(errors::SetError::new_err)
 }
