@@ -7,6 +7,7 @@ adds :func:`bench`, which can shard a benchmark over any
 
 from __future__ import annotations
 
+from importlib.metadata import PackageNotFoundError, version
 from typing import Any, Iterable, Optional, Sequence
 
 from silrrt._silrrt import (
@@ -29,6 +30,11 @@ from silrrt._silrrt import (
     planners,
     validate,
 )
+
+try:
+    __version__ = version("silrrt")
+except PackageNotFoundError:  # imported from a source tree, not installed
+    __version__ = "unknown"
 
 __all__ = [
     "MODELS_DIR",
