@@ -1,26 +1,20 @@
 """Summarise ompl/out/runs.csv: per scene and planner, success and the
 median time to first solution and cost; then ours / OMPL for RRT* against
 RRTstar and RRT-Connect against RRTConnect."""
-import csv, statistics, sys, platform, subprocess
+import os
+import sys
 
-rows = list(csv.DictReader(open(sys.argv[1])))
-by = {}
-for r in rows:
-    by.setdefault((r["scene"], r["planner"]), []).append(r)
-cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name")), "?")
-try:
-    commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
-except OSError:
-    commit = "?"
-print(f"Machine: {cpu}, {platform.machine()}; commit {commit}; OMPL 1.5.2 (Debian libompl-dev), g++ -O2.\n")
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "scripts"))
+from runs_summary import machine, median, read_runs, solved  # noqa: E402
+
+rows, by = read_runs(sys.argv[1])
+print(machine("OMPL 1.5.2 (Debian libompl-dev), g++ -O2"))
 print("| scene | planner | solved | median time ms | median cost | median collision checks |")
 print("|---|---|---|---|---|---|")
 med = {}
 for (scene, planner), rs in sorted(by.items()):
-    ok = [r for r in rs if r["solved"] in ("1", "True", "true")]
-    t = statistics.median(float(r["time_ms"]) for r in ok) if ok else float("nan")
-    c = statistics.median(float(r["cost"]) for r in ok) if ok else float("nan")
-    k = statistics.median(int(r["checks"]) for r in ok) if ok else float("nan")
+    ok = solved(rs)
+    t, c, k = median(ok, "time_ms"), median(ok, "cost"), median(ok, "checks", int)
     med[(scene, planner)] = t
     print(f"| {scene} | {planner} | {len(ok)}/{len(rs)} | {t:.3f} | {c:.2f} | {k:.0f} |")
 print("\n| scene | ours / OMPL, RRT* vs RRTstar | ours / OMPL, RRT-Connect vs RRTConnect |")

@@ -4,13 +4,11 @@ cost; then our RRT-Connect's median time over VAMP's RRTC's; then the audit.
 
     python3 bench/vamp/summarize.py RUNS_CSV AUDIT_TXT SEEDS
 """
-import csv
-import platform
-import statistics
-import subprocess
+import os
 import sys
 
-rows = list(csv.DictReader(open(sys.argv[1])))
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "scripts"))
+from runs_summary import machine, median, read_runs, solved  # noqa: E402
 
 
 def group(scene):
@@ -18,26 +16,22 @@ def group(scene):
     return "3d-test, first workspaces" if "/ws-" in scene else scene
 
 
-by = {}
+rows, by = read_runs(sys.argv[1], group)
 problems = {}
 for r in rows:
-    by.setdefault((group(r["scene"]), r["planner"]), []).append(r)
     problems.setdefault(group(r["scene"]), set()).add(r["scene"])
-cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name")), "?")
-commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
 try:
     import importlib.metadata as md
     vamp_version = md.version("vamp-planner")
 except Exception:
     vamp_version = "?"
-print(f"Machine: {cpu}, {platform.machine()}; commit {commit}; vamp-planner {vamp_version}.\n")
+print(machine(f"vamp-planner {vamp_version}"))
 print("| scene | problems | planner | solved | median time ms | median cost |")
 print("|---|---|---|---|---|---|")
 med = {}
 for (scene, planner), rs in sorted(by.items()):
-    ok = [r for r in rs if r["solved"] in ("1", "true", "True")]
-    t = statistics.median(float(r["time_ms"]) for r in ok) if ok else float("nan")
-    c = statistics.median(float(r["cost"]) for r in ok) if ok else float("nan")
+    ok = solved(rs)
+    t, c = median(ok, "time_ms"), median(ok, "cost")
     med[(scene, planner)] = t
     print(f"| {scene} | {len(problems[scene])} | {planner} | {len(ok)}/{len(rs)} | {t:.4g} | {c:.2f} |")
 print("\n| scene | our RRT-Connect / VAMP RRTC, median time | the same with --straight-line-first |")

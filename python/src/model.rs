@@ -35,6 +35,11 @@ pub fn default_models_dir() -> PathBuf {
         })
 }
 
+/// The shipped folder of `env`'s model for `role`, under [`default_models_dir`].
+pub fn shipped_model_dir(env: Env, role: ModelRole) -> PathBuf {
+    default_models_dir().join(model_folder(env, role))
+}
+
 /// A loaded model folder: a sampler (with its estimator) or an MPNet, on a
 /// device, with the cache of scene encodings that plans on it share.
 pub struct LoadedModel {
@@ -141,7 +146,7 @@ impl PyModel {
         })?;
         let dir = match (path, env) {
             (Some(p), _) => p,
-            (None, Some(e)) => default_models_dir().join(model_folder(env_arg(e)?, role)),
+            (None, Some(e)) => shipped_model_dir(env_arg(e)?, role),
             (None, None) => {
                 return Err(errors::ModelError::new_err(
                     "Model: give a folder (path=...) or an environment (env=...)",

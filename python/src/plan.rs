@@ -5,7 +5,7 @@
 use crate::args::{backend_arg, planner_arg};
 use crate::convert;
 use crate::errors;
-use crate::model::{LoadedModel, PyModel, default_models_dir};
+use crate::model::{LoadedModel, PyModel, shipped_model_dir};
 use crate::scene::scene_arg;
 use numpy::PyArray2;
 use pyo3::prelude::*;
@@ -14,7 +14,7 @@ use silrrt_core::named::Named;
 use silrrt_core::planner::validate::{planner_resolution, validate_path};
 use silrrt_core::planner::{PlanOutcome, PlanSettings};
 use silrrt_learn::model::learned_sampler::DEFAULT_UNIFORM_MIX;
-use silrrt_learn::registry::{self, PlannerKind, check_uniform_mix, model_folder};
+use silrrt_learn::registry::{self, PlannerKind, check_uniform_mix};
 use std::path::PathBuf;
 use std::sync::Arc;
 
@@ -176,14 +176,12 @@ pub fn plan(
     };
     let loaded = match (kind.model(), model) {
         (None, _) => None,
-        (Some(_), Some(m)) if m.extract::<PyRef<'_, PyModel>>().is_ok() => {
-            Some(m.extract::<PyRef<'_, PyModel>>()?.inner.clone())
-        }
-        (Some(role), m) => {
-            let dir: PathBuf = match m {
-                Some(path) => path.extract()?,
-                None => default_models_dir().join(model_folder(Env::of_robot(&scene.robot), role)),
-            };
+        (Some(role), Some(m)) => Some(match m.extract::<PyRef<'_, PyModel>>() {
+            Ok(given) => given.inner.clone(),
+            Err(_) => LoadedModel::shared(&m.extract::<PathBuf>()?, role, backend_arg(backend)?)?,
+        }),
+        (Some(role), None) => {
+            let dir = shipped_model_dir(Env::of_robot(&scene.robot), role);
             Some(LoadedModel::shared(&dir, role, backend_arg(backend)?)?)
         }
     };

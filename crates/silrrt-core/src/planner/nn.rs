@@ -93,12 +93,7 @@ impl KdTree {
                 s += d * d;
             }
         } else {
-            // No heading: a weighted difference per coordinate, no branch
-            // (the same values as `coord_delta`, bit for bit).
-            for i in 0..self.dims {
-                let d = self.weights[i] * (b[i] - a[i]);
-                s += d * d;
-            }
+            s = weighted_sq(&self.weights, a, b, self.dims);
         }
         s
     }
@@ -108,9 +103,9 @@ impl KdTree {
     /// dimension count, which the compiler unrolls.
     fn nearest_by_scan(&self, q: &Config) -> (f64, u32) {
         match (self.wraps, self.dims) {
-            (false, 2) => self.scan_with(q, weighted_sq::<2>),
-            (false, 3) => self.scan_with(q, weighted_sq::<3>),
-            (false, 5) => self.scan_with(q, weighted_sq::<5>),
+            (false, 2) => self.scan_with(q, |w, a, b| weighted_sq(w, a, b, 2)),
+            (false, 3) => self.scan_with(q, |w, a, b| weighted_sq(w, a, b, 3)),
+            (false, 5) => self.scan_with(q, |w, a, b| weighted_sq(w, a, b, 5)),
             _ => self.scan_with(q, |_, a, b| self.distance_sq(a, b)),
         }
     }
@@ -278,13 +273,14 @@ impl KdTree {
     }
 }
 
-/// The squared weighted distance over the first `N` coordinates, in the
-/// same order of operations as [`KdTree::distance_sq`] (bit for bit equal).
+/// The squared weighted distance over the first `n` coordinates, for a
+/// metric without a heading (the same values as `coord_delta`, bit for
+/// bit). Inlined, a constant `n` unrolls the loop.
 #[inline(always)]
-fn weighted_sq<const N: usize>(w: &[f64; MAX_DIMS], a: &Config, b: &Config) -> f64 {
+fn weighted_sq(w: &[f64; MAX_DIMS], a: &Config, b: &Config, n: usize) -> f64 {
     let (a, b) = (a.slots(), b.slots());
     let mut s = 0.0;
-    for i in 0..N {
+    for i in 0..n.min(MAX_DIMS) {
         let d = w[i] * (b[i] - a[i]);
         s += d * d;
     }

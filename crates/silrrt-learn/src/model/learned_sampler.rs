@@ -240,9 +240,7 @@ impl<'m> LearnedSampler<'m> {
         query_tokens(&features, target, branch, self.context_nodes, &mut tokens);
         let d = self.decode(&features, encoded.latents.clone(), tokens, &newest, scene);
         let dims = scene.robot.dims();
-        let top = d.logits.iter().copied().fold(f32::NEG_INFINITY, f32::max);
-        let w: Vec<f64> = d.logits.iter().map(|&l| ((l - top) as f64).exp()).collect();
-        let total: f64 = w.iter().sum();
+        let weights = softmax(&d.logits);
         (0..d.logits.len())
             .filter(|c| d.mean.len() >= (c + 1) * dims && d.log_std.len() >= (c + 1) * dims)
             .map(|c| {
@@ -252,7 +250,7 @@ impl<'m> LearnedSampler<'m> {
                     std[i] = (d.log_std[c * dims + i] as f64).exp() * features.offset_scale(i);
                 }
                 Component {
-                    weight: w[c] / total,
+                    weight: weights[c],
                     gaussian: Gaussian {
                         mean: features.apply_offset(&newest, mean),
                         std,
@@ -460,17 +458,23 @@ pub fn read_mixture(out: Mixture) -> Option<(Vec<f32>, Vec<f32>, Vec<f32>)> {
 /// The component a uniform draw `u` in [0, 1) picks from a mixture with
 /// these logits: the first whose cumulative softmax weight exceeds `u`.
 pub fn pick_component(logits: &[f32], u: f64) -> usize {
-    let top = logits.iter().copied().fold(f32::NEG_INFINITY, f32::max);
-    let w: Vec<f64> = logits.iter().map(|&l| ((l - top) as f64).exp()).collect();
-    let total: f64 = w.iter().sum();
     let mut acc = 0.0;
-    for (i, wi) in w.iter().enumerate() {
-        acc += wi / total;
+    for (i, wi) in softmax(logits).iter().enumerate() {
+        acc += wi;
         if u < acc {
             return i;
         }
     }
     logits.len().saturating_sub(1)
+}
+
+/// A mixture's component weights from its logits (shifted by the largest,
+/// so huge logits do not overflow).
+fn softmax(logits: &[f32]) -> Vec<f64> {
+    let top = logits.iter().copied().fold(f32::NEG_INFINITY, f32::max);
+    let w: Vec<f64> = logits.iter().map(|&l| ((l - top) as f64).exp()).collect();
+    let total: f64 = w.iter().sum();
+    w.iter().map(|wi| wi / total).collect()
 }
 
 /// A standard normal draw (Box–Muller), from the plan's portable generator.
