@@ -40,7 +40,8 @@ fn bench_writes_records_table_and_figure_and_resumes() {
         "absent planners are listed as absent"
     );
     let png = image::open(out.join("success-vs-budget.png")).unwrap();
-    assert!(png.width() > 100);
+    assert_eq!(png.width(), silrrt::render::chart::PANEL.0);
+    assert!(image::open(out.join("success-vs-time.png")).is_ok());
 
     // A second run finds every plan done and adds nothing.
     let again = bench(&sets, &out, "rrt-star,birrt-star");

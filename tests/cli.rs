@@ -438,7 +438,28 @@ fn train_takes_several_sets_and_the_head_options_and_the_model_plans() {
             .output()
             .unwrap()
     };
-    expect_success(&train(&["--components", "3", "--local-points", "8"]));
+    expect_success(&train(&[
+        "--components",
+        "3",
+        "--local-points",
+        "8",
+        "--figure-format",
+        "svg",
+    ]));
+    // The loss log: a row per iteration, and its curves as a vector figure.
+    let csv = std::fs::read_to_string(model.join("losses.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 1 + 2, "{csv}");
+    let svg = std::fs::read_to_string(model.join("losses.svg")).unwrap();
+    let doc = roxmltree::Document::parse(&svg).unwrap();
+    let texts: Vec<&str> = doc
+        .descendants()
+        .filter(|n| n.has_tag_name("text"))
+        .filter_map(|n| n.text())
+        .map(str::trim)
+        .collect();
+    for want in ["Sampler NLL", "Estimator loss", "Iteration", "Loss"] {
+        assert!(texts.contains(&want), "{want} not in {texts:?}");
+    }
     let meta: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(model.join("model.json")).unwrap()).unwrap();
     assert_eq!(meta["sampler"]["components"], 3);

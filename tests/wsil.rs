@@ -58,6 +58,11 @@ fn a_short_wsil_run_writes_a_model_and_a_rerun_stream() {
     assert_eq!(prov["options"]["augment_symmetry"], true);
     assert_eq!(prov["options"]["collect_extend_steps"], 1);
     assert_eq!(prov["report"]["iterations"], 6);
+    // The loss log and its curves: one row per iteration, a parsable SVG.
+    let csv = std::fs::read_to_string(out.join("losses.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 1 + 6, "{csv}");
+    assert!(csv.starts_with("iteration,sampler_loss,estimator_loss\n1,"));
+    assert!(out.join("losses.png").exists());
     let stats = silrrt::record::readback::read_rrd(&rrd).unwrap();
     let all: Vec<i64> = (0..6).collect();
     for path in [

@@ -1,12 +1,12 @@
 //! `silrrt bench`: docs/protocol.md §3 over the test sets, for several planners and
 //! environments. Per-plan records go to CSV after every chunk of plans, so a
 //! killed run resumes where it stopped; the summary is a Markdown table in
-//! the paper's layout and a PNG of success rate against sample budget.
+//! the paper's layout, and figures of success rate against sample budget and
+//! against wall-clock budget (PNG or SVG).
 
 use super::args::named;
 use anyhow::{Context, Result};
 use silrrt::certify::certified_problems;
-use silrrt::eval::budget::success_curve;
 use silrrt::eval::certified::certified_report;
 use silrrt::eval::csv::{from_csv, to_csv};
 use silrrt::eval::lineup::Lineup;
@@ -15,7 +15,7 @@ use silrrt::generate::{Env, ProblemSet, SetKind};
 use silrrt::model::BackendKind;
 use silrrt::model::learned_sampler::DEFAULT_UNIFORM_MIX;
 use silrrt::registry::{ModelRole, PlannerKind, model_folder};
-use silrrt::render::chart::{Panel, Series, line_chart};
+use silrrt::render::Format;
 use std::collections::{HashMap, HashSet};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -68,9 +68,12 @@ pub struct BenchArgs {
     /// Seeds per problem (0, 1, ...).
     #[arg(long, default_value_t = 3)]
     trials: u64,
-    /// Output folder (records.csv, table.md and a PNG per run).
+    /// Output folder (records.csv, table.md and the figures).
     #[arg(long, default_value = "results/latest")]
     out: PathBuf,
+    /// Format of the figures `success-vs-budget` and `success-vs-time`.
+    #[arg(long, value_parser = named::<Format>(), default_value = "png")]
+    format: Format,
     /// Where problem sets are read from, or generated into when missing.
     #[arg(long, default_value = "data/sets")]
     sets: PathBuf,
@@ -135,7 +138,7 @@ pub fn run(a: BenchArgs) -> Result<()> {
     let device = a.backend.device();
     let set_name = a.set.name();
     let mut report = String::new();
-    let mut panels = Vec::new();
+    let (mut budget_panels, mut time_panels) = (Vec::new(), Vec::new());
     for env in a.env.envs() {
         let env_started = (Instant::now(), std::time::SystemTime::now());
         let set = open_or_generate(
@@ -220,28 +223,8 @@ pub fn run(a: BenchArgs) -> Result<()> {
         }
         report.push('\n');
         report.push_str(&certified_report(&mine, &certified_problems(&set)));
-        let robot = env.robot();
-        let cap = planners
-            .iter()
-            .map(|&p| p.protocol_cap(&robot))
-            .max()
-            .unwrap_or(200);
-        panels.push(Panel {
-            title: env.name().to_uppercase(),
-            series: planners
-                .iter()
-                .map(|p| {
-                    // Each curve runs to its own cap; hold its last value to the panel's.
-                    let mut values = success_curve(&mine, p.name(), p.protocol_cap(&robot));
-                    let last = values.last().copied().unwrap_or(0.0);
-                    values.resize(cap + 1, last);
-                    Series {
-                        name: p.name().replace("-star", "*").to_uppercase(),
-                        values,
-                    }
-                })
-                .collect(),
-        });
+        budget_panels.push(super::figures::budget_panel(env, a.set, planners, &mine));
+        time_panels.push(super::figures::time_panel(env, planners, &mine));
     }
     let wall = started.elapsed().as_secs_f64();
     let header = format!(
@@ -253,14 +236,16 @@ pub fn run(a: BenchArgs) -> Result<()> {
     let table_path = a.out.join("table.md");
     silrrt::io::write_atomic(&table_path, format!("{header}{report}").as_bytes())
         .with_context(|| format!("writing {}", table_path.display()))?;
-    let png = a.out.join("success-vs-budget.png");
-    silrrt::render::save_png(&line_chart(&panels, "SAMPLE BUDGET"), &png)
-        .with_context(|| format!("writing {}", png.display()))?;
+    let budget = super::figures::budget_chart(budget_panels, a.set);
+    let by_samples = super::figures::write(&budget, &a.out, "success-vs-budget", a.format)?;
+    let time = super::figures::time_chart(time_panels);
+    let by_time = super::figures::write(&time, &a.out, "success-vs-time", a.format)?;
     println!("{report}");
     eprintln!(
-        "wrote {}, {} and per-env records.csv in {:.1} s",
+        "wrote {}, {}, {} and per-env records.csv in {:.1} s",
         table_path.display(),
-        png.display(),
+        by_samples.display(),
+        by_time.display(),
         wall
     );
     Ok(())

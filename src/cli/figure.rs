@@ -1,5 +1,7 @@
 //! `silrrt figure`: the paper's trajectory grid (Fig. 4). Each row is a
 //! scenario; the columns are the bare scene, then each planner's trees and path.
+//! As PNG, every cell is the wgpu renderer's frame; as SVG, 2D cells are
+//! vector shapes from the same frame data and 3D cells embedded images.
 
 use super::args::named;
 use super::plan::{ModelArgs, run_planner};
@@ -11,9 +13,9 @@ use silrrt::named::Named;
 use silrrt::planner::PlanSettings;
 use silrrt::planner::replay::SearchSnapshot;
 use silrrt::registry::{ModelRole, MpnetLimits, PlannerKind, default_model_dir};
-use silrrt::render::Offscreen;
 use silrrt::render::frame::{Frame, Layers, Style, bodies_along};
-use silrrt::render::grid::{Cell, compose};
+use silrrt::render::grid::{Cell, Picture, compose, compose_svg};
+use silrrt::render::{Format, Offscreen};
 use silrrt::scene::Scene;
 use std::path::PathBuf;
 
@@ -31,9 +33,13 @@ pub struct FigureArgs {
         default_value = "rrt-star,sil-rrt-star,sil-rrt-star-wsil"
     )]
     planners: Vec<String>,
-    /// The PNG to write.
+    /// The file to write.
     #[arg(long, default_value = "screenshots/trajectory-grid.png")]
     out: PathBuf,
+    /// `png` or `svg` (vector 2D cells, text as text). Without it, the
+    /// extension of --out decides, and a name without one gets `.png`.
+    #[arg(long, value_parser = named::<Format>())]
+    format: Option<Format>,
     /// Side of each cell in pixels.
     #[arg(long, default_value_t = 300)]
     size: u32,
@@ -57,8 +63,61 @@ fn parse_column(name: &str) -> Result<PlannerKind> {
     })
 }
 
-fn title(name: &str) -> String {
-    name.replace("-star", "*").to_uppercase()
+/// The output file and its format: `--format` wins, then the extension.
+pub fn output(out: &std::path::Path, format: Option<Format>) -> Result<(PathBuf, Format)> {
+    match (format, Format::of_path(out)) {
+        (Some(f), Some(e)) if f != e => bail!(
+            "--out {} names a .{} file, but --format is {}",
+            out.display(),
+            e.name(),
+            f.name()
+        ),
+        (Some(f), _) => Ok((f.apply(out), f)),
+        (None, Some(e)) => Ok((out.to_path_buf(), e)),
+        (None, None) => Ok((Format::Png.apply(out), Format::Png)),
+    }
+}
+
+/// Draws cells: through wgpu for PNGs and 3D scenes, as vector shapes for
+/// 2D scenes in an SVG. The GPU is opened only when a cell needs it.
+struct CellPainter {
+    format: Format,
+    style: Style,
+    renderer: Option<Offscreen>,
+    cells: usize,
+}
+
+impl CellPainter {
+    fn raster(&mut self, frame: &Frame) -> Result<image::RgbaImage> {
+        if self.renderer.is_none() {
+            self.renderer = Some(Offscreen::headless()?);
+        }
+        let r = self.renderer.as_mut().expect("opened above");
+        Ok(r.render(frame, &self.style)?)
+    }
+
+    fn paint(&mut self, frame: &Frame) -> Result<Picture> {
+        self.cells += 1;
+        if frame.scene.robot.workspace_dims() == 2 && self.format == Format::Svg {
+            let id = format!("cell{}", self.cells);
+            return Ok(Picture::Vector(silrrt::render::svg::frame(
+                frame,
+                &self.style,
+                0.0,
+                0.0,
+                &id,
+            )));
+        }
+        Ok(Picture::Raster(self.raster(frame)?))
+    }
+}
+
+/// A PNG grid's cell, which the painter drew as an image.
+fn image_of(p: Picture) -> Result<image::RgbaImage> {
+    match p {
+        Picture::Raster(img) => Ok(img),
+        Picture::Vector(_) => bail!("a vector cell in a PNG grid"),
+    }
 }
 
 pub fn run(a: FigureArgs) -> Result<()> {
@@ -67,20 +126,27 @@ pub fn run(a: FigureArgs) -> Result<()> {
         .iter()
         .map(|p| parse_column(p))
         .collect::<Result<_>>()?;
-    let mut renderer = Offscreen::headless()?;
+    let (out, format) = output(&a.out, a.format)?;
     let style = Style {
         width: a.size,
         height: a.size,
         ..Default::default()
+    };
+    let mut painter = CellPainter {
+        format,
+        style,
+        renderer: None,
+        cells: 0,
     };
     let mut rows = Vec::new();
     for path in &a.scenes {
         let scene = Scene::load(path)?;
         let env = Env::of_robot(&scene.robot);
         let ends = [scene.start, scene.goal];
+        let n = scene.obstacles.len();
         let mut cells = vec![Cell {
-            image: renderer.render(&Frame::scene_only(&scene, &ends), &style)?,
-            caption: format!("{} OBSTACLES", scene.obstacles.len()),
+            picture: painter.paint(&Frame::scene_only(&scene, &ends))?,
+            caption: format!("{n} obstacle{}", if n == 1 { "" } else { "s" }),
         }];
         for col in &columns {
             let role = col.model();
@@ -133,28 +199,81 @@ pub fn run(a: FigureArgs) -> Result<()> {
                 },
             };
             cells.push(Cell {
-                image: renderer.render(&frame, &style)?,
+                picture: painter.paint(&frame)?,
                 caption: match out.cost {
-                    Some(c) => format!("{} SAMPLES, LENGTH {c:.1}", out.samples),
-                    None => format!("FAILED AFTER {}", out.samples),
+                    Some(c) => format!("{} samples, length {c:.1}", out.samples),
+                    None => format!("failed after {} samples", out.samples),
                 },
             });
         }
-        rows.push((format!("{} ({})", scene.name, env.name()), cells));
+        rows.push((format!("{} ({})", scene.name, env.label()), cells));
     }
-    let titles: Vec<String> = std::iter::once("SCENE".to_string())
-        .chain(columns.iter().map(|c| title(c.name())))
+    let titles: Vec<String> = std::iter::once("Scene".to_string())
+        .chain(columns.iter().map(|c| c.label().to_string()))
         .collect();
-    let img = compose(&titles, &rows);
-    silrrt::render::save_png(&img, &a.out)
-        .with_context(|| format!("writing {}", a.out.display()))?;
+    let nrows = rows.len();
+    let (width, height) = match format {
+        Format::Png => {
+            let rows = rows
+                .into_iter()
+                .map(|(t, cells)| {
+                    let cells = cells
+                        .into_iter()
+                        .map(|c| {
+                            Ok(Cell {
+                                picture: image_of(c.picture)?,
+                                caption: c.caption,
+                            })
+                        })
+                        .collect::<Result<Vec<_>>>()?;
+                    Ok((t, cells))
+                })
+                .collect::<Result<Vec<_>>>()?;
+            let img = compose(&titles, &rows);
+            silrrt::render::save_png(&img, &out)
+                .with_context(|| format!("writing {}", out.display()))?;
+            img.dimensions()
+        }
+        Format::Svg => {
+            let doc = compose_svg((a.size, a.size), &titles, rows)
+                .with_context(|| format!("embedding a 3D cell in {}", out.display()))?;
+            let size =
+                silrrt::render::grid::Layout::new((a.size, a.size), titles.len(), nrows).size();
+            silrrt::render::format::save_svg(&doc.to_string(), &out)
+                .with_context(|| format!("writing {}", out.display()))?;
+            size
+        }
+    };
     println!(
-        "wrote {} ({}×{}, {} rows, {} columns)",
-        a.out.display(),
-        img.width(),
-        img.height(),
-        rows.len(),
+        "wrote {} ({width}×{height}, {nrows} rows, {} columns)",
+        out.display(),
         titles.len()
     );
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_format_comes_from_the_flag_then_the_extension() {
+        let p = std::path::Path::new;
+        assert_eq!(
+            output(p("a/g.svg"), None).unwrap(),
+            (p("a/g.svg").into(), Format::Svg)
+        );
+        assert_eq!(
+            output(p("a/g"), None).unwrap(),
+            (p("a/g.png").into(), Format::Png)
+        );
+        assert_eq!(
+            output(p("a/g"), Some(Format::Svg)).unwrap(),
+            (p("a/g.svg").into(), Format::Svg)
+        );
+        let e = output(p("a/g.png"), Some(Format::Svg))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("a/g.png") && e.contains("svg"), "{e}");
+    }
 }

@@ -2,6 +2,7 @@
 
 use super::args::{RerunArgs, training_bar};
 use super::common::{LoopArgs, RunFolders, open_set, waypoint_spacing};
+use super::loss_log::LossLog;
 use anyhow::Result;
 use silrrt::record::{Recorder, paths};
 use silrrt::train::train;
@@ -41,6 +42,8 @@ pub struct TrainArgs {
     /// Log the losses to Rerun.
     #[command(flatten)]
     rerun: RerunArgs,
+    #[command(flatten)]
+    curves: super::loss_log::CurveArgs,
 }
 
 pub fn run(a: TrainArgs) -> Result<()> {
@@ -70,7 +73,12 @@ pub fn run(a: TrainArgs) -> Result<()> {
     };
     let bar = training_bar(opts.iterations, "train");
     let rec = Recorder::open("silrrt-train", a.rerun.sink().as_ref())?;
+    let mut losses = LossLog::open(&a.folders.out, ["sampler_nll", "estimator_loss"]);
+    let mut log_error = None;
     let mut on_step = |it: usize, nll: f64, mse: f64| {
+        if let Err(e) = losses.push(it, [nll, mse]) {
+            log_error.get_or_insert(e);
+        }
         bar.set_position(it as u64);
         bar.set_message(format!("nll {nll:.3}  mse {mse:.3}"));
         rec.set_step("iteration", it as u64);
@@ -79,6 +87,11 @@ pub fn run(a: TrainArgs) -> Result<()> {
     };
     let report = train(&sets, &a.folders.out, &opts, &mut on_step)?;
     bar.finish();
+    if let Some(e) = log_error {
+        return Err(e);
+    }
+    let curves = losses.finish(["Sampler NLL", "Estimator loss"], a.curves.figure_format)?;
+    eprintln!("loss curves in {}", curves.display());
     if let Some(p) = rec.finish()? {
         eprintln!("losses logged to {}", p.display());
     }

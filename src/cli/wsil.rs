@@ -2,6 +2,7 @@
 
 use super::args::{RerunArgs, training_bar};
 use super::common::{FineTuneFolders, LoopArgs, open_set};
+use super::loss_log::LossLog;
 use anyhow::Result;
 use silrrt::record::Recorder;
 use silrrt::record::wsil::WsilRecording;
@@ -68,6 +69,8 @@ pub struct WsilArgs {
     /// Stream to Rerun.
     #[command(flatten)]
     rerun: RerunArgs,
+    #[command(flatten)]
+    curves: super::loss_log::CurveArgs,
 }
 
 pub fn run(a: WsilArgs) -> Result<()> {
@@ -117,9 +120,19 @@ pub fn run(a: WsilArgs) -> Result<()> {
     let mut watcher = Watcher {
         bar: training_bar(opts.iterations, "wsil"),
         recording: WsilRecording::new(&rec, opts.log_episode_every),
+        losses: LossLog::open(&f.out, ["sampler_loss", "estimator_loss"]),
+        log_error: None,
     };
     let report = wsil(&set, &f.model, &f.out, &opts, &mut watcher)?;
     watcher.bar.finish();
+    if let Some(e) = watcher.log_error {
+        return Err(e);
+    }
+    let curves = watcher.losses.finish(
+        ["Sampler loss (weighted NLL)", "Estimator loss"],
+        a.curves.figure_format,
+    )?;
+    eprintln!("loss curves in {}", curves.display());
     if let Some(p) = rec.finish()? {
         eprintln!("Rerun stream written to {}", p.display());
     }
@@ -143,10 +156,13 @@ pub fn run(a: WsilArgs) -> Result<()> {
     Ok(())
 }
 
-/// Follows the run on a progress bar and in the Rerun recording.
+/// Follows the run on a progress bar, in the Rerun recording and in the
+/// loss log.
 struct Watcher<'a> {
     bar: indicatif::ProgressBar,
     recording: WsilRecording<'a>,
+    losses: LossLog,
+    log_error: Option<anyhow::Error>,
 }
 
 impl WsilWatcher for Watcher<'_> {
@@ -155,6 +171,12 @@ impl WsilWatcher for Watcher<'_> {
     }
 
     fn tick(&mut self, t: WsilTick) {
+        if let Err(e) = self
+            .losses
+            .push(t.iteration, [t.sampler_loss, t.estimator_loss])
+        {
+            self.log_error.get_or_insert(e);
+        }
         self.bar.set_position(t.iteration as u64);
         self.bar.set_message(format!(
             "sampler {:.3}  estimator {:.3}",

@@ -15,6 +15,7 @@ pub mod lineup;
 pub mod ompl_log;
 pub mod optimum;
 pub mod paired;
+pub mod paper;
 
 pub use silrrt_learn::registry::{Learned, PlannerKind};
 

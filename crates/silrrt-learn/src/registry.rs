@@ -129,6 +129,20 @@ impl PlannerKind {
         Named::name(self)
     }
 
+    /// The name in figure legends and column titles (`SIL-RRT* (WSIL)`).
+    pub fn label(self) -> &'static str {
+        match self {
+            PlannerKind::Rrt => "RRT",
+            PlannerKind::RrtStar => "RRT*",
+            PlannerKind::BirrtStar => "BiRRT*",
+            PlannerKind::RrtConnect => "RRT-Connect",
+            PlannerKind::SilRrtStar => "SIL-RRT*",
+            PlannerKind::SilRrtStarPaper => "SIL-RRT* (paper)",
+            PlannerKind::SilRrtStarWsil => "SIL-RRT* (WSIL)",
+            PlannerKind::MpnetNr => "MPNetNR",
+        }
+    }
+
     /// The planner of a name (`rrt-star`, `sil-rrt-star-wsil`, ...).
     pub fn from_name(name: &str) -> Option<PlannerKind> {
         <PlannerKind as Named>::from_name(name)

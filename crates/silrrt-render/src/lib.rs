@@ -7,22 +7,28 @@
 //! - [`view`]: the 2D fit and the 3D orbit camera.
 //! - [`renderer`]: pipelines, passes and off-screen readback.
 //! - [`gpu`]: a device without a window (a GPU, or Mesa lavapipe).
-//! - [`label`], [`palette`], [`grid`]: captions, colours and figure layout.
+//! - [`text`]: the figures' font (Noto Sans), shaped and rasterised.
+//! - [`palette`], [`grid`]: colours and the trajectory grid's layout.
+//! - [`chart`]: line charts (plotters), as PNG or SVG.
+//! - [`svg`]: vector figures from the same frame data; [`format`]: PNG or SVG.
 //!
 //! The planning core does not depend on this module.
 
 pub mod chart;
 pub mod draw2d;
 pub mod draw3d;
+pub mod format;
 pub mod frame;
 pub mod gpu;
 pub mod grid;
-pub mod label;
 pub mod mesh;
 pub mod palette;
 pub mod renderer;
+pub mod svg;
+pub mod text;
 pub mod view;
 
+pub use format::Format;
 pub use frame::{Frame, Layers, Style};
 pub use gpu::{Gpu, RenderError};
 pub use renderer::Offscreen;

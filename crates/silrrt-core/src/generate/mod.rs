@@ -73,6 +73,16 @@ impl Env {
         }
     }
 
+    /// The name in figure titles and captions.
+    pub fn label(self) -> &'static str {
+        match self {
+            Env::TwoD => "2D point",
+            Env::Rigid => "Rigid body",
+            Env::ThreeD => "3D point",
+            Env::Snake => "Snake",
+        }
+    }
+
     /// The name on the command line and in files.
     pub fn name(self) -> &'static str {
         match self {

@@ -1,0 +1,389 @@
+//! Line charts for the benchmark's and the trainers' figures, drawn by
+//! `plotters` with the figures' font: panels side by side, each with its
+//! axes, units, legend and, where the paper published a value, a marker
+//! for it. [`png`] and [`svg`] draw the same [`Chart`].
+
+mod typeset;
+
+use super::palette::Rgba;
+use super::text::{FAMILY, PX_PER_PT};
+use plotters::coord::Shift;
+use plotters::coord::ranged1d::{AsRangedCoord, ValueFormatter};
+use plotters::prelude::*;
+use typeset::{PLOTTERS_SIZE_PER_EM, Typeset};
+
+/// Colours of the series, in order.
+pub const SERIES: [Rgba; 6] = [
+    [37, 110, 220, 255],
+    [236, 133, 0, 255],
+    [214, 30, 90, 255],
+    [20, 150, 70, 255],
+    [130, 60, 230, 255],
+    [90, 90, 90, 255],
+];
+
+/// One line of a panel.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Series {
+    /// Legend text.
+    pub name: String,
+    /// (x, y) points, in x order.
+    pub points: Vec<(f64, f64)>,
+    /// Index into [`SERIES`] of its colour.
+    pub color: usize,
+    /// Drawn thin and light (raw values under their running mean).
+    pub faint: bool,
+}
+
+/// A published value, drawn as a hollow circle in its series' colour.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Mark {
+    /// Index of the series it belongs to (its colour).
+    pub series: usize,
+    /// Where.
+    pub at: (f64, f64),
+}
+
+/// One panel: a title, its lines and marks.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct Panel {
+    /// Title above the panel.
+    pub title: String,
+    /// Lines.
+    pub series: Vec<Series>,
+    /// Published values.
+    pub marks: Vec<Mark>,
+}
+
+/// How an axis maps values.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Scale {
+    /// Evenly spaced.
+    Linear,
+    /// Logarithmic (all values > 0).
+    Log,
+}
+
+/// How tick labels read.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Ticks {
+    /// The value as a plain number.
+    Number,
+    /// A fraction in [0, 1] as a percentage.
+    Percent,
+}
+
+/// An axis: its title (with the unit) and mapping.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Axis {
+    /// Title, units in parentheses (`Wall time (ms)`).
+    pub title: String,
+    /// Mapping.
+    pub scale: Scale,
+    /// Tick labels.
+    pub ticks: Ticks,
+    /// Fixed range; `None` fits the data.
+    pub range: Option<(f64, f64)>,
+}
+
+impl Axis {
+    /// A linear axis fitted to the data.
+    pub fn linear(title: &str) -> Self {
+        Axis {
+            title: title.into(),
+            scale: Scale::Linear,
+            ticks: Ticks::Number,
+            range: None,
+        }
+    }
+
+    /// The success-rate axis: 0–100 %.
+    pub fn success() -> Self {
+        Axis {
+            title: "Success rate".into(),
+            scale: Scale::Linear,
+            ticks: Ticks::Percent,
+            range: Some((0.0, 1.0)),
+        }
+    }
+}
+
+/// A figure: panels side by side sharing their axes' titles and mapping.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Chart {
+    /// Panels, left to right.
+    pub panels: Vec<Panel>,
+    /// The horizontal axis.
+    pub x: Axis,
+    /// The vertical axis.
+    pub y: Axis,
+    /// The legend entry of the marks, if any panel has some.
+    pub marks_label: Option<String>,
+}
+
+/// Why a chart could not be drawn.
+#[derive(Debug, thiserror::Error)]
+pub enum ChartError {
+    /// plotters reported an error.
+    #[error("drawing the chart: {0}")]
+    Draw(String),
+}
+
+fn draw_err<E: std::error::Error + Send + Sync>(e: DrawingAreaErrorKind<E>) -> ChartError {
+    ChartError::Draw(e.to_string())
+}
+
+/// Size of one panel, pixels (at 1×).
+pub const PANEL: (u32, u32) = (440, 330);
+
+fn color(c: Rgba) -> RGBAColor {
+    RGBColor(c[0], c[1], c[2]).mix(c[3] as f64 / 255.0)
+}
+
+/// A font `pt` points high at `k`× the figure's resolution.
+fn font(pt: f64, k: f64) -> FontDesc<'static> {
+    FontDesc::new(
+        FontFamily::Name(FAMILY),
+        pt * PX_PER_PT as f64 * k * PLOTTERS_SIZE_PER_EM,
+        FontStyle::Normal,
+    )
+}
+
+fn tick_label(v: f64, ticks: Ticks) -> String {
+    match ticks {
+        Ticks::Percent => format!("{:.0}%", 100.0 * v),
+        Ticks::Number => {
+            let a = v.abs();
+            if a == 0.0 {
+                "0".into()
+            } else if a >= 100.0 {
+                format!("{v:.0}")
+            } else if a >= 1.0 {
+                let s = format!("{v:.1}");
+                s.trim_end_matches(".0").into()
+            } else {
+                let s = format!("{v:.3}");
+                s.trim_end_matches('0').into()
+            }
+        }
+    }
+}
+
+/// The data's range along one axis, padded a little (or the fixed one).
+fn range_of(axis: &Axis, values: impl Iterator<Item = f64>) -> (f64, f64) {
+    if let Some(r) = axis.range {
+        return r;
+    }
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for v in values.filter(|v| v.is_finite() && (axis.scale == Scale::Linear || *v > 0.0)) {
+        lo = lo.min(v);
+        hi = hi.max(v);
+    }
+    if !lo.is_finite() {
+        return match axis.scale {
+            Scale::Linear => (0.0, 1.0),
+            Scale::Log => (0.1, 10.0),
+        };
+    }
+    match axis.scale {
+        Scale::Log => (lo / 1.5, hi * 1.5),
+        Scale::Linear => {
+            let pad = ((hi - lo) * 0.05).max(1e-9);
+            (lo - pad, hi + pad)
+        }
+    }
+}
+
+fn draw_panel<DB, X, Y>(
+    area: &DrawingArea<DB, Shift>,
+    chart: &Chart,
+    panel: &Panel,
+    x: X,
+    y: Y,
+    k: f64,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>>
+where
+    DB: DrawingBackend,
+    X: AsRangedCoord<Value = f64>,
+    X::CoordDescType: ValueFormatter<f64>,
+    Y: AsRangedCoord<Value = f64>,
+    Y::CoordDescType: ValueFormatter<f64>,
+{
+    let px = |v: f64| (v * k).round() as i32;
+    let text = color(super::palette::TEXT);
+    let mut ctx = ChartBuilder::on(area)
+        .caption(
+            &panel.title,
+            font(9.0, k).style(FontStyle::Bold).color(&text),
+        )
+        .margin(px(10.0))
+        .x_label_area_size(px(44.0))
+        .y_label_area_size(px(56.0))
+        .build_cartesian_2d(x, y)?;
+    let (xt, yt) = (chart.x.ticks, chart.y.ticks);
+    ctx.configure_mesh()
+        .x_desc(&chart.x.title)
+        .y_desc(&chart.y.title)
+        .x_label_formatter(&|v| tick_label(*v, xt))
+        .y_label_formatter(&|v| tick_label(*v, yt))
+        .x_labels(6)
+        .y_labels(6)
+        .label_style(font(7.0, k).color(&text))
+        .axis_desc_style(font(8.0, k).color(&text))
+        .axis_style(color(super::palette::BOUNDS).stroke_width(px(1.0).max(1) as u32))
+        .bold_line_style(RGBColor(222, 222, 226).stroke_width(px(1.0).max(1) as u32))
+        .light_line_style(RGBColor(240, 240, 243).stroke_width(px(0.5).max(1) as u32))
+        .draw()?;
+    for s in &panel.series {
+        let base = SERIES[s.color % SERIES.len()];
+        let c = if s.faint {
+            RGBColor(base[0], base[1], base[2]).mix(0.3)
+        } else {
+            color(base)
+        };
+        let width = if s.faint { px(1.0) } else { px(2.5) }.max(1) as u32;
+        let drawn = ctx.draw_series(LineSeries::new(
+            s.points.iter().copied(),
+            c.stroke_width(width),
+        ))?;
+        if !s.faint {
+            drawn.label(&s.name).legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + px(18.0), y)], c.stroke_width(width))
+            });
+        }
+    }
+    if !panel.marks.is_empty() {
+        let r = px(4.5).max(2) as u32;
+        let w = px(1.6).max(1) as u32;
+        let drawn = ctx.draw_series(panel.marks.iter().map(|m| {
+            Circle::new(
+                m.at,
+                r,
+                color(SERIES[m.series % SERIES.len()]).stroke_width(w),
+            )
+        }))?;
+        if let Some(label) = &chart.marks_label {
+            drawn
+                .label(label)
+                .legend(move |(x, y)| Circle::new((x + px(9.0), y), r, text.stroke_width(w)));
+        }
+    }
+    ctx.configure_series_labels()
+        .position(SeriesLabelPosition::LowerRight)
+        .margin(px(6.0))
+        .legend_area_size(px(24.0))
+        .label_font(font(6.5, k).color(&text))
+        .background_style(WHITE.mix(0.85))
+        .border_style(RGBColor(200, 200, 205).stroke_width(px(0.5).max(1) as u32))
+        .draw()?;
+    Ok(())
+}
+
+/// Draws `chart` on `root`, whose size is [`size`]`(chart)` × `k`.
+fn draw_on<DB: DrawingBackend>(
+    root: DrawingArea<DB, Shift>,
+    chart: &Chart,
+    k: f64,
+) -> Result<(), ChartError> {
+    root.fill(&WHITE).map_err(draw_err)?;
+    let areas = root.split_evenly((1, chart.panels.len().max(1)));
+    for (panel, area) in chart.panels.iter().zip(&areas) {
+        let xs = range_of(
+            &chart.x,
+            panel
+                .series
+                .iter()
+                .flat_map(|s| s.points.iter().map(|p| p.0))
+                .chain(panel.marks.iter().map(|m| m.at.0)),
+        );
+        let ys = range_of(
+            &chart.y,
+            panel
+                .series
+                .iter()
+                .flat_map(|s| s.points.iter().map(|p| p.1))
+                .chain(panel.marks.iter().map(|m| m.at.1)),
+        );
+        let drawn = match (chart.x.scale, chart.y.scale) {
+            (Scale::Linear, Scale::Linear) => {
+                draw_panel(area, chart, panel, xs.0..xs.1, ys.0..ys.1, k)
+            }
+            (Scale::Log, Scale::Linear) => {
+                draw_panel(area, chart, panel, (xs.0..xs.1).log_scale(), ys.0..ys.1, k)
+            }
+            (Scale::Linear, Scale::Log) => {
+                draw_panel(area, chart, panel, xs.0..xs.1, (ys.0..ys.1).log_scale(), k)
+            }
+            (Scale::Log, Scale::Log) => draw_panel(
+                area,
+                chart,
+                panel,
+                (xs.0..xs.1).log_scale(),
+                (ys.0..ys.1).log_scale(),
+                k,
+            ),
+        };
+        drawn.map_err(draw_err)?;
+    }
+    root.present().map_err(draw_err)
+}
+
+/// The chart's size in pixels at 1×.
+pub fn size(chart: &Chart) -> (u32, u32) {
+    (PANEL.0 * chart.panels.len().max(1) as u32, PANEL.1)
+}
+
+/// Raster charts are drawn at this multiple and scaled down, which
+/// anti-aliases plotters' lines.
+const SUPERSAMPLE: u32 = 2;
+
+/// The chart as an image, [`PX_PER_PT`] pixels per point.
+pub fn png(chart: &Chart) -> Result<image::RgbaImage, ChartError> {
+    let (w, h) = size(chart);
+    let (sw, sh) = (w * SUPERSAMPLE, h * SUPERSAMPLE);
+    let mut rgb = vec![255u8; (sw * sh * 3) as usize];
+    {
+        let backend = Typeset {
+            inner: BitMapBackend::with_buffer(&mut rgb, (sw, sh)),
+            rasterise: true,
+        };
+        draw_on(backend.into_drawing_area(), chart, SUPERSAMPLE as f64)?;
+    }
+    let big = image::RgbImage::from_raw(sw, sh, rgb)
+        .ok_or_else(|| ChartError::Draw("the chart's buffer has the wrong size".into()))?;
+    let big = image::DynamicImage::ImageRgb8(big).to_rgba8();
+    Ok(image::imageops::resize(
+        &big,
+        w,
+        h,
+        image::imageops::FilterType::Triangle,
+    ))
+}
+
+/// The chart as an SVG document: lines as paths, labels as text in the
+/// figures' font, printed at [`PX_PER_PT`] pixels per point.
+pub fn svg(chart: &Chart) -> Result<String, ChartError> {
+    let (w, h) = size(chart);
+    let mut out = String::new();
+    {
+        let backend = Typeset {
+            inner: SVGBackend::with_string(&mut out, (w, h)),
+            rasterise: false,
+        };
+        draw_on(backend.into_drawing_area(), chart, 1.0)?;
+    }
+    // Print at the PNG's size: width and height in points, the pixels as the viewBox.
+    let sized = out.replacen(
+        &format!(r#"width="{w}" height="{h}""#),
+        &format!(
+            r#"width="{}pt" height="{}pt""#,
+            w as f32 / PX_PER_PT,
+            h as f32 / PX_PER_PT
+        ),
+        1,
+    );
+    Ok(sized)
+}
+
+#[cfg(test)]
+mod tests;

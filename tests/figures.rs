@@ -1,0 +1,332 @@
+//! The figures as a user makes them: `silrrt figure` as PNG and SVG, the
+//! SVG checked element by element and, rendered by `rsvg-convert`, against
+//! the PNG; a golden image of a PNG grid; `silrrt bench --format svg`.
+
+use std::path::Path;
+use std::process::{Command, Output};
+
+fn silrrt() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_silrrt"))
+}
+
+fn root(p: &str) -> String {
+    format!("{}/{p}", env!("CARGO_MANIFEST_DIR"))
+}
+
+fn expect_success(out: &Output) {
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
+/// Whether wgpu finds an adapter (PNG grids and 3D cells need one).
+fn has_adapter() -> bool {
+    match silrrt::render::Gpu::headless() {
+        Ok(_) => true,
+        Err(e) if silrrt::render::gpu_required() => panic!("{e}"),
+        Err(e) => {
+            eprintln!("skipping: {e}");
+            false
+        }
+    }
+}
+
+/// `silrrt figure` with the classic planners (no model needed).
+fn figure_command(scenes: &[&str], out: &Path, extra: &[&str]) -> Command {
+    let scenes: Vec<String> = scenes.iter().map(|s| root(s)).collect();
+    let mut c = silrrt();
+    c.current_dir(env!("CARGO_MANIFEST_DIR"))
+        .args(["figure", "--scenes", &scenes.join(",")])
+        .args(["--planners", "rrt-star,birrt-star", "--size", "160"])
+        .arg("--out")
+        .arg(out)
+        .args(extra);
+    c
+}
+
+fn figure(scenes: &[&str], out: &Path, extra: &[&str]) -> Output {
+    figure_command(scenes, out, extra).output().unwrap()
+}
+
+fn texts(doc: &roxmltree::Document) -> Vec<String> {
+    doc.descendants()
+        .filter(|n| n.has_tag_name("text"))
+        .map(|n| n.text().unwrap_or("").trim().to_string())
+        .collect()
+}
+
+fn with_class<'a>(
+    node: roxmltree::Node<'a, 'a>,
+    class: &str,
+) -> impl Iterator<Item = roxmltree::Node<'a, 'a>> {
+    let class = class.to_string();
+    node.descendants()
+        .filter(move |n| n.attribute("class") == Some(class.as_str()))
+}
+
+#[test]
+fn a_2d_svg_grid_is_vector_shapes_and_text_and_needs_no_gpu() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("grid");
+    // No adapter at all (DX12 does not exist on Linux): 2D cells as
+    // vectors need none.
+    let run = figure_command(
+        &["scenes/2d-forest.json", "scenes/rigid-warehouse.json"],
+        &out,
+        &["--format", "svg"],
+    )
+    .env("WGPU_BACKEND", "dx12")
+    .output()
+    .unwrap();
+    expect_success(&run);
+    let svg = std::fs::read_to_string(out.with_extension("svg")).unwrap();
+    let doc = roxmltree::Document::parse(&svg).expect("the SVG parses");
+    let t = texts(&doc);
+    // 3 column titles, 2 row titles and 6 captions, each one text element.
+    assert_eq!(t.len(), 3 + 2 + 6, "{t:?}");
+    assert_eq!(&t[..3], ["Scene", "RRT*", "BiRRT*"]);
+    assert!(
+        t.contains(&"12 scattered boxes and balls (2D point)".to_string()),
+        "{t:?}"
+    );
+    assert!(t.contains(&"12 obstacles".to_string()), "{t:?}");
+    let plans: Vec<&String> = t
+        .iter()
+        .filter(|s| s.contains(" samples, length ") || s.starts_with("failed after "))
+        .collect();
+    assert_eq!(plans.len(), 4, "{t:?}");
+    assert!(
+        doc.descendants()
+            .filter(|n| n.has_tag_name("text"))
+            .all(|n| n.attribute("font-family") == Some("Noto Sans, sans-serif"))
+    );
+    // Six vector frames, no raster image; each frame's obstacle layer has
+    // one element per obstacle of its scene.
+    let frames: Vec<_> = with_class(doc.root(), "frame").collect();
+    assert_eq!(frames.len(), 6);
+    assert_eq!(
+        doc.descendants()
+            .filter(|n| n.has_tag_name("image"))
+            .count(),
+        0
+    );
+    let obstacles: Vec<usize> = frames
+        .iter()
+        .map(|f| {
+            with_class(*f, "obstacle")
+                .next()
+                .map_or(0, |g| g.children().filter(|c| c.is_element()).count())
+        })
+        .collect();
+    assert_eq!(obstacles, [12, 12, 12, 6, 6, 6]);
+    // The planner cells have both trees as paths (edges, then nodes), and a
+    // solved one its path as one polyline; the scene cells have no tree.
+    for (i, f) in frames.iter().enumerate() {
+        let trees =
+            with_class(*f, "forward-tree").count() + with_class(*f, "backward-tree").count();
+        assert_eq!(trees, if i % 3 == 0 { 0 } else { 2 }, "frame {i}");
+    }
+    let paths = frames
+        .iter()
+        .filter_map(|f| with_class(*f, "path").next())
+        .filter(|g| g.children().any(|c| c.has_tag_name("polyline")))
+        .count();
+    assert_eq!(
+        paths,
+        t.iter().filter(|s| s.contains(" samples, length ")).count()
+    );
+    // Printed at 144 dpi: the width in points is half the pixel width.
+    let root = doc.root_element();
+    let vb: Vec<f64> = root
+        .attribute("viewBox")
+        .unwrap()
+        .split(' ')
+        .map(|v| v.parse().unwrap())
+        .collect();
+    assert_eq!(
+        root.attribute("width"),
+        Some(format!("{}pt", vb[2] / 2.0).as_str())
+    );
+}
+
+#[test]
+fn a_3d_row_is_embedded_as_an_image_in_the_svg() {
+    if !has_adapter() {
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("grid.svg");
+    expect_success(&figure(&["scenes/3d-clutter.json"], &out, &[]));
+    let doc_text = std::fs::read_to_string(&out).unwrap();
+    let doc = roxmltree::Document::parse(&doc_text).unwrap();
+    let images: Vec<_> = doc
+        .descendants()
+        .filter(|n| n.has_tag_name("image"))
+        .collect();
+    assert_eq!(images.len(), 3);
+    assert!(images.iter().all(|i| {
+        i.attribute("href")
+            .unwrap()
+            .starts_with("data:image/png;base64,")
+    }));
+    assert_eq!(texts(&doc).len(), 3 + 1 + 3);
+}
+
+#[test]
+fn the_format_flag_and_the_extension_must_agree() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("grid.png");
+    let run = figure(&["scenes/2d-forest.json"], &out, &["--format", "svg"]);
+    assert!(!run.status.success());
+    let err = String::from_utf8_lossy(&run.stderr);
+    assert!(
+        err.contains("grid.png") && err.contains("--format"),
+        "{err}"
+    );
+    assert!(!out.exists() && !out.with_extension("svg").exists());
+    let bad = figure(&["scenes/2d-forest.json"], &out, &["--format", "pdf"]);
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("png, svg"));
+}
+
+fn close(a: [u8; 4], b: [u8; 4], tol: u8) -> bool {
+    (0..3).all(|i| a[i].abs_diff(b[i]) <= tol)
+}
+
+/// A PNG grid (renderer cells, real type) against its golden image.
+#[test]
+fn golden_png_grid() {
+    if !has_adapter() {
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("grid.png");
+    expect_success(&figure(&["scenes/2d-two-rooms.json"], &out, &[]));
+    let img = image::open(&out).unwrap().to_rgba8();
+    let golden = root("tests/golden/figure-2d-two-rooms-160.png");
+    if std::env::var_os("SILRRT_UPDATE_GOLDEN").is_some() {
+        std::fs::copy(&out, &golden).unwrap();
+        eprintln!("updated {golden}");
+        return;
+    }
+    let want = image::open(&golden)
+        .unwrap_or_else(|e| panic!("{golden}: {e} (SILRRT_UPDATE_GOLDEN=1 makes it)"))
+        .to_rgba8();
+    assert_eq!(want.dimensions(), img.dimensions());
+    let off = img
+        .pixels()
+        .zip(want.pixels())
+        .filter(|(a, b)| !close(a.0, b.0, 8))
+        .count();
+    let total = (img.width() * img.height()) as usize;
+    assert!(
+        off * 200 <= total,
+        "{off} of {total} pixels differ from {golden} by more than 8"
+    );
+}
+
+/// `rsvg-convert` on the PATH; `.ci/run` installs it and sets
+/// `SILRRT_REQUIRE_RSVG=1`, so CI cannot skip this comparison.
+fn rsvg() -> bool {
+    let found = Command::new("rsvg-convert")
+        .arg("--version")
+        .output()
+        .is_ok_and(|o| o.status.success());
+    if !found && std::env::var("SILRRT_REQUIRE_RSVG").is_ok_and(|v| v == "1") {
+        panic!("rsvg-convert is not installed (apt-get install librsvg2-bin)");
+    }
+    found
+}
+
+/// The SVG grid, rendered by librsvg at the PNG's resolution, shows what the
+/// PNG shows: the same size, and cells that differ only at anti-aliased
+/// edges.
+#[test]
+fn the_svg_rendered_by_rsvg_matches_the_png() {
+    if !has_adapter() || !rsvg() {
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let scenes = ["scenes/2d-forest.json", "scenes/rigid-warehouse.json"];
+    let (png, svg) = (dir.path().join("g.png"), dir.path().join("g.svg"));
+    expect_success(&figure(&scenes, &png, &[]));
+    expect_success(&figure(&scenes, &svg, &[]));
+    let drawn = dir.path().join("g-rsvg.png");
+    let run = Command::new("rsvg-convert")
+        .args(["--dpi-x", "144", "--dpi-y", "144", "-o"])
+        .arg(&drawn)
+        .arg(&svg)
+        .output()
+        .unwrap();
+    expect_success(&run);
+    let (a, b) = (
+        image::open(&png).unwrap().to_rgba8(),
+        image::open(&drawn).unwrap().to_rgba8(),
+    );
+    assert_eq!(a.dimensions(), b.dimensions());
+    // Compare the pictures only: the text's look depends on the fonts the
+    // system's fontconfig has.
+    let layout = silrrt::render::grid::Layout::new((160, 160), 3, 2);
+    let (mut sum, mut far, mut n) = (0u64, 0usize, 0usize);
+    for i in 0..2 {
+        for j in 0..3 {
+            let (x0, y0) = layout.picture(i, j);
+            for y in y0 as u32..y0 as u32 + 160 {
+                for x in x0 as u32..x0 as u32 + 160 {
+                    let (p, q) = (a.get_pixel(x, y).0, b.get_pixel(x, y).0);
+                    let d = (0..3).map(|c| p[c].abs_diff(q[c])).max().unwrap();
+                    sum += d as u64;
+                    far += (d > 64) as usize;
+                    n += 1;
+                }
+            }
+        }
+    }
+    let mean = sum as f64 / n as f64;
+    eprintln!("SVG vs PNG cells: mean difference {mean:.2}, {far} of {n} pixels over 64");
+    assert!(mean < 4.0, "mean difference {mean:.2}");
+    assert!(far * 20 < n, "{far} of {n} pixels differ by more than 64");
+}
+
+#[test]
+fn bench_writes_its_figures_as_svg_with_the_papers_marks() {
+    let dir = tempfile::tempdir().unwrap();
+    let (sets, out) = (dir.path().join("sets"), dir.path().join("out"));
+    let run = silrrt()
+        .args(["bench", "--env", "2d", "--set", "test", "--workspaces", "1"])
+        .args(["--trials", "1", "--planners", "rrt-star,birrt-star"])
+        .args(["--format", "svg"])
+        .arg("--sets")
+        .arg(&sets)
+        .arg("--models")
+        .arg(sets.join("no-models"))
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    expect_success(&run);
+    let budget = std::fs::read_to_string(out.join("success-vs-budget.svg")).unwrap();
+    let doc = roxmltree::Document::parse(&budget).unwrap();
+    let t = texts(&doc);
+    for want in [
+        "2D point",
+        "Sample budget (samples)",
+        "Success rate",
+        "RRT*",
+        "BiRRT*",
+        "Paper, Table 1",
+    ] {
+        assert!(t.iter().any(|s| s == want), "{want} not in {t:?}");
+    }
+    // RRT*'s published 2D rate (71.6 %) at its cap, and the legend's circle.
+    let circles = doc
+        .descendants()
+        .filter(|n| n.has_tag_name("circle"))
+        .count();
+    assert_eq!(circles, 2);
+    let time = std::fs::read_to_string(out.join("success-vs-time.svg")).unwrap();
+    let doc = roxmltree::Document::parse(&time).unwrap();
+    assert!(texts(&doc).iter().any(|s| s == "Wall-clock budget (ms)"));
+    assert!(!out.join("success-vs-budget.png").exists());
+}
