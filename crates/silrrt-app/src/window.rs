@@ -158,7 +158,7 @@ impl Gfx {
         };
         surface.configure(&device, &config);
         let egui_state = egui_winit::State::new(
-            egui::Context::default(),
+            figure_type_context(),
             egui::ViewportId::ROOT,
             window.as_ref(),
             Some(window.scale_factor() as f32),
@@ -370,6 +370,24 @@ impl Gfx {
             message: e.to_string(),
         })
     }
+}
+
+/// An egui context whose proportional text is the figures' Noto Sans, so
+/// that the workbench's screenshots and the figures share one typeface
+/// (egui's own fonts stay behind it for the glyphs it lacks).
+fn figure_type_context() -> egui::Context {
+    let ctx = egui::Context::default();
+    let mut fonts = egui::FontDefinitions::default();
+    let name = silrrt_render::text::FAMILY.to_string();
+    fonts.font_data.insert(
+        name.clone(),
+        std::sync::Arc::new(egui::FontData::from_static(silrrt_render::text::REGULAR)),
+    );
+    if let Some(family) = fonts.families.get_mut(&egui::FontFamily::Proportional) {
+        family.insert(0, name);
+    }
+    ctx.set_fonts(fonts);
+    ctx
 }
 
 impl Shell {

@@ -19,8 +19,10 @@ pub const TEXT_COLOR: [u8; 4] = super::palette::TEXT;
 /// Pixels per point in raster figures (144 dpi).
 pub const PX_PER_PT: f32 = 2.0;
 
-const REGULAR: &[u8] = include_bytes!("../../../assets/fonts/NotoSans-Regular.ttf");
-const BOLD: &[u8] = include_bytes!("../../../assets/fonts/NotoSans-Bold.ttf");
+/// Noto Sans Regular, as shipped (the workbench's egui text uses it too).
+pub const REGULAR: &[u8] = include_bytes!("../../../assets/fonts/NotoSans-Regular.ttf");
+/// Noto Sans Bold, as shipped.
+pub const BOLD: &[u8] = include_bytes!("../../../assets/fonts/NotoSans-Bold.ttf");
 
 /// The two weights figures use.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
