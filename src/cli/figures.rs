@@ -127,8 +127,9 @@ pub fn time_chart(panels: Vec<Panel>) -> Chart {
 }
 
 /// A loss's panel: the raw values faint, their running mean over `window`
-/// iterations on top.
-pub fn loss_panel(title: &str, color: usize, points: &[(f64, f64)], window: usize) -> Panel {
+/// iterations on top (the same colours in every panel, for one legend).
+pub fn loss_panel(title: &str, points: &[(f64, f64)], window: usize) -> Panel {
+    let color = 0;
     let window = window.max(1);
     let mut mean = Vec::with_capacity(points.len());
     let mut sum = 0.0;
@@ -242,7 +243,7 @@ mod tests {
         let pts: Vec<(f64, f64)> = (0..10)
             .map(|i| (i as f64, if i % 2 == 0 { 0.0 } else { 2.0 }))
             .collect();
-        let p = loss_panel("Sampler NLL", 0, &pts, 2);
+        let p = loss_panel("Sampler NLL", &pts, 2);
         assert!(p.series[0].faint && !p.series[1].faint);
         assert_eq!(p.series[1].points[0].1, 0.0);
         assert!(

@@ -71,7 +71,7 @@ impl LossLog {
                     .map(|(i, l)| (*i as f64, l[k]))
                     .filter(|p| p.1.is_finite())
                     .collect();
-                figures::loss_panel(titles[k], k, &points, WINDOW)
+                figures::loss_panel(titles[k], &points, WINDOW)
             })
             .collect();
         let dir = self.path.parent().unwrap_or(Path::new("."));

@@ -10,6 +10,7 @@ use super::text::{FAMILY, PX_PER_PT};
 use plotters::coord::Shift;
 use plotters::coord::ranged1d::{AsRangedCoord, ValueFormatter};
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 use typeset::{PLOTTERS_SIZE_PER_EM, Typeset};
 
 /// Colours of the series, in order.
@@ -117,7 +118,7 @@ pub struct Chart {
     pub x: Axis,
     /// The vertical axis.
     pub y: Axis,
-    /// The legend entry of the marks, if any panel has some.
+    /// The legend entry of the marks (shown when a panel has some).
     pub marks_label: Option<String>,
 }
 
@@ -194,6 +195,99 @@ fn range_of(axis: &Axis, values: impl Iterator<Item = f64>) -> (f64, f64) {
     }
 }
 
+/// A series' colour and line width at `k`×.
+fn series_style(s: &Series, k: f64) -> (RGBAColor, u32) {
+    let base = SERIES[s.color % SERIES.len()];
+    if s.faint {
+        (
+            RGBColor(base[0], base[1], base[2]).mix(0.3),
+            (k.round() as u32).max(1),
+        )
+    } else {
+        (color(base), ((2.5 * k).round() as u32).max(1))
+    }
+}
+
+/// A mark's radius and line width at `k`×.
+fn mark_style(k: f64) -> (u32, u32) {
+    (
+        ((4.5 * k).round() as u32).max(2),
+        ((1.6 * k).round() as u32).max(1),
+    )
+}
+
+/// Height of the legend strip under the panels, pixels at 1×.
+const LEGEND_H: u32 = 30;
+
+/// The legend's entries: every series name once (first colour wins), in
+/// panel order, then the marks' label.
+fn legend_entries(chart: &Chart) -> Vec<(String, Option<&Series>)> {
+    let mut seen = std::collections::HashSet::new();
+    let mut out: Vec<(String, Option<&Series>)> = chart
+        .panels
+        .iter()
+        .flat_map(|p| &p.series)
+        .filter(|s| seen.insert(s.name.clone()))
+        .map(|s| (s.name.clone(), Some(s)))
+        .collect();
+    if let Some(label) = &chart.marks_label
+        && chart.panels.iter().any(|p| !p.marks.is_empty())
+    {
+        out.push((label.clone(), None));
+    }
+    out
+}
+
+/// The legend, one row centred in `area`: a line sample (or a hollow
+/// circle for the marks) before each name.
+fn draw_legend<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    chart: &Chart,
+    k: f64,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let entries = legend_entries(chart);
+    if entries.is_empty() {
+        return Ok(());
+    }
+    let label = font(7.0, k).color(&color(super::palette::TEXT));
+    let (sample, gap, pad) = ((20.0 * k) as i32, (16.0 * k) as i32, (5.0 * k) as i32);
+    let widths: Vec<i32> = entries
+        .iter()
+        .map(|(name, _)| area.estimate_text_size(name, &label).map(|(w, _)| w as i32))
+        .collect::<Result<_, _>>()?;
+    let total: i32 =
+        widths.iter().map(|w| sample + pad + w).sum::<i32>() + gap * (entries.len() as i32 - 1);
+    let (w, h) = area.dim_in_pixel();
+    let y = h as i32 / 2;
+    let mut x = (w as i32 - total) / 2;
+    for ((name, series), tw) in entries.iter().zip(widths) {
+        match series {
+            Some(s) => {
+                let (c, width) = series_style(s, k);
+                area.draw(&PathElement::new(
+                    vec![(x, y), (x + sample, y)],
+                    c.stroke_width(width),
+                ))?;
+            }
+            None => {
+                let (r, width) = mark_style(k);
+                area.draw(&Circle::new(
+                    (x + sample / 2, y),
+                    r,
+                    color(super::palette::TEXT).stroke_width(width),
+                ))?;
+            }
+        }
+        area.draw(&Text::new(
+            name.clone(),
+            (x + sample + pad, y),
+            label.clone().pos(Pos::new(HPos::Left, VPos::Center)),
+        ))?;
+        x += sample + pad + tw + gap;
+    }
+    Ok(())
+}
+
 fn draw_panel<DB, X, Y>(
     area: &DrawingArea<DB, Shift>,
     chart: &Chart,
@@ -235,47 +329,20 @@ where
         .light_line_style(RGBColor(240, 240, 243).stroke_width(px(0.5).max(1) as u32))
         .draw()?;
     for s in &panel.series {
-        let base = SERIES[s.color % SERIES.len()];
-        let c = if s.faint {
-            RGBColor(base[0], base[1], base[2]).mix(0.3)
-        } else {
-            color(base)
-        };
-        let width = if s.faint { px(1.0) } else { px(2.5) }.max(1) as u32;
-        let drawn = ctx.draw_series(LineSeries::new(
+        let (c, width) = series_style(s, k);
+        ctx.draw_series(LineSeries::new(
             s.points.iter().copied(),
             c.stroke_width(width),
         ))?;
-        if !s.faint {
-            drawn.label(&s.name).legend(move |(x, y)| {
-                PathElement::new(vec![(x, y), (x + px(18.0), y)], c.stroke_width(width))
-            });
-        }
     }
-    if !panel.marks.is_empty() {
-        let r = px(4.5).max(2) as u32;
-        let w = px(1.6).max(1) as u32;
-        let drawn = ctx.draw_series(panel.marks.iter().map(|m| {
-            Circle::new(
-                m.at,
-                r,
-                color(SERIES[m.series % SERIES.len()]).stroke_width(w),
-            )
-        }))?;
-        if let Some(label) = &chart.marks_label {
-            drawn
-                .label(label)
-                .legend(move |(x, y)| Circle::new((x + px(9.0), y), r, text.stroke_width(w)));
-        }
-    }
-    ctx.configure_series_labels()
-        .position(SeriesLabelPosition::LowerRight)
-        .margin(px(6.0))
-        .legend_area_size(px(24.0))
-        .label_font(font(6.5, k).color(&text))
-        .background_style(WHITE.mix(0.85))
-        .border_style(RGBColor(200, 200, 205).stroke_width(px(0.5).max(1) as u32))
-        .draw()?;
+    let (r, w) = mark_style(k);
+    ctx.draw_series(panel.marks.iter().map(|m| {
+        Circle::new(
+            m.at,
+            r,
+            color(SERIES[m.series % SERIES.len()]).stroke_width(w),
+        )
+    }))?;
     Ok(())
 }
 
@@ -286,7 +353,10 @@ fn draw_on<DB: DrawingBackend>(
     k: f64,
 ) -> Result<(), ChartError> {
     root.fill(&WHITE).map_err(draw_err)?;
-    let areas = root.split_evenly((1, chart.panels.len().max(1)));
+    let (_, h) = root.dim_in_pixel();
+    let (plots, legend) = root.split_vertically(h - (LEGEND_H as f64 * k) as u32);
+    draw_legend(&legend, chart, k).map_err(draw_err)?;
+    let areas = plots.split_evenly((1, chart.panels.len().max(1)));
     for (panel, area) in chart.panels.iter().zip(&areas) {
         let xs = range_of(
             &chart.x,
@@ -328,9 +398,12 @@ fn draw_on<DB: DrawingBackend>(
     root.present().map_err(draw_err)
 }
 
-/// The chart's size in pixels at 1×.
+/// The chart's size in pixels at 1×: the panels and the legend under them.
 pub fn size(chart: &Chart) -> (u32, u32) {
-    (PANEL.0 * chart.panels.len().max(1) as u32, PANEL.1)
+    (
+        PANEL.0 * chart.panels.len().max(1) as u32,
+        PANEL.1 + LEGEND_H,
+    )
 }
 
 /// Raster charts are drawn at this multiple and scaled down, which

@@ -35,10 +35,12 @@ fn two_panels() -> Chart {
 fn the_png_draws_each_series_in_its_colour() {
     let chart = two_panels();
     let img = png(&chart).unwrap();
-    assert_eq!(img.dimensions(), (2 * PANEL.0, PANEL.1));
+    assert_eq!(img.dimensions(), (2 * PANEL.0, PANEL.1 + LEGEND_H));
     let near = |p: &image::Rgba<u8>, c: Rgba| (0..3).all(|i| p.0[i].abs_diff(c[i]) < 40);
+    // Above the legend strip (whose samples hold both colours).
     let (left, right): (Vec<_>, Vec<_>) = img
         .enumerate_pixels()
+        .filter(|(_, y, _)| *y < PANEL.1)
         .filter(|(_, _, p)| near(p, SERIES[0]) || near(p, SERIES[1]))
         .partition(|(x, _, _)| *x < PANEL.0);
     // Blue only in the first panel, orange only in the second.
@@ -90,7 +92,8 @@ fn the_svg_holds_the_lines_labels_and_marks() {
             .filter(|n| n.has_tag_name("text"))
             .all(|n| n.attribute("font-family") == Some(FAMILY))
     );
-    // One polyline per series, one circle per mark plus its legend entry.
+    // One polyline per series, one circle per mark plus its legend entry;
+    // the legend names each series once.
     let lines = tree
         .descendants()
         .filter(|n| n.has_tag_name("polyline"))
@@ -105,6 +108,7 @@ fn the_svg_holds_the_lines_labels_and_marks() {
         .filter(|n| n.has_tag_name("circle"))
         .count();
     assert_eq!(circles, 2);
+    assert_eq!(texts.iter().filter(|t| *t == "SIL-RRT*").count(), 1);
 }
 
 #[test]
@@ -127,7 +131,10 @@ fn log_axes_and_plain_ticks() {
         y: Axis::success(),
         marks_label: None,
     };
-    assert_eq!(png(&chart).unwrap().dimensions(), PANEL);
+    assert_eq!(
+        png(&chart).unwrap().dimensions(),
+        (PANEL.0, PANEL.1 + LEGEND_H)
+    );
     assert!(svg(&chart).unwrap().contains("Wall time (ms)"));
     assert_eq!(tick_label(0.5, Ticks::Percent), "50%");
     assert_eq!(tick_label(2.0, Ticks::Number), "2");
