@@ -239,11 +239,51 @@ fn rsvg() -> bool {
     found
 }
 
+/// Renders `svg` with `rsvg-convert` at 144 dpi (the PNGs' 2 px per point),
+/// with a fontconfig that knows only the shipped fonts, so that text is
+/// compared too.
+fn rsvg_render(svg: &Path, dir: &Path) -> image::RgbaImage {
+    let conf = dir.join("fonts.conf");
+    std::fs::write(
+        &conf,
+        format!(
+            r#"<?xml version="1.0"?><!DOCTYPE fontconfig SYSTEM "fonts.dtd">
+<fontconfig><dir>{}</dir><cachedir>{}</cachedir></fontconfig>"#,
+            root("assets/fonts"),
+            dir.join("fc-cache").display()
+        ),
+    )
+    .unwrap();
+    let drawn = svg.with_extension("rsvg.png");
+    let run = Command::new("rsvg-convert")
+        .env("FONTCONFIG_FILE", &conf)
+        .args(["--dpi-x", "144", "--dpi-y", "144", "-o"])
+        .arg(&drawn)
+        .arg(svg)
+        .output()
+        .unwrap();
+    expect_success(&run);
+    image::open(&drawn).unwrap().to_rgba8()
+}
+
+/// Mean and share over 64 of the per-pixel difference (max over RGB).
+fn difference(a: &image::RgbaImage, b: &image::RgbaImage) -> (f64, f64) {
+    assert_eq!(a.dimensions(), b.dimensions());
+    let (mut sum, mut far) = (0u64, 0usize);
+    for (p, q) in a.pixels().zip(b.pixels()) {
+        let d = (0..3).map(|c| p.0[c].abs_diff(q.0[c])).max().unwrap();
+        sum += d as u64;
+        far += (d > 64) as usize;
+    }
+    let n = (a.width() * a.height()) as f64;
+    (sum as f64 / n, far as f64 / n)
+}
+
 /// The SVG grid, rendered by librsvg at the PNG's resolution, shows what the
-/// PNG shows: the same size, and cells that differ only at anti-aliased
+/// PNG shows: the same size, and pixels that differ only at anti-aliased
 /// edges.
 #[test]
-fn the_svg_rendered_by_rsvg_matches_the_png() {
+fn the_svg_grid_rendered_by_rsvg_matches_the_png() {
     if !has_adapter() || !rsvg() {
         return;
     }
@@ -252,41 +292,75 @@ fn the_svg_rendered_by_rsvg_matches_the_png() {
     let (png, svg) = (dir.path().join("g.png"), dir.path().join("g.svg"));
     expect_success(&figure(&scenes, &png, &[]));
     expect_success(&figure(&scenes, &svg, &[]));
-    let drawn = dir.path().join("g-rsvg.png");
-    let run = Command::new("rsvg-convert")
-        .args(["--dpi-x", "144", "--dpi-y", "144", "-o"])
-        .arg(&drawn)
-        .arg(&svg)
-        .output()
-        .unwrap();
-    expect_success(&run);
-    let (a, b) = (
-        image::open(&png).unwrap().to_rgba8(),
-        image::open(&drawn).unwrap().to_rgba8(),
+    let (mean, far) = difference(
+        &image::open(&png).unwrap().to_rgba8(),
+        &rsvg_render(&svg, dir.path()),
     );
-    assert_eq!(a.dimensions(), b.dimensions());
-    // Compare the pictures only: the text's look depends on the fonts the
-    // system's fontconfig has.
-    let layout = silrrt::render::grid::Layout::new((160, 160), 3, 2);
-    let (mut sum, mut far, mut n) = (0u64, 0usize, 0usize);
-    for i in 0..2 {
-        for j in 0..3 {
-            let (x0, y0) = layout.picture(i, j);
-            for y in y0 as u32..y0 as u32 + 160 {
-                for x in x0 as u32..x0 as u32 + 160 {
-                    let (p, q) = (a.get_pixel(x, y).0, b.get_pixel(x, y).0);
-                    let d = (0..3).map(|c| p[c].abs_diff(q[c])).max().unwrap();
-                    sum += d as u64;
-                    far += (d > 64) as usize;
-                    n += 1;
-                }
-            }
-        }
+    eprintln!(
+        "grid, SVG vs PNG: mean difference {mean:.2}, {:.2}% over 64",
+        100.0 * far
+    );
+    // Measured 1.81 and 0.48% (2026-12-16, librsvg 2.54.7).
+    assert!(mean < 3.0, "mean difference {mean:.2}");
+    assert!(
+        far < 0.01,
+        "{:.2}% of pixels differ by more than 64",
+        100.0 * far
+    );
+}
+
+/// A chart's SVG, rendered by librsvg, against its PNG: the same layout.
+#[test]
+fn a_chart_svg_rendered_by_rsvg_matches_its_png() {
+    use silrrt::render::chart::{self, Axis, Chart, Mark, Panel, Series};
+    if !rsvg() {
+        return;
     }
-    let mean = sum as f64 / n as f64;
-    eprintln!("SVG vs PNG cells: mean difference {mean:.2}, {far} of {n} pixels over 64");
-    assert!(mean < 4.0, "mean difference {mean:.2}");
-    assert!(far * 20 < n, "{far} of {n} pixels differ by more than 64");
+    let panel = |title: &str, shift: f64| Panel {
+        title: title.into(),
+        series: (0..3)
+            .map(|c| Series {
+                name: format!("Planner {c}"),
+                points: (0..=200)
+                    .map(|b| {
+                        (
+                            b as f64,
+                            1.0 - (-(b as f64) / (20.0 + 30.0 * (c as f64 + shift))).exp(),
+                        )
+                    })
+                    .collect(),
+                color: c,
+                faint: false,
+            })
+            .collect(),
+        marks: vec![Mark {
+            series: 1,
+            at: (200.0, 0.7),
+        }],
+    };
+    let c = Chart {
+        panels: vec![panel("2D point", 0.0), panel("Rigid body", 1.0)],
+        x: Axis::linear("Sample budget (samples)"),
+        y: Axis::success(),
+        marks_label: Some("Paper, Table 1".into()),
+    };
+    let dir = tempfile::tempdir().unwrap();
+    let svg = dir.path().join("chart.svg");
+    std::fs::write(&svg, chart::svg(&c).unwrap()).unwrap();
+    let (mean, far) = difference(&chart::png(&c).unwrap(), &rsvg_render(&svg, dir.path()));
+    eprintln!(
+        "chart, SVG vs PNG: mean difference {mean:.2}, {:.2}% over 64",
+        100.0 * far
+    );
+    // Measured 4.33 and 1.47% (2026-12-16, librsvg 2.54.7). The test set's
+    // success chart rendered with no font at all (its text missing) gave
+    // 7.3 and 3.6%.
+    assert!(mean < 6.0, "mean difference {mean:.2}");
+    assert!(
+        far < 0.025,
+        "{:.2}% of pixels differ by more than 64",
+        100.0 * far
+    );
 }
 
 #[test]

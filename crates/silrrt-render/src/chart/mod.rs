@@ -141,11 +141,11 @@ fn color(c: Rgba) -> RGBAColor {
     RGBColor(c[0], c[1], c[2]).mix(c[3] as f64 / 255.0)
 }
 
-/// A font `pt` points high at `k`× the figure's resolution.
-fn font(pt: f64, k: f64) -> FontDesc<'static> {
+/// A font `pt` points high.
+fn font(pt: f64) -> FontDesc<'static> {
     FontDesc::new(
         FontFamily::Name(FAMILY),
-        pt * PX_PER_PT as f64 * k * PLOTTERS_SIZE_PER_EM,
+        pt * PX_PER_PT as f64 * PLOTTERS_SIZE_PER_EM,
         FontStyle::Normal,
     )
 }
@@ -195,26 +195,18 @@ fn range_of(axis: &Axis, values: impl Iterator<Item = f64>) -> (f64, f64) {
     }
 }
 
-/// A series' colour and line width at `k`×.
-fn series_style(s: &Series, k: f64) -> (RGBAColor, u32) {
+/// A series' colour and line width, pixels.
+fn series_style(s: &Series) -> (RGBAColor, u32) {
     let base = SERIES[s.color % SERIES.len()];
     if s.faint {
-        (
-            RGBColor(base[0], base[1], base[2]).mix(0.3),
-            (k.round() as u32).max(1),
-        )
+        (RGBColor(base[0], base[1], base[2]).mix(0.3), 1)
     } else {
-        (color(base), ((2.5 * k).round() as u32).max(1))
+        (color(base), 2)
     }
 }
 
-/// A mark's radius and line width at `k`×.
-fn mark_style(k: f64) -> (u32, u32) {
-    (
-        ((4.5 * k).round() as u32).max(2),
-        ((1.6 * k).round() as u32).max(1),
-    )
-}
+/// A mark's radius and line width, pixels.
+const MARK: (u32, u32) = (5, 2);
 
 /// Height of the legend strip under the panels, pixels at 1×.
 const LEGEND_H: u32 = 30;
@@ -243,14 +235,13 @@ fn legend_entries(chart: &Chart) -> Vec<(String, Option<&Series>)> {
 fn draw_legend<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     chart: &Chart,
-    k: f64,
 ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
     let entries = legend_entries(chart);
     if entries.is_empty() {
         return Ok(());
     }
-    let label = font(7.0, k).color(&color(super::palette::TEXT));
-    let (sample, gap, pad) = ((20.0 * k) as i32, (16.0 * k) as i32, (5.0 * k) as i32);
+    let label = font(7.0).color(&color(super::palette::TEXT));
+    let (sample, gap, pad) = (20, 16, 5);
     let widths: Vec<i32> = entries
         .iter()
         .map(|(name, _)| area.estimate_text_size(name, &label).map(|(w, _)| w as i32))
@@ -263,14 +254,14 @@ fn draw_legend<DB: DrawingBackend>(
     for ((name, series), tw) in entries.iter().zip(widths) {
         match series {
             Some(s) => {
-                let (c, width) = series_style(s, k);
+                let (c, width) = series_style(s);
                 area.draw(&PathElement::new(
                     vec![(x, y), (x + sample, y)],
                     c.stroke_width(width),
                 ))?;
             }
             None => {
-                let (r, width) = mark_style(k);
+                let (r, width) = MARK;
                 area.draw(&Circle::new(
                     (x + sample / 2, y),
                     r,
@@ -294,7 +285,6 @@ fn draw_panel<DB, X, Y>(
     panel: &Panel,
     x: X,
     y: Y,
-    k: f64,
 ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>>
 where
     DB: DrawingBackend,
@@ -303,16 +293,12 @@ where
     Y: AsRangedCoord<Value = f64>,
     Y::CoordDescType: ValueFormatter<f64>,
 {
-    let px = |v: f64| (v * k).round() as i32;
     let text = color(super::palette::TEXT);
     let mut ctx = ChartBuilder::on(area)
-        .caption(
-            &panel.title,
-            font(9.0, k).style(FontStyle::Bold).color(&text),
-        )
-        .margin(px(10.0))
-        .x_label_area_size(px(44.0))
-        .y_label_area_size(px(56.0))
+        .caption(&panel.title, font(9.0).style(FontStyle::Bold).color(&text))
+        .margin(10)
+        .x_label_area_size(44)
+        .y_label_area_size(56)
         .build_cartesian_2d(x, y)?;
     let (xt, yt) = (chart.x.ticks, chart.y.ticks);
     ctx.configure_mesh()
@@ -322,20 +308,20 @@ where
         .y_label_formatter(&|v| tick_label(*v, yt))
         .x_labels(6)
         .y_labels(6)
-        .label_style(font(7.0, k).color(&text))
-        .axis_desc_style(font(8.0, k).color(&text))
-        .axis_style(color(super::palette::BOUNDS).stroke_width(px(1.0).max(1) as u32))
-        .bold_line_style(RGBColor(222, 222, 226).stroke_width(px(1.0).max(1) as u32))
-        .light_line_style(RGBColor(240, 240, 243).stroke_width(px(0.5).max(1) as u32))
+        .label_style(font(7.0).color(&text))
+        .axis_desc_style(font(8.0).color(&text))
+        .axis_style(color(super::palette::BOUNDS).stroke_width(1))
+        .bold_line_style(RGBColor(222, 222, 226).stroke_width(1))
+        .light_line_style(RGBColor(240, 240, 243).stroke_width(1))
         .draw()?;
     for s in &panel.series {
-        let (c, width) = series_style(s, k);
+        let (c, width) = series_style(s);
         ctx.draw_series(LineSeries::new(
             s.points.iter().copied(),
             c.stroke_width(width),
         ))?;
     }
-    let (r, w) = mark_style(k);
+    let (r, w) = MARK;
     ctx.draw_series(panel.marks.iter().map(|m| {
         Circle::new(
             m.at,
@@ -346,16 +332,15 @@ where
     Ok(())
 }
 
-/// Draws `chart` on `root`, whose size is [`size`]`(chart)` × `k`.
+/// Draws `chart` on `root`, whose size is [`size`]`(chart)`.
 fn draw_on<DB: DrawingBackend>(
     root: DrawingArea<DB, Shift>,
     chart: &Chart,
-    k: f64,
 ) -> Result<(), ChartError> {
     root.fill(&WHITE).map_err(draw_err)?;
     let (_, h) = root.dim_in_pixel();
-    let (plots, legend) = root.split_vertically(h - (LEGEND_H as f64 * k) as u32);
-    draw_legend(&legend, chart, k).map_err(draw_err)?;
+    let (plots, legend) = root.split_vertically(h - LEGEND_H);
+    draw_legend(&legend, chart).map_err(draw_err)?;
     let areas = plots.split_evenly((1, chart.panels.len().max(1)));
     for (panel, area) in chart.panels.iter().zip(&areas) {
         let xs = range_of(
@@ -376,13 +361,13 @@ fn draw_on<DB: DrawingBackend>(
         );
         let drawn = match (chart.x.scale, chart.y.scale) {
             (Scale::Linear, Scale::Linear) => {
-                draw_panel(area, chart, panel, xs.0..xs.1, ys.0..ys.1, k)
+                draw_panel(area, chart, panel, xs.0..xs.1, ys.0..ys.1)
             }
             (Scale::Log, Scale::Linear) => {
-                draw_panel(area, chart, panel, (xs.0..xs.1).log_scale(), ys.0..ys.1, k)
+                draw_panel(area, chart, panel, (xs.0..xs.1).log_scale(), ys.0..ys.1)
             }
             (Scale::Linear, Scale::Log) => {
-                draw_panel(area, chart, panel, xs.0..xs.1, (ys.0..ys.1).log_scale(), k)
+                draw_panel(area, chart, panel, xs.0..xs.1, (ys.0..ys.1).log_scale())
             }
             (Scale::Log, Scale::Log) => draw_panel(
                 area,
@@ -390,7 +375,6 @@ fn draw_on<DB: DrawingBackend>(
                 panel,
                 (xs.0..xs.1).log_scale(),
                 (ys.0..ys.1).log_scale(),
-                k,
             ),
         };
         drawn.map_err(draw_err)?;
@@ -406,8 +390,8 @@ pub fn size(chart: &Chart) -> (u32, u32) {
     )
 }
 
-/// Raster charts are drawn at this multiple and scaled down, which
-/// anti-aliases plotters' lines.
+/// Raster charts are drawn at this multiple of their layout and scaled
+/// down, which anti-aliases plotters' lines.
 const SUPERSAMPLE: u32 = 2;
 
 /// The chart as an image, [`PX_PER_PT`] pixels per point.
@@ -419,8 +403,9 @@ pub fn png(chart: &Chart) -> Result<image::RgbaImage, ChartError> {
         let backend = Typeset {
             inner: BitMapBackend::with_buffer(&mut rgb, (sw, sh)),
             rasterise: true,
+            scale: SUPERSAMPLE as i32,
         };
-        draw_on(backend.into_drawing_area(), chart, SUPERSAMPLE as f64)?;
+        draw_on(backend.into_drawing_area(), chart)?;
     }
     let big = image::RgbImage::from_raw(sw, sh, rgb)
         .ok_or_else(|| ChartError::Draw("the chart's buffer has the wrong size".into()))?;
@@ -442,8 +427,9 @@ pub fn svg(chart: &Chart) -> Result<String, ChartError> {
         let backend = Typeset {
             inner: SVGBackend::with_string(&mut out, (w, h)),
             rasterise: false,
+            scale: 1,
         };
-        draw_on(backend.into_drawing_area(), chart, 1.0)?;
+        draw_on(backend.into_drawing_area(), chart)?;
     }
     // Print at the PNG's size: width and height in points, the pixels as the viewBox.
     let sized = out.replacen(

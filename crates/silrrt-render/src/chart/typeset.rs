@@ -1,6 +1,10 @@
 //! A plotters backend wrapper that measures every label with the figures'
 //! font and, on raster backends, draws it with the kerned, anti-aliased
 //! glyphs of [`crate::text`] (plotters' own text needs a system font).
+//!
+//! On a raster backend it also supersamples: plotters lays the chart out
+//! at 1× (so the layout equals the SVG's, pixel for pixel), and every
+//! primitive lands on the bitmap `scale`× larger, to be scaled down after.
 
 use crate::text::{self, TextStyle, Weight};
 use plotters_backend::text_anchor::{HPos, VPos};
@@ -32,13 +36,39 @@ pub struct Typeset<B> {
     pub inner: B,
     /// Whether to draw glyphs here (raster) or pass text on (SVG).
     pub rasterise: bool,
+    /// How many of `inner`'s pixels a layout pixel is, per side (1 for SVG).
+    pub scale: i32,
+}
+
+/// A style `k`× as wide.
+struct Wide<'a, S>(&'a S, u32);
+
+impl<S: BackendStyle> BackendStyle for Wide<'_, S> {
+    fn color(&self) -> BackendColor {
+        self.0.color()
+    }
+
+    fn stroke_width(&self) -> u32 {
+        self.0.stroke_width() * self.1
+    }
+}
+
+impl<B> Typeset<B> {
+    fn at(&self, p: BackendCoord) -> BackendCoord {
+        (p.0 * self.scale, p.1 * self.scale)
+    }
+
+    fn k(&self) -> u32 {
+        self.scale.max(1) as u32
+    }
 }
 
 impl<B: DrawingBackend> DrawingBackend for Typeset<B> {
     type ErrorType = B::ErrorType;
 
     fn get_size(&self) -> (u32, u32) {
-        self.inner.get_size()
+        let (w, h) = self.inner.get_size();
+        (w / self.k(), h / self.k())
     }
 
     fn ensure_prepared(&mut self) -> Result<(), DrawingErrorKind<Self::ErrorType>> {
@@ -54,7 +84,13 @@ impl<B: DrawingBackend> DrawingBackend for Typeset<B> {
         point: BackendCoord,
         color: BackendColor,
     ) -> Result<(), DrawingErrorKind<Self::ErrorType>> {
-        self.inner.draw_pixel(point, color)
+        let (x, y) = self.at(point);
+        for dy in 0..self.scale {
+            for dx in 0..self.scale {
+                self.inner.draw_pixel((x + dx, y + dy), color)?;
+            }
+        }
+        Ok(())
     }
 
     fn draw_line<S: BackendStyle>(
@@ -63,7 +99,8 @@ impl<B: DrawingBackend> DrawingBackend for Typeset<B> {
         to: BackendCoord,
         style: &S,
     ) -> Result<(), DrawingErrorKind<Self::ErrorType>> {
-        self.inner.draw_line(from, to, style)
+        let (a, b) = (self.at(from), self.at(to));
+        self.inner.draw_line(a, b, &Wide(style, self.k()))
     }
 
     fn draw_rect<S: BackendStyle>(
@@ -73,7 +110,8 @@ impl<B: DrawingBackend> DrawingBackend for Typeset<B> {
         style: &S,
         fill: bool,
     ) -> Result<(), DrawingErrorKind<Self::ErrorType>> {
-        self.inner.draw_rect(upper_left, bottom_right, style, fill)
+        let (a, b) = (self.at(upper_left), self.at(bottom_right));
+        self.inner.draw_rect(a, b, &Wide(style, self.k()), fill)
     }
 
     fn draw_path<S: BackendStyle, I: IntoIterator<Item = BackendCoord>>(
@@ -81,7 +119,9 @@ impl<B: DrawingBackend> DrawingBackend for Typeset<B> {
         path: I,
         style: &S,
     ) -> Result<(), DrawingErrorKind<Self::ErrorType>> {
-        self.inner.draw_path(path, style)
+        let k = self.scale;
+        let path = path.into_iter().map(|p| (p.0 * k, p.1 * k));
+        self.inner.draw_path(path, &Wide(style, self.k()))
     }
 
     fn draw_circle<S: BackendStyle>(
@@ -91,7 +131,9 @@ impl<B: DrawingBackend> DrawingBackend for Typeset<B> {
         style: &S,
         fill: bool,
     ) -> Result<(), DrawingErrorKind<Self::ErrorType>> {
-        self.inner.draw_circle(center, radius, style, fill)
+        let c = self.at(center);
+        self.inner
+            .draw_circle(c, radius * self.k(), &Wide(style, self.k()), fill)
     }
 
     fn fill_polygon<S: BackendStyle, I: IntoIterator<Item = BackendCoord>>(
@@ -99,16 +141,9 @@ impl<B: DrawingBackend> DrawingBackend for Typeset<B> {
         vert: I,
         style: &S,
     ) -> Result<(), DrawingErrorKind<Self::ErrorType>> {
-        self.inner.fill_polygon(vert, style)
-    }
-
-    fn blit_bitmap(
-        &mut self,
-        pos: BackendCoord,
-        size: (u32, u32),
-        src: &[u8],
-    ) -> Result<(), DrawingErrorKind<Self::ErrorType>> {
-        self.inner.blit_bitmap(pos, size, src)
+        let k = self.scale;
+        let vert = vert.into_iter().map(|p| (p.0 * k, p.1 * k));
+        self.inner.fill_polygon(vert, &Wide(style, self.k()))
     }
 
     fn estimate_text_size<S: BackendTextStyle>(
@@ -133,7 +168,8 @@ impl<B: DrawingBackend> DrawingBackend for Typeset<B> {
         if color.alpha == 0.0 {
             return Ok(());
         }
-        let ts = style_of(style);
+        let mut ts = style_of(style);
+        ts.size_pt *= self.scale as f32;
         let m = text::measure(content, &ts);
         // The anchors of plotters' SVG text (`text-anchor`, and `dy` of
         // 0.76em, 0.5ex or −0.5ex), so that the PNG and the SVG agree.
@@ -149,7 +185,8 @@ impl<B: DrawingBackend> DrawingBackend for Typeset<B> {
         };
         let cov = text::rasterise(content, &ts, (0.0, 0.0));
         let turn = style.transform();
-        let (w, h) = self.get_size();
+        let pos = self.at(pos);
+        let (w, h) = self.inner.get_size();
         for row in 0..cov.height {
             for col in 0..cov.width {
                 let a = cov.alpha[(row * cov.width + col) as usize];
