@@ -337,6 +337,7 @@ fn a_chart_svg_rendered_by_rsvg_matches_its_png() {
             series: 1,
             at: (200.0, 0.7),
         }],
+        y_scale: None,
     };
     let c = Chart {
         panels: vec![panel("2D point", 0.0), panel("Rigid body", 1.0)],

@@ -38,7 +38,7 @@ pub fn budget_panel(
     let robot = env.robot();
     let mut panel = Panel {
         title: env.label().into(),
-        ..Default::default()
+        ..Panel::default()
     };
     for (i, p) in planners.iter().enumerate() {
         let cap = p.protocol_cap(&robot);
@@ -97,6 +97,7 @@ pub fn time_panel(env: Env, planners: &[PlannerKind], records: &[PlanRecord]) ->
             })
             .collect(),
         marks: Vec::new(),
+        y_scale: None,
     }
 }
 
@@ -140,6 +141,7 @@ pub fn loss_panel(title: &str, points: &[(f64, f64)], window: usize) -> Panel {
         }
         mean.push((x, sum / (i + 1).min(window) as f64));
     }
+    let positive = points.iter().all(|p| p.1 > 0.0);
     Panel {
         title: title.into(),
         series: vec![
@@ -157,6 +159,7 @@ pub fn loss_panel(title: &str, points: &[(f64, f64)], window: usize) -> Panel {
             },
         ],
         marks: Vec::new(),
+        y_scale: positive.then_some(Scale::Log),
     }
 }
 
@@ -246,6 +249,10 @@ mod tests {
         let p = loss_panel("Sampler NLL", &pts, 2);
         assert!(p.series[0].faint && !p.series[1].faint);
         assert_eq!(p.series[1].points[0].1, 0.0);
+        // A zero (or negative) loss keeps the linear axis; a positive one reads on a log axis.
+        assert_eq!(p.y_scale, None);
+        let positive: Vec<(f64, f64)> = pts.iter().map(|&(x, y)| (x, y + 1.0)).collect();
+        assert_eq!(loss_panel("MSE", &positive, 2).y_scale, Some(Scale::Log));
         assert!(
             p.series[1].points[2..]
                 .iter()

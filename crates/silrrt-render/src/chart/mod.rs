@@ -54,6 +54,9 @@ pub struct Panel {
     pub series: Vec<Series>,
     /// Published values.
     pub marks: Vec<Mark>,
+    /// This panel's vertical mapping, if not the chart's (a loss that is
+    /// always positive reads best on a log axis).
+    pub y_scale: Option<Scale>,
 }
 
 /// How an axis maps values.
@@ -351,15 +354,19 @@ fn draw_on<DB: DrawingBackend>(
                 .flat_map(|s| s.points.iter().map(|p| p.0))
                 .chain(panel.marks.iter().map(|m| m.at.0)),
         );
+        let y_axis = Axis {
+            scale: panel.y_scale.unwrap_or(chart.y.scale),
+            ..chart.y.clone()
+        };
         let ys = range_of(
-            &chart.y,
+            &y_axis,
             panel
                 .series
                 .iter()
                 .flat_map(|s| s.points.iter().map(|p| p.1))
                 .chain(panel.marks.iter().map(|m| m.at.1)),
         );
-        let drawn = match (chart.x.scale, chart.y.scale) {
+        let drawn = match (chart.x.scale, y_axis.scale) {
             (Scale::Linear, Scale::Linear) => {
                 draw_panel(area, chart, panel, xs.0..xs.1, ys.0..ys.1)
             }

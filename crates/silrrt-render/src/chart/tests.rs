@@ -18,11 +18,13 @@ fn two_panels() -> Chart {
                     series: 0,
                     at: (200.0, 0.993),
                 }],
+                y_scale: None,
             },
             Panel {
                 title: "Rigid body".into(),
                 series: vec![rising(1)],
                 marks: vec![],
+                y_scale: None,
             },
         ],
         x: Axis::linear("Sample budget (samples)"),
@@ -123,6 +125,7 @@ fn log_axes_and_plain_ticks() {
                 faint: false,
             }],
             marks: vec![],
+            y_scale: Some(Scale::Log),
         }],
         x: Axis {
             scale: Scale::Log,
