@@ -2,6 +2,8 @@
 //! SVG checked element by element and, rendered by `rsvg-convert`, against
 //! the PNG; a golden image of a PNG grid; `silrrt bench --format svg`.
 
+mod common;
+
 use std::path::Path;
 use std::process::{Command, Output};
 
@@ -190,10 +192,6 @@ fn the_format_flag_and_the_extension_must_agree() {
     assert!(String::from_utf8_lossy(&bad.stderr).contains("png, svg"));
 }
 
-fn close(a: [u8; 4], b: [u8; 4], tol: u8) -> bool {
-    (0..3).all(|i| a[i].abs_diff(b[i]) <= tol)
-}
-
 /// A PNG grid (renderer cells, real type) against its golden image.
 #[test]
 fn golden_png_grid() {
@@ -204,26 +202,7 @@ fn golden_png_grid() {
     let out = dir.path().join("grid.png");
     expect_success(&figure(&["scenes/2d-two-rooms.json"], &out, &[]));
     let img = image::open(&out).unwrap().to_rgba8();
-    let golden = root("tests/golden/figure-2d-two-rooms-160.png");
-    if std::env::var_os("SILRRT_UPDATE_GOLDEN").is_some() {
-        std::fs::copy(&out, &golden).unwrap();
-        eprintln!("updated {golden}");
-        return;
-    }
-    let want = image::open(&golden)
-        .unwrap_or_else(|e| panic!("{golden}: {e} (SILRRT_UPDATE_GOLDEN=1 makes it)"))
-        .to_rgba8();
-    assert_eq!(want.dimensions(), img.dimensions());
-    let off = img
-        .pixels()
-        .zip(want.pixels())
-        .filter(|(a, b)| !close(a.0, b.0, 8))
-        .count();
-    let total = (img.width() * img.height()) as usize;
-    assert!(
-        off * 200 <= total,
-        "{off} of {total} pixels differ from {golden} by more than 8"
-    );
+    common::assert_golden(&img, "tests/golden/figure-2d-two-rooms-160.png");
 }
 
 /// `rsvg-convert` on the PATH; `.ci/run` installs it and sets

@@ -6,6 +6,8 @@
 //! a failure. Golden images: `SILRRT_UPDATE_GOLDEN=1 cargo test --release
 //! --test render` rewrites them (check the new PNGs by eye before committing).
 
+mod common;
+
 use silrrt::config::Config;
 use silrrt::planner::replay::SearchSnapshot;
 use silrrt::render::frame::{Frame, Layers, Style};
@@ -202,29 +204,7 @@ fn golden_image_2d() {
         layers: Layers::default(),
     };
     let img = r.render(&frame, &no_msaa(128)).unwrap();
-    let golden = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/tests/golden/2d-two-rooms-128.png"
-    );
-    if std::env::var_os("SILRRT_UPDATE_GOLDEN").is_some() {
-        silrrt::render::save_png(&img, std::path::Path::new(golden)).unwrap();
-        eprintln!("updated {golden}");
-        return;
-    }
-    let want = image::open(golden)
-        .unwrap_or_else(|e| panic!("{golden}: {e} (SILRRT_UPDATE_GOLDEN=1 makes it)"))
-        .to_rgba8();
-    assert_eq!(want.dimensions(), img.dimensions());
-    let off = img
-        .pixels()
-        .zip(want.pixels())
-        .filter(|(a, b)| !close(a.0, b.0, 8))
-        .count();
-    let total = (img.width() * img.height()) as usize;
-    assert!(
-        off * 200 <= total,
-        "{off} of {total} pixels differ from {golden} by more than 8"
-    );
+    common::assert_golden(&img, "tests/golden/2d-two-rooms-128.png");
 }
 
 fn silrrt() -> Command {
