@@ -254,6 +254,108 @@ pub fn document(width: u32, height: u32) -> Document {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::frame::Layers;
+    use silrrt_core::config::Config;
+    use silrrt_core::planner::events::{Gaussian, TreeSide};
+    use silrrt_core::planner::replay::{LastSample, SearchSnapshot};
+    use silrrt_core::planner::{PlanSettings, bidir::BiRrtStar, plan_uniform};
+    use silrrt_core::scene::Scene;
+
+    #[test]
+    fn a_frame_is_one_group_per_layer_in_the_meshs_order() {
+        let scene = Scene::load(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../scenes/2d-two-rooms.json"
+        ))
+        .unwrap();
+        let settings = PlanSettings {
+            record_events: true,
+            ..Default::default()
+        };
+        let out = plan_uniform(&scene, &BiRrtStar, &settings);
+        let mut snap = SearchSnapshot::after_all(scene.start, scene.goal, &out.events);
+        snap.last_sample = Some(LastSample {
+            tree: TreeSide::Forward,
+            config: scene.start,
+            gaussian: Some(Gaussian {
+                mean: scene.goal,
+                std: Config::from_slice(&[1.0, 2.0]).unwrap(),
+            }),
+            accepted: true,
+        });
+        let f = Frame {
+            scene: &scene,
+            search: Some(&snap),
+            path: &out.path,
+            bodies: &[],
+            layers: Layers::default(),
+        };
+        let style = Style {
+            width: 200,
+            height: 200,
+            ..Style::default()
+        };
+        let text = Document::new()
+            .add(frame(&f, &style, 10.0, 20.0, "c1"))
+            .to_string();
+        let doc = roxmltree::Document::parse(&text).unwrap();
+        let layers: Vec<&str> = doc
+            .root_element()
+            .first_element_child()
+            .unwrap()
+            .children()
+            .filter(|n| n.has_tag_name("g"))
+            .filter_map(|n| n.attribute("class"))
+            .collect();
+        assert_eq!(
+            layers,
+            [
+                "workspace",
+                "goal",
+                "obstacle",
+                "backward-tree",
+                "forward-tree",
+                "gaussian",
+                "path",
+                "marker",
+                "sample"
+            ]
+        );
+        let layer = |class: &str| {
+            doc.descendants()
+                .find(|n| n.attribute("class") == Some(class))
+                .unwrap()
+        };
+        let kids = |class: &str| -> Vec<String> {
+            layer(class)
+                .children()
+                .filter(|n| n.is_element())
+                .map(|n| n.tag_name().name().to_string())
+                .collect()
+        };
+        assert_eq!(kids("obstacle").len(), scene.obstacles.len());
+        assert_eq!(kids("gaussian"), ["ellipse", "ellipse"]);
+        assert_eq!(kids("forward-tree"), ["path", "path"]);
+        assert_eq!(kids("path"), ["polyline"]);
+        assert_eq!(kids("workspace"), ["polygon", "polygon"]);
+        // The 2σ ring is twice the 1σ ring, in pixels of the 200-px frame.
+        let rx: Vec<f64> = layer("gaussian")
+            .children()
+            .filter_map(|n| n.attribute("rx"))
+            .map(|v| v.parse().unwrap())
+            .collect();
+        assert!((rx[1] - 2.0 * rx[0]).abs() < 0.02, "{rx:?}");
+        // Clipped to its box at (10, 20).
+        let clip = doc
+            .descendants()
+            .find(|n| n.has_tag_name("clipPath"))
+            .unwrap();
+        let r = clip.first_element_child().unwrap();
+        assert_eq!(
+            (r.attribute("x"), r.attribute("y")),
+            (Some("10"), Some("20"))
+        );
+    }
 
     #[test]
     fn numbers_are_short_and_exact_to_a_hundredth() {
