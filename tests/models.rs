@@ -692,3 +692,25 @@ fn a_mixture_query_gives_the_gaussians_a_draw_samples_from() {
     let none = LearnedSampler::new(&m.sampler, k, dev, 0.0).mixture(&scene, &scene.goal, &[]);
     assert!(none.is_empty());
 }
+
+/// `--backend auto`'s probe, made to time the software adapter too: on
+/// lavapipe the CPU wins by far (the probe itself skips software adapters
+/// for that reason). Planning only: lavapipe's first training steps take
+/// minutes of shader compilation (the training probe's CPU path has its
+/// unit test in `silrrt-learn`).
+#[test]
+fn the_backend_probe_times_wgpu_and_picks_the_faster() {
+    use silrrt::model::BackendKind;
+    use silrrt::model::probe::{Timing, Workload, measure};
+    if let Err(e) = silrrt::render::Gpu::headless() {
+        assert!(!silrrt::render::gpu_required(), "{e}");
+        eprintln!("skipping: {e}");
+        return;
+    }
+    let p = measure(Workload::Planning, true);
+    eprintln!("{}", p.describe());
+    let (Timing::Measured(cpu), Some((_, Timing::Measured(gpu)))) = (&p.cpu, &p.wgpu) else {
+        panic!("{p:?}")
+    };
+    assert_eq!(p.choice == BackendKind::Wgpu, gpu < cpu, "{p:?}");
+}

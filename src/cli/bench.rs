@@ -135,6 +135,7 @@ pub fn run(a: BenchArgs) -> Result<()> {
     let started = Instant::now();
     let workspaces = if a.quick { Some(5) } else { a.workspaces };
     let seeds: Vec<u64> = (0..a.trials).collect();
+    super::common::log_backend(a.backend, silrrt::model::probe::Workload::Planning);
     let device = a.backend.device();
     let set_name = a.set.name();
     let mut report = String::new();

@@ -5,6 +5,7 @@ use super::args::named;
 use anyhow::{Context, Result};
 use silrrt::generate::{Env, ProblemSet};
 use silrrt::model::BackendKind;
+use silrrt::model::probe::Workload;
 use silrrt::train::TrainOptions;
 use std::path::Path;
 
@@ -124,7 +125,10 @@ impl LoopArgs {
             clouds_per_batch: self.clouds_per_batch.max(1),
             learning_rate: self.learning_rate,
             checkpoint_every: self.checkpoint_every,
-            backend: self.backend.resolve(),
+            backend: {
+                log_backend(self.backend, Workload::Training);
+                self.backend.resolve_for(Workload::Training)
+            },
             ..TrainOptions::default()
         })
     }
@@ -208,4 +212,12 @@ pub fn write_provenance(out: &Path, fields: serde_json::Value) -> Result<()> {
     }
     let p = out.join("provenance.json");
     silrrt::io::write_json_atomic(&p, &v).with_context(|| format!("writing {}", p.display()))
+}
+
+/// Prints what `--backend auto` measured for `workload`, when it measured
+/// anything (a hardware adapter is present), on stderr.
+pub fn log_backend(kind: BackendKind, workload: Workload) {
+    if let Some(line) = kind.probe_report(workload) {
+        eprintln!("{line}");
+    }
 }

@@ -51,6 +51,7 @@ pub fn run(a: EvaluateArgs) -> Result<()> {
              provenance; drop --max-samples or --update-provenance"
         );
     }
+    super::common::log_backend(a.model.backend, silrrt::model::probe::Workload::Planning);
     let device = a.model.backend.device();
     let models = a.model.load(&robot, ModelRole::Pretrained, &device)?;
     let seeds: Vec<u64> = (0..a.trials).collect();

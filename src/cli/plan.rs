@@ -59,7 +59,13 @@ pub fn run_planner(
     model: &ModelArgs,
     settings: &PlanSettings,
 ) -> Result<PlanOutcome> {
-    let device = model.backend.device();
+    // Only a learned planner needs a device for its model (and a probe).
+    let device = if planner.model().is_some() {
+        super::common::log_backend(model.backend, silrrt::model::probe::Workload::Planning);
+        model.backend.device()
+    } else {
+        burn::tensor::Device::flex()
+    };
     let mut learned = Learned::none(&device);
     learned.uniform_mix = model.uniform_mix;
     learned.mpnet_limits = MpnetLimits {

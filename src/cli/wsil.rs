@@ -4,6 +4,7 @@ use super::args::{RerunArgs, training_bar};
 use super::common::{FineTuneFolders, LoopArgs, open_set};
 use super::loss_log::LossLog;
 use anyhow::Result;
+use silrrt::model::probe::Workload;
 use silrrt::record::Recorder;
 use silrrt::record::wsil::WsilRecording;
 use silrrt::train::wsil::{WsilOptions, WsilTick, WsilWatcher, wsil};
@@ -111,7 +112,10 @@ pub fn run(a: WsilArgs) -> Result<()> {
         estimator_on_rrt_paths: a.estimator_on_rrt_paths,
         checkpoint_every: l.checkpoint_every,
         log_episode_every: a.log_episode_every.max(1),
-        backend: l.backend.resolve(),
+        backend: {
+            super::common::log_backend(l.backend, Workload::Training);
+            l.backend.resolve_for(Workload::Training)
+        },
         waypoint_spacing: super::common::waypoint_spacing(a.waypoint_spacing)?,
         augment_symmetry: a.augment_symmetry,
         collect_extend_steps: a.collect_extend_steps,

@@ -18,6 +18,7 @@ pub mod learned_sampler;
 pub mod local;
 pub mod mpnet;
 pub mod mpnet_planner;
+pub mod probe;
 pub mod sampler_net;
 pub mod store;
 

@@ -17,6 +17,7 @@ use super::buffer::{BufferedPath, PathSource};
 use super::data::TrainingData;
 use super::{OnIteration, TrainError, TrainOptions, TrainReport, io_err, train_data};
 use crate::model::Models;
+use crate::model::probe::Workload;
 use crate::registry::{self, Learned, PlannerKind};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -225,7 +226,7 @@ pub fn dagger(
         rounds.push(r);
         current = dir;
     }
-    let device = opts.train.backend.device();
+    let device = opts.train.backend.device_for(Workload::Training);
     Models::load(&current, &device)?.save(out)?;
     Ok(DaggerReport {
         rounds,

@@ -11,6 +11,7 @@ pub mod mpnet;
 pub mod wsil;
 
 use crate::checkpoint::{Checkpoint, RunState};
+use crate::model::probe::Workload;
 use crate::model::store::ModelError;
 use crate::model::{BackendKind, DecoderInput, LocalAttention, ModelMeta, Models};
 use burn::optim::{AdamConfig, GradientsParams};
@@ -248,7 +249,7 @@ pub fn train_data(
     data.augment = opts.augment_symmetry;
     let checksum = checksum.to_string();
     let env = data.env;
-    let device = opts.backend.device();
+    let device = opts.backend.device_for(Workload::Training);
     device.seed(opts.seed);
     let device = device.autodiff();
     let mut models = match start {

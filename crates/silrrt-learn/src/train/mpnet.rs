@@ -7,6 +7,7 @@ use super::data::TrainingData;
 use super::{TrainError, index_tensor, io_err, scalar};
 use crate::checkpoint::{Checkpoint, RunState};
 use crate::model::mpnet::Mpnet;
+use crate::model::probe::Workload;
 use burn::optim::{AdamConfig, GradientsParams};
 use burn::tensor::{Tensor, TensorData};
 use rand::SeedableRng;
@@ -59,7 +60,7 @@ pub fn train_mpnet(
 ) -> Result<MpnetReport, TrainError> {
     let data = TrainingData::load(set)?;
     let checksum = silrrt_core::io::dir_checksum(&set.dir).map_err(io_err(&set.dir))?;
-    let device = opts.backend.device();
+    let device = opts.backend.device_for(Workload::Training);
     device.seed(opts.seed);
     let device = device.autodiff();
     let mut model = Mpnet::init(data.env, &device);

@@ -9,6 +9,7 @@ use super::watch::{EpisodeCounts, EpisodeTick, WsilReport, WsilTick, WsilWatcher
 use crate::checkpoint::{Checkpoint, RunState};
 use crate::model::DecoderInput;
 use crate::model::learned_sampler::plan_sil_rrt_star;
+use crate::model::probe::Workload;
 use crate::model::{Features, ModelMeta, Models};
 use crate::registry::PlannerKind;
 use crate::train::buffer::{BufferedPath, PathSource};
@@ -120,7 +121,7 @@ impl<'a> WsilRun<'a> {
             })
             .collect();
         let checksum = silrrt_core::io::dir_checksum(&set.dir).map_err(io_err(&set.dir))?;
-        let plain = opts.backend.device();
+        let plain = opts.backend.device_for(Workload::Training);
         plain.seed(opts.seed);
         let device = plain.clone().autodiff();
         let models = Models::load(base, &device)?;
