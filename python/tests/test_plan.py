@@ -2,10 +2,8 @@
 arguments raise, the shipped model plans, and plans run in parallel threads."""
 
 import concurrent.futures
-import os
 import pickle
 import threading
-import time
 
 import numpy as np
 import pytest
@@ -104,20 +102,16 @@ def test_the_gil_is_released_while_planning():
     assert ticks > 1000, ticks
 
 
-@pytest.mark.skipif((os.cpu_count() or 1) < 2, reason="needs two cores")
-def test_a_thread_pool_plans_faster_on_two_cores():
+def test_a_thread_pool_gives_the_same_plans():
+    # The speed-up itself is measured by bench/python/threads.py, not here:
+    # a timed test fails on a busy machine.
     s = silrrt.Scene.load(str(ROOT / "scenes" / "rigid-warehouse.json"))
     seeds = list(range(12))
 
     def one(seed):
         return silrrt.plan(s, "rrt-star", seed=seed, max_samples=3000, anytime=True).cost
 
-    started = time.perf_counter()
     alone = [one(k) for k in seeds]
-    serial = time.perf_counter() - started
     with concurrent.futures.ThreadPoolExecutor(2) as pool:
-        started = time.perf_counter()
         pooled = list(pool.map(one, seeds))
-        parallel = time.perf_counter() - started
     assert pooled == alone
-    assert serial / parallel > 1.3, f"speed-up {serial / parallel:.2f}"
