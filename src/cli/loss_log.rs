@@ -1,15 +1,17 @@
 //! The loss log of `train` and `wsil`: every iteration's losses kept in
-//! `<out>/losses.csv` (rewritten atomically every [`SAVE_EVERY`] rows, so a
-//! killed run keeps its curve up to about its last checkpoint), and drawn at
-//! the end as `<out>/losses.png` or `.svg`.
+//! `<out>/losses.csv`, and drawn at the end as `<out>/losses.png` or `.svg`.
+//!
+//! Each row is appended as its iteration ends, so a killed run keeps every
+//! row it finished. A resumed run continues from its checkpoint: its first
+//! row drops the rows from that iteration on (the run redoes them), in one
+//! atomic rewrite of the file. A row cut short by a kill is skipped when
+//! the file is read back.
 
 use super::figures;
 use anyhow::{Context, Result};
 use silrrt::render::Format;
+use std::io::Write;
 use std::path::{Path, PathBuf};
-
-/// Rows between two writes of the CSV.
-pub const SAVE_EVERY: usize = 100;
 
 /// Iterations averaged by the curves' running mean.
 const WINDOW: usize = 100;
@@ -19,7 +21,8 @@ pub struct LossLog {
     path: PathBuf,
     names: [&'static str; 2],
     rows: Vec<(usize, [f64; 2])>,
-    first_push: bool,
+    /// The file rows are appended to, once the first row has rewritten it.
+    append: Option<std::fs::File>,
 }
 
 impl LossLog {
@@ -34,19 +37,27 @@ impl LossLog {
             path,
             names,
             rows,
-            first_push: true,
+            append: None,
         }
     }
 
     /// Records iteration `it`'s losses. The first call drops rows from `it`
     /// on (a resumed run redoes the iterations after its checkpoint).
     pub fn push(&mut self, it: usize, losses: [f64; 2]) -> Result<()> {
-        if std::mem::take(&mut self.first_push) {
+        if self.append.is_none() {
             self.rows.retain(|(i, _)| *i < it);
+            self.save()?;
+            let file = std::fs::OpenOptions::new()
+                .append(true)
+                .open(&self.path)
+                .with_context(|| format!("opening {}", self.path.display()))?;
+            self.append = Some(file);
         }
         self.rows.push((it, losses));
-        if self.rows.len().is_multiple_of(SAVE_EVERY) {
-            self.save()?;
+        let line = format!("{it},{},{}\n", losses[0], losses[1]);
+        if let Some(f) = &mut self.append {
+            f.write_all(line.as_bytes())
+                .with_context(|| format!("writing {}", self.path.display()))?;
         }
         Ok(())
     }
@@ -79,9 +90,11 @@ impl LossLog {
     }
 }
 
+/// The rows of a log's text: whole lines only (a kill can cut the last).
 fn parse(text: &str) -> Vec<(usize, [f64; 2])> {
-    text.lines()
+    text.split_inclusive('\n')
         .skip(1)
+        .filter_map(|line| line.strip_suffix('\n'))
         .filter_map(|line| {
             let mut f = line.split(',');
             let i = f.next()?.parse().ok()?;
@@ -112,9 +125,13 @@ mod tests {
         for it in 1..=250 {
             log.push(it, [it as f64, 0.5]).unwrap();
         }
-        // Killed here: the CSV holds the first 200 rows.
+        drop(log);
+        // Killed here, in the middle of a row: every finished row is on disk.
+        let csv = dir.path().join("losses.csv");
+        let mut f = std::fs::OpenOptions::new().append(true).open(&csv).unwrap();
+        f.write_all(b"251,0.1,0.").unwrap();
         let again = LossLog::open(dir.path(), ["nll", "mse"]);
-        assert_eq!(again.rows.len(), 200);
+        assert_eq!(again.rows.len(), 250);
         let mut again = again;
         again.push(151, [-1.0, 0.25]).unwrap();
         assert_eq!(again.rows.len(), 151);
