@@ -8,7 +8,7 @@ use crate::errors;
 use crate::scene::scene_arg;
 use burn::tensor::Device;
 use numpy::IntoPyArray;
-use numpy::ndarray::{Array1, Array2};
+use numpy::ndarray::Array1;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
 use silrrt_core::generate::Env;
@@ -228,30 +228,13 @@ impl PyModel {
                 .with_inference_cache(&inner.cache, 0)
                 .mixture(&scene, &target, &branch)
         });
-        let k = components.len();
         let weights: Vec<f64> = components.iter().map(|c| c.weight).collect();
-        let means: Vec<f64> = components
-            .iter()
-            .flat_map(|c| c.gaussian.mean.as_slice().to_vec())
-            .collect();
-        let stds: Vec<f64> = components
-            .iter()
-            .flat_map(|c| c.gaussian.std.as_slice().to_vec())
-            .collect();
+        let means: Vec<_> = components.iter().map(|c| c.gaussian.mean).collect();
+        let stds: Vec<_> = components.iter().map(|c| c.gaussian.std).collect();
         let d = PyDict::new(py);
         d.set_item("weights", Array1::from(weights).into_pyarray(py))?;
-        d.set_item(
-            "means",
-            Array2::from_shape_vec((k, dims), means)
-                .expect("k * dims")
-                .into_pyarray(py),
-        )?;
-        d.set_item(
-            "stds",
-            Array2::from_shape_vec((k, dims), stds)
-                .expect("k * dims")
-                .into_pyarray(py),
-        )?;
+        d.set_item("means", convert::array2(py, &means, dims))?;
+        d.set_item("stds", convert::array2(py, &stds, dims))?;
         Ok(d)
     }
 

@@ -43,11 +43,12 @@ const MIN_CAPTION_PT: f32 = 5.0;
 /// Gap between cells, pixels.
 const PAD: f32 = 8.0;
 
-/// A line's height, in whole pixels so that pictures sit on the pixel grid
-/// (an SVG viewer then shows embedded images unresampled).
-fn line_height(style: &TextStyle) -> f32 {
-    let m = text::measure("Hg", style);
-    (m.ascent + m.descent).ceil()
+/// A line's ascent, and its height in whole pixels so that pictures sit
+/// on the pixel grid (an SVG viewer then shows embedded images
+/// unresampled).
+fn line(style: &TextStyle) -> (f32, f32) {
+    let m = text::measure("", style);
+    (m.ascent, (m.ascent + m.descent).ceil())
 }
 
 /// Where everything in a grid goes, in pixels.
@@ -59,9 +60,10 @@ pub struct Layout {
     pub columns: usize,
     /// Rows.
     pub rows: usize,
-    title_h: f32,
-    row_title_h: f32,
-    caption_h: f32,
+    /// (ascent, height) of a column title, a row title and a caption.
+    title: (f32, f32),
+    row_title: (f32, f32),
+    caption: (f32, f32),
 }
 
 impl Layout {
@@ -71,21 +73,29 @@ impl Layout {
             cell,
             columns,
             rows,
-            title_h: line_height(&title_style()) + 2.0 * PAD,
-            row_title_h: line_height(&row_title_style()) + PAD,
-            caption_h: line_height(&caption_style()) + PAD,
+            title: line(&title_style()),
+            row_title: line(&row_title_style()),
+            caption: line(&caption_style()),
         }
     }
 
+    fn title_h(&self) -> f32 {
+        self.title.1 + 2.0 * PAD
+    }
+
+    fn row_title_h(&self) -> f32 {
+        self.row_title.1 + PAD
+    }
+
     fn row_h(&self) -> f32 {
-        self.row_title_h + self.cell.1 as f32 + self.caption_h + PAD
+        self.row_title_h() + self.cell.1 as f32 + self.caption.1 + PAD + PAD
     }
 
     /// The whole figure's size.
     pub fn size(&self) -> (u32, u32) {
         (
             (PAD + self.columns as f32 * (self.cell.0 as f32 + PAD)).ceil() as u32,
-            (self.title_h + self.rows as f32 * self.row_h()).ceil() as u32,
+            (self.title_h() + self.rows as f32 * self.row_h()).ceil() as u32,
         )
     }
 
@@ -94,37 +104,28 @@ impl Layout {
     }
 
     fn row_y(&self, row: usize) -> f32 {
-        self.title_h + row as f32 * self.row_h()
+        self.title_h() + row as f32 * self.row_h()
     }
 
     /// The centre of column `j`'s title, on its baseline.
     pub fn column_title(&self, j: usize) -> (f32, f32) {
-        (
-            self.x(j) + self.cell.0 as f32 * 0.5,
-            PAD + text::measure("H", &title_style()).ascent,
-        )
+        (self.x(j) + self.cell.0 as f32 * 0.5, PAD + self.title.0)
     }
 
     /// The start of row `i`'s title, on its baseline.
     pub fn row_title(&self, i: usize) -> (f32, f32) {
-        (
-            PAD,
-            self.row_y(i) + text::measure("H", &row_title_style()).ascent,
-        )
+        (PAD, self.row_y(i) + self.row_title.0)
     }
 
     /// The top-left corner of cell (`i`, `j`)'s picture.
     pub fn picture(&self, i: usize, j: usize) -> (f32, f32) {
-        (self.x(j), self.row_y(i) + self.row_title_h)
+        (self.x(j), self.row_y(i) + self.row_title_h())
     }
 
     /// The start of cell (`i`, `j`)'s caption, on its baseline.
     pub fn caption(&self, i: usize, j: usize) -> (f32, f32) {
         let (x, y) = self.picture(i, j);
-        (
-            x,
-            y + self.cell.1 as f32 + PAD * 0.5 + text::measure("H", &caption_style()).ascent,
-        )
+        (x, y + self.cell.1 as f32 + PAD * 0.5 + self.caption.0)
     }
 
     /// The caption's style: the default size, or smaller so that it fits.

@@ -225,15 +225,14 @@ pub fn raster(img: &image::RgbaImage, x: f32, y: f32) -> Result<Image, image::Im
 
 /// One line of text with its baseline at `y`, set in the figures' font.
 pub fn text(x: f32, y: f32, align: Align, content: &str, style: &TextStyle) -> Text {
-    let mut t = Text::new(content)
+    let t = Text::new(content)
         .set("x", n(x))
         .set("y", n(y))
         .set("font-family", format!("{FAMILY}, {FALLBACK}"))
         .set("font-size", n(style.size_px()))
         .set("font-weight", style.weight.css())
         .set("text-anchor", align.svg());
-    t = filled(t, style.color);
-    t
+    filled(t, style.color)
 }
 
 /// A document of `width`×`height` raster pixels, on a white page, printed

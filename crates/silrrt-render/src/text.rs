@@ -151,22 +151,29 @@ fn shape(text: &str, style: &TextStyle) -> (Vec<Placed>, f32) {
     (placed, pen)
 }
 
-/// Measures one line of `text`.
-pub fn measure(text: &str, style: &TextStyle) -> Metrics {
+/// The metrics of a line `width` pixels wide.
+fn metrics(width: f32, style: &TextStyle) -> Metrics {
     let f = face(style.weight);
     let k = style.size_px() / f.units_per_em;
     Metrics {
-        width: shape(text, style).1,
+        width,
         ascent: f.outlines.ascent_unscaled() * k,
         descent: -f.outlines.descent_unscaled() * k,
         x_height: f.x_height * k,
     }
 }
 
+/// Measures one line of `text`.
+pub fn measure(text: &str, style: &TextStyle) -> Metrics {
+    metrics(shape(text, style).1, style)
+}
+
 /// A line of text rasterised to coverage: `alpha[row * width + col]` in
 /// [0, 1], pixel (0, 0) at (`left`, `top`) from the pen's start on the
-/// baseline.
+/// baseline, with the line's metrics.
 pub struct Coverage {
+    /// The line's metrics (as [`measure`] gives them).
+    pub metrics: Metrics,
     /// Offset of the first column from the pen's start.
     pub left: i32,
     /// Offset of the first row from the baseline (negative: above it).
@@ -182,10 +189,15 @@ pub struct Coverage {
 /// Rasterises one line of `text`, with the pen's start at a sub-pixel
 /// offset `frac` ∈ [0, 1)² so that it lands exactly where asked.
 pub fn rasterise(text: &str, style: &TextStyle, frac: (f32, f32)) -> Coverage {
+    let (placed, width) = shape(text, style);
+    cover(placed, metrics(width, style), style, frac)
+}
+
+/// The coverage of shaped glyphs (see [`rasterise`]).
+fn cover(placed: Vec<Placed>, metrics: Metrics, style: &TextStyle, frac: (f32, f32)) -> Coverage {
     let f = face(style.weight);
     let scale = PxScale::from(style.size_px() * f.outlines.height_unscaled() / f.units_per_em);
-    let outlined: Vec<_> = shape(text, style)
-        .0
+    let outlined: Vec<_> = placed
         .into_iter()
         .filter_map(|g| {
             f.outlines.outline_glyph(
@@ -195,6 +207,7 @@ pub fn rasterise(text: &str, style: &TextStyle, frac: (f32, f32)) -> Coverage {
         .collect();
     let Some(first) = outlined.first() else {
         return Coverage {
+            metrics,
             left: 0,
             top: 0,
             width: 0,
@@ -226,6 +239,7 @@ pub fn rasterise(text: &str, style: &TextStyle, frac: (f32, f32)) -> Coverage {
         });
     }
     Coverage {
+        metrics,
         left,
         top,
         width,
@@ -281,9 +295,11 @@ pub fn blend(img: &mut RgbaImage, x: i64, y: i64, color: [u8; 4], coverage: f32)
 /// Draws one line of `text` with its baseline at `y` and `align` deciding
 /// where `x` falls on it; pixels outside the image are skipped.
 pub fn draw(img: &mut RgbaImage, x: f32, y: f32, align: Align, text: &str, style: &TextStyle) {
-    let x0 = x - align.shift(measure(text, style).width);
+    // Shaped once: the width places the line, then the glyphs are drawn.
+    let (placed, width) = shape(text, style);
+    let x0 = x - align.shift(width);
     let (ix, iy) = (x0.floor(), y.floor());
-    let cov = rasterise(text, style, (x0 - ix, y - iy));
+    let cov = cover(placed, metrics(width, style), style, (x0 - ix, y - iy));
     for row in 0..cov.height {
         for col in 0..cov.width {
             let a = cov.alpha[(row * cov.width + col) as usize];

@@ -170,7 +170,8 @@ impl<B: DrawingBackend> DrawingBackend for Typeset<B> {
         }
         let mut ts = style_of(style);
         ts.size_pt *= self.scale as f32;
-        let m = text::measure(content, &ts);
+        let cov = text::rasterise(content, &ts, (0.0, 0.0));
+        let m = cov.metrics;
         // The anchors of plotters' SVG text (`text-anchor`, and `dy` of
         // 0.76em, 0.5ex or −0.5ex), so that the PNG and the SVG agree.
         let dx = match style.anchor().h_pos {
@@ -183,7 +184,6 @@ impl<B: DrawingBackend> DrawingBackend for Typeset<B> {
             VPos::Center => 0.5 * m.x_height,
             VPos::Bottom => -0.5 * m.x_height,
         };
-        let cov = text::rasterise(content, &ts, (0.0, 0.0));
         let turn = style.transform();
         let pos = self.at(pos);
         let (w, h) = self.inner.get_size();
