@@ -6,12 +6,15 @@
 use std::process::Command;
 
 /// The normal (non-dev) dependencies of a workspace crate, by name.
+///
+/// Not `--offline`: on a fresh machine the Python package's own crates
+/// (pyo3, numpy) are not downloaded until pip builds it, after the tests,
+/// and `cargo tree` needs them.
 fn dependencies(package: &str) -> Vec<String> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let out = Command::new(cargo)
         .args([
             "tree",
-            "--offline",
             "-e",
             "normal",
             "--prefix",
