@@ -1,7 +1,12 @@
 #!/usr/bin/env python3
 """Summarise `silrrt evaluate --records` files of several models on one set.
 
-Usage: scripts/ablation.py SET_DIR NAME=RECORDS.json [NAME=RECORDS.json ...]
+Usage: scripts/ablation.py [--birrt RECORDS.json] SET_DIR NAME=RECORDS.json [NAME=RECORDS.json ...]
+
+With --birrt, uniform BiRRT*'s plans come from that file for every model
+instead of from each model's own: a run with `evaluate --extend-steps N`
+gives BiRRT* the same N steps, and this compares it with the protocol's
+one-step BiRRT* of a default run.
 
 For each model, over the set's certified problems (`silrrt certify`): the
 success of SIL-RRT* and of uniform BiRRT*, the share of BiRRT*'s failures
@@ -49,14 +54,19 @@ def rate(rs):
 
 
 def main():
-    set_dir, runs = sys.argv[1], [a.split("=", 1) for a in sys.argv[2:]]
+    args = sys.argv[1:]
+    baseline = None
+    if args[:1] == ["--birrt"]:
+        baseline, args = args[1], args[2:]
+    set_dir, runs = args[0], [a.split("=", 1) for a in args[1:]]
     ok = certified(set_dir)
+    fixed_bi = by_planner(json.load(open(baseline)), ok)["birrt-star"] if baseline else None
     print("| model | plans | SIL-RRT* | BiRRT* | BiRRT*'s failures removed | both solved | median samples SIL-RRT* / BiRRT* |")
     print("|---|---|---|---|---|---|---|")
     fam_rows = []
     for name, path in runs:
         p = by_planner(json.load(open(path)), ok)
-        sil, bi = p["sil-rrt-star"], p["birrt-star"]
+        sil, bi = p["sil-rrt-star"], fixed_bi or p["birrt-star"]
         keys = [k for k in sil if k in bi]
         f_sil = sum(not sil[k]["solved"] for k in keys)
         f_bi = sum(not bi[k]["solved"] for k in keys)
