@@ -60,13 +60,14 @@ def main():
         baseline, args = args[1], args[2:]
     set_dir, runs = args[0], [a.split("=", 1) for a in args[1:]]
     ok = certified(set_dir)
-    fixed_bi = by_planner(json.load(open(baseline)), ok)["birrt-star"] if baseline else None
+    fixed_bi = by_planner(json.load(open(baseline)), ok)["birrt-star"] if baseline is not None else None
     print("| model | plans | SIL-RRT* | BiRRT* | BiRRT*'s failures removed | both solved | median samples SIL-RRT* / BiRRT* |")
     print("|---|---|---|---|---|---|---|")
     fam_rows = []
     for name, path in runs:
         p = by_planner(json.load(open(path)), ok)
-        sil, bi = p["sil-rrt-star"], fixed_bi or p["birrt-star"]
+        sil = p["sil-rrt-star"]
+        bi = fixed_bi if fixed_bi is not None else p["birrt-star"]
         keys = [k for k in sil if k in bi]
         f_sil = sum(not sil[k]["solved"] for k in keys)
         f_bi = sum(not bi[k]["solved"] for k in keys)
