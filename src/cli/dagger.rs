@@ -4,7 +4,7 @@
 use super::args::training_bar;
 use super::common::{FineTuneFolders, LoopArgs, open_set};
 use anyhow::Result;
-use silrrt::train::dagger::{DaggerOptions, DaggerRound, DaggerWatcher, dagger};
+use silrrt::train::dagger::{DaggerOptions, DaggerRound, DaggerWatcher, PlanOn, dagger};
 use std::path::PathBuf;
 
 /// Arguments of `silrrt dagger`.
@@ -24,6 +24,10 @@ pub struct DaggerArgs {
     /// Train problems SIL-RRT* tries per round.
     #[arg(long, default_value_t = DaggerOptions::default().problems)]
     problems: usize,
+    /// Where those problems come from: `all` (every set's) or `data` (only
+    /// --data's; --also-data then only adds demonstrations).
+    #[arg(long, default_value = "all")]
+    plan_on: PlanOn,
     /// SIL-RRT*'s sample cap on them.
     #[arg(long, default_value_t = DaggerOptions::default().cap)]
     cap: usize,
@@ -57,6 +61,7 @@ pub fn run(a: DaggerArgs) -> Result<()> {
     let opts = DaggerOptions {
         rounds: a.rounds,
         problems: a.problems,
+        plan_on: a.plan_on,
         cap: a.cap,
         slow_samples: a.slow_samples,
         expert_samples: a.expert_samples,

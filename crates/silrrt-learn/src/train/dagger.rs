@@ -1,8 +1,13 @@
 //! Failure-driven data, in the manner of DAgger: each round runs SIL-RRT\*
 //! with the current model on train problems, keeps those it fails or needs
 //! many samples for, labels them with an expert's path (anytime BiRRT\* with
-//! a large budget, checked by the independent validator), adds the labels to
-//! the training data and fine-tunes the model on all of it.
+//! a large budget, else RRT-Connect's first path with the same budget, each
+//! checked by the independent validator), adds the labels to the training
+//! data and fine-tunes the model on all of it.
+//!
+//! The problems come from every workspace of the chosen sets, including
+//! those where no demonstration succeeded (the mazes of a hard set): that is
+//! where labels are worth most.
 //!
 //! On disk, under the output folder:
 //! - `dagger/labels-N.json`: round N's labelled problems (written before its
@@ -30,6 +35,32 @@ use silrrt_core::io::write_json_atomic;
 use silrrt_core::planner::{PlanSettings, bidir};
 use std::path::{Path, PathBuf};
 
+/// Which of the training sets a round draws its problems from.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum PlanOn {
+    /// Every set's problems (the first runs planned this way).
+    #[default]
+    All,
+    /// Only the first set's (`--data`'s); the others only add their
+    /// demonstrations, for example planning on a hard set while the
+    /// random-clutter set's demonstrations stay in the training data.
+    Data,
+}
+
+impl std::str::FromStr for PlanOn {
+    type Err = String;
+
+    /// `all` or `data`, as the `--plan-on` flag takes them.
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s {
+            "all" => Ok(PlanOn::All),
+            "data" => Ok(PlanOn::Data),
+            _ => Err(format!("expected all or data, got {s:?}")),
+        }
+    }
+}
+
 /// Options of a DAgger run.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct DaggerOptions {
@@ -37,6 +68,9 @@ pub struct DaggerOptions {
     pub rounds: usize,
     /// Train problems SIL-RRT\* tries per round (drawn without replacement).
     pub problems: usize,
+    /// Which sets those problems come from.
+    #[serde(default)]
+    pub plan_on: PlanOn,
     /// SIL-RRT\*'s sample cap on them.
     pub cap: usize,
     /// A solved problem that took at least this many samples is kept too.
@@ -56,6 +90,7 @@ impl Default for DaggerOptions {
         DaggerOptions {
             rounds: 3,
             problems: 300,
+            plan_on: PlanOn::All,
             cap: 500,
             slow_samples: 100,
             expert_samples: 5000,
@@ -163,7 +198,7 @@ pub fn dagger(
 ) -> Result<DaggerReport, TrainError> {
     let base_data = TrainingData::load_many(sets)?;
     let checksum = super::data_checksum(sets)?;
-    let problems = all_problems(sets, &base_data);
+    let problems = plan_problems(sets, &base_data, opts.plan_on);
     std::fs::create_dir_all(out.join("dagger")).map_err(io_err(out))?;
     let mut labels: Vec<Label> = Vec::new();
     let mut rounds = Vec::new();
@@ -234,10 +269,20 @@ pub fn dagger(
     })
 }
 
-/// Every (set, workspace, scenario) whose workspace has demonstrations.
-fn all_problems(sets: &[ProblemSet], data: &TrainingData) -> Vec<(usize, usize, usize)> {
+/// Every (set, workspace, scenario) of the sets `plan_on` names whose
+/// workspace has a cloud in the training data (its demonstrations were run,
+/// successful or not).
+fn plan_problems(
+    sets: &[ProblemSet],
+    data: &TrainingData,
+    plan_on: PlanOn,
+) -> Vec<(usize, usize, usize)> {
+    let planned = match plan_on {
+        PlanOn::All => sets.len(),
+        PlanOn::Data => 1,
+    };
     let mut out = Vec::new();
-    for (k, set) in sets.iter().enumerate() {
+    for (k, set) in sets.iter().enumerate().take(planned) {
         for i in set.present_workspaces() {
             if data.cloud_index(k, i).is_none() {
                 continue;
@@ -270,8 +315,8 @@ fn collect(
         inference_cache: Some(&cache),
         ..Learned::none(device)
     };
-    let mut labels = Vec::new();
-    let (mut solved_samples, mut expert_failed) = (Vec::new(), 0);
+    let mut kept = Vec::new();
+    let mut solved_samples = Vec::new();
     for idx in picked.iter() {
         let (k, i, j) = problems[idx];
         let Ok(scene) = sets[k].scene(i, j) else {
@@ -293,19 +338,28 @@ fn collect(
                 continue;
             }
         }
-        match expert_path(&scene, opts.expert_samples, round as u64) {
-            Some((path, cost)) => labels.push(Label {
+        kept.push((k, i, j, scene, sil.solved, sil.samples));
+    }
+    // The experts are independent of each other and of the model: in
+    // parallel, each with the round's seed, so the labels do not depend on
+    // the thread count.
+    use rayon::prelude::*;
+    let experts: Vec<_> = kept
+        .into_par_iter()
+        .map(|(k, i, j, scene, sil_solved, sil_samples)| {
+            expert_path(&scene, opts.expert_samples, round as u64).map(|(path, cost)| Label {
                 set: k,
                 workspace: i,
                 scenario: j,
-                sil_failed: !sil.solved,
-                sil_samples: sil.samples,
+                sil_failed: !sil_solved,
+                sil_samples,
                 path,
                 cost,
-            }),
-            None => expert_failed += 1,
-        }
-    }
+            })
+        })
+        .collect();
+    let expert_failed = experts.iter().filter(|e| e.is_none()).count();
+    let labels: Vec<Label> = experts.into_iter().flatten().collect();
     let solved = solved_samples.len();
     RoundLabels {
         round,
@@ -317,20 +371,26 @@ fn collect(
     }
 }
 
-/// The expert: anytime BiRRT\* with `samples`; its path if the validator
-/// accepts it.
+/// The expert: anytime BiRRT\* with `samples`, else RRT-Connect's first
+/// path with the same cap (it gets through mazes and pockets that BiRRT\*'s
+/// one-step extensions do not); a path only if the validator accepts it.
 fn expert_path(
     scene: &silrrt_core::scene::Scene,
     samples: usize,
     seed: u64,
 ) -> Option<(Vec<Config>, f64)> {
-    let settings = PlanSettings {
+    let anytime = PlanSettings {
         max_samples: samples,
         anytime: true,
         seed,
         ..PlanSettings::default()
     };
-    plan_validated(scene, &bidir::BiRrtStar, &settings)
+    let first = PlanSettings {
+        anytime: false,
+        ..anytime.clone()
+    };
+    plan_validated(scene, &bidir::BiRrtStar, &anytime)
+        .or_else(|| plan_validated(scene, &bidir::RrtConnect, &first))
         .map(|out| (out.path, out.cost.unwrap_or(f64::NAN)))
 }
 
@@ -364,4 +424,51 @@ fn median(v: &mut [f64]) -> Option<f64> {
     } else {
         (v[n / 2 - 1] + v[n / 2]) / 2.0
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use silrrt_core::demos::{DemoOptions, run_demos};
+    use silrrt_core::generate::set::generate_set;
+    use silrrt_core::generate::{Env, SetKind, SetSpec, Shard};
+
+    #[test]
+    fn problems_come_from_the_named_sets_and_from_workspaces_without_demonstrations() {
+        let dir = tempfile::tempdir().unwrap();
+        let mut sets = Vec::new();
+        for (name, kind) in [("hard", SetKind::TrainHard), ("plain", SetKind::Train)] {
+            let out = dir.path().join(name);
+            let spec = SetSpec {
+                workspaces: 2,
+                scenarios: 3,
+                ..kind.spec()
+            };
+            generate_set(&out, Env::TwoD, kind, spec, Shard::ALL).unwrap();
+            let set = ProblemSet::open(&out).unwrap();
+            let opts = DemoOptions {
+                samples: 300,
+                ..DemoOptions::default()
+            };
+            run_demos(&set, opts).unwrap();
+            sets.push(set);
+        }
+        // The hard set's workspace 1 got no demonstration at all.
+        let file = sets[0].workspace_dir(1).join("demos.json");
+        let mut demos: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&file).unwrap()).unwrap();
+        demos["demos"] = serde_json::json!([]);
+        std::fs::write(&file, demos.to_string()).unwrap();
+        let data = TrainingData::load_many(&sets).unwrap();
+
+        let all = plan_problems(&sets, &data, PlanOn::All);
+        assert_eq!(all.len(), 12);
+        assert!(all.iter().any(|p| p.0 == 1));
+        let hard = plan_problems(&sets, &data, PlanOn::Data);
+        assert_eq!(hard.len(), 6);
+        assert!(hard.iter().all(|p| p.0 == 0));
+        assert_eq!(hard.iter().filter(|p| p.1 == 1).count(), 3);
+        assert_eq!("data".parse::<PlanOn>(), Ok(PlanOn::Data));
+        assert!("some".parse::<PlanOn>().is_err());
+    }
 }

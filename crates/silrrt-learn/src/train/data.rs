@@ -172,13 +172,16 @@ impl TrainingData {
                     source: PathSource::Demo,
                 })
                 .collect();
-            if !ws_paths.is_empty() && !flat.is_empty() {
+            // A workspace whose demonstrations all failed (a maze, say) keeps
+            // its cloud: batches draw only from workspaces with paths, and
+            // DAgger can still plan there and add labels to it.
+            if !flat.is_empty() {
                 paths.extend(ws_paths);
                 clouds.push(flat);
                 set_index.push(i);
             }
         }
-        if clouds.is_empty() {
+        if paths.is_empty() {
             return Err(SetError::Format {
                 path: set.dir.display().to_string(),
                 message: "no workspace has demonstrations: run `silrrt demos --set` first".into(),
@@ -244,7 +247,7 @@ impl TrainingData {
     }
 
     /// The cloud of workspace `ws` of the `set`-th loaded set, if it was
-    /// loaded (it has demonstrations).
+    /// loaded (its demonstrations were run, whether or not any succeeded).
     pub fn cloud_index(&self, set: usize, ws: usize) -> Option<usize> {
         (0..self.clouds.len()).find(|&c| self.set_of[c] == set && self.set_index[c] == ws)
     }
@@ -673,6 +676,41 @@ mod tests {
                 second.buffer.count_in(ws)
             );
             assert_eq!(both.cloud(offset + ws), second.cloud(ws));
+        }
+    }
+
+    #[test]
+    fn a_workspace_without_demonstrations_keeps_its_cloud_but_never_joins_a_batch() {
+        let dir = tempfile::tempdir().unwrap();
+        let out = dir.path().join("set");
+        let spec = SetSpec {
+            workspaces: 3,
+            scenarios: 2,
+            ..SetKind::Train.spec()
+        };
+        generate_set(&out, Env::TwoD, SetKind::Train, spec, Shard::ALL).unwrap();
+        let set = ProblemSet::open(&out).unwrap();
+        let opts = DemoOptions {
+            samples: 300,
+            ..DemoOptions::default()
+        };
+        run_demos(&set, opts).unwrap();
+        // Workspace 1's demonstrations all failed, as a maze's do.
+        let file = set.workspace_dir(1).join("demos.json");
+        let mut demos: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&file).unwrap()).unwrap();
+        demos["demos"] = serde_json::json!([]);
+        std::fs::write(&file, demos.to_string()).unwrap();
+
+        let data = TrainingData::load(&set).unwrap();
+        assert_eq!(data.workspace_count(), 3);
+        let empty = data.cloud_index(0, 1).expect("the cloud is kept");
+        assert_eq!(data.buffer.count_in(empty), 0);
+        assert!(!data.cloud(empty).is_empty());
+        let mut rng = ChaCha8Rng::seed_from_u64(5);
+        for _ in 0..50 {
+            let (chosen, _, _) = data.pick_clouds(&mut rng, 3);
+            assert!(!chosen.is_empty() && !chosen.contains(&empty));
         }
     }
 
