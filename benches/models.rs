@@ -176,6 +176,18 @@ fn decoder_heads(c: &mut Criterion) {
                     fast.decode(&ctx, &rows, &local)
                 })
             });
+            // A full branch: the target and the five newest nodes, which
+            // is what most of a plan's draws decode.
+            g.bench_function(
+                format!("{}, cpu decoder, 6 tokens", meta.sampler.head_name()),
+                |b| {
+                    b.iter(|| {
+                        let mut local = Vec::new();
+                        push_nearest_points(&points, 2, &tokens[10..12], k, &mut local);
+                        fast.decode(&ctx, &tokens, &local)
+                    })
+                },
+            );
         }
     }
     g.finish();

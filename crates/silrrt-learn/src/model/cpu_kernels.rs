@@ -57,7 +57,10 @@ fn tile<const R: usize, const N: usize, const FUSED: bool>(
     }
 }
 
-/// All output columns of `R` rows: tiles `N` wide, then 4, then 1.
+/// All output columns of `R` rows: tiles `N` wide, then 16 and 8 (a
+/// head's 16 values, or 32 or 48 scores, stay in whole AVX registers),
+/// then 4, then 1. Each output's sum runs over `d_in` in the same order
+/// whatever the tile, so the width changes no result.
 #[inline(always)]
 fn row_block<const R: usize, const N: usize, const FUSED: bool>(
     x: &[f32],
@@ -72,6 +75,18 @@ fn row_block<const R: usize, const N: usize, const FUSED: bool>(
     while col + N <= d_out {
         tile::<R, N, FUSED>(x, d_in, w, stride, col, bias, y, d_out);
         col += N;
+    }
+    if N > 16 {
+        while col + 16 <= d_out {
+            tile::<R, 16, FUSED>(x, d_in, w, stride, col, bias, y, d_out);
+            col += 16;
+        }
+    }
+    if N > 8 {
+        while col + 8 <= d_out {
+            tile::<R, 8, FUSED>(x, d_in, w, stride, col, bias, y, d_out);
+            col += 8;
+        }
     }
     while col + 4 <= d_out {
         tile::<R, 4, FUSED>(x, d_in, w, stride, col, bias, y, d_out);
@@ -98,6 +113,14 @@ fn product_rows<const FUSED: bool>(
     }
     let n = (x.len() / d_in).min(y.len() / d_out);
     let mut r = 0;
+    // Six rows (a full decoder query: the target and five nodes) in twelve
+    // AVX accumulators read each weight once, where four then two read it
+    // twice.
+    while r + 6 <= n {
+        let (xs, ys) = (&x[r * d_in..], &mut y[r * d_out..]);
+        row_block::<6, 16, FUSED>(xs, d_in, w, stride, bias, ys);
+        r += 6;
+    }
     while r + 4 <= n {
         let (xs, ys) = (&x[r * d_in..], &mut y[r * d_out..]);
         row_block::<4, 16, FUSED>(xs, d_in, w, stride, bias, ys);
@@ -269,14 +292,15 @@ mod tests {
 
     #[test]
     fn the_product_matches_a_plain_loop_for_every_tile_shape() {
-        // 64 + 16 + 4 + 3 output columns, taken from a wider matrix.
-        let (d_in, d_out, stride) = (5, 87, 90);
+        // 64 + 16 + 8 + 4 + 3 output columns, taken from a wider matrix:
+        // every tile width of every row block.
+        let (d_in, d_out, stride) = (5, 95, 98);
         let w: Vec<f32> = (0..d_in * stride)
             .map(|i| ((i * 7 % 13) as f32 - 6.0) / 5.0)
             .collect();
         let bias: Vec<f32> = (0..d_out).map(|j| j as f32 / 10.0).collect();
-        // 7 rows: a tile of four, one of two and one alone.
-        let rows = 7;
+        // 13 rows: a tile of six, one of four, one of two and one alone.
+        let rows = 13;
         let x: Vec<f32> = (0..rows * d_in).map(|i| (i % 9) as f32 - 3.5).collect();
         let mut y = vec![0.0; rows * d_out];
         product(&x, d_in, &w[2..], stride, &bias, &mut y);
