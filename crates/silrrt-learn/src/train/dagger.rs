@@ -429,36 +429,18 @@ fn median(v: &mut [f64]) -> Option<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use silrrt_core::demos::{DemoOptions, run_demos};
-    use silrrt_core::generate::set::generate_set;
-    use silrrt_core::generate::{Env, SetKind, SetSpec, Shard};
+    use crate::train::data::test_sets;
+    use silrrt_core::generate::SetKind;
 
     #[test]
     fn problems_come_from_the_named_sets_and_from_workspaces_without_demonstrations() {
         let dir = tempfile::tempdir().unwrap();
         let mut sets = Vec::new();
         for (name, kind) in [("hard", SetKind::TrainHard), ("plain", SetKind::Train)] {
-            let out = dir.path().join(name);
-            let spec = SetSpec {
-                workspaces: 2,
-                scenarios: 3,
-                ..kind.spec()
-            };
-            generate_set(&out, Env::TwoD, kind, spec, Shard::ALL).unwrap();
-            let set = ProblemSet::open(&out).unwrap();
-            let opts = DemoOptions {
-                samples: 300,
-                ..DemoOptions::default()
-            };
-            run_demos(&set, opts).unwrap();
-            sets.push(set);
+            sets.push(test_sets::with_demos(&dir.path().join(name), kind, 2, 3));
         }
         // The hard set's workspace 1 got no demonstration at all.
-        let file = sets[0].workspace_dir(1).join("demos.json");
-        let mut demos: serde_json::Value =
-            serde_json::from_str(&std::fs::read_to_string(&file).unwrap()).unwrap();
-        demos["demos"] = serde_json::json!([]);
-        std::fs::write(&file, demos.to_string()).unwrap();
+        test_sets::clear_demos(&sets[0], 1);
         let data = TrainingData::load_many(&sets).unwrap();
 
         let all = plan_problems(&sets, &data, PlanOn::All);

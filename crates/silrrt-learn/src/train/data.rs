@@ -485,9 +485,7 @@ impl TrainingData {
 mod tests {
     use super::*;
     use rand::SeedableRng;
-    use silrrt_core::demos::{DemoOptions, run_demos};
-    use silrrt_core::generate::set::generate_set;
-    use silrrt_core::generate::{SetKind, SetSpec, Shard};
+    use silrrt_core::generate::SetKind;
     use silrrt_core::planner::path_cost;
 
     fn c(v: &[f64]) -> Config {
@@ -645,20 +643,7 @@ mod tests {
         let dir = tempfile::tempdir().unwrap();
         let mut sets = Vec::new();
         for (name, kind) in [("a", SetKind::Train), ("b", SetKind::TrainHard)] {
-            let out = dir.path().join(name);
-            let spec = SetSpec {
-                workspaces: 2,
-                scenarios: 2,
-                ..kind.spec()
-            };
-            generate_set(&out, Env::TwoD, kind, spec, Shard::ALL).unwrap();
-            let set = ProblemSet::open(&out).unwrap();
-            let opts = DemoOptions {
-                samples: 300,
-                ..DemoOptions::default()
-            };
-            run_demos(&set, opts).unwrap();
-            sets.push(set);
+            sets.push(test_sets::with_demos(&dir.path().join(name), kind, 2, 2));
         }
         let one = TrainingData::load(&sets[0]).unwrap();
         let both = TrainingData::load_many(&sets).unwrap();
@@ -682,25 +667,8 @@ mod tests {
     #[test]
     fn a_workspace_without_demonstrations_keeps_its_cloud_but_never_joins_a_batch() {
         let dir = tempfile::tempdir().unwrap();
-        let out = dir.path().join("set");
-        let spec = SetSpec {
-            workspaces: 3,
-            scenarios: 2,
-            ..SetKind::Train.spec()
-        };
-        generate_set(&out, Env::TwoD, SetKind::Train, spec, Shard::ALL).unwrap();
-        let set = ProblemSet::open(&out).unwrap();
-        let opts = DemoOptions {
-            samples: 300,
-            ..DemoOptions::default()
-        };
-        run_demos(&set, opts).unwrap();
-        // Workspace 1's demonstrations all failed, as a maze's do.
-        let file = set.workspace_dir(1).join("demos.json");
-        let mut demos: serde_json::Value =
-            serde_json::from_str(&std::fs::read_to_string(&file).unwrap()).unwrap();
-        demos["demos"] = serde_json::json!([]);
-        std::fs::write(&file, demos.to_string()).unwrap();
+        let set = test_sets::with_demos(&dir.path().join("set"), SetKind::Train, 3, 2);
+        test_sets::clear_demos(&set, 1);
 
         let data = TrainingData::load(&set).unwrap();
         assert_eq!(data.workspace_count(), 3);
@@ -722,5 +690,47 @@ mod tests {
         assert_eq!(subdivide_path(&robot, &path, 0.0), path);
         assert_eq!(subdivide_path(&robot, &path, f64::NAN), path);
         assert!(subdivide_path(&robot, &[], 2.0).is_empty());
+    }
+}
+
+/// Tiny problem sets with demonstrations, for the tests of the training
+/// data and of DAgger.
+#[cfg(test)]
+pub(crate) mod test_sets {
+    use silrrt_core::demos::{DemoOptions, run_demos};
+    use silrrt_core::generate::set::generate_set;
+    use silrrt_core::generate::{Env, ProblemSet, SetKind, SetSpec, Shard};
+    use std::path::Path;
+
+    /// A 2D set of `kind` in `dir`, with 300-sample demonstrations.
+    pub(crate) fn with_demos(
+        dir: &Path,
+        kind: SetKind,
+        workspaces: usize,
+        scenarios: usize,
+    ) -> ProblemSet {
+        let spec = SetSpec {
+            workspaces,
+            scenarios,
+            ..kind.spec()
+        };
+        generate_set(dir, Env::TwoD, kind, spec, Shard::ALL).unwrap();
+        let set = ProblemSet::open(dir).unwrap();
+        let opts = DemoOptions {
+            samples: 300,
+            ..DemoOptions::default()
+        };
+        run_demos(&set, opts).unwrap();
+        set
+    }
+
+    /// Empties workspace `ws`'s demonstrations, as if every one had failed
+    /// (a maze's do).
+    pub(crate) fn clear_demos(set: &ProblemSet, ws: usize) {
+        let file = set.workspace_dir(ws).join("demos.json");
+        let mut demos: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&file).unwrap()).unwrap();
+        demos["demos"] = serde_json::json!([]);
+        std::fs::write(&file, demos.to_string()).unwrap();
     }
 }
