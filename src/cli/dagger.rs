@@ -26,7 +26,7 @@ pub struct DaggerArgs {
     problems: usize,
     /// Where those problems come from: `all` (every set's) or `data` (only
     /// --data's; --also-data then only adds demonstrations).
-    #[arg(long, default_value = "all")]
+    #[arg(long, default_value_t = DaggerOptions::default().plan_on)]
     plan_on: PlanOn,
     /// SIL-RRT*'s sample cap on them.
     #[arg(long, default_value_t = DaggerOptions::default().cap)]

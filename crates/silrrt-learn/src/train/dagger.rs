@@ -48,6 +48,16 @@ pub enum PlanOn {
     Data,
 }
 
+impl std::fmt::Display for PlanOn {
+    /// As the `--plan-on` flag spells it.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            PlanOn::All => "all",
+            PlanOn::Data => "data",
+        })
+    }
+}
+
 impl std::str::FromStr for PlanOn {
     type Err = String;
 
