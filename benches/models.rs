@@ -12,7 +12,7 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use silrrt::Scene;
 use silrrt::model::cpu_decoder::CpuDecoder;
 use silrrt::model::inference_cache::InferenceCache;
-use silrrt::model::learned_sampler::{DEFAULT_UNIFORM_MIX, plan_sil_rrt_star, read_mixture};
+use silrrt::model::learned_sampler::{DrawOptions, plan_sil_rrt_star, read_mixture};
 use silrrt::model::local::push_nearest_points;
 use silrrt::model::{DecoderInput, ModelMeta, Models};
 use silrrt::planner::PlanSettings;
@@ -58,7 +58,7 @@ fn models(c: &mut Criterion) {
                     &m.sampler,
                     ctx,
                     &device,
-                    DEFAULT_UNIFORM_MIX,
+                    DrawOptions::default(),
                     &settings,
                     cache,
                 )

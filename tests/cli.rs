@@ -270,6 +270,44 @@ fn extend_steps_changes_the_plan_and_zero_is_refused() {
     assert!(err.contains("--extend-steps"), "{err}");
 }
 
+#[test]
+fn the_widening_flags_reach_the_sampler_and_out_of_range_ones_are_refused() {
+    let plan = |widening: &[&str]| {
+        silrrt()
+            .args(["plan", "--scene", &root("scenes/snake-gap.json")])
+            .args(["--planner", "sil-rrt-star", "--backend", "cpu"])
+            .args(["--trials", "5", "--json"])
+            .args(widening)
+            .output()
+            .unwrap()
+    };
+    let runs = |out: std::process::Output| -> Vec<(u64, u64)> {
+        expect_success(&out);
+        String::from_utf8_lossy(&out.stdout)
+            .lines()
+            .map(|l| {
+                let v: serde_json::Value = serde_json::from_str(l).unwrap();
+                (v["samples"].as_u64().unwrap(), v["nodes"].as_u64().unwrap())
+            })
+            .collect()
+    };
+    // The snake's trees stall in the gap: how far they widen changes the plans.
+    let off = runs(plan(&["--stall-growth", "1", "--max-widening", "1"]));
+    let wide = runs(plan(&["--stall-growth", "3", "--max-widening", "1000"]));
+    assert_eq!(off.len(), 5);
+    assert_ne!(off, wide);
+    for (flag, value) in [
+        ("--stall-growth", "0.5"),
+        ("--max-widening", "0"),
+        ("--uniform-mix", "1.5"),
+    ] {
+        let out = plan(&[flag, value]);
+        assert!(!out.status.success(), "{flag} {value} was accepted");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains(flag), "{err}");
+    }
+}
+
 /// The first workspace of the 2D test set (10 scenarios), in `dir`.
 fn one_workspace_set(dir: &Path) -> std::path::PathBuf {
     let set = dir.join("2d-test");

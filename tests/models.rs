@@ -7,7 +7,7 @@ use burn::optim::{AdamConfig, GradientsParams};
 use burn::tensor::{Device, Tensor, TensorData};
 use silrrt::Scene;
 use silrrt::generate::Env;
-use silrrt::model::learned_sampler::{DEFAULT_UNIFORM_MIX, plan_sil_rrt_star};
+use silrrt::model::learned_sampler::{DEFAULT_UNIFORM_MIX, DrawOptions, plan_sil_rrt_star};
 use silrrt::model::store::{ModelError, load_module, save_module};
 use silrrt::model::{DecoderInput, SamplerNet};
 use silrrt::model::{ModelMeta, Models};
@@ -444,7 +444,7 @@ fn sil_rrt_star_paths_are_valid_on_shipped_scenes() {
                 &m.sampler,
                 m.meta.sampler.context_nodes,
                 &dev,
-                DEFAULT_UNIFORM_MIX,
+                DrawOptions::default(),
                 &settings,
                 None,
             );
@@ -462,7 +462,15 @@ fn sil_rrt_star_paths_are_valid_on_shipped_scenes() {
             max_samples: 2000,
             ..settings.clone()
         };
-        let (out, _) = plan_sil_rrt_star(&scene, &m.sampler, 5, &dev, 0.1, &short, None);
+        let (out, _) = plan_sil_rrt_star(
+            &scene,
+            &m.sampler,
+            5,
+            &dev,
+            DrawOptions::with_uniform_mix(0.1),
+            &short,
+            None,
+        );
         if out.solved {
             validate_path(&scene, &out.path, scene.collision_resolution / 2.0).unwrap();
         }
@@ -573,7 +581,7 @@ fn plans_on_the_same_obstacles_share_cached_latents_and_plan_as_without() {
             &m.sampler,
             ctx,
             &dev,
-            DEFAULT_UNIFORM_MIX,
+            DrawOptions::default(),
             &settings,
             cache,
         )

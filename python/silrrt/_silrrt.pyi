@@ -126,6 +126,8 @@ def plan(
     extend_steps: Optional[int] = None,
     straight_line_first: bool = False,
     uniform_mix: float = 0.3,
+    stall_growth: float = 1.2,
+    max_widening: float = 4.0,
     backend: str = "cpu",
     events: bool = False,
 ) -> PlanResult: ...

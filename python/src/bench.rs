@@ -15,7 +15,7 @@ use silrrt_core::generate::set::open_or_generate as open_or_generate_set;
 use silrrt_eval::lineup::Lineup;
 use silrrt_eval::{PlanOverrides, jobs, run_jobs};
 use silrrt_learn::model::inference_cache::InferenceCache;
-use silrrt_learn::model::learned_sampler::DEFAULT_UNIFORM_MIX;
+use silrrt_learn::model::learned_sampler::{DEFAULT_UNIFORM_MIX, DrawOptions};
 use std::path::PathBuf;
 
 /// Opens set `set` of `env` in `path`, generating it first when it is not
@@ -62,7 +62,11 @@ pub fn bench_workspaces<'py>(
         let device = backend.device();
         let lineup = Lineup::load(&planners, set.manifest.env, &models, &device);
         let cache = InferenceCache::default();
-        let learned = lineup.learned(&device, uniform_mix, Some(&cache));
+        let learned = lineup.learned(
+            &device,
+            DrawOptions::with_uniform_mix(uniform_mix),
+            Some(&cache),
+        );
         let mut todo = jobs(&set, &lineup.planners, &seeds, None);
         if let Some(w) = &workspaces {
             todo.retain(|j| w.contains(&j.workspace));

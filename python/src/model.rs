@@ -13,7 +13,7 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
 use silrrt_core::generate::Env;
 use silrrt_learn::model::inference_cache::InferenceCache;
-use silrrt_learn::model::learned_sampler::LearnedSampler;
+use silrrt_learn::model::learned_sampler::{DrawOptions, LearnedSampler};
 use silrrt_learn::model::mpnet::Mpnet;
 use silrrt_learn::model::{BackendKind, Models};
 use silrrt_learn::registry::{Learned, ModelRole, PlannerKind, model_folder};
@@ -107,9 +107,9 @@ impl LoadedModel {
 
     /// The models as the planner registry takes them (this folder stands
     /// for every learned planner of its kind).
-    pub fn learned(&self, uniform_mix: f64) -> Learned<'_> {
+    pub fn learned(&self, draws: DrawOptions) -> Learned<'_> {
         let mut learned = Learned::none(&self.device);
-        learned.uniform_mix = uniform_mix;
+        learned.draws = draws;
         learned.inference_cache = Some(&self.cache);
         learned.mpnet = self.mpnet.as_ref();
         match &self.sampler {

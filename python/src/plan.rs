@@ -13,8 +13,10 @@ use silrrt_core::generate::Env;
 use silrrt_core::named::Named;
 use silrrt_core::planner::validate::{planner_resolution, validate_path};
 use silrrt_core::planner::{PlanOutcome, PlanSettings};
-use silrrt_learn::model::learned_sampler::DEFAULT_UNIFORM_MIX;
-use silrrt_learn::registry::{self, PlannerKind, check_uniform_mix};
+use silrrt_learn::model::learned_sampler::{
+    DEFAULT_MAX_WIDENING, DEFAULT_STALL_GROWTH, DEFAULT_UNIFORM_MIX, DrawOptions,
+};
+use silrrt_learn::registry::{self, PlannerKind, check_draw_options};
 use std::path::PathBuf;
 use std::sync::Arc;
 
@@ -117,13 +119,14 @@ pub fn planners() -> Vec<&'static str> {
 ///
 /// `model` is a `Model`, a model folder, or `None` for the shipped model of
 /// the scene's robot. Settings: `step_size`, `goal_bias`, `anytime`,
-/// `extend_steps`, `straight_line_first`, `uniform_mix`, `backend` and
-/// `events` (keep the event log). The GIL is released while it plans.
+/// `extend_steps`, `straight_line_first`, `uniform_mix`, `stall_growth`,
+/// `max_widening`, `backend` and `events` (keep the event log). The GIL is released while it plans.
 #[pyfunction]
 #[pyo3(signature = (
     scene, planner = "sil-rrt-star", seed = 0, max_samples = None, model = None, *,
     step_size = None, goal_bias = None, anytime = false, extend_steps = None,
-    straight_line_first = false, uniform_mix = DEFAULT_UNIFORM_MIX, backend = "cpu",
+    straight_line_first = false, uniform_mix = DEFAULT_UNIFORM_MIX,
+    stall_growth = DEFAULT_STALL_GROWTH, max_widening = DEFAULT_MAX_WIDENING, backend = "cpu",
     events = false
 ))]
 #[allow(clippy::too_many_arguments)]
@@ -140,12 +143,19 @@ pub fn plan(
     extend_steps: Option<usize>,
     straight_line_first: bool,
     uniform_mix: f64,
+    stall_growth: f64,
+    max_widening: f64,
     backend: &str,
     events: bool,
 ) -> PyResult<PyPlanResult> {
     let scene = scene_arg(scene)?;
     let kind = planner_arg(planner)?;
-    check_uniform_mix(uniform_mix).map_err(errors::plan)?;
+    let draws = DrawOptions {
+        uniform_mix,
+        stall_growth,
+        max_widening,
+    };
+    check_draw_options(&draws).map_err(errors::plan)?;
     let defaults = PlanSettings::default();
     let step_size = step_size.unwrap_or(defaults.step_size);
     if !(step_size.is_finite() && step_size > 0.0) {
@@ -186,7 +196,7 @@ pub fn plan(
         }
     };
     let dims = scene.robot.dims();
-    let out = py.detach(move || run(&scene, kind, &settings, loaded, uniform_mix))?;
+    let out = py.detach(move || run(&scene, kind, &settings, loaded, draws))?;
     let events_json = events
         .then(|| serde_json::to_string(&out.events))
         .transpose()
@@ -203,9 +213,9 @@ fn run(
     kind: PlannerKind,
     settings: &PlanSettings,
     loaded: Option<Arc<LoadedModel>>,
-    uniform_mix: f64,
+    draws: DrawOptions,
 ) -> PyResult<PlanOutcome> {
-    let learned = loaded.as_ref().map(|m| m.learned(uniform_mix));
+    let learned = loaded.as_ref().map(|m| m.learned(draws));
     let env = Env::of_robot(&scene.robot);
     if let Some((m, trained)) = loaded.as_ref().and_then(|m| Some((m, m.env()?)))
         && trained != env

@@ -75,6 +75,8 @@ def test_bad_arguments_raise(tmp_path):
         silrrt.plan(s, "rrt", step_size=-1.0)
     with pytest.raises(silrrt.PlanError, match="uniform"):
         silrrt.plan(s, "sil-rrt-star", uniform_mix=2.0)
+    with pytest.raises(silrrt.PlanError, match="--max-widening"):
+        silrrt.plan(s, "sil-rrt-star", max_widening=0.5)
     with pytest.raises(silrrt.ModelError, match=str(tmp_path)):
         silrrt.plan(s, "sil-rrt-star", model=str(tmp_path))
     (tmp_path / "model.json").write_text("{ corrupt")

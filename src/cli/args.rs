@@ -3,8 +3,10 @@
 //! library reports through.
 
 use clap::builder::{PossibleValue, TypedValueParser};
+use silrrt::model::learned_sampler::DrawOptions;
 use silrrt::named::Named;
 use silrrt::record::Sink;
+use silrrt::registry::{PlanError, check_draw_options};
 use std::marker::PhantomData;
 use std::path::PathBuf;
 
@@ -52,6 +54,34 @@ impl<T: Named + Send + Sync + Clone> TypedValueParser for NamedParser<T> {
 
     fn possible_values(&self) -> Option<Box<dyn Iterator<Item = PossibleValue> + '_>> {
         Some(Box::new(T::names().into_iter().map(PossibleValue::new)))
+    }
+}
+
+/// SIL-RRT\*'s draw options, for every command that plans with it.
+#[derive(clap::Args, Debug, Clone)]
+pub struct DrawArgs {
+    /// Probability of a uniform draw instead of a learned one.
+    #[arg(long, default_value_t = DrawOptions::default().uniform_mix)]
+    pub uniform_mix: f64,
+    /// Factor by which a tree's Gaussian widens per draw in a row that
+    /// added nothing to it (1 = off).
+    #[arg(long, default_value_t = DrawOptions::default().stall_growth)]
+    pub stall_growth: f64,
+    /// The largest widening of a stalled tree's Gaussian (`inf`: none).
+    #[arg(long, default_value_t = DrawOptions::default().max_widening)]
+    pub max_widening: f64,
+}
+
+impl DrawArgs {
+    /// The options, checked.
+    pub fn options(&self) -> Result<DrawOptions, PlanError> {
+        let draws = DrawOptions {
+            uniform_mix: self.uniform_mix,
+            stall_growth: self.stall_growth,
+            max_widening: self.max_widening,
+        };
+        check_draw_options(&draws)?;
+        Ok(draws)
     }
 }
 

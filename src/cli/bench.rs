@@ -4,7 +4,7 @@
 //! the paper's layout, and figures of success rate against sample budget and
 //! against wall-clock budget (PNG or SVG).
 
-use super::args::named;
+use super::args::{DrawArgs, named};
 use anyhow::{Context, Result};
 use silrrt::certify::certified_problems;
 use silrrt::eval::certified::certified_report;
@@ -13,7 +13,6 @@ use silrrt::eval::lineup::Lineup;
 use silrrt::eval::{Job, PlanRecord, jobs, markdown_table, run_jobs, summarize};
 use silrrt::generate::{Env, ProblemSet, SetKind};
 use silrrt::model::BackendKind;
-use silrrt::model::learned_sampler::DEFAULT_UNIFORM_MIX;
 use silrrt::registry::{ModelRole, PlannerKind, model_folder};
 use silrrt::render::Format;
 use std::collections::{HashMap, HashSet};
@@ -89,9 +88,9 @@ pub struct BenchArgs {
     /// Backend that runs the models.
     #[arg(long, value_parser = named::<BackendKind>(), default_value = "auto")]
     backend: BackendKind,
-    /// Probability of a uniform draw in SIL-RRT*.
-    #[arg(long, default_value_t = DEFAULT_UNIFORM_MIX)]
-    uniform_mix: f64,
+    /// SIL-RRT*'s uniform mix and stall widening.
+    #[command(flatten)]
+    draws: DrawArgs,
     /// Plans between two writes of records.csv.
     #[arg(long, default_value_t = 2000)]
     chunk: usize,
@@ -131,7 +130,7 @@ fn job_key(j: &Job) -> (String, usize, usize, u64) {
 
 pub fn run(a: BenchArgs) -> Result<()> {
     anyhow::ensure!(a.trials > 0, "--trials must be at least 1");
-    silrrt::registry::check_uniform_mix(a.uniform_mix)?;
+    let draws = a.draws.options()?;
     let started = Instant::now();
     let workspaces = if a.quick { Some(5) } else { a.workspaces };
     let seeds: Vec<u64> = (0..a.trials).collect();
@@ -150,7 +149,7 @@ pub fn run(a: BenchArgs) -> Result<()> {
         let lineup = Lineup::load(&a.planners, env, &a.models, &device);
         let (planners, absent) = (&lineup.planners, &lineup.absent);
         let inference_cache = silrrt::model::inference_cache::InferenceCache::default();
-        let learned = lineup.learned(&device, a.uniform_mix, Some(&inference_cache));
+        let learned = lineup.learned(&device, draws, Some(&inference_cache));
         let env_dir = a.out.join(env.name());
         let csv_path = env_dir.join(if a.anytime {
             "records-anytime.csv"
@@ -398,7 +397,9 @@ fn ompl_log_of(
                 let folder = a.models.join(model_folder(env, role));
                 settings.push(("model VARCHAR".into(), folder.display().to_string()));
                 if role != ModelRole::Mpnet {
-                    settings.push(("uniform mix REAL".into(), a.uniform_mix.to_string()));
+                    settings.push(("uniform mix REAL".into(), a.draws.uniform_mix.to_string()));
+                    settings.push(("stall growth REAL".into(), a.draws.stall_growth.to_string()));
+                    settings.push(("max widening REAL".into(), a.draws.max_widening.to_string()));
                 }
             }
             settings.push(("anytime BOOLEAN".into(), (a.anytime as u8).to_string()));

@@ -68,7 +68,7 @@ pub fn run(a: EvaluateArgs) -> Result<()> {
         &seeds,
         Some(&Learned {
             pretrained: Some(&models),
-            uniform_mix: a.model.uniform_mix,
+            draws: a.model.draws.options()?,
             inference_cache: Some(&inference_cache),
             ..Learned::none(&device)
         }),
@@ -112,9 +112,10 @@ pub fn run(a: EvaluateArgs) -> Result<()> {
             "set_kind": set.manifest.set,
             "trials": a.trials,
             "workspaces": a.workspaces,
-            "uniform_mix": a.model.uniform_mix,
+            "uniform_mix": a.model.draws.uniform_mix,
+            "max_widening": a.model.draws.max_widening,
             "extend_steps": a.extend_steps.unwrap_or(silrrt::planner::bidir::SIL_EXTEND_STEPS),
-            "stall_growth": silrrt::model::learned_sampler::DEFAULT_STALL_GROWTH,
+            "stall_growth": a.model.draws.stall_growth,
             "backend": a.model.backend.resolve().name(),
             "summaries": rows,
             "table": table,

@@ -3,12 +3,11 @@
 //! As PNG, every cell is the wgpu renderer's frame; as SVG, 2D cells are
 //! vector shapes from the same frame data and 3D cells embedded images.
 
-use super::args::named;
+use super::args::{DrawArgs, named};
 use super::plan::{ModelArgs, run_planner};
 use anyhow::{Context, Result, bail};
 use silrrt::generate::Env;
 use silrrt::model::BackendKind;
-use silrrt::model::learned_sampler::DEFAULT_UNIFORM_MIX;
 use silrrt::named::Named;
 use silrrt::planner::PlanSettings;
 use silrrt::planner::replay::SearchSnapshot;
@@ -49,9 +48,9 @@ pub struct FigureArgs {
     /// Backend that runs the models.
     #[arg(long, value_parser = named::<BackendKind>(), default_value = "auto")]
     backend: BackendKind,
-    /// Probability of a uniform draw in SIL-RRT*.
-    #[arg(long, default_value_t = DEFAULT_UNIFORM_MIX)]
-    uniform_mix: f64,
+    /// SIL-RRT*'s uniform mix and stall widening.
+    #[command(flatten)]
+    draws: DrawArgs,
 }
 
 fn parse_column(name: &str) -> Result<PlannerKind> {
@@ -169,7 +168,7 @@ pub fn run(a: FigureArgs) -> Result<()> {
             let model = ModelArgs {
                 model: None,
                 backend: a.backend,
-                uniform_mix: a.uniform_mix,
+                draws: a.draws.clone(),
                 step_limit: MpnetLimits::default().step_limit,
                 replan_limit: MpnetLimits::default().replan_limit,
             };

@@ -1,15 +1,13 @@
 //! `silrrt plan` and `silrrt check`.
 
-use super::args::named;
+use super::args::{DrawArgs, named};
 use anyhow::{Context, Result};
 use burn::tensor::Device;
 use silrrt::generate::Env;
-use silrrt::model::learned_sampler::DEFAULT_UNIFORM_MIX;
 use silrrt::model::{BackendKind, Models};
 use silrrt::planner::{PlanOutcome, PlanSettings};
 use silrrt::registry::{
-    self, Learned, ModelRole, MpnetLimits, PlannerKind, check_uniform_mix, default_model_dir,
-    load_mpnet, load_sampler,
+    self, Learned, ModelRole, MpnetLimits, PlannerKind, default_model_dir, load_mpnet, load_sampler,
 };
 use silrrt::robot::Robot;
 use silrrt::scene::Scene;
@@ -26,9 +24,9 @@ pub struct ModelArgs {
     /// Backend that runs the model.
     #[arg(long, value_parser = named::<BackendKind>(), default_value = "auto")]
     pub backend: BackendKind,
-    /// Probability of a uniform draw instead of a learned one.
-    #[arg(long, default_value_t = DEFAULT_UNIFORM_MIX)]
-    pub uniform_mix: f64,
+    /// SIL-RRT*'s uniform mix and stall widening.
+    #[command(flatten)]
+    pub draws: DrawArgs,
     /// MPNetNR: network steps per bidirectional planning call.
     #[arg(long, default_value_t = MpnetLimits::default().step_limit)]
     pub step_limit: usize,
@@ -47,7 +45,7 @@ impl ModelArgs {
 
     /// Loads the sampler model for a robot onto `device` and checks that it fits.
     pub fn load(&self, robot: &Robot, role: ModelRole, device: &Device) -> Result<Models> {
-        check_uniform_mix(self.uniform_mix)?;
+        self.draws.options()?;
         Ok(load_sampler(&self.dir(robot, role), device, robot)?)
     }
 }
@@ -67,7 +65,7 @@ pub fn run_planner(
         burn::tensor::Device::flex()
     };
     let mut learned = Learned::none(&device);
-    learned.uniform_mix = model.uniform_mix;
+    learned.draws = model.draws.options()?;
     learned.mpnet_limits = MpnetLimits {
         step_limit: model.step_limit,
         replan_limit: model.replan_limit,

@@ -9,7 +9,7 @@ use silrrt_core::planner::replay::SearchSnapshot;
 use silrrt_core::planner::{PlanOutcome, PlanSettings};
 use silrrt_core::scene::Scene;
 use silrrt_learn::model::inference_cache::InferenceCache;
-use silrrt_learn::model::learned_sampler::DEFAULT_UNIFORM_MIX;
+use silrrt_learn::model::learned_sampler::{DEFAULT_UNIFORM_MIX, DrawOptions};
 use silrrt_learn::model::mpnet::Mpnet;
 use silrrt_learn::model::{BackendKind, ModelError, Models};
 use silrrt_learn::registry::{
@@ -83,7 +83,7 @@ pub fn plan(
     };
     let device = settings.backend.device();
     let mut learned = Learned::none(&device);
-    learned.uniform_mix = settings.uniform_mix.clamp(0.0, 1.0);
+    learned.draws = DrawOptions::with_uniform_mix(settings.uniform_mix.clamp(0.0, 1.0));
     if let Some(role) = settings.planner.model() {
         let dir = settings
             .model

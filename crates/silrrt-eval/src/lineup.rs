@@ -10,6 +10,7 @@ use burn::tensor::Device;
 use silrrt_core::generate::Env;
 use silrrt_learn::model::Models;
 use silrrt_learn::model::inference_cache::InferenceCache;
+use silrrt_learn::model::learned_sampler::DrawOptions;
 use silrrt_learn::model::mpnet::Mpnet;
 use silrrt_learn::registry::{Learned, ModelRole, MpnetLimits, PlannerKind, model_folder};
 use std::path::Path;
@@ -86,7 +87,7 @@ impl Lineup {
     pub fn learned<'a>(
         &'a self,
         device: &'a Device,
-        uniform_mix: f64,
+        draws: DrawOptions,
         inference_cache: Option<&'a InferenceCache>,
     ) -> Learned<'a> {
         let sampler = |role| {
@@ -101,7 +102,7 @@ impl Lineup {
             wsil: sampler(ModelRole::Wsil),
             mpnet: self.mpnet.as_ref(),
             device,
-            uniform_mix,
+            draws,
             mpnet_limits: MpnetLimits::default(),
             inference_cache,
         }
@@ -137,6 +138,10 @@ mod tests {
         let l = Lineup::load(&names, Env::TwoD, &models, &Device::flex());
         assert!(l.absent.is_empty(), "{:?}", l.absent);
         let device = Device::flex();
-        assert!(l.learned(&device, 0.3, None).pretrained.is_some());
+        assert!(
+            l.learned(&device, DrawOptions::default(), None)
+                .pretrained
+                .is_some()
+        );
     }
 }

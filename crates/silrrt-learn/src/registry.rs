@@ -8,7 +8,7 @@
 //! the check of the learned planners' options ([`check_uniform_mix`]).
 
 use crate::model::inference_cache::InferenceCache;
-use crate::model::learned_sampler::{NetTiming, plan_sil_rrt_star};
+use crate::model::learned_sampler::{DrawOptions, NetTiming, plan_sil_rrt_star};
 use crate::model::mpnet::Mpnet;
 use crate::model::mpnet_planner::{MpnetSettings, plan_mpnet_nr};
 use crate::model::{ModelError, Models};
@@ -218,6 +218,25 @@ pub fn check_uniform_mix(mix: f64) -> Result<(), PlanError> {
     }
 }
 
+/// Checks SIL-RRT\*'s draw options: the uniform mix in [0, 1]
+/// (`--uniform-mix`), a stall growth of at least 1 (`--stall-growth`) and a
+/// largest widening of at least 1 (`--max-widening`; infinity for none).
+pub fn check_draw_options(draws: &DrawOptions) -> Result<(), PlanError> {
+    check_uniform_mix(draws.uniform_mix)?;
+    let at_least_one = |option: &'static str, v: f64| {
+        if v >= 1.0 {
+            Ok(())
+        } else {
+            Err(PlanError::Option {
+                option,
+                problem: format!("must be at least 1, got {v}"),
+            })
+        }
+    };
+    at_least_one("--stall-growth", draws.stall_growth)?;
+    at_least_one("--max-widening", draws.max_widening)
+}
+
 /// Loads a sampler model folder and checks that it fits the robot.
 pub fn load_sampler(dir: &Path, device: &Device, robot: &Robot) -> Result<Models, ModelError> {
     let models = Models::load(dir, device)?;
@@ -279,8 +298,8 @@ pub struct Learned<'a> {
     pub mpnet: Option<&'a Mpnet>,
     /// The device they run on.
     pub device: &'a Device,
-    /// Probability of a uniform draw in SIL-RRT\*.
-    pub uniform_mix: f64,
+    /// SIL-RRT\*'s uniform mix and stall widening.
+    pub draws: DrawOptions,
     /// MPNetNR's limits.
     pub mpnet_limits: MpnetLimits,
     /// Where plans on the same obstacles share the encoder's output, when
@@ -297,7 +316,7 @@ impl<'a> Learned<'a> {
             wsil: None,
             mpnet: None,
             device,
-            uniform_mix: crate::model::learned_sampler::DEFAULT_UNIFORM_MIX,
+            draws: DrawOptions::default(),
             mpnet_limits: MpnetLimits::default(),
             inference_cache: None,
         }
@@ -356,13 +375,13 @@ pub fn plan(
         }
         ModelRole::Pretrained | ModelRole::Paper | ModelRole::Wsil => {
             let models = learned.sampler(role).ok_or_else(|| no_model(role))?;
-            check_uniform_mix(learned.uniform_mix)?;
+            check_draw_options(&learned.draws)?;
             let (mut out, timing) = plan_sil_rrt_star(
                 scene,
                 &models.sampler,
                 models.meta.sampler.context_nodes,
                 learned.device,
-                learned.uniform_mix,
+                learned.draws,
                 settings,
                 learned.inference_cache.map(|c| (c, role as u8)),
             );
@@ -460,6 +479,36 @@ mod tests {
         )
         .unwrap();
         assert!(out.solved);
+    }
+
+    #[test]
+    fn draw_options_out_of_range_are_refused_by_their_flag() {
+        assert!(check_draw_options(&DrawOptions::default()).is_ok());
+        let no_cap = DrawOptions {
+            max_widening: f64::INFINITY,
+            ..DrawOptions::default()
+        };
+        assert!(check_draw_options(&no_cap).is_ok());
+        for (draws, flag) in [
+            (DrawOptions::with_uniform_mix(-0.1), "--uniform-mix"),
+            (
+                DrawOptions {
+                    stall_growth: 0.5,
+                    ..DrawOptions::default()
+                },
+                "--stall-growth",
+            ),
+            (
+                DrawOptions {
+                    max_widening: f64::NAN,
+                    ..DrawOptions::default()
+                },
+                "--max-widening",
+            ),
+        ] {
+            let e = check_draw_options(&draws).unwrap_err().to_string();
+            assert!(e.starts_with(flag), "{e}");
+        }
     }
 
     #[test]

@@ -32,6 +32,50 @@ use std::time::{Duration, Instant};
 /// first 10 workspaces, where BiRRT* gave 95%.
 pub const DEFAULT_UNIFORM_MIX: f64 = 0.3;
 
+/// What SIL-RRT\*'s sampler does around the network: how often it draws
+/// uniformly, and how it widens the mixture of a stalled tree. The options
+/// a user may set without retraining (`--uniform-mix`, `--stall-growth`,
+/// `--max-widening`); their defaults live here.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DrawOptions {
+    /// Probability of a uniform draw instead of a learned one.
+    pub uniform_mix: f64,
+    /// Factor by which a tree's std grows per consecutive draw that left
+    /// its newest node unchanged (1 = off); see [`DEFAULT_STALL_GROWTH`].
+    pub stall_growth: f64,
+    /// The largest factor that widening reaches; see
+    /// [`DEFAULT_MAX_WIDENING`].
+    pub max_widening: f64,
+}
+
+impl Default for DrawOptions {
+    fn default() -> Self {
+        DrawOptions {
+            uniform_mix: DEFAULT_UNIFORM_MIX,
+            stall_growth: DEFAULT_STALL_GROWTH,
+            max_widening: DEFAULT_MAX_WIDENING,
+        }
+    }
+}
+
+impl DrawOptions {
+    /// The default options with another uniform mix.
+    pub fn with_uniform_mix(uniform_mix: f64) -> Self {
+        DrawOptions {
+            uniform_mix,
+            ..DrawOptions::default()
+        }
+    }
+
+    /// The widening of a tree after `stalls` draws in a row that added
+    /// nothing to it: `stall_growth^stalls`, at most `max_widening`.
+    pub fn widening(&self, stalls: u32) -> f64 {
+        self.stall_growth
+            .powi(stalls.min(30) as i32)
+            .min(self.max_widening)
+    }
+}
+
 /// One component of a learned draw's mixture: its weight and its Gaussian
 /// in configuration space.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -72,8 +116,8 @@ struct DecodedDraw {
 pub struct LearnedSampler<'m> {
     net: &'m SamplerNet,
     device: Device,
-    /// Probability of a uniform draw.
-    pub uniform_mix: f64,
+    /// How often it draws uniformly and how it widens a stalled tree.
+    pub draws: DrawOptions,
     context_nodes: usize,
     features: Option<Features>,
     /// The plan's latents and normalised surface cloud (the cloud for
@@ -84,9 +128,6 @@ pub struct LearnedSampler<'m> {
     inference_cache: Option<(&'m InferenceCache, u8)>,
     /// Network time of the current plan.
     pub timing: NetTiming,
-    /// Factor by which the std grows per consecutive draw that left the
-    /// tree's newest node unchanged (1 = off); see [`DEFAULT_STALL_GROWTH`].
-    pub stall_growth: f64,
     /// Surface points near the newest node the decoder reads (from the
     /// network's config; 0 for a global-only decoder).
     local_points: usize,
@@ -107,15 +148,28 @@ pub struct LearnedSampler<'m> {
     cpu: Option<Arc<CpuDecoder>>,
 }
 
-/// The default [`LearnedSampler::stall_growth`]: after `n` draws in a row
-/// that added nothing to a tree, that tree's Gaussian is 1.5ⁿ times wider.
+/// The default [`DrawOptions::stall_growth`]: after `n` draws in a row
+/// that added nothing to a tree, that tree's Gaussian is 1.2ⁿ times wider,
+/// up to [`DEFAULT_MAX_WIDENING`]. A tree stalls when its end is in a pocket
+/// or before a wall and the model keeps pointing at it; widening lets it
+/// find the way out.
 ///
-/// Measured (`silrrt evaluate --trials 1`, seed 0, mix 0.3): 2D, 100 test
-/// workspaces, success 98.10% at 1.0 (no widening), 98.70% at 1.5, 98.60% at
-/// 2.0; rigid, 60 workspaces, 92.33% at 1.0, 94.17% at 1.5, 93.50% at 2.0.
-/// A tree stalls when its end is in a pocket and the model keeps pointing
-/// at the wall; widening lets it find the way out.
-pub const DEFAULT_STALL_GROWTH: f64 = 1.5;
+/// Until 2026-12-17 it was 1.5 with no cap, chosen on the first test
+/// workspaces with one extension step. On the validation-hard sets
+/// (`silrrt evaluate --max-samples 500 --trials 3 --stall-growth G
+/// --max-widening W`, docs/experiments/hard-sets.md) that widening reached
+/// thousands within a few dozen stalls: the draws landed far outside the
+/// workspace, and the extension then pulled the tree's outermost nodes
+/// towards the walls of the workspace. Growth 1.2 capped at 4 solved
+/// 56.8% of the rigid body's certified problems against 50.2%, 44.4% of
+/// the snake's against 38.6%, 84.9% in 2D against 82.9%, and 61.9% in 3D,
+/// the same as before; on the validation sets it was level or better.
+pub const DEFAULT_STALL_GROWTH: f64 = 1.2;
+
+/// The default [`DrawOptions::max_widening`]: a stalled tree's Gaussian
+/// grows to at most 4 times the network's std (see
+/// [`DEFAULT_STALL_GROWTH`] for the measurement).
+pub const DEFAULT_MAX_WIDENING: f64 = 4.0;
 
 impl<'m> LearnedSampler<'m> {
     /// A sampler running `net` on `device`.
@@ -128,13 +182,12 @@ impl<'m> LearnedSampler<'m> {
         LearnedSampler {
             net,
             device,
-            uniform_mix,
+            draws: DrawOptions::with_uniform_mix(uniform_mix),
             context_nodes,
             features: None,
             encoded: None,
             inference_cache: None,
             timing: NetTiming::default(),
-            stall_growth: DEFAULT_STALL_GROWTH,
             local_points: net.local_points(),
             stall: [(None, 0), (None, 0)],
             reuse_decoded: true,
@@ -142,6 +195,12 @@ impl<'m> LearnedSampler<'m> {
             use_cpu_decoder: true,
             cpu: None,
         }
+    }
+
+    /// The sampler with `draws`' uniform mix and widening.
+    pub fn with_draw_options(mut self, draws: DrawOptions) -> Self {
+        self.draws = draws;
+        self
     }
 
     /// Takes the scene's encoding from `cache` (under this network's tag
@@ -366,8 +425,8 @@ impl Sampler for LearnedSampler<'_> {
             0
         };
         stall.0 = Some(newest);
-        let widen = self.stall_growth.powi(stall.1.min(30) as i32);
-        if rng.random::<f64>() < self.uniform_mix {
+        let widen = self.draws.widening(stall.1);
+        if rng.random::<f64>() < self.draws.uniform_mix {
             return Self::uniform(scene, rng);
         }
         let started = Instant::now();
@@ -493,12 +552,13 @@ pub fn plan_sil_rrt_star(
     net: &SamplerNet,
     context_nodes: usize,
     device: &Device,
-    uniform_mix: f64,
+    draws: DrawOptions,
     settings: &silrrt_core::planner::PlanSettings,
     inference_cache: Option<(&InferenceCache, u8)>,
 ) -> (silrrt_core::planner::PlanOutcome, NetTiming) {
     use silrrt_core::planner::Planner;
-    let mut sampler = LearnedSampler::new(net, context_nodes, device.clone(), uniform_mix);
+    let mut sampler = LearnedSampler::new(net, context_nodes, device.clone(), draws.uniform_mix)
+        .with_draw_options(draws);
     if let Some((cache, network)) = inference_cache {
         sampler = sampler.with_inference_cache(cache, network);
     }
@@ -508,7 +568,27 @@ pub fn plan_sil_rrt_star(
 
 #[cfg(test)]
 mod tests {
-    use super::pick_component;
+    use super::{DrawOptions, pick_component};
+
+    #[test]
+    fn a_stalled_tree_widens_by_the_growth_up_to_the_largest_widening() {
+        let draws = DrawOptions {
+            uniform_mix: 0.3,
+            stall_growth: 1.2,
+            max_widening: 4.0,
+        };
+        assert_eq!(draws.widening(0), 1.0);
+        assert!((draws.widening(1) - 1.2).abs() < 1e-12);
+        assert!((draws.widening(5) - 1.2f64.powi(5)).abs() < 1e-12);
+        // 1.2^8 = 4.3 is past the cap, and it stays there.
+        assert_eq!(draws.widening(8), 4.0);
+        assert_eq!(draws.widening(1000), 4.0);
+        let off = DrawOptions {
+            stall_growth: 1.0,
+            ..draws
+        };
+        assert_eq!(off.widening(50), 1.0);
+    }
 
     #[test]
     fn a_draw_picks_components_by_their_softmax_weight() {

@@ -8,7 +8,7 @@ use super::options::{WsilOptions, epsilon, k_at};
 use super::watch::{EpisodeCounts, EpisodeTick, WsilReport, WsilTick, WsilWatcher};
 use crate::checkpoint::{Checkpoint, RunState};
 use crate::model::DecoderInput;
-use crate::model::learned_sampler::plan_sil_rrt_star;
+use crate::model::learned_sampler::{DrawOptions, plan_sil_rrt_star};
 use crate::model::probe::Workload;
 use crate::model::{Features, ModelMeta, Models};
 use crate::registry::PlannerKind;
@@ -238,7 +238,7 @@ impl<'a> WsilRun<'a> {
                     &net,
                     self.meta.sampler.context_nodes,
                     &self.plain,
-                    self.opts.uniform_mix,
+                    DrawOptions::with_uniform_mix(self.opts.uniform_mix),
                     &settings,
                     // The weights change after every episode: no latents
                     // to share between episodes.
