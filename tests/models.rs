@@ -562,6 +562,58 @@ fn a_stalled_tree_resamples_its_cached_mixture_and_plans_exactly_as_without() {
 }
 
 #[test]
+fn every_learned_draw_lies_in_the_configuration_space() {
+    use silrrt::planner::events::SearchEvent;
+    use silrrt::robot::Robot;
+    let dev = cpu();
+    let root = env!("CARGO_MANIFEST_DIR");
+    let scene = Scene::load(format!("{root}/scenes/snake-gap.json")).unwrap();
+    let m = Models::load(format!("{root}/assets/models/snake"), &dev).unwrap();
+    let Robot::Snake2d(snake) = scene.robot else {
+        panic!("snake-gap is a snake scene")
+    };
+    // Learned draws only, widened far: without the clamp, many would fall
+    // past the workspace's border or the joint limits.
+    let draws = DrawOptions {
+        uniform_mix: 0.0,
+        stall_growth: 2.0,
+        max_widening: 1000.0,
+    };
+    let (mut learned, mut on_border) = (0, 0);
+    for seed in 0..3 {
+        let settings = PlanSettings {
+            max_samples: 300,
+            seed,
+            record_events: true,
+            ..PlanSettings::default()
+        };
+        let (out, _) = plan_sil_rrt_star(&scene, &m.sampler, 5, &dev, draws, &settings, None);
+        for e in &out.events {
+            let SearchEvent::Sample {
+                config,
+                gaussian: Some(_),
+                ..
+            } = e
+            else {
+                continue;
+            };
+            learned += 1;
+            let b = &scene.bounds;
+            for i in 0..2 {
+                assert!((b.min[i]..=b.max[i]).contains(&config[i]), "{config:?}");
+                on_border += (config[i] == b.min[i] || config[i] == b.max[i]) as usize;
+            }
+            for j in 3..5 {
+                assert!(config[j].abs() <= snake.joint_limit, "{config:?}");
+                on_border += (config[j].abs() == snake.joint_limit) as usize;
+            }
+        }
+    }
+    // The widened draws did reach the border, where the clamp put them.
+    assert!(learned > 100 && on_border > 0, "{learned} {on_border}");
+}
+
+#[test]
 fn plans_on_the_same_obstacles_share_cached_latents_and_plan_as_without() {
     use silrrt::model::inference_cache::InferenceCache;
     let dev = cpu();

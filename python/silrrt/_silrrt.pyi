@@ -125,7 +125,7 @@ def plan(
     anytime: bool = False,
     extend_steps: Optional[int] = None,
     straight_line_first: bool = False,
-    uniform_mix: float = 0.3,
+    uniform_mix: float = 0.1,
     stall_growth: float = 1.2,
     max_widening: float = 4.0,
     backend: str = "cpu",
@@ -145,5 +145,5 @@ def bench_workspaces(
     workspaces: Optional[Sequence[int]] = None,
     models: Optional[str] = None,
     backend: str = "cpu",
-    uniform_mix: float = 0.3,
+    uniform_mix: float = 0.1,
 ) -> tuple[list[dict[str, Any]], list[tuple[str, str]]]: ...

@@ -194,6 +194,24 @@ impl Robot {
         q
     }
 
+    /// `q` moved into the configuration space: its position into `bounds`,
+    /// its joints into their limits (a heading is left as it is). A draw
+    /// from a learned Gaussian can fall outside, where it is wasted: no
+    /// valid configuration is there, and extending towards it pulls the
+    /// tree to the workspace's border.
+    pub fn clamp_into(&self, bounds: &Bounds, q: &Config) -> Config {
+        let mut out = *q;
+        for i in 0..self.workspace_dims() {
+            out[i] = q[i].clamp(bounds.min[i], bounds.max[i]);
+        }
+        if let Robot::Snake2d(s) = self {
+            for j in 3..5 {
+                out[j] = q[j].clamp(-s.joint_limit, s.joint_limit);
+            }
+        }
+        out
+    }
+
     /// The workspace position of a configuration (its first 2 or 3 coordinates).
     pub fn position<'a>(&self, q: &'a Config) -> &'a [f64] {
         &q.as_slice()[..self.workspace_dims()]
@@ -220,6 +238,21 @@ mod tests {
 
     fn c(v: &[f64]) -> Config {
         Config::from_slice(v).unwrap()
+    }
+
+    #[test]
+    fn clamping_moves_positions_and_joints_into_the_space_and_keeps_headings() {
+        let bounds = Bounds::new(&[0.0, 0.0], &[32.0, 32.0]);
+        let snake = Robot::Snake2d(Snake2d::default());
+        let limit = Snake2d::default().joint_limit;
+        let q = c(&[-3.0, 40.0, 3.0, 2.0 * limit, -9.0]);
+        let got = snake.clamp_into(&bounds, &q);
+        assert_eq!(got.as_slice(), &[0.0, 32.0, 3.0, limit, -limit]);
+        let inside = c(&[5.0, 6.0, -1.0, 0.1, -0.2]);
+        assert_eq!(snake.clamp_into(&bounds, &inside), inside);
+        let cube = Bounds::new(&[0.0, 0.0, 0.0], &[32.0, 32.0, 32.0]);
+        let p = Robot::Point3d.clamp_into(&cube, &c(&[1.0, -2.0, 33.0]));
+        assert_eq!(p.as_slice(), &[1.0, 0.0, 32.0]);
     }
 
     #[test]

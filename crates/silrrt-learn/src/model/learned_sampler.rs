@@ -26,11 +26,17 @@ use std::time::{Duration, Instant};
 
 /// The default probability of a uniform draw instead of a learned one.
 ///
-/// Measured with the 2D model on the first 30 test workspaces, seed 0
-/// (`silrrt evaluate --trials 1 --workspaces 30 --uniform-mix M`): success
-/// 98.33% at 0.3 against 97.00% at 0.5 (BiRRT* 97.33%); 0.1 gave 94% on the
-/// first 10 workspaces, where BiRRT* gave 95%.
-pub const DEFAULT_UNIFORM_MIX: f64 = 0.3;
+/// 0.1 since 2026-12-17, with draws kept inside the configuration space
+/// ([`Robot::clamp_into`](silrrt_core::robot::Robot::clamp_into)) and the
+/// capped widening. On the validation-hard sets (`silrrt evaluate
+/// --max-samples 500 --trials 3 --uniform-mix M`) 0.1 solved 60.4% of the
+/// rigid body's certified problems against 56.3% at 0.3, 51.4% of the
+/// snake's against 47.7%, 66.2% in 3D against 63.9% and 86.4% in 2D
+/// against 86.6%; on the validation sets all four were within 0.1 points of
+/// 0.3 (docs/experiments/hard-sets.md). It was 0.3 before, measured with
+/// the 2D model on the first 30 test workspaces (98.33% at 0.3 against
+/// 97.00% at 0.5).
+pub const DEFAULT_UNIFORM_MIX: f64 = 0.1;
 
 /// What SIL-RRT\*'s sampler does around the network: how often it draws
 /// uniformly, and how it widens the mixture of a stalled tree. The options
@@ -482,8 +488,12 @@ impl Sampler for LearnedSampler<'_> {
             offset[i] = (mean[i] as f64 + s * standard_normal(rng)) as f32;
             std[i] = s * features.offset_scale(i);
         }
+        // A draw outside the configuration space is moved to its border.
+        let config = scene
+            .robot
+            .clamp_into(&scene.bounds, &features.apply_offset(&newest, &offset));
         Sample {
-            config: features.apply_offset(&newest, &offset),
+            config,
             gaussian: Some(Gaussian {
                 mean: features.apply_offset(&newest, mean),
                 std,

@@ -5,6 +5,13 @@
 use crate::model::BackendKind;
 use serde::{Deserialize, Serialize};
 
+/// The uniform mix of WSIL's collecting SIL-RRT\*: 0.3, the planner's
+/// default when the shipped WSIL models were trained. The planner's own
+/// default ([`DEFAULT_UNIFORM_MIX`](crate::model::learned_sampler::DEFAULT_UNIFORM_MIX))
+/// became 0.1 on 2026-12-17, chosen for planning on the hard validation
+/// sets; WSIL's collection was not measured with it, so it keeps 0.3.
+pub const WSIL_UNIFORM_MIX: f64 = 0.3;
+
 /// WSIL's options; defaults from docs/protocol.md §5.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct WsilOptions {
@@ -100,7 +107,7 @@ impl Default for WsilOptions {
             k_divisor: 2.0,
             k_every: 1000,
             entropy_weight: 0.01,
-            uniform_mix: crate::model::learned_sampler::DEFAULT_UNIFORM_MIX,
+            uniform_mix: WSIL_UNIFORM_MIX,
             collect_anytime: true,
             estimator_on_rrt_paths: false,
             checkpoint_every: 250,
