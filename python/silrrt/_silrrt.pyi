@@ -146,4 +146,6 @@ def bench_workspaces(
     models: Optional[str] = None,
     backend: str = "cpu",
     uniform_mix: float = 0.1,
+    stall_growth: float = 1.2,
+    max_widening: float = 4.0,
 ) -> tuple[list[dict[str, Any]], list[tuple[str, str]]]: ...

@@ -15,7 +15,9 @@ use silrrt_core::generate::set::open_or_generate as open_or_generate_set;
 use silrrt_eval::lineup::Lineup;
 use silrrt_eval::{PlanOverrides, jobs, run_jobs};
 use silrrt_learn::model::inference_cache::InferenceCache;
-use silrrt_learn::model::learned_sampler::{DEFAULT_UNIFORM_MIX, DrawOptions};
+use silrrt_learn::model::learned_sampler::{
+    DEFAULT_MAX_WIDENING, DEFAULT_STALL_GROWTH, DEFAULT_UNIFORM_MIX, DrawOptions,
+};
 use std::path::PathBuf;
 
 /// Opens set `set` of `env` in `path`, generating it first when it is not
@@ -40,9 +42,14 @@ pub fn open_or_generate(
 /// parallel over this machine's cores, and returns `(rows, absent)`: one
 /// dict per plan with the columns of `silrrt bench`'s `records.csv`, in
 /// the benchmark's job order (workspace, scenario, planner, seed), and
-/// `(planner, why)` for each planner that could not run.
+/// `(planner, why)` for each planner that could not run. SIL-RRT\*'s
+/// draws take `uniform_mix`, `stall_growth` and `max_widening`, as `plan`'s.
 #[pyfunction]
-#[pyo3(signature = (set_path, planners, seeds, workspaces = None, models = None, backend = "cpu", uniform_mix = DEFAULT_UNIFORM_MIX))]
+#[pyo3(signature = (
+    set_path, planners, seeds, workspaces = None, models = None, backend = "cpu",
+    uniform_mix = DEFAULT_UNIFORM_MIX, stall_growth = DEFAULT_STALL_GROWTH,
+    max_widening = DEFAULT_MAX_WIDENING
+))]
 #[allow(clippy::too_many_arguments)]
 pub fn bench_workspaces<'py>(
     py: Python<'py>,
@@ -53,8 +60,15 @@ pub fn bench_workspaces<'py>(
     models: Option<PathBuf>,
     backend: &str,
     uniform_mix: f64,
+    stall_growth: f64,
+    max_widening: f64,
 ) -> PyResult<Bound<'py, PyTuple>> {
-    silrrt_learn::registry::check_uniform_mix(uniform_mix).map_err(errors::plan)?;
+    let draws = DrawOptions {
+        uniform_mix,
+        stall_growth,
+        max_widening,
+    };
+    silrrt_learn::registry::check_draw_options(&draws).map_err(errors::plan)?;
     let backend = backend_arg(backend)?;
     let models = models.unwrap_or_else(default_models_dir);
     let (rows, absent) = py.detach(move || -> PyResult<(String, Vec<(String, String)>)> {
@@ -62,11 +76,7 @@ pub fn bench_workspaces<'py>(
         let device = backend.device();
         let lineup = Lineup::load(&planners, set.manifest.env, &models, &device);
         let cache = InferenceCache::default();
-        let learned = lineup.learned(
-            &device,
-            DrawOptions::with_uniform_mix(uniform_mix),
-            Some(&cache),
-        );
+        let learned = lineup.learned(&device, draws, Some(&cache));
         let mut todo = jobs(&set, &lineup.planners, &seeds, None);
         if let Some(w) = &workspaces {
             todo.retain(|j| w.contains(&j.workspace));

@@ -82,6 +82,8 @@ def test_bench_rows_and_their_shards_agree(small_set, tmp_path):
     assert without_timing(first) == without_timing([r for r in rows if r["workspace"] == 0])
     _rows, absent = silrrt.bench_workspaces(f"{sets}/2d-test", planners, [0])
     assert absent == [("no-such-planner", "unknown planner")]
+    with pytest.raises(silrrt.PlanError, match="--max-widening"):
+        silrrt.bench_workspaces(f"{sets}/2d-test", ["sil-rrt-star"], [0], max_widening=0.5)
 
 
 def silrrt_binary():
