@@ -16,7 +16,7 @@ use silrrt_eval::lineup::Lineup;
 use silrrt_eval::{PlanOverrides, jobs, run_jobs};
 use silrrt_learn::model::inference_cache::InferenceCache;
 use silrrt_learn::model::learned_sampler::{
-    DEFAULT_MAX_WIDENING, DEFAULT_STALL_GROWTH, DEFAULT_UNIFORM_MIX, DrawOptions,
+    DEFAULT_MAX_WIDENING, DEFAULT_STALL_GROWTH, DEFAULT_UNIFORM_MIX,
 };
 use std::path::PathBuf;
 
@@ -63,12 +63,8 @@ pub fn bench_workspaces<'py>(
     stall_growth: f64,
     max_widening: f64,
 ) -> PyResult<Bound<'py, PyTuple>> {
-    let draws = DrawOptions {
-        uniform_mix,
-        stall_growth,
-        max_widening,
-    };
-    silrrt_learn::registry::check_draw_options(&draws).map_err(errors::plan)?;
+    let draws = silrrt_learn::registry::draw_options(uniform_mix, stall_growth, max_widening)
+        .map_err(errors::plan)?;
     let backend = backend_arg(backend)?;
     let models = models.unwrap_or_else(default_models_dir);
     let (rows, absent) = py.detach(move || -> PyResult<(String, Vec<(String, String)>)> {

@@ -16,7 +16,7 @@ use silrrt_core::planner::{PlanOutcome, PlanSettings};
 use silrrt_learn::model::learned_sampler::{
     DEFAULT_MAX_WIDENING, DEFAULT_STALL_GROWTH, DEFAULT_UNIFORM_MIX, DrawOptions,
 };
-use silrrt_learn::registry::{self, PlannerKind, check_draw_options};
+use silrrt_learn::registry::{self, PlannerKind, draw_options};
 use std::path::PathBuf;
 use std::sync::Arc;
 
@@ -150,12 +150,7 @@ pub fn plan(
 ) -> PyResult<PyPlanResult> {
     let scene = scene_arg(scene)?;
     let kind = planner_arg(planner)?;
-    let draws = DrawOptions {
-        uniform_mix,
-        stall_growth,
-        max_widening,
-    };
-    check_draw_options(&draws).map_err(errors::plan)?;
+    let draws = draw_options(uniform_mix, stall_growth, max_widening).map_err(errors::plan)?;
     let defaults = PlanSettings::default();
     let step_size = step_size.unwrap_or(defaults.step_size);
     if !(step_size.is_finite() && step_size > 0.0) {

@@ -6,7 +6,7 @@ use clap::builder::{PossibleValue, TypedValueParser};
 use silrrt::model::learned_sampler::DrawOptions;
 use silrrt::named::Named;
 use silrrt::record::Sink;
-use silrrt::registry::{PlanError, check_draw_options};
+use silrrt::registry::{PlanError, draw_options};
 use std::marker::PhantomData;
 use std::path::PathBuf;
 
@@ -75,13 +75,7 @@ pub struct DrawArgs {
 impl DrawArgs {
     /// The options, checked.
     pub fn options(&self) -> Result<DrawOptions, PlanError> {
-        let draws = DrawOptions {
-            uniform_mix: self.uniform_mix,
-            stall_growth: self.stall_growth,
-            max_widening: self.max_widening,
-        };
-        check_draw_options(&draws)?;
-        Ok(draws)
+        draw_options(self.uniform_mix, self.stall_growth, self.max_widening)
     }
 }
 

@@ -54,6 +54,7 @@ pub fn run(a: EvaluateArgs) -> Result<()> {
     super::common::log_backend(a.model.backend, silrrt::model::probe::Workload::Planning);
     let device = a.model.backend.device();
     let models = a.model.load(&robot, ModelRole::Pretrained, &device)?;
+    let draws = a.model.draws.options()?;
     let seeds: Vec<u64> = (0..a.trials).collect();
     // A set's scenarios share their workspace's obstacles: encode each once.
     let inference_cache = silrrt::model::inference_cache::InferenceCache::default();
@@ -68,7 +69,7 @@ pub fn run(a: EvaluateArgs) -> Result<()> {
         &seeds,
         Some(&Learned {
             pretrained: Some(&models),
-            draws: a.model.draws.options()?,
+            draws,
             inference_cache: Some(&inference_cache),
             ..Learned::none(&device)
         }),
@@ -112,10 +113,10 @@ pub fn run(a: EvaluateArgs) -> Result<()> {
             "set_kind": set.manifest.set,
             "trials": a.trials,
             "workspaces": a.workspaces,
-            "uniform_mix": a.model.draws.uniform_mix,
-            "max_widening": a.model.draws.max_widening,
+            "uniform_mix": draws.uniform_mix,
+            "max_widening": draws.max_widening,
             "extend_steps": a.extend_steps.unwrap_or(silrrt::planner::bidir::SIL_EXTEND_STEPS),
-            "stall_growth": a.model.draws.stall_growth,
+            "stall_growth": draws.stall_growth,
             "backend": a.model.backend.resolve().name(),
             "summaries": rows,
             "table": table,

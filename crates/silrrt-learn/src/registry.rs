@@ -237,6 +237,23 @@ pub fn check_draw_options(draws: &DrawOptions) -> Result<(), PlanError> {
     at_least_one("--max-widening", draws.max_widening)
 }
 
+/// SIL-RRT\*'s draw options from a user's values, checked as
+/// [`check_draw_options`] does: what the command line and the Python
+/// package build from their flags and arguments.
+pub fn draw_options(
+    uniform_mix: f64,
+    stall_growth: f64,
+    max_widening: f64,
+) -> Result<DrawOptions, PlanError> {
+    let draws = DrawOptions {
+        uniform_mix,
+        stall_growth,
+        max_widening,
+    };
+    check_draw_options(&draws)?;
+    Ok(draws)
+}
+
 /// Loads a sampler model folder and checks that it fits the robot.
 pub fn load_sampler(dir: &Path, device: &Device, robot: &Robot) -> Result<Models, ModelError> {
     let models = Models::load(dir, device)?;
