@@ -22,7 +22,7 @@
 //! head's scores are one more row-times-matrix product.
 
 use super::blocks::{CrossBlock, FeedForward, SelfBlock};
-use super::cpu_kernels::{gelu, layer_norm, product, softmax};
+use super::cpu_kernels::{gelu, layer_norm, product, softmax_rows};
 use super::sampler_net::SamplerNet;
 use burn::module::Param;
 use burn::nn::attention::MultiHeadAttention;
@@ -128,12 +128,51 @@ struct Keys<'a> {
     v: &'a [f32],
 }
 
-/// The buffers one attention row needs besides its keys.
+/// The buffers an attention needs besides its keys.
 #[derive(Default)]
 struct AttendWork {
+    /// One head's queries, `[rows][d_k]`.
+    q_head: Vec<f32>,
+    /// One head's scores, then weights, `[rows][keys]`.
     scores: Vec<f32>,
+    /// One head's outputs, `[rows][d_k]`.
+    out_head: Vec<f32>,
     zeros: Vec<f32>,
-    carry: Vec<f32>,
+}
+
+/// Which keys each query row may read.
+#[derive(Clone, Copy)]
+enum Reach {
+    /// All of them.
+    All,
+    /// Row `r` reads keys `0..=first + r` (the rows of a causal block
+    /// from `first` on).
+    Causal { first: usize },
+}
+
+/// The keys and values of two key sets one after the other (the latents'
+/// and the local points', in a joint decoder), in `kt` and `v`.
+fn join_keys<'a>(a: Keys, b: Keys, kt: &'a mut Vec<f32>, v: &'a mut Vec<f32>) -> Keys<'a> {
+    let n = a.n + b.n;
+    let width = if n == 0 {
+        0
+    } else {
+        (a.v.len() / a.n.max(1)).max(b.v.len() / b.n.max(1))
+    };
+    kt.clear();
+    for c in 0..width {
+        kt.extend_from_slice(&a.kt[c * a.stride..c * a.stride + a.n]);
+        kt.extend_from_slice(&b.kt[c * b.stride..c * b.stride + b.n]);
+    }
+    v.clear();
+    v.extend_from_slice(&a.v[..a.n * width]);
+    v.extend_from_slice(&b.v[..b.n * width]);
+    Keys {
+        kt,
+        stride: n,
+        n,
+        v,
+    }
 }
 
 /// Multi-head attention's four projections.
@@ -157,43 +196,52 @@ impl Attention {
         }
     }
 
-    /// One query row `q` against the key segments, read one after the
-    /// other (the latents' precomputed keys and a draw's own need no
-    /// joining copy); the heads' outputs, before the output projection, go
-    /// to `out`.
-    fn attend(&self, q: &[f32], segments: &[Keys], w: &mut AttendWork, out: &mut [f32]) {
-        let d = q.len();
+    /// Every query row of `q` (rows of the width) against `keys`, head by
+    /// head: a head's scores for all rows are one product, and so are its
+    /// outputs, so each key and value is read once per head, not once per
+    /// row. The heads' outputs, before the output projection, go to `out`.
+    ///
+    /// A causal row's keys beyond its reach get weight 0 after the softmax
+    /// over those it reaches, and add exact zeros to its output: the same
+    /// sums, in the same order, as a product over its reach alone.
+    fn attend(&self, q: &[f32], keys: Keys, reach: Reach, w: &mut AttendWork, out: &mut [f32]) {
+        let AttendWork {
+            q_head,
+            scores,
+            out_head,
+            zeros,
+        } = w;
+        let d = self.q.d_out();
+        let rows = q.len() / d.max(1);
         let dk = d / self.heads.max(1);
-        let total: usize = segments.iter().map(|s| s.n).sum();
-        let longest = segments.iter().map(|s| s.n).max().unwrap_or(0).max(dk);
-        if w.zeros.len() < longest {
-            w.zeros.resize(longest, 0.0);
+        let n = keys.n;
+        if zeros.len() < n.max(dk) {
+            zeros.resize(n.max(dk), 0.0);
         }
         let scale = 1.0 / (dk as f32).sqrt();
         for h in 0..self.heads {
-            let qs = &q[h * dk..(h + 1) * dk];
-            let scores = sized(&mut w.scores, total);
-            let mut at = 0;
-            for s in segments {
-                product(
-                    qs,
-                    dk,
-                    &s.kt[h * dk * s.stride..],
-                    s.stride,
-                    &w.zeros[..s.n],
-                    &mut scores[at..at + s.n],
-                );
-                at += s.n;
+            let qh = sized(q_head, rows * dk);
+            for (qr, src) in qh.chunks_exact_mut(dk).zip(q.chunks_exact(d)) {
+                qr.copy_from_slice(&src[h * dk..(h + 1) * dk]);
             }
-            softmax(scores, scale);
-            let oh = &mut out[h * dk..(h + 1) * dk];
-            oh.fill(0.0);
-            let mut at = 0;
-            for s in segments {
-                let carry = sized(&mut w.carry, dk);
-                carry.copy_from_slice(oh);
-                product(&scores[at..at + s.n], s.n, &s.v[h * dk..], d, carry, oh);
-                at += s.n;
+            let sc = sized(scores, rows * n);
+            product(
+                qh,
+                dk,
+                &keys.kt[h * dk * keys.stride..],
+                keys.stride,
+                &zeros[..n],
+                sc,
+            );
+            let first = match reach {
+                Reach::All => n,
+                Reach::Causal { first } => first,
+            };
+            softmax_rows(sc, n, first, scale);
+            let oh = sized(out_head, rows * dk);
+            product(sc, n, &keys.v[h * dk..], d, &zeros[..dk], oh);
+            for (dst, src) in out.chunks_exact_mut(d).zip(oh.chunks_exact(dk)) {
+                dst[h * dk..(h + 1) * dk].copy_from_slice(src);
             }
         }
     }
@@ -312,15 +360,12 @@ impl Cross {
         self.attn.v.rows(normed, v);
     }
 
-    /// Every row of `w.x` attends to `segments`, then through the MLP.
-    fn forward(&self, segments: &[Keys], w: &mut WorkRows) {
-        let d = self.norm_q.gamma.len();
+    /// Every row of `w.x` attends to `keys`, then through the MLP.
+    fn forward(&self, keys: Keys, w: &mut WorkRows) {
         self.norm_q.rows(w.x, w.normed);
         self.attn.q.rows(w.normed, w.q);
         let heads = sized(w.heads, w.x.len());
-        for (qr, hr) in w.q.chunks_exact(d).zip(heads.chunks_exact_mut(d)) {
-            self.attn.attend(qr, segments, w.attend, hr);
-        }
+        self.attn.attend(w.q, keys, Reach::All, w.attend, heads);
         self.attn.o.rows(heads, w.projected);
         add_into(w.x, w.projected);
         self.ff.residual(w.x, w.normed, w.hidden, w.projected);
@@ -368,20 +413,19 @@ impl Causal {
         self.attn.v.rows(&work.normed, &mut work.v);
         self.attn.q.rows(&work.normed[first * d..], &mut work.q);
         let heads = sized(&mut work.heads, (t - first) * d);
-        for (r, (qr, hr)) in work
-            .q
-            .chunks_exact(d)
-            .zip(heads.chunks_exact_mut(d))
-            .enumerate()
-        {
-            let keys = Keys {
-                kt: &work.kt,
-                stride: t,
-                n: first + r + 1,
-                v: &work.v,
-            };
-            self.attn.attend(qr, &[keys], &mut work.attend, hr);
-        }
+        let keys = Keys {
+            kt: &work.kt,
+            stride: t,
+            n: t,
+            v: &work.v,
+        };
+        self.attn.attend(
+            &work.q,
+            keys,
+            Reach::Causal { first },
+            &mut work.attend,
+            heads,
+        );
         self.attn.o.rows(heads, &mut work.projected);
         let rows = &mut work.x[first * d..];
         add_into(rows, &work.projected);
@@ -524,6 +568,8 @@ impl CpuDecoder {
             points_kt,
             points_v,
             attend,
+            kt,
+            v,
             ..
         } = work;
         let mut rows = WorkRows {
@@ -543,11 +589,14 @@ impl CpuDecoder {
         };
         match (has_points, &self.local_cross) {
             (true, Some(local_cross)) => {
-                self.cross.forward(&[ctx.keys()], &mut rows);
-                local_cross.forward(&[points], &mut rows);
+                self.cross.forward(ctx.keys(), &mut rows);
+                local_cross.forward(points, &mut rows);
             }
-            (true, None) => self.cross.forward(&[ctx.keys(), points], &mut rows),
-            (false, _) => self.cross.forward(&[ctx.keys()], &mut rows),
+            // The causal blocks' key buffers are free until they run.
+            (true, None) => self
+                .cross
+                .forward(join_keys(ctx.keys(), points, kt, v), &mut rows),
+            (false, _) => self.cross.forward(ctx.keys(), &mut rows),
         }
         let last = t.saturating_sub(1);
         let n = self.blocks.len();

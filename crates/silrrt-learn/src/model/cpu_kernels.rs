@@ -204,13 +204,19 @@ fn exp_nonpositive(x: f32) -> f32 {
     // 1.5·2²³: adding and subtracting it rounds to the nearest integer.
     const ROUND: f32 = 12_582_912.0;
     let x = x.clamp(-87.0, 0.0);
-    let n = (x * LOG2E + ROUND) - ROUND;
+    let biased = x * LOG2E + ROUND;
+    let n = biased - ROUND;
     let r = (x - n * LN2_HI) - n * LN2_LO;
     let mut p = 1.0 / 720.0;
     for c in [1.0 / 120.0, 1.0 / 24.0, 1.0 / 6.0, 0.5, 1.0, 1.0] {
         p = p * r + c;
     }
-    let scale = f32::from_bits(((n as i32 + 127) as u32) << 23);
+    // `n` as an integer, read from the bits of `biased` (whose unit in the
+    // last place is 1, so its low bits count `n` up from ROUND's): integer
+    // lanes, where `n as i32` is a scalar conversion per value with
+    // saturation checks that keeps the loop from vectorising.
+    let n_int = biased.to_bits() as i32 - ROUND.to_bits() as i32;
+    let scale = f32::from_bits(((n_int + 127) as u32) << 23);
     p * scale
 }
 
@@ -245,8 +251,8 @@ pub fn gelu(x: &mut [f32]) {
 }
 
 /// The softmax of `x` in place, `x` first multiplied by `scale`.
-#[multiversion(targets("x86_64+avx2+fma", "x86_64+avx", "x86_64+sse4.1", "aarch64+neon"))]
-pub fn softmax(x: &mut [f32], scale: f32) {
+#[inline(always)]
+fn softmax_in(x: &mut [f32], scale: f32) {
     // In lanes: a left-to-right fold would be a chain of dependent steps.
     let top = lanes(x, f32::NEG_INFINITY, |v| v, f32::max);
     for v in x.iter_mut() {
@@ -255,6 +261,25 @@ pub fn softmax(x: &mut [f32], scale: f32) {
     let inv = 1.0 / lanes(x, 0.0, |v| v, |a, b| a + b);
     for v in x.iter_mut() {
         *v *= inv;
+    }
+}
+
+/// The softmax of each row of `x` (rows of `n`) in place, the values first
+/// multiplied by `scale`. Row `r` takes the softmax of its first
+/// `min(first + r + 1, n)` values and the rest become 0: the rows of a
+/// causal attention from row `first` on (`first = n` for whole rows). One
+/// call for all the rows of a head, where a call per row spent more on the
+/// call than on its 16 or 32 values.
+#[multiversion(targets("x86_64+avx2+fma", "x86_64+avx", "x86_64+sse4.1", "aarch64+neon"))]
+pub fn softmax_rows(x: &mut [f32], n: usize, first: usize, scale: f32) {
+    if n == 0 {
+        return;
+    }
+    for (r, row) in x.chunks_exact_mut(n).enumerate() {
+        let reach = first.saturating_add(r + 1).min(n);
+        let (live, masked) = row.split_at_mut(reach);
+        softmax_in(live, scale);
+        masked.fill(0.0);
     }
 }
 
@@ -330,15 +355,20 @@ mod tests {
                 assert!((yr[j] - want).abs() < 1e-5);
             }
         }
-        let mut s = vec![1.0, 3.0, -2.0, 0.5];
-        softmax(&mut s, 0.5);
-        let e: Vec<f32> = [1.0f32, 3.0, -2.0, 0.5]
-            .iter()
-            .map(|v| (v * 0.5).exp())
-            .collect();
-        let total: f32 = e.iter().sum();
-        for (a, b) in s.iter().zip(&e) {
-            assert!((a - b / total).abs() < 1e-6);
+        // Two rows of four: whole rows, then a causal reach from row 1
+        // (row 0 reads two values, row 1 three).
+        let row = [1.0f32, 3.0, -2.0, 0.5];
+        for (first, reach) in [(4, [4, 4]), (1, [2, 3])] {
+            let mut s: Vec<f32> = row.iter().chain(&row).copied().collect();
+            softmax_rows(&mut s, 4, first, 0.5);
+            for (got, len) in s.chunks(4).zip(reach) {
+                let e: Vec<f32> = row[..len].iter().map(|v| (v * 0.5).exp()).collect();
+                let total: f32 = e.iter().sum();
+                for (a, b) in got.iter().zip(&e) {
+                    assert!((a - b / total).abs() < 1e-6, "{got:?}");
+                }
+                assert!(got[len..].iter().all(|&v| v == 0.0), "{got:?}");
+            }
         }
     }
 }

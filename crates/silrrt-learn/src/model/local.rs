@@ -34,15 +34,15 @@ pub fn push_nearest_points(
     let pd = point_dim.max(1);
     // (squared distance, index), sorted by distance then index.
     let mut best: Vec<(f32, usize)> = Vec::with_capacity(k + 1);
-    for (i, p) in cloud.chunks_exact(pd).enumerate() {
-        let d2: f32 = p.iter().zip(at).map(|(a, b)| (a - b) * (a - b)).sum();
-        if best.len() == k && best[k - 1].0.total_cmp(&d2).is_le() {
-            continue;
+    match (pd, at) {
+        (2, [x, y, ..]) => keep_nearest(cloud, [*x, *y], k, &mut best),
+        (3, [x, y, z, ..]) => keep_nearest(cloud, [*x, *y, *z], k, &mut best),
+        _ => {
+            for (i, p) in cloud.chunks_exact(pd).enumerate() {
+                let d2: f32 = p.iter().zip(at).map(|(a, b)| (a - b) * (a - b)).sum();
+                offer(&mut best, k, d2, i);
+            }
         }
-        // Later points go after earlier ones at the same distance.
-        let at = best.partition_point(|b| b.0.total_cmp(&d2).is_le());
-        best.insert(at, (d2, i));
-        best.truncate(k);
     }
     for &(d2, i) in &best {
         let p = &cloud[i * pd..(i + 1) * pd];
@@ -53,6 +53,51 @@ pub fn push_nearest_points(
         out.extend(std::iter::repeat_n(FAR, point_dim));
         out.push(FAR * (point_dim as f32).sqrt());
     }
+}
+
+/// Points at a time whose squared distances are computed before any is
+/// compared: a loop the compiler vectorises.
+const BLOCK: usize = 64;
+
+/// [`push_nearest_points`]'s search for points of `PD` coordinates: the
+/// squared distances of a block of points first (each summed in coordinate
+/// order, as the generic loop sums them), then a comparison with the
+/// `k`-th best so far, which most points fail.
+fn keep_nearest<const PD: usize>(
+    cloud: &[f32],
+    at: [f32; PD],
+    k: usize,
+    best: &mut Vec<(f32, usize)>,
+) {
+    let mut d2s = [0.0f32; BLOCK];
+    for (b, block) in cloud.chunks(BLOCK * PD).enumerate() {
+        let points = block.chunks_exact(PD);
+        let n = points.len();
+        for (d2, p) in d2s.iter_mut().zip(points) {
+            let mut sum = 0.0;
+            for j in 0..PD {
+                sum += (p[j] - at[j]) * (p[j] - at[j]);
+            }
+            *d2 = sum;
+        }
+        for (j, &d2) in d2s[..n].iter().enumerate() {
+            offer(best, k, d2, b * BLOCK + j);
+        }
+    }
+}
+
+/// Puts point `i` at squared distance `d2` into `best` (at most `k`,
+/// sorted by distance, then index) if it belongs there. Most points stop
+/// at the first comparison.
+#[inline(always)]
+fn offer(best: &mut Vec<(f32, usize)>, k: usize, d2: f32, i: usize) {
+    if best.len() == k && best[k - 1].0.total_cmp(&d2).is_le() {
+        return;
+    }
+    // Later points go after earlier ones at the same distance.
+    let at = best.partition_point(|b| b.0.total_cmp(&d2).is_le());
+    best.insert(at, (d2, i));
+    best.truncate(k);
 }
 
 /// Appends the local context of `node`: the `k` points of the normalised
