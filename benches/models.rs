@@ -10,10 +10,11 @@
 use burn::tensor::{Device, Tensor, TensorData};
 use criterion::{Criterion, criterion_group, criterion_main};
 use silrrt::Scene;
+use silrrt::model::cloud_grid::CloudGrid;
 use silrrt::model::cpu_decoder::CpuDecoder;
 use silrrt::model::inference_cache::InferenceCache;
 use silrrt::model::learned_sampler::{DrawOptions, plan_sil_rrt_star, read_mixture};
-use silrrt::model::local::push_nearest_points;
+use silrrt::model::local::{push_nearest_points, push_nearest_points_by_grid};
 use silrrt::model::{DecoderInput, ModelMeta, Models};
 use silrrt::planner::PlanSettings;
 use std::hint::black_box;
@@ -166,13 +167,19 @@ fn decoder_heads(c: &mut Criterion) {
             })
         });
         if !padded {
-            // The same draw by the CPU decoder the planner runs on `flex`.
+            // The same draw by the CPU decoder the planner runs on `flex`,
+            // its nearest points found through the cloud's grid, which a
+            // plan builds once per scene.
             let fast = CpuDecoder::of(&net);
             let ctx = fast.context(&latents);
+            let grid = CloudGrid::new(&points, 2);
+            let nearest = |at: &[f32], local: &mut Vec<f32>| {
+                push_nearest_points_by_grid(&grid, &points, 2, at, k, local)
+            };
             g.bench_function(format!("{}, cpu decoder", meta.sampler.head_name()), |b| {
                 b.iter(|| {
                     let mut local = Vec::new();
-                    push_nearest_points(&points, 2, &tokens[4..6], k, &mut local);
+                    nearest(&tokens[4..6], &mut local);
                     fast.decode(&ctx, &rows, &local)
                 })
             });
@@ -183,7 +190,7 @@ fn decoder_heads(c: &mut Criterion) {
                 |b| {
                     b.iter(|| {
                         let mut local = Vec::new();
-                        push_nearest_points(&points, 2, &tokens[10..12], k, &mut local);
+                        nearest(&tokens[10..12], &mut local);
                         fast.decode(&ctx, &tokens, &local)
                     })
                 },

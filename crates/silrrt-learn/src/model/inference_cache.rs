@@ -12,6 +12,7 @@
 //! `evaluate` and the workbench hold one beside their loaded models, and
 //! training and WSIL, whose weights change, plan without one.
 
+use super::cloud_grid::CloudGrid;
 use super::cpu_decoder::{CpuContext, CpuDecoder};
 use super::sampler_net::SamplerNet;
 use burn::tensor::Tensor;
@@ -33,6 +34,8 @@ pub struct SceneEncoding {
     /// The normalised surface cloud (rows of the point dimension), which a
     /// local-points decoder searches.
     pub cloud: Vec<f32>,
+    /// The cloud's grid, which finds a node's nearest points.
+    pub grid: CloudGrid,
     /// The latents' keys and values for the CPU decoder, when one runs.
     pub cpu: Option<CpuContext>,
 }
@@ -174,6 +177,7 @@ mod tests {
         Some(SceneEncoding {
             latents: Tensor::full([1, 2, 2], v, &Device::flex()),
             cloud: vec![v],
+            grid: CloudGrid::default(),
             cpu: None,
         })
     }

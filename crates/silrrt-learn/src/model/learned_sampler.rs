@@ -11,6 +11,7 @@
 //! re-samples it (with the current stall widening) instead of running the
 //! decoder again: the draws, and so the plan, are the same for a seed.
 
+use super::cloud_grid::CloudGrid;
 use super::cpu_decoder::CpuDecoder;
 use super::inference_cache::{InferenceCache, SceneEncoding};
 use super::local::push_local_context;
@@ -237,6 +238,7 @@ impl<'m> LearnedSampler<'m> {
         Some(SceneEncoding {
             cpu: self.cpu.as_ref().map(|d| d.context(&latents)),
             latents,
+            grid: CloudGrid::new(&pts, cloud.dims),
             cloud: pts,
         })
     }
@@ -254,8 +256,11 @@ impl<'m> LearnedSampler<'m> {
         let t = tokens.len() / td;
         let k = self.local_points;
         let mut local = Vec::new();
-        let cloud = self.encoded.as_ref().map_or(&[][..], |e| &e.cloud[..]);
-        push_local_context(features, cloud, newest, k, &mut local);
+        let (cloud, grid) = self
+            .encoded
+            .as_ref()
+            .map_or((&[][..], None), |e| (&e.cloud[..], Some(&e.grid)));
+        push_local_context(features, cloud, grid, newest, k, &mut local);
         let pd = Features::point_dim(&scene.robot);
         let cpu = self
             .cpu

@@ -4,6 +4,7 @@
 //! few hundredths of the normalised workspace.
 
 use super::Features;
+use super::cloud_grid::CloudGrid;
 use silrrt_core::config::Config;
 
 /// Relative positions are multiplied by this in normalised coordinates,
@@ -44,15 +45,7 @@ pub fn push_nearest_points(
             }
         }
     }
-    for &(d2, i) in &best {
-        let p = &cloud[i * pd..(i + 1) * pd];
-        out.extend(p.iter().zip(at).map(|(a, b)| (a - b) * LOCAL_ZOOM));
-        out.push(d2.sqrt() * LOCAL_ZOOM);
-    }
-    for _ in best.len()..k {
-        out.extend(std::iter::repeat_n(FAR, point_dim));
-        out.push(FAR * (point_dim as f32).sqrt());
-    }
+    write_nearest(&best, cloud, point_dim, at, k, out);
 }
 
 /// Points at a time whose squared distances are computed before any is
@@ -81,31 +74,61 @@ fn keep_nearest<const PD: usize>(
             *d2 = sum;
         }
         for (j, &d2) in d2s[..n].iter().enumerate() {
+            if best.len() == k && d2 > best[k - 1].0 {
+                continue;
+            }
             offer(best, k, d2, b * BLOCK + j);
         }
     }
 }
 
 /// Puts point `i` at squared distance `d2` into `best` (at most `k`,
-/// sorted by distance, then index) if it belongs there. Most points stop
-/// at the first comparison.
+/// sorted by distance, then index) if it belongs there, whatever order the
+/// points come in. Callers first skip the points farther than the `k`-th
+/// (a float comparison, where this compares by `total_cmp` and index).
 #[inline(always)]
-fn offer(best: &mut Vec<(f32, usize)>, k: usize, d2: f32, i: usize) {
-    if best.len() == k && best[k - 1].0.total_cmp(&d2).is_le() {
+pub(super) fn offer(best: &mut Vec<(f32, usize)>, k: usize, d2: f32, i: usize) {
+    let before = |b: &(f32, usize)| b.0.total_cmp(&d2).then(b.1.cmp(&i)).is_lt();
+    if best.len() == k && (k == 0 || before(&best[k - 1])) {
         return;
     }
-    // Later points go after earlier ones at the same distance.
-    let at = best.partition_point(|b| b.0.total_cmp(&d2).is_le());
+    let at = best.partition_point(before);
     best.insert(at, (d2, i));
     best.truncate(k);
 }
 
+/// Appends the points `best` names (from [`offer`]) as
+/// [`push_nearest_points`] writes them, padded to `k` far away.
+fn write_nearest(
+    best: &[(f32, usize)],
+    cloud: &[f32],
+    point_dim: usize,
+    at: &[f32],
+    k: usize,
+    out: &mut Vec<f32>,
+) {
+    let pd = point_dim.max(1);
+    for &(d2, i) in best {
+        let p = &cloud[i * pd..(i + 1) * pd];
+        out.extend(p.iter().zip(at).map(|(a, b)| (a - b) * LOCAL_ZOOM));
+        out.push(d2.sqrt() * LOCAL_ZOOM);
+    }
+    for _ in best.len()..k {
+        out.extend(std::iter::repeat_n(FAR, point_dim));
+        out.push(FAR * (point_dim as f32).sqrt());
+    }
+}
+
 /// Appends the local context of `node`: the `k` points of the normalised
 /// surface cloud `cloud` nearest to the node's position (the base, for the
-/// rigid body and the snake), as [`push_nearest_points`] writes them.
+/// rigid body and the snake), as [`push_nearest_points`] writes them. With
+/// `grid` (the cloud's [`CloudGrid`], which a plan builds once per scene)
+/// the search visits the cells around the node; without, all points. Both
+/// give the same values.
 pub fn push_local_context(
     features: &Features,
     cloud: &[f32],
+    grid: Option<&CloudGrid>,
     node: &Config,
     k: usize,
     out: &mut Vec<f32>,
@@ -116,7 +139,29 @@ pub fn push_local_context(
     let mut token = Vec::with_capacity(8);
     features.push_token(node, &mut token);
     let pd = features.point_dim_of_robot();
-    push_nearest_points(cloud, pd, &token[..pd], k, out);
+    let at = &token[..pd];
+    match grid {
+        Some(grid) => push_nearest_points_by_grid(grid, cloud, pd, at, k, out),
+        None => push_nearest_points(cloud, pd, at, k, out),
+    }
+}
+
+/// [`push_nearest_points`] through the cloud's [`CloudGrid`]: the same
+/// values, found by visiting the cells around `at`.
+pub fn push_nearest_points_by_grid(
+    grid: &CloudGrid,
+    cloud: &[f32],
+    point_dim: usize,
+    at: &[f32],
+    k: usize,
+    out: &mut Vec<f32>,
+) {
+    if k == 0 {
+        return;
+    }
+    let mut best = Vec::with_capacity(k + 1);
+    grid.nearest(cloud, at, k, &mut best);
+    write_nearest(&best, cloud, point_dim, at, k, out);
 }
 
 #[cfg(test)]
@@ -175,6 +220,26 @@ mod tests {
                 want.push(d2.sqrt() * LOCAL_ZOOM);
             }
             assert_eq!(out, want, "k = {k}");
+        }
+    }
+
+    #[test]
+    fn the_grid_search_writes_what_the_full_search_writes() {
+        // 3 points (fewer than k: padding), then 200 on two walls.
+        for n in [3usize, 200] {
+            let cloud: Vec<f32> = (0..n)
+                .flat_map(|i| {
+                    let t = (i * 37 % 101) as f32 / 50.0 - 1.0;
+                    if i % 2 == 0 { [t, -0.5] } else { [0.25, t] }
+                })
+                .collect();
+            let grid = CloudGrid::new(&cloud, 2);
+            for at in [[0.0, 0.0], [0.9, -0.9], [3.0, 3.0], [0.25, -0.5]] {
+                let (mut full, mut by_grid) = (Vec::new(), Vec::new());
+                push_nearest_points(&cloud, 2, &at, 16, &mut full);
+                push_nearest_points_by_grid(&grid, &cloud, 2, &at, 16, &mut by_grid);
+                assert_eq!(full, by_grid, "n {n} at {at:?}");
+            }
         }
     }
 

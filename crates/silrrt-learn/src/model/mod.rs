@@ -8,6 +8,7 @@
 
 pub mod backend;
 pub mod blocks;
+pub mod cloud_grid;
 pub mod cpu_decoder;
 pub mod cpu_kernels;
 pub mod encoder;

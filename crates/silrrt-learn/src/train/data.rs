@@ -407,6 +407,7 @@ impl TrainingData {
             push_local_context(
                 &self.features,
                 &b.clouds[cloud_at[c]..cloud_at[c + 1]],
+                None,
                 &path[t - 1],
                 local_points,
                 &mut b.local,
