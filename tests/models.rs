@@ -562,6 +562,46 @@ fn a_stalled_tree_resamples_its_cached_mixture_and_plans_exactly_as_without() {
 }
 
 #[test]
+fn reusing_first_block_rows_leaves_every_plan_the_same() {
+    use silrrt::model::LearnedSampler;
+    use silrrt::model::learned_sampler::DEFAULT_UNIFORM_MIX;
+    use silrrt::planner::Planner;
+    use silrrt::planner::bidir::SilRrtStar;
+    let dev = cpu();
+    let root = env!("CARGO_MANIFEST_DIR");
+    let scene = Scene::load(format!("{root}/scenes/rigid-warehouse.json")).unwrap();
+    let m = Models::load(format!("{root}/assets/models/rigid"), &dev).unwrap();
+    let mut rows_reused = 0;
+    for seed in 0..3 {
+        let settings = PlanSettings {
+            max_samples: 300,
+            seed,
+            ..PlanSettings::default()
+        };
+        let run = |reuse: bool| {
+            let mut s = LearnedSampler::new(
+                &m.sampler,
+                m.meta.sampler.context_nodes,
+                dev.clone(),
+                DEFAULT_UNIFORM_MIX,
+            );
+            s.reuse_rows = reuse;
+            let out = SilRrtStar.plan(&scene, &mut s, &settings);
+            (out, s.timing)
+        };
+        let ((a, ta), (b, tb)) = (run(true), run(false));
+        assert_eq!(a.path, b.path, "seed {seed}");
+        assert_eq!((a.samples, a.cost), (b.samples, b.cost), "seed {seed}");
+        assert_eq!(a.collision_checks, b.collision_checks, "seed {seed}");
+        assert_eq!(ta.decodes, tb.decodes, "seed {seed}");
+        assert_eq!(tb.rows_reused, 0);
+        rows_reused += ta.rows_reused;
+    }
+    // At least the target's row recurs from the second decode of a tree on.
+    assert!(rows_reused > 0);
+}
+
+#[test]
 fn every_learned_draw_lies_in_the_configuration_space() {
     use silrrt::planner::events::SearchEvent;
     use silrrt::robot::Robot;
@@ -699,6 +739,49 @@ fn the_cpu_decoder_gives_burns_mixture_within_1e_5() {
                 }
             }
         }
+    }
+}
+
+#[test]
+fn the_cpu_decoder_reusing_first_block_rows_gives_the_same_mixtures_to_the_bit() {
+    use silrrt::model::cpu_decoder::{CpuDecoder, RowCache};
+    let dev = cpu();
+    let root = env!("CARGO_MANIFEST_DIR");
+    // A global-only decoder, one whose local points have their own block
+    // (both reuse rows), and a joint one (which cannot).
+    for (folder, reuses) in [("2d-paper", true), ("rigid", true), ("3d", false)] {
+        let m = Models::load(format!("{root}/assets/models/{folder}"), &dev).unwrap();
+        let s = &m.meta.sampler;
+        let (pd, td, k) = (s.point_dim, s.token_dim, s.local_points);
+        let lat = m.sampler.encode(t3([1, 40, pd], &dev));
+        let fast = CpuDecoder::of(&m.sampler);
+        let ctx = fast.context(&lat);
+        let node = |i: usize| -> Vec<f32> {
+            (0..td)
+                .map(|j| ((i * 7 + j * 3) % 11) as f32 / 6.0 - 0.8)
+                .collect()
+        };
+        let mut cache = RowCache::default();
+        // A branch growing from the root past the context (six tokens),
+        // then another branch beside it, then the first again.
+        let mut queries: Vec<Vec<usize>> = (1..=8).map(|n| (0..n).collect()).collect();
+        queries.push(vec![0, 1, 2, 9]);
+        queries.push(vec![0, 1, 2, 9, 10]);
+        queries.push((0..8).collect());
+        for q in &queries {
+            let mut tokens = node(100);
+            for &i in &q[q.len().saturating_sub(s.context_nodes)..] {
+                tokens.extend(node(i));
+            }
+            let local: Vec<f32> = (0..k * (pd + 1))
+                .map(|i| ((i * 5 + q.len()) % 13) as f32 / 4.0 - 1.5)
+                .collect();
+            let plain = fast.decode(&ctx, &tokens, &local);
+            let reused = fast.decode_reusing(&ctx, &tokens, &local, Some(&mut cache));
+            assert_eq!(plain, reused, "{folder}, branch {q:?}");
+        }
+        assert_eq!(cache.hits > 0, reuses, "{folder}: {} hits", cache.hits);
+        assert_eq!(cache.is_empty(), !reuses, "{folder}");
     }
 }
 

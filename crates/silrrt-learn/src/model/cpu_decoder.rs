@@ -268,6 +268,64 @@ struct Work {
     points_kt: Vec<f32>,
     points_v: Vec<f32>,
     attend: AttendWork,
+    /// The rows of a draw that a [`RowCache`] did not hold, gathered, and
+    /// where they go.
+    gathered: Vec<f32>,
+    missing: Vec<usize>,
+}
+
+/// The most rows a [`RowCache`] keeps; past it, it starts again empty.
+const ROW_CACHE_ROWS: usize = 4096;
+
+/// A token row's key in a [`RowCache`]: its position, then the bits of its
+/// features (at most 8; longer tokens are not cached).
+type RowKey = [u32; 9];
+
+/// The rows that the decoder's first block gave in one plan, by position
+/// and token. Why: where that block attends to the latents alone (a
+/// global-only decoder, or one whose local points have their own block),
+/// it treats each row by itself, so a row seen at the same position before
+/// (the target, and the older nodes of a branch shorter than the context)
+/// is copied instead of computed, to the bit. A plan owns one, empty at its
+/// start, because the rows depend on its scene's latents.
+#[derive(Debug, Default)]
+pub struct RowCache {
+    rows: std::collections::HashMap<RowKey, Vec<f32>>,
+    /// Rows copied from the cache since it was made or cleared.
+    pub hits: u64,
+    /// Rows computed (and added) since it was made or cleared.
+    pub misses: u64,
+}
+
+impl RowCache {
+    /// Empties the cache and its counts (a new plan).
+    pub fn clear(&mut self) {
+        self.rows.clear();
+        self.hits = 0;
+        self.misses = 0;
+    }
+
+    /// Rows held.
+    pub fn len(&self) -> usize {
+        self.rows.len()
+    }
+
+    /// Whether it holds no row.
+    pub fn is_empty(&self) -> bool {
+        self.rows.is_empty()
+    }
+
+    fn key(position: usize, token: &[f32]) -> Option<RowKey> {
+        let mut key = [0u32; 9];
+        if token.len() >= key.len() {
+            return None;
+        }
+        key[0] = position as u32;
+        for (k, v) in key[1..].iter_mut().zip(token) {
+            *k = v.to_bits();
+        }
+        Some(key)
+    }
 }
 
 thread_local! {
@@ -524,11 +582,83 @@ impl CpuDecoder {
         tokens: &[f32],
         local: &[f32],
     ) -> (Vec<f32>, Vec<f32>, Vec<f32>) {
+        self.decode_reusing(ctx, tokens, local, None)
+    }
+
+    /// [`CpuDecoder::decode`], taking the first block's rows from `rows`
+    /// where it holds them and adding those it computes (`rows` belongs to
+    /// one plan on `ctx`'s scene). The same mixture to the bit.
+    pub fn decode_reusing(
+        &self,
+        ctx: &CpuContext,
+        tokens: &[f32],
+        local: &[f32],
+        rows: Option<&mut RowCache>,
+    ) -> (Vec<f32>, Vec<f32>, Vec<f32>) {
         WORK.with(|work| match work.try_borrow_mut() {
-            Ok(mut work) => self.decode_with(ctx, tokens, local, &mut work),
+            Ok(mut work) => self.decode_with(ctx, tokens, local, rows, &mut work),
             // Only a decode inside a decode on one thread could get here.
-            Err(_) => self.decode_with(ctx, tokens, local, &mut Work::default()),
+            Err(_) => self.decode_with(ctx, tokens, local, rows, &mut Work::default()),
         })
+    }
+
+    /// The first cross-attention (to the latents alone) of `w.x`'s rows,
+    /// through `cache`: rows it holds are copied, the others computed
+    /// together and added to it.
+    #[allow(clippy::too_many_arguments)]
+    fn cross_reusing(
+        &self,
+        ctx: &CpuContext,
+        tokens: &[f32],
+        cache: &mut RowCache,
+        w: &mut WorkRows,
+        gathered: &mut Vec<f32>,
+        missing: &mut Vec<usize>,
+    ) {
+        let d = self.width;
+        let t = w.x.len() / d.max(1);
+        let td = tokens.len() / t.max(1);
+        gathered.clear();
+        missing.clear();
+        let keys: Vec<Option<RowKey>> = (0..t)
+            .map(|r| RowCache::key(r, &tokens[r * td..(r + 1) * td]))
+            .collect();
+        for (r, key) in keys.iter().enumerate() {
+            match key.as_ref().and_then(|k| cache.rows.get(k)) {
+                Some(row) => {
+                    w.x[r * d..(r + 1) * d].copy_from_slice(row);
+                    cache.hits += 1;
+                }
+                None => {
+                    gathered.extend_from_slice(&w.x[r * d..(r + 1) * d]);
+                    missing.push(r);
+                    cache.misses += 1;
+                }
+            }
+        }
+        if missing.is_empty() {
+            return;
+        }
+        let mut sub = WorkRows {
+            x: &mut gathered[..],
+            normed: w.normed,
+            q: w.q,
+            heads: w.heads,
+            projected: w.projected,
+            hidden: w.hidden,
+            attend: w.attend,
+        };
+        self.cross.forward(ctx.keys(), &mut sub);
+        if cache.rows.len() + missing.len() > ROW_CACHE_ROWS {
+            cache.rows.clear();
+        }
+        for (j, &r) in missing.iter().enumerate() {
+            let row = &gathered[j * d..(j + 1) * d];
+            w.x[r * d..(r + 1) * d].copy_from_slice(row);
+            if let Some(key) = keys[r] {
+                cache.rows.insert(key, row.to_vec());
+            }
+        }
     }
 
     fn decode_with(
@@ -536,6 +666,7 @@ impl CpuDecoder {
         ctx: &CpuContext,
         tokens: &[f32],
         local: &[f32],
+        row_cache: Option<&mut RowCache>,
         work: &mut Work,
     ) -> (Vec<f32>, Vec<f32>, Vec<f32>) {
         let w = self.width;
@@ -570,6 +701,8 @@ impl CpuDecoder {
             attend,
             kt,
             v,
+            gathered,
+            missing,
             ..
         } = work;
         let mut rows = WorkRows {
@@ -587,16 +720,21 @@ impl CpuDecoder {
             n: points_v.len() / w.max(1),
             v: points_v,
         };
-        match (has_points, &self.local_cross) {
-            (true, Some(local_cross)) => {
-                self.cross.forward(ctx.keys(), &mut rows);
-                local_cross.forward(points, &mut rows);
+        // The first block attends to the latents alone unless the local
+        // points join them.
+        let joint = has_points && self.local_cross.is_none();
+        match row_cache {
+            Some(cache) if !joint => {
+                self.cross_reusing(ctx, tokens, cache, &mut rows, gathered, missing)
             }
             // The causal blocks' key buffers are free until they run.
-            (true, None) => self
+            _ if joint => self
                 .cross
                 .forward(join_keys(ctx.keys(), points, kt, v), &mut rows),
-            (false, _) => self.cross.forward(ctx.keys(), &mut rows),
+            _ => self.cross.forward(ctx.keys(), &mut rows),
+        }
+        if let (true, Some(local_cross)) = (has_points, &self.local_cross) {
+            local_cross.forward(points, &mut rows);
         }
         let last = t.saturating_sub(1);
         let n = self.blocks.len();

@@ -12,7 +12,7 @@
 //! decoder again: the draws, and so the plan, are the same for a seed.
 
 use super::cloud_grid::CloudGrid;
-use super::cpu_decoder::CpuDecoder;
+use super::cpu_decoder::{CpuDecoder, RowCache};
 use super::inference_cache::{InferenceCache, SceneEncoding};
 use super::local::push_local_context;
 use super::{DecoderInput, Features, Mixture, SamplerNet};
@@ -106,6 +106,9 @@ pub struct NetTiming {
     /// Learned draws that re-sampled a tree's cached mixture instead of
     /// calling the decoder (its input had not changed).
     pub reused: u32,
+    /// Token rows of the CPU decoder's first block copied from earlier
+    /// draws of the plan instead of computed ([`RowCache`]).
+    pub rows_reused: u64,
 }
 
 /// A tree's last decoded mixture and the decoder input it came from.
@@ -153,6 +156,12 @@ pub struct LearnedSampler<'m> {
     pub use_cpu_decoder: bool,
     /// The CPU decoder of this plan, when it runs.
     cpu: Option<Arc<CpuDecoder>>,
+    /// The CPU decoder's first-block rows of this plan, reused across its
+    /// draws (the same mixtures to the bit); emptied by `begin`.
+    rows: RowCache,
+    /// Whether draws use `rows` (true; false computes every row, which
+    /// tests use to check that nothing else changes).
+    pub reuse_rows: bool,
 }
 
 /// The default [`DrawOptions::stall_growth`]: after `n` draws in a row
@@ -201,6 +210,8 @@ impl<'m> LearnedSampler<'m> {
             decoded: [None, None],
             use_cpu_decoder: true,
             cpu: None,
+            rows: RowCache::default(),
+            reuse_rows: true,
         }
     }
 
@@ -245,7 +256,7 @@ impl<'m> LearnedSampler<'m> {
 
     /// Runs the decoder on one query and reads its mixture back.
     fn decode(
-        &self,
+        &mut self,
         features: &Features,
         latents: Tensor<3>,
         tokens: Vec<f32>,
@@ -267,7 +278,12 @@ impl<'m> LearnedSampler<'m> {
             .as_ref()
             .zip(self.encoded.as_ref().and_then(|e| e.cpu.as_ref()));
         let (logits, mean, log_std) = match cpu {
-            Some((dec, ctx)) => dec.decode(ctx, &tokens, &local),
+            Some((dec, ctx)) => {
+                let rows = self.reuse_rows.then_some(&mut self.rows);
+                let out = dec.decode_reusing(ctx, &tokens, &local, rows);
+                self.timing.rows_reused = self.rows.hits;
+                out
+            }
             None => {
                 let input = DecoderInput::from_rows(
                     tokens.clone(),
@@ -388,6 +404,7 @@ impl Sampler for LearnedSampler<'_> {
         self.timing = NetTiming::default();
         self.stall = [(None, 0), (None, 0)];
         self.decoded = [None, None];
+        self.rows.clear();
         let features = Features::new(scene.robot, scene.bounds);
         self.features = Some(features);
         self.cpu = (self.use_cpu_decoder && self.device == Device::flex()).then(|| {
