@@ -519,33 +519,46 @@ fn training_resumes_from_its_checkpoint_and_writes_a_loadable_model() {
     assert_eq!(m.meta.env, Env::TwoD);
 }
 
-#[test]
-fn a_stalled_tree_resamples_its_cached_mixture_and_plans_exactly_as_without() {
+/// A SIL-RRT\* plan of `scene` with `m`'s sampler at `seed` (300 samples at
+/// most), the sampler set up by `set` first; the outcome and its network
+/// timing.
+fn plan_learned(
+    m: &Models,
+    scene: &Scene,
+    seed: u64,
+    set: impl Fn(&mut silrrt::model::LearnedSampler),
+) -> (
+    silrrt::planner::PlanOutcome,
+    silrrt::model::learned_sampler::NetTiming,
+) {
     use silrrt::model::LearnedSampler;
     use silrrt::planner::Planner;
     use silrrt::planner::bidir::SilRrtStar;
+    let settings = PlanSettings {
+        max_samples: 300,
+        seed,
+        ..PlanSettings::default()
+    };
+    let mut s = LearnedSampler::new(
+        &m.sampler,
+        m.meta.sampler.context_nodes,
+        cpu(),
+        DEFAULT_UNIFORM_MIX,
+    );
+    set(&mut s);
+    let out = SilRrtStar.plan(scene, &mut s, &settings);
+    (out, s.timing)
+}
+
+#[test]
+fn a_stalled_tree_resamples_its_cached_mixture_and_plans_exactly_as_without() {
     let dev = cpu();
     let root = env!("CARGO_MANIFEST_DIR");
     let scene = Scene::load(format!("{root}/scenes/2d-two-rooms.json")).unwrap();
     let m = Models::load(format!("{root}/assets/models/2d"), &dev).unwrap();
     let (mut reused, mut saved_calls) = (0, 0);
     for seed in 0..4 {
-        let settings = PlanSettings {
-            max_samples: 300,
-            seed,
-            ..PlanSettings::default()
-        };
-        let run = |reuse: bool| {
-            let mut s = LearnedSampler::new(
-                &m.sampler,
-                m.meta.sampler.context_nodes,
-                dev.clone(),
-                DEFAULT_UNIFORM_MIX,
-            );
-            s.reuse_decoded = reuse;
-            let out = SilRrtStar.plan(&scene, &mut s, &settings);
-            (out, s.timing)
-        };
+        let run = |reuse: bool| plan_learned(&m, &scene, seed, |s| s.reuse_decoded = reuse);
         let ((a, ta), (b, tb)) = (run(true), run(false));
         assert_eq!(a.path, b.path, "seed {seed}");
         assert_eq!((a.samples, a.solved), (b.samples, b.solved), "seed {seed}");
@@ -563,32 +576,13 @@ fn a_stalled_tree_resamples_its_cached_mixture_and_plans_exactly_as_without() {
 
 #[test]
 fn reusing_first_block_rows_leaves_every_plan_the_same() {
-    use silrrt::model::LearnedSampler;
-    use silrrt::model::learned_sampler::DEFAULT_UNIFORM_MIX;
-    use silrrt::planner::Planner;
-    use silrrt::planner::bidir::SilRrtStar;
     let dev = cpu();
     let root = env!("CARGO_MANIFEST_DIR");
     let scene = Scene::load(format!("{root}/scenes/rigid-warehouse.json")).unwrap();
     let m = Models::load(format!("{root}/assets/models/rigid"), &dev).unwrap();
     let mut rows_reused = 0;
     for seed in 0..3 {
-        let settings = PlanSettings {
-            max_samples: 300,
-            seed,
-            ..PlanSettings::default()
-        };
-        let run = |reuse: bool| {
-            let mut s = LearnedSampler::new(
-                &m.sampler,
-                m.meta.sampler.context_nodes,
-                dev.clone(),
-                DEFAULT_UNIFORM_MIX,
-            );
-            s.reuse_rows = reuse;
-            let out = SilRrtStar.plan(&scene, &mut s, &settings);
-            (out, s.timing)
-        };
+        let run = |reuse: bool| plan_learned(&m, &scene, seed, |s| s.reuse_rows = reuse);
         let ((a, ta), (b, tb)) = (run(true), run(false));
         assert_eq!(a.path, b.path, "seed {seed}");
         assert_eq!((a.samples, a.cost), (b.samples, b.cost), "seed {seed}");
