@@ -10,7 +10,7 @@
 //! those of the brute-force search ([`super::local::push_nearest_points`]),
 //! which the tests below check.
 
-use super::local::offer;
+use super::local::{offer, squared_distance};
 
 /// Points per cell the grid aims at.
 const POINTS_PER_CELL: usize = 4;
@@ -130,10 +130,7 @@ impl CloudGrid {
                 let points = &self.order[self.start[cell] as usize..self.start[cell + 1] as usize];
                 for &i in points {
                     let p = &cloud[i as usize * pd..(i as usize + 1) * pd];
-                    let mut d2 = 0.0f32;
-                    for j in 0..pd {
-                        d2 += (p[j] - at[j]) * (p[j] - at[j]);
-                    }
+                    let d2 = squared_distance(p, at);
                     if best.len() == k && d2 > best[k - 1].0 {
                         continue;
                     }

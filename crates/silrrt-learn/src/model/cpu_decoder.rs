@@ -151,14 +151,16 @@ enum Reach {
 }
 
 /// The keys and values of two key sets one after the other (the latents'
-/// and the local points', in a joint decoder), in `kt` and `v`.
-fn join_keys<'a>(a: Keys, b: Keys, kt: &'a mut Vec<f32>, v: &'a mut Vec<f32>) -> Keys<'a> {
+/// and the local points', in a joint decoder, `width` wide), in `kt` and
+/// `v`.
+fn join_keys<'a>(
+    a: Keys,
+    b: Keys,
+    width: usize,
+    kt: &'a mut Vec<f32>,
+    v: &'a mut Vec<f32>,
+) -> Keys<'a> {
     let n = a.n + b.n;
-    let width = if n == 0 {
-        0
-    } else {
-        (a.v.len() / a.n.max(1)).max(b.v.len() / b.n.max(1))
-    };
     kt.clear();
     for c in 0..width {
         kt.extend_from_slice(&a.kt[c * a.stride..c * a.stride + a.n]);
@@ -290,29 +292,41 @@ type RowKey = [u32; 9];
 /// start, because the rows depend on its scene's latents.
 #[derive(Debug, Default)]
 pub struct RowCache {
-    rows: std::collections::HashMap<RowKey, Vec<f32>>,
+    /// Where each key's row starts in `rows`.
+    at: std::collections::HashMap<RowKey, usize>,
+    /// The rows held, one after the other (no allocation per row).
+    rows: Vec<f32>,
     /// Rows copied from the cache since it was made or cleared.
     pub hits: u64,
-    /// Rows computed (and added) since it was made or cleared.
-    pub misses: u64,
 }
 
 impl RowCache {
-    /// Empties the cache and its counts (a new plan).
+    /// Empties the cache and its count (a new plan).
     pub fn clear(&mut self) {
+        self.at.clear();
         self.rows.clear();
         self.hits = 0;
-        self.misses = 0;
-    }
-
-    /// Rows held.
-    pub fn len(&self) -> usize {
-        self.rows.len()
     }
 
     /// Whether it holds no row.
     pub fn is_empty(&self) -> bool {
-        self.rows.is_empty()
+        self.at.is_empty()
+    }
+
+    /// The row held for `key`, `d` values.
+    fn get(&self, key: &RowKey, d: usize) -> Option<&[f32]> {
+        self.at.get(key).map(|&i| &self.rows[i..i + d])
+    }
+
+    /// Holds `row` for `key`; past [`ROW_CACHE_ROWS`] rows, it starts
+    /// again empty.
+    fn insert(&mut self, key: RowKey, row: &[f32]) {
+        if self.at.len() >= ROW_CACHE_ROWS {
+            self.at.clear();
+            self.rows.clear();
+        }
+        self.at.insert(key, self.rows.len());
+        self.rows.extend_from_slice(row);
     }
 
     fn key(position: usize, token: &[f32]) -> Option<RowKey> {
@@ -618,13 +632,11 @@ impl CpuDecoder {
         let d = self.width;
         let t = w.x.len() / d.max(1);
         let td = tokens.len() / t.max(1);
+        let key = |r: usize| RowCache::key(r, &tokens[r * td..(r + 1) * td]);
         gathered.clear();
         missing.clear();
-        let keys: Vec<Option<RowKey>> = (0..t)
-            .map(|r| RowCache::key(r, &tokens[r * td..(r + 1) * td]))
-            .collect();
-        for (r, key) in keys.iter().enumerate() {
-            match key.as_ref().and_then(|k| cache.rows.get(k)) {
+        for r in 0..t {
+            match key(r).and_then(|k| cache.get(&k, d)) {
                 Some(row) => {
                     w.x[r * d..(r + 1) * d].copy_from_slice(row);
                     cache.hits += 1;
@@ -632,7 +644,6 @@ impl CpuDecoder {
                 None => {
                     gathered.extend_from_slice(&w.x[r * d..(r + 1) * d]);
                     missing.push(r);
-                    cache.misses += 1;
                 }
             }
         }
@@ -649,14 +660,11 @@ impl CpuDecoder {
             attend: w.attend,
         };
         self.cross.forward(ctx.keys(), &mut sub);
-        if cache.rows.len() + missing.len() > ROW_CACHE_ROWS {
-            cache.rows.clear();
-        }
         for (j, &r) in missing.iter().enumerate() {
             let row = &gathered[j * d..(j + 1) * d];
             w.x[r * d..(r + 1) * d].copy_from_slice(row);
-            if let Some(key) = keys[r] {
-                cache.rows.insert(key, row.to_vec());
+            if let Some(k) = key(r) {
+                cache.insert(k, row);
             }
         }
     }
@@ -722,16 +730,14 @@ impl CpuDecoder {
         };
         // The first block attends to the latents alone unless the local
         // points join them.
-        let joint = has_points && self.local_cross.is_none();
-        match row_cache {
-            Some(cache) if !joint => {
-                self.cross_reusing(ctx, tokens, cache, &mut rows, gathered, missing)
-            }
+        if has_points && self.local_cross.is_none() {
             // The causal blocks' key buffers are free until they run.
-            _ if joint => self
-                .cross
-                .forward(join_keys(ctx.keys(), points, kt, v), &mut rows),
-            _ => self.cross.forward(ctx.keys(), &mut rows),
+            let joined = join_keys(ctx.keys(), points, w, kt, v);
+            self.cross.forward(joined, &mut rows);
+        } else if let Some(cache) = row_cache {
+            self.cross_reusing(ctx, tokens, cache, &mut rows, gathered, missing);
+        } else {
+            self.cross.forward(ctx.keys(), &mut rows);
         }
         if let (true, Some(local_cross)) = (has_points, &self.local_cross) {
             local_cross.forward(points, &mut rows);

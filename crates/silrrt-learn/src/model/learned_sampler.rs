@@ -249,7 +249,12 @@ impl<'m> LearnedSampler<'m> {
         Some(SceneEncoding {
             cpu: self.cpu.as_ref().map(|d| d.context(&latents)),
             latents,
-            grid: CloudGrid::new(&pts, cloud.dims),
+            // Only a local-points decoder searches the cloud.
+            grid: if self.local_points > 0 {
+                CloudGrid::new(&pts, cloud.dims)
+            } else {
+                CloudGrid::default()
+            },
             cloud: pts,
         })
     }

@@ -40,8 +40,7 @@ pub fn push_nearest_points(
         (3, [x, y, z, ..]) => keep_nearest(cloud, [*x, *y, *z], k, &mut best),
         _ => {
             for (i, p) in cloud.chunks_exact(pd).enumerate() {
-                let d2: f32 = p.iter().zip(at).map(|(a, b)| (a - b) * (a - b)).sum();
-                offer(&mut best, k, d2, i);
+                offer(&mut best, k, squared_distance(p, at), i);
             }
         }
     }
@@ -67,11 +66,7 @@ fn keep_nearest<const PD: usize>(
         let points = block.chunks_exact(PD);
         let n = points.len();
         for (d2, p) in d2s.iter_mut().zip(points) {
-            let mut sum = 0.0;
-            for j in 0..PD {
-                sum += (p[j] - at[j]) * (p[j] - at[j]);
-            }
-            *d2 = sum;
+            *d2 = squared_distance(p, &at);
         }
         for (j, &d2) in d2s[..n].iter().enumerate() {
             if best.len() == k && d2 > best[k - 1].0 {
@@ -80,6 +75,17 @@ fn keep_nearest<const PD: usize>(
             offer(best, k, d2, b * BLOCK + j);
         }
     }
+}
+
+/// The squared distance of `p` and `at`, summed in coordinate order: the
+/// one sum every nearest-point search uses, so that they agree to the bit.
+#[inline(always)]
+pub(super) fn squared_distance(p: &[f32], at: &[f32]) -> f32 {
+    let mut sum = 0.0;
+    for (a, b) in p.iter().zip(at) {
+        sum += (a - b) * (a - b);
+    }
+    sum
 }
 
 /// Puts point `i` at squared distance `d2` into `best` (at most `k`,
