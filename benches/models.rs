@@ -115,16 +115,21 @@ fn decoder_heads(c: &mut Criterion) {
     // (padded to 6 tokens, a one-hot readout): the reference of the cost
     // target. The others are the pass it makes now (the target and two
     // branch nodes, the last token read).
-    for (components, k, how, padded) in [
-        (1, 0, Joint, true),
-        (1, 0, Joint, false),
-        (4, 0, Joint, false),
-        (1, 16, Joint, false),
-        (4, 16, Joint, false),
-        (4, 16, Separate, false),
-        (8, 16, Joint, false),
+    let two = ModelMeta::for_env(silrrt::generate::Env::TwoD)
+        .sampler
+        .decoder_blocks;
+    for (components, k, how, blocks, padded) in [
+        (1, 0, Joint, two, true),
+        (1, 0, Joint, two, false),
+        (4, 0, Joint, two, false),
+        (1, 16, Joint, two, false),
+        (4, 16, Joint, two, false),
+        (4, 16, Separate, two, false),
+        (4, 16, Separate, 1, false),
+        (8, 16, Joint, two, false),
     ] {
         let mut meta = ModelMeta::for_env(silrrt::generate::Env::TwoD);
+        meta.sampler.decoder_blocks = blocks;
         meta.sampler.components = components;
         meta.sampler.local_points = k;
         meta.sampler.local_attention = how;

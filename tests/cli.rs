@@ -481,6 +481,8 @@ fn train_takes_several_sets_and_the_head_options_and_the_model_plans() {
         "3",
         "--local-points",
         "8",
+        "--decoder-blocks",
+        "1",
         "--figure-format",
         "svg",
     ]));
@@ -502,6 +504,7 @@ fn train_takes_several_sets_and_the_head_options_and_the_model_plans() {
         serde_json::from_str(&std::fs::read_to_string(model.join("model.json")).unwrap()).unwrap();
     assert_eq!(meta["sampler"]["components"], 3);
     assert_eq!(meta["sampler"]["local_points"], 8);
+    assert_eq!(meta["sampler"]["decoder_blocks"], 1);
     let prov: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(model.join("provenance.json")).unwrap())
             .unwrap();

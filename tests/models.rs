@@ -106,19 +106,22 @@ fn causal_decoder_ignores_tokens_after_the_readout() {
     }
 }
 
-/// Fresh 2D networks of the three decoder designs: the paper's head, and a
-/// mixture of 4 with 16 local points beside the latents and in their own
-/// block.
+/// Fresh 2D networks of four decoder designs: the paper's head, a mixture
+/// of 4 with 16 local points beside the latents and in their own block,
+/// and the last with one causal block instead of two.
 fn fresh_head_variants(dev: &Device) -> Vec<Models> {
     use silrrt::model::LocalAttention;
+    let two = ModelMeta::for_env(Env::TwoD).sampler.decoder_blocks;
     [
-        (1, 0, LocalAttention::Joint),
-        (4, 16, LocalAttention::Joint),
-        (4, 16, LocalAttention::Separate),
+        (1, 0, LocalAttention::Joint, two),
+        (4, 16, LocalAttention::Joint, two),
+        (4, 16, LocalAttention::Separate, two),
+        (4, 16, LocalAttention::Separate, 1),
     ]
     .into_iter()
-    .map(|(components, k, how)| {
+    .map(|(components, k, how, blocks)| {
         let mut meta = ModelMeta::for_env(Env::TwoD);
+        meta.sampler.decoder_blocks = blocks;
         meta.sampler.components = components;
         meta.sampler.local_points = k;
         meta.sampler.local_attention = how;
@@ -693,7 +696,7 @@ fn the_cpu_decoder_gives_burns_mixture_within_1e_5() {
     let root = env!("CARGO_MANIFEST_DIR");
     let mut nets = fresh_head_variants(&dev);
     // Trained weights too: the paper's head, and both local designs.
-    for folder in ["2d-paper", "2d", "3d", "snake"] {
+    for folder in ["2d-paper", "2d", "rigid", "3d", "snake"] {
         nets.push(Models::load(format!("{root}/assets/models/{folder}"), &dev).unwrap());
     }
     for m in &nets {

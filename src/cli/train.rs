@@ -39,6 +39,10 @@ pub struct TrainArgs {
     /// in the one cross-attention) or `separate` (a block of their own).
     #[arg(long, default_value = "joint")]
     local_attention: silrrt::model::LocalAttention,
+    /// Causal self-attention blocks in the sampler's decoder (default: two,
+    /// the paper's). Fewer make each draw cheaper.
+    #[arg(long)]
+    decoder_blocks: Option<usize>,
     /// Log the losses to Rerun.
     #[command(flatten)]
     rerun: RerunArgs,
@@ -63,12 +67,20 @@ pub fn run(a: TrainArgs) -> Result<()> {
         silrrt::model::store::MAX_LOCAL_POINTS,
         a.local_points
     );
+    if let Some(n) = a.decoder_blocks {
+        anyhow::ensure!(
+            (1..=silrrt::model::store::MAX_DECODER_BLOCKS).contains(&n),
+            "--decoder-blocks must be 1–{}, got {n}",
+            silrrt::model::store::MAX_DECODER_BLOCKS
+        );
+    }
     let opts = silrrt::train::TrainOptions {
         waypoint_spacing: waypoint_spacing(a.waypoint_spacing)?,
         augment_symmetry: a.augment_symmetry,
         components: a.components,
         local_points: a.local_points,
         local_attention: a.local_attention,
+        decoder_blocks: a.decoder_blocks,
         ..a.looping.train_options()?
     };
     let bar = training_bar(opts.iterations, "train");

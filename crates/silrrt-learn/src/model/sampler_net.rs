@@ -95,8 +95,19 @@ impl std::str::FromStr for LocalAttention {
 
 impl SamplerConfig {
     /// A short name of the head and decoder, for tables and provenance:
-    /// `gaussian` or `mixture-K`, with `+local-k` when local points are on.
+    /// `gaussian` or `mixture-K`, with `+local-k` when local points are on,
+    /// and `, N decoder blocks` where that differs from the paper's two.
     pub fn head_name(&self) -> String {
+        let name = self.head_and_local_name();
+        let paper = SamplerConfig::new(self.point_dim, self.token_dim, self.out_dim);
+        match self.decoder_blocks {
+            n if n == paper.decoder_blocks => name,
+            1 => format!("{name}, 1 decoder block"),
+            n => format!("{name}, {n} decoder blocks"),
+        }
+    }
+
+    fn head_and_local_name(&self) -> String {
         let head = if self.components <= 1 {
             "gaussian".to_string()
         } else {
@@ -503,6 +514,11 @@ mod tests {
         assert_eq!(rich.head_name(), "mixture-4+local-16");
         let separate = rich.clone().with_local_attention(LocalAttention::Separate);
         assert_eq!(separate.head_name(), "mixture-4+local-16-separate");
+        let lean = separate.clone().with_decoder_blocks(1);
+        assert_eq!(
+            lean.head_name(),
+            "mixture-4+local-16-separate, 1 decoder block"
+        );
         for config in [rich, separate] {
             let net = config.init(&d);
             assert!(net.uses_local_points());

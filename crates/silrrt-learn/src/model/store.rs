@@ -16,6 +16,10 @@ pub const MODEL_FORMAT: &str = "silrrt-model";
 pub const MAX_COMPONENTS: usize = 32;
 /// The most local surface points a `model.json` may ask for.
 pub const MAX_LOCAL_POINTS: usize = 256;
+/// The most causal blocks a sampler's decoder may have (the paper's has
+/// two): a bound that keeps a corrupt `model.json` from asking for a huge
+/// network.
+pub const MAX_DECODER_BLOCKS: usize = 8;
 
 /// `model.json`: what a model folder holds.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -210,15 +214,29 @@ impl Models {
                 ),
             });
         }
-        if !(1..=MAX_COMPONENTS).contains(&meta.sampler.components)
-            || meta.sampler.local_points > MAX_LOCAL_POINTS
-        {
+        let s = &meta.sampler;
+        let bad = if !(1..=MAX_COMPONENTS).contains(&s.components) {
+            Some(format!(
+                "sampler.components must be 1–{MAX_COMPONENTS}, got {}",
+                s.components
+            ))
+        } else if s.local_points > MAX_LOCAL_POINTS {
+            Some(format!(
+                "sampler.local_points must be 0–{MAX_LOCAL_POINTS}, got {}",
+                s.local_points
+            ))
+        } else if !(1..=MAX_DECODER_BLOCKS).contains(&s.decoder_blocks) {
+            Some(format!(
+                "sampler.decoder_blocks must be 1–{MAX_DECODER_BLOCKS}, got {}",
+                s.decoder_blocks
+            ))
+        } else {
+            None
+        };
+        if let Some(message) = bad {
             return Err(ModelError::Meta {
                 path: meta_path.display().to_string(),
-                message: format!(
-                    "sampler: components must be 1–{MAX_COMPONENTS} and local_points 0–{MAX_LOCAL_POINTS}, got {} and {}",
-                    meta.sampler.components, meta.sampler.local_points
-                ),
+                message,
             });
         }
         let sampler = load_module(
@@ -288,11 +306,24 @@ mod tests {
     fn absurd_head_options_are_refused_by_name() {
         let dev = Device::flex();
         let dir = tempfile::tempdir().unwrap();
-        let mut meta = ModelMeta::for_env(Env::TwoD);
+        let meta = ModelMeta::for_env(Env::TwoD);
         Models::init(meta.clone(), &dev).save(dir.path()).unwrap();
-        meta.sampler.components = 0;
-        silrrt_core::io::write_json_atomic(&dir.path().join("model.json"), &meta).unwrap();
-        let e = Models::load(dir.path(), &dev).unwrap_err().to_string();
-        assert!(e.contains("model.json") && e.contains("components"), "{e}");
+        let cases: [(&str, fn(&mut SamplerConfig)); 4] = [
+            ("sampler.components", |s| s.components = 0),
+            ("sampler.local_points", |s| {
+                s.local_points = MAX_LOCAL_POINTS + 1
+            }),
+            ("sampler.decoder_blocks", |s| s.decoder_blocks = 0),
+            ("sampler.decoder_blocks", |s| {
+                s.decoder_blocks = MAX_DECODER_BLOCKS + 1
+            }),
+        ];
+        for (field, spoil) in cases {
+            let mut bad = meta.clone();
+            spoil(&mut bad.sampler);
+            silrrt_core::io::write_json_atomic(&dir.path().join("model.json"), &bad).unwrap();
+            let e = Models::load(dir.path(), &dev).unwrap_err().to_string();
+            assert!(e.contains("model.json") && e.contains(field), "{e}");
+        }
     }
 }

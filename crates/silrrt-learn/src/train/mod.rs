@@ -65,6 +65,10 @@ pub struct TrainOptions {
     /// option used the first design, `Separate`.
     #[serde(default = "separate")]
     pub local_attention: LocalAttention,
+    /// Causal self-attention blocks in the sampler's decoder (`None`: the
+    /// config's default, two); older runs read as `None`.
+    #[serde(default)]
+    pub decoder_blocks: Option<usize>,
 }
 
 fn one() -> usize {
@@ -90,6 +94,7 @@ impl Default for TrainOptions {
             components: 1,
             local_points: 0,
             local_attention: LocalAttention::Joint,
+            decoder_blocks: None,
         }
     }
 }
@@ -269,6 +274,9 @@ pub fn train_data(
             meta.sampler.components = opts.components.max(1);
             meta.sampler.local_points = opts.local_points;
             meta.sampler.local_attention = opts.local_attention;
+            if let Some(blocks) = opts.decoder_blocks {
+                meta.sampler.decoder_blocks = blocks;
+            }
             Models::init(meta, &device)
         }
     };
