@@ -695,7 +695,8 @@ fn the_cpu_decoder_gives_burns_mixture_within_1e_5() {
     let dev = cpu();
     let root = env!("CARGO_MANIFEST_DIR");
     let mut nets = fresh_head_variants(&dev);
-    // Trained weights too: the paper's head, and both local designs.
+    // Trained weights too: the paper's head, both local designs, and the
+    // rigid body's one-block decoder.
     for folder in ["2d-paper", "2d", "rigid", "3d", "snake"] {
         nets.push(Models::load(format!("{root}/assets/models/{folder}"), &dev).unwrap());
     }
