@@ -308,7 +308,9 @@ mod tests {
         let dir = tempfile::tempdir().unwrap();
         let meta = ModelMeta::for_env(Env::TwoD);
         Models::init(meta.clone(), &dev).save(dir.path()).unwrap();
-        let cases: [(&str, fn(&mut SamplerConfig)); 4] = [
+        /// The field a spoiled config names, and how it is spoiled.
+        type Case = (&'static str, fn(&mut SamplerConfig));
+        let cases: [Case; 4] = [
             ("sampler.components", |s| s.components = 0),
             ("sampler.local_points", |s| {
                 s.local_points = MAX_LOCAL_POINTS + 1
