@@ -130,11 +130,7 @@ impl CloudGrid {
                 let points = &self.order[self.start[cell] as usize..self.start[cell + 1] as usize];
                 for &i in points {
                     let p = &cloud[i as usize * pd..(i as usize + 1) * pd];
-                    let d2 = squared_distance(p, at);
-                    if best.len() == k && d2 > best[k - 1].0 {
-                        continue;
-                    }
-                    offer(best, k, d2, i as usize);
+                    offer(best, k, squared_distance(p, at), i as usize);
                 }
             });
             // A cell of ring r + 1 or further lies at least r cells away

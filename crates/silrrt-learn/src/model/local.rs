@@ -69,9 +69,6 @@ fn keep_nearest<const PD: usize>(
             *d2 = squared_distance(p, &at);
         }
         for (j, &d2) in d2s[..n].iter().enumerate() {
-            if best.len() == k && d2 > best[k - 1].0 {
-                continue;
-            }
             offer(best, k, d2, b * BLOCK + j);
         }
     }
@@ -90,10 +87,13 @@ pub(super) fn squared_distance(p: &[f32], at: &[f32]) -> f32 {
 
 /// Puts point `i` at squared distance `d2` into `best` (at most `k`,
 /// sorted by distance, then index) if it belongs there, whatever order the
-/// points come in. Callers first skip the points farther than the `k`-th
-/// (a float comparison, where this compares by `total_cmp` and index).
+/// points come in. Most points are farther than the `k`-th and stop at the
+/// first, plain float comparison; the rest compare by `total_cmp` and index.
 #[inline(always)]
 pub(super) fn offer(best: &mut Vec<(f32, usize)>, k: usize, d2: f32, i: usize) {
+    if best.len() == k && k > 0 && d2 > best[k - 1].0 {
+        return;
+    }
     let before = |b: &(f32, usize)| b.0.total_cmp(&d2).then(b.1.cmp(&i)).is_lt();
     if best.len() == k && (k == 0 || before(&best[k - 1])) {
         return;
