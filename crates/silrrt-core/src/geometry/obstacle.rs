@@ -96,7 +96,12 @@ pub fn box3d_rotation(euler: [f64; 3]) -> glam::DQuat {
 
 /// The corners of a rectangle (centre, half extents, heading), counter-clockwise.
 pub fn rect_corners(center: [f64; 2], half: [f64; 2], angle: f64) -> [[f64; 2]; 4] {
-    let (s, c) = angle.sin_cos();
+    rect_corners_turned(center, half, angle.sin_cos())
+}
+
+/// [`rect_corners`] for a heading given by its `(sine, cosine)`, for
+/// callers that already have them (a robot body tested at every pose).
+pub fn rect_corners_turned(center: [f64; 2], half: [f64; 2], (s, c): (f64, f64)) -> [[f64; 2]; 4] {
     let (ux, uy) = (c * half[0], s * half[0]);
     let (vx, vy) = (-s * half[1], c * half[1]);
     let [cx, cy] = center;

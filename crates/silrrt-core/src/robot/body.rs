@@ -3,8 +3,14 @@
 use super::Robot;
 use crate::config::Config;
 use crate::geometry::world::{Pose2, Vec2};
+use parry2d::math::Rotation;
 
 /// A rectangle in the plane: centre, heading and half extents.
+///
+/// It keeps its heading's sine and cosine, computed once by [`Rect::new`]:
+/// a snake pose's collision test needs them for the corners, for each
+/// link's pose and for the self-collision test, and computing them there
+/// each time was a third of a snake plan's time.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Rect {
     /// Centre x.
@@ -17,17 +23,46 @@ pub struct Rect {
     pub hx: f64,
     /// Half extent along the local y axis.
     pub hy: f64,
+    /// `angle.sin_cos()`.
+    turn: (f64, f64),
 }
 
 impl Rect {
-    /// The four corners, counter-clockwise.
-    pub fn corners(&self) -> [[f64; 2]; 4] {
-        crate::geometry::obstacle::rect_corners([self.cx, self.cy], [self.hx, self.hy], self.angle)
+    /// A rectangle centred at `(cx, cy)` with heading `angle` and half
+    /// extents `hx`, `hy`.
+    pub fn new(cx: f64, cy: f64, angle: f64, hx: f64, hy: f64) -> Rect {
+        Rect::turned(cx, cy, angle, angle.sin_cos(), hx, hy)
     }
 
-    /// The parry pose of the rectangle.
+    /// [`Rect::new`] given the heading's `angle.sin_cos()` too.
+    fn turned(cx: f64, cy: f64, angle: f64, turn: (f64, f64), hx: f64, hy: f64) -> Rect {
+        Rect {
+            cx,
+            cy,
+            angle,
+            hx,
+            hy,
+            turn,
+        }
+    }
+
+    /// The four corners, counter-clockwise.
+    pub fn corners(&self) -> [[f64; 2]; 4] {
+        crate::geometry::obstacle::rect_corners_turned(
+            [self.cx, self.cy],
+            [self.hx, self.hy],
+            self.turn,
+        )
+    }
+
+    /// The parry pose of the rectangle (the same as `Pose2::new` from its
+    /// centre and angle, without computing the sine and cosine again).
     pub fn pose(&self) -> Pose2 {
-        Pose2::new(Vec2::new(self.cx, self.cy), self.angle)
+        let (sin, cos) = self.turn;
+        Pose2::from_parts(
+            Vec2::new(self.cx, self.cy),
+            Rotation::from_cos_sin_unchecked(cos, sin),
+        )
     }
 
     /// The parry half extents.
@@ -54,24 +89,12 @@ impl Robot {
     /// The body of a planar rectangle robot or snake at `q`; `None` for the
     /// point robots, whose body is their position.
     pub fn body(&self, q: &Config) -> Option<Body> {
-        let empty = Rect {
-            cx: 0.0,
-            cy: 0.0,
-            angle: 0.0,
-            hx: 0.0,
-            hy: 0.0,
-        };
+        let empty = Rect::turned(0.0, 0.0, 0.0, (0.0, 1.0), 0.0, 0.0);
         match *self {
             Robot::Point2d | Robot::Point3d => None,
             Robot::Rigid2d(r) => Some(Body {
                 rects: [
-                    Rect {
-                        cx: q[0],
-                        cy: q[1],
-                        angle: q[2],
-                        hx: r.half_extents[0],
-                        hy: r.half_extents[1],
-                    },
+                    Rect::new(q[0], q[1], q[2], r.half_extents[0], r.half_extents[1]),
                     empty,
                     empty,
                 ],
@@ -87,13 +110,14 @@ impl Robot {
                         phi += q[2 + i];
                     }
                     let (sn, cs) = phi.sin_cos();
-                    *rect = Rect {
-                        cx: x + half_len * cs,
-                        cy: y + half_len * sn,
-                        angle: phi,
-                        hx: half_len,
-                        hy: s.link_width * 0.5,
-                    };
+                    *rect = Rect::turned(
+                        x + half_len * cs,
+                        y + half_len * sn,
+                        phi,
+                        (sn, cs),
+                        half_len,
+                        s.link_width * 0.5,
+                    );
                     x += s.link_length * cs;
                     y += s.link_length * sn;
                 }
@@ -118,6 +142,23 @@ mod tests {
         let c = b.rects()[2].corners();
         let max_x = c.iter().map(|p| p[0]).fold(f64::MIN, f64::max);
         assert!((max_x - 7.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_rects_pose_and_corners_are_those_of_its_angle_to_the_bit() {
+        use crate::geometry::obstacle::rect_corners;
+        for angle in [0.0, 0.3, -1.2, 2.9, -3.1, std::f64::consts::PI, 7.5, 1e-9] {
+            let r = Rect::new(1.5, -2.25, angle, 0.75, 0.2);
+            let from_angle = Pose2::new(Vec2::new(1.5, -2.25), angle);
+            assert_eq!(r.pose(), from_angle, "angle {angle}");
+            assert_eq!(r.corners(), rect_corners([1.5, -2.25], [0.75, 0.2], angle));
+        }
+        // A snake's links: the same as rectangles built from their angles.
+        let snake = Robot::Snake2d(Snake2d::default());
+        let q = Config::from_slice(&[3.0, 4.0, 0.7, -0.9, 1.1]).unwrap();
+        for l in snake.body(&q).unwrap().rects() {
+            assert_eq!(*l, Rect::new(l.cx, l.cy, l.angle, l.hx, l.hy));
+        }
     }
 
     #[test]
