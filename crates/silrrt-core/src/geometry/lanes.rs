@@ -173,6 +173,15 @@ impl<const D: usize> ObstacleLanes<D> {
         point_free_dispatch(self, p)
     }
 
+    /// Whether the world-axis box `[lo, hi]` meets the (slightly inflated)
+    /// bounding box of any obstacle. When it does not, nothing inside it
+    /// can touch an obstacle: a rectangle whose bounding box this is needs
+    /// no exact test.
+    pub fn box_may_meet(&self, lo: [f64; D], hi: [f64; D]) -> bool {
+        self.balls.iter().any(|c| c.reach.meets(&lo, &hi))
+            || self.boxes.iter().any(|c| c.reach.meets(&lo, &hi))
+    }
+
     /// Inlined into each of [`point_free_dispatch`]'s target builds.
     #[inline(always)]
     fn point_free_generic(&self, p: [f64; D]) -> bool {

@@ -118,10 +118,29 @@ impl CollisionWorld {
     }
 
     /// Whether a rectangle of half extents `half` at `pose` touches no obstacle.
+    ///
+    /// A rectangle whose bounding box meets no obstacle's (most poses of a
+    /// plan, in open space) is free without a parry query; the others get
+    /// parry's exact test against the compound. The answer is parry's
+    /// either way, so plans are the same as with parry alone.
     pub fn cuboid2_free(&self, pose: &Pose2, half: Vec2) -> bool {
-        let Some(c) = self.planar().0 else {
+        let CollisionWorld::Planar {
+            compound: Some(c),
+            lanes,
+            ..
+        } = self
+        else {
             return true;
         };
+        let (cos, sin) = (pose.rotation.re.abs(), pose.rotation.im.abs());
+        let t = pose.translation;
+        let (ex, ey) = (cos * half.x + sin * half.y, sin * half.x + cos * half.y);
+        // Inflated as the obstacles' boxes are, so rounding never shrinks it.
+        let margin = 1e-9 * (1.0 + t.x.abs() + t.y.abs() + ex + ey);
+        let (ex, ey) = (ex + margin, ey + margin);
+        if !lanes.box_may_meet([t.x - ex, t.y - ey], [t.x + ex, t.y + ey]) {
+            return true;
+        }
         let cuboid = parry2d::shape::Cuboid::new(half);
         !parry2d::query::intersection_test(&Pose2::identity(), c, pose, &cuboid)
             .map(|r| r.intersecting)
@@ -268,6 +287,36 @@ mod tests {
             assert_eq!(w.first_hit_point2(v), hit, "{p:?}");
             assert_eq!(w.point2_free(v), hit.is_none(), "{p:?}");
         }
+    }
+
+    #[test]
+    fn rectangles_agree_with_the_audit_path_near_and_far() {
+        let w = world2();
+        // Rectangles on a grid over the scene, every heading, many of them
+        // touching or just clear of the two obstacles (edges of the grid
+        // fall on the obstacles' sides).
+        let mut tested = (0, 0);
+        for i in 0..=64 {
+            for j in 0..=32 {
+                for k in 0..8 {
+                    let centre = Vec2::new(4.0 + i as f64 * 0.375, j as f64 * 0.375);
+                    let pose = Pose2::new(centre, k as f64 * 0.4);
+                    let half = Vec2::new(1.0, 0.25);
+                    let hit = w.first_hit_cuboid2(&pose, half).is_some();
+                    assert_eq!(w.cuboid2_free(&pose, half), !hit, "{centre:?} {k}");
+                    if hit {
+                        tested.0 += 1;
+                    } else {
+                        tested.1 += 1;
+                    }
+                }
+            }
+        }
+        // Both answers occur often.
+        assert!(tested.0 > 500 && tested.1 > 5000, "{tested:?}");
+        // No obstacles: every rectangle is free.
+        let empty = CollisionWorld::build(2, &[]);
+        assert!(empty.cuboid2_free(&Pose2::new(Vec2::new(1.0, 1.0), 0.3), Vec2::new(1.0, 1.0)));
     }
 
     #[test]
