@@ -1,7 +1,8 @@
 //! Planning-core micro-benchmarks: collision checks per robot, point-robot
 //! motion checks, nearest
 //! neighbour query + insert, and time to first solution of RRT-Connect and
-//! RRT* on a 2D and a 3D shipped scene. Run with `cargo bench --bench core`.
+//! RRT* on a 2D and a 3D shipped scene, and of RRT-Connect and BiRRT* on a
+//! rigid-body and a snake scene. Run with `cargo bench --bench core`.
 
 use criterion::{BatchSize, Criterion, Throughput, criterion_group, criterion_main};
 use rand::SeedableRng;
@@ -116,9 +117,17 @@ fn nearest_neighbour(c: &mut Criterion) {
 
 fn first_solution(c: &mut Criterion) {
     let mut g = c.benchmark_group("first_solution");
-    for file in ["2d-forest.json", "3d-clutter.json"] {
+    // RRT* for the point robots; BiRRT* for the rectangles, whose RRT* plans
+    // on these scenes vary from milliseconds to a third of a second.
+    let point: [&dyn silrrt::planner::Planner; 2] = [&bidir::RrtConnect, &single::RrtStar];
+    let body: [&dyn silrrt::planner::Planner; 2] = [&bidir::RrtConnect, &bidir::BiRrtStar];
+    for (file, planners) in [
+        ("2d-forest.json", point),
+        ("3d-clutter.json", point),
+        ("rigid-warehouse.json", body),
+        ("snake-garden.json", body),
+    ] {
         let scene = scene(file);
-        let planners: [&dyn silrrt::planner::Planner; 2] = [&bidir::RrtConnect, &single::RrtStar];
         for planner in planners {
             let mut seed = 0;
             g.bench_function(

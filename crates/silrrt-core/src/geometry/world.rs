@@ -3,8 +3,9 @@
 //! Two query paths exist on purpose:
 //! - the *fast* path (`*_free`) is what planners call. Points and segments
 //!   (the point robots) go through [`ObstacleLanes`], exact tests of four
-//!   obstacles at once; rectangles (the rigid body, the snake's links) go
-//!   through one parry [`Compound`], whose BVH prunes obstacles;
+//!   obstacles at once; rectangles (the rigid body, the snake's links) are
+//!   free at once when their bounding box meets none of the lanes' obstacle
+//!   boxes, and go through one parry [`Compound`] otherwise;
 //! - the *audit* path (`first_hit_*`) tests obstacles one by one with a
 //!   different parry query, and is what the path validator and the scene
 //!   loader's diagnostics call. Keeping them apart lets the validator catch a
