@@ -28,8 +28,19 @@ fn dagger(
 #[test]
 fn rounds_label_hard_problems_fine_tune_and_resume() {
     let dir = tempfile::tempdir().unwrap();
-    let (data, base) = common::tiny_set_and_model(dir.path());
-    let set = silrrt::generate::ProblemSet::open(&data).unwrap();
+    // A base model whose architecture is not the flags' defaults.
+    let set = common::tiny_train_set(dir.path());
+    let base = dir.path().join("base");
+    let opts = silrrt::train::TrainOptions {
+        iterations: 2,
+        batch: 8,
+        clouds_per_batch: 2,
+        components: 2,
+        local_points: 4,
+        decoder_blocks: Some(1),
+        ..silrrt::train::TrainOptions::default()
+    };
+    silrrt::train::train(std::slice::from_ref(&set), &base, &opts, &mut |_, _, _| {}).unwrap();
     let out = dir.path().join("dagger-model");
     let run = dagger("2", &base, &set.dir, &out).output().unwrap();
     assert!(
@@ -66,6 +77,12 @@ fn rounds_label_hard_problems_fine_tune_and_resume() {
             .unwrap();
     assert_eq!(prov["report"]["rounds"].as_array().unwrap().len(), 2);
     assert!(prov["command"].as_str().unwrap().contains("dagger"));
+    // The recorded training options are the base model's architecture.
+    let train = &prov["options"]["train"];
+    assert_eq!(train["components"], 2);
+    assert_eq!(train["local_points"], 4);
+    assert_eq!(train["decoder_blocks"], 1);
+    assert_eq!(m.meta.sampler.components, 2);
 
     // Interrupt round 2 after its labels: a rerun trains it again but does
     // not plan again (its labels file is kept byte for byte).

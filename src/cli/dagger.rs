@@ -52,12 +52,17 @@ pub fn run(a: DaggerArgs) -> Result<()> {
         a.rounds > 0 && a.problems > 0 && a.cap > 0 && a.expert_samples > 0 && a.label_copies > 0,
         "--rounds, --problems, --cap, --expert-samples and --label-copies must be positive"
     );
+    // Fine-tuning keeps the base model's architecture; the options (and so
+    // the provenance) say which it is.
+    let looping = a.looping.train_options()?;
+    let base = silrrt::model::Models::load(&f.model, &looping.backend.device())?;
     let train = silrrt::train::TrainOptions {
         iterations: a
             .looping
             .iterations_or(DaggerOptions::default().train.iterations),
-        ..a.looping.train_options()?
-    };
+        ..looping
+    }
+    .with_architecture_of(&base.meta.sampler);
     let opts = DaggerOptions {
         rounds: a.rounds,
         problems: a.problems,

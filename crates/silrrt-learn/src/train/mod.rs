@@ -99,6 +99,22 @@ impl Default for TrainOptions {
     }
 }
 
+impl TrainOptions {
+    /// These options with the sampler architecture of `sampler` (its
+    /// components, local points and their attention, decoder blocks):
+    /// what a run that fine-tunes a loaded model (DAgger) trains, whatever
+    /// the flags' defaults say, so that its provenance records that.
+    pub fn with_architecture_of(self, sampler: &crate::model::SamplerConfig) -> TrainOptions {
+        TrainOptions {
+            components: sampler.components,
+            local_points: sampler.local_points,
+            local_attention: sampler.local_attention,
+            decoder_blocks: Some(sampler.decoder_blocks),
+            ..self
+        }
+    }
+}
+
 /// Why training failed.
 #[derive(Debug, thiserror::Error)]
 pub enum TrainError {
