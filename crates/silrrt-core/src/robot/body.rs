@@ -7,22 +7,23 @@ use parry2d::math::Rotation;
 
 /// A rectangle in the plane: centre, heading and half extents.
 ///
-/// It keeps its heading's sine and cosine, computed once by [`Rect::new`]:
+/// Its fields are read through methods, so that nothing changes the heading
+/// without its sine and cosine, which it keeps, computed once by [`Rect::new`]:
 /// a snake pose's collision test needs them for the corners, for each
 /// link's pose and for the self-collision test, and computing them there
 /// each time was a third of a snake plan's time.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Rect {
     /// Centre x.
-    pub cx: f64,
+    cx: f64,
     /// Centre y.
-    pub cy: f64,
+    cy: f64,
     /// Heading (radians) of the rectangle's local x axis.
-    pub angle: f64,
+    angle: f64,
     /// Half extent along the local x axis.
-    pub hx: f64,
+    hx: f64,
     /// Half extent along the local y axis.
-    pub hy: f64,
+    hy: f64,
     /// `angle.sin_cos()`.
     turn: (f64, f64),
 }
@@ -44,6 +45,21 @@ impl Rect {
             hy,
             turn,
         }
+    }
+
+    /// The centre.
+    pub fn center(&self) -> [f64; 2] {
+        [self.cx, self.cy]
+    }
+
+    /// The heading (radians) of the local x axis.
+    pub fn angle(&self) -> f64 {
+        self.angle
+    }
+
+    /// The half extents along the local x and y axes.
+    pub fn half_extents(&self) -> [f64; 2] {
+        [self.hx, self.hy]
     }
 
     /// The four corners, counter-clockwise.
@@ -157,7 +173,8 @@ mod tests {
         let snake = Robot::Snake2d(Snake2d::default());
         let q = Config::from_slice(&[3.0, 4.0, 0.7, -0.9, 1.1]).unwrap();
         for l in snake.body(&q).unwrap().rects() {
-            assert_eq!(*l, Rect::new(l.cx, l.cy, l.angle, l.hx, l.hy));
+            let ([cx, cy], [hx, hy]) = (l.center(), l.half_extents());
+            assert_eq!(*l, Rect::new(cx, cy, l.angle(), hx, hy));
         }
     }
 
