@@ -30,17 +30,13 @@ fn rounds_label_hard_problems_fine_tune_and_resume() {
     let dir = tempfile::tempdir().unwrap();
     // A base model whose architecture is not the flags' defaults.
     let set = common::tiny_train_set(dir.path());
-    let base = dir.path().join("base");
-    let opts = silrrt::train::TrainOptions {
-        iterations: 2,
-        batch: 8,
-        clouds_per_batch: 2,
+    let architecture = silrrt::train::TrainOptions {
         components: 2,
         local_points: 4,
         decoder_blocks: Some(1),
-        ..silrrt::train::TrainOptions::default()
+        ..common::tiny_training()
     };
-    silrrt::train::train(std::slice::from_ref(&set), &base, &opts, &mut |_, _, _| {}).unwrap();
+    let base = common::tiny_model(&set, dir.path(), architecture);
     let out = dir.path().join("dagger-model");
     let run = dagger("2", &base, &set.dir, &out).output().unwrap();
     assert!(

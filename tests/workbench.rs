@@ -230,14 +230,7 @@ fn streaming_logs_the_scene_and_the_growing_search() {
 fn the_wsil_view_runs_a_short_session_and_lists_its_episodes() {
     let dir = tempfile::tempdir().unwrap();
     let set = common::tiny_train_set(dir.path());
-    let base = dir.path().join("base");
-    let opts = silrrt::train::TrainOptions {
-        iterations: 2,
-        batch: 8,
-        clouds_per_batch: 2,
-        ..Default::default()
-    };
-    silrrt::train::train(std::slice::from_ref(&set), &base, &opts, &mut |_, _, _| {}).unwrap();
+    let base = common::tiny_model(&set, dir.path(), common::tiny_training());
     let mut v = silrrt::app::wsil_view::WsilView::default();
     v.config.data = set.dir.clone();
     v.config.base = base;

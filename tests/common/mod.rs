@@ -32,15 +32,31 @@ pub fn tiny_train_set(dir: &Path) -> ProblemSet {
 #[allow(dead_code)]
 pub fn tiny_set_and_model(dir: &Path) -> (std::path::PathBuf, std::path::PathBuf) {
     let set = tiny_train_set(dir);
-    let base = dir.join("base");
-    let opts = silrrt::train::TrainOptions {
+    let base = tiny_model(&set, dir, tiny_training());
+    (set.dir.clone(), base)
+}
+
+/// Two iterations of small batches: enough to write a model folder.
+#[allow(dead_code)]
+pub fn tiny_training() -> silrrt::train::TrainOptions {
+    silrrt::train::TrainOptions {
         iterations: 2,
         batch: 8,
         clouds_per_batch: 2,
         ..silrrt::train::TrainOptions::default()
-    };
-    silrrt::train::train(std::slice::from_ref(&set), &base, &opts, &mut |_, _, _| {}).unwrap();
-    (set.dir.clone(), base)
+    }
+}
+
+/// Trains a model on `set` with `opts` into `dir/base` and returns that folder.
+#[allow(dead_code)]
+pub fn tiny_model(
+    set: &ProblemSet,
+    dir: &Path,
+    opts: silrrt::train::TrainOptions,
+) -> std::path::PathBuf {
+    let base = dir.join("base");
+    silrrt::train::train(std::slice::from_ref(set), &base, &opts, &mut |_, _, _| {}).unwrap();
+    base
 }
 
 /// `silrrt <command> --env 2d --backend cpu --model M --data D --out O`:
