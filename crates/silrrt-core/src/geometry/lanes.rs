@@ -1,6 +1,7 @@
-//! The point robots' fast path: every obstacle of a scene in
-//! structure-of-arrays chunks of [`LANES`], so one segment (or point) is
-//! tested exactly against four boxes or four balls at once.
+//! The planners' fast collision path: every obstacle of a scene in
+//! structure-of-arrays chunks of [`LANES`], so one segment, point or
+//! rectangle (the rigid body, a snake link) is tested exactly against four
+//! boxes or four balls at once.
 //!
 //! Why not parry's BVH here: the project's scenes hold 5–42 obstacles, and a
 //! planner's motions are at most one step long. A BVH walk per segment costs
@@ -13,6 +14,9 @@
 //! The tests are the classic ones, without a division or a branch:
 //! - a box: the segment moved into the box's frame, then separating axes;
 //! - a ball: the closest point of the segment to the centre.
+//!
+//! A rectangle is tested by separating axes against a box (the four axes of
+//! the two), and by its point nearest the centre against a ball.
 //!
 //! Touching counts as a hit. Points have their own, cheaper tests, which
 //! the segment tests reduce to when both ends coincide.
@@ -173,15 +177,6 @@ impl<const D: usize> ObstacleLanes<D> {
         point_free_dispatch(self, p)
     }
 
-    /// Whether the world-axis box `[lo, hi]` meets the (slightly inflated)
-    /// bounding box of any obstacle. When it does not, nothing inside it
-    /// can touch an obstacle: a rectangle whose bounding box this is needs
-    /// no exact test.
-    pub fn box_may_meet(&self, lo: [f64; D], hi: [f64; D]) -> bool {
-        self.balls.iter().any(|c| c.reach.meets(&lo, &hi))
-            || self.boxes.iter().any(|c| c.reach.meets(&lo, &hi))
-    }
-
     /// Inlined into each of [`point_free_dispatch`]'s target builds.
     #[inline(always)]
     fn point_free_generic(&self, p: [f64; D]) -> bool {
@@ -222,6 +217,118 @@ impl<const D: usize> ObstacleLanes<D> {
         }
         true
     }
+}
+
+impl ObstacleLanes<2> {
+    /// Whether the rectangle with centre `center`, heading given by its
+    /// `(sine, cosine)` and half extents `half` touches no obstacle (exact:
+    /// separating axes against the boxes, the closest point against the
+    /// balls; touching is a hit). The rigid body's and the snake's links'
+    /// fast path.
+    #[inline]
+    pub fn rect_free(&self, center: [f64; 2], turn: (f64, f64), half: [f64; 2]) -> bool {
+        rect_free_dispatch(self, center, turn, half)
+    }
+
+    /// Inlined into each of [`rect_free_dispatch`]'s target builds.
+    #[inline(always)]
+    fn rect_free_generic(&self, center: [f64; 2], turn: (f64, f64), half: [f64; 2]) -> bool {
+        let (sin, cos) = turn;
+        let (ex, ey) = (
+            cos.abs() * half[0] + sin.abs() * half[1],
+            sin.abs() * half[0] + cos.abs() * half[1],
+        );
+        let lo = [center[0] - ex, center[1] - ey];
+        let hi = [center[0] + ex, center[1] + ey];
+        let rect = LaneRect {
+            center,
+            u: [cos, sin],
+            v: [-sin, cos],
+            half,
+        };
+        for c in &self.balls {
+            if c.reach.meets(&lo, &hi) && ball_chunk_meets_rect(c, &rect) {
+                return false;
+            }
+        }
+        for c in &self.boxes {
+            if c.reach.meets(&lo, &hi) && box_chunk_meets_rect(c, &rect) {
+                return false;
+            }
+        }
+        true
+    }
+}
+
+/// A rectangle for the chunk tests: centre, unit axes, half extents.
+struct LaneRect {
+    center: [f64; 2],
+    u: [f64; 2],
+    v: [f64; 2],
+    half: [f64; 2],
+}
+
+/// Whether the rectangle meets any of the chunk's boxes: the separating-axis
+/// test on the four axes of the two rectangles (Ericson, 4.4.1, in 2D).
+#[inline(always)]
+fn box_chunk_meets_rect(c: &BoxChunk<2>, r: &LaneRect) -> bool {
+    let mut apart = [false; LANES];
+    for l in 0..LANES {
+        let d = [r.center[0] - c.center[0][l], r.center[1] - c.center[1][l]];
+        let bu = [c.rows[0][0][l], c.rows[0][1][l]];
+        let bv = [c.rows[1][0][l], c.rows[1][1][l]];
+        let (hb, hr) = ([c.half[0][l], c.half[1][l]], r.half);
+        let dot = |a: [f64; 2], b: [f64; 2]| a[0] * b[0] + a[1] * b[1];
+        // The cosines between the axes of the two rectangles.
+        let (uu, uv, vu, vv) = (
+            dot(bu, r.u).abs(),
+            dot(bu, r.v).abs(),
+            dot(bv, r.u).abs(),
+            dot(bv, r.v).abs(),
+        );
+        apart[l] = (dot(d, bu).abs() > hb[0] + hr[0] * uu + hr[1] * uv)
+            | (dot(d, bv).abs() > hb[1] + hr[0] * vu + hr[1] * vv)
+            | (dot(d, r.u).abs() > hr[0] + hb[0] * uu + hb[1] * vu)
+            | (dot(d, r.v).abs() > hr[1] + hb[0] * uv + hb[1] * vv);
+    }
+    let mut hit = false;
+    for x in apart {
+        hit |= !x;
+    }
+    hit
+}
+
+/// Whether the rectangle meets any of the chunk's balls: the point of the
+/// rectangle nearest each centre is within the radius.
+#[inline(always)]
+fn ball_chunk_meets_rect(c: &BallChunk<2>, r: &LaneRect) -> bool {
+    let mut hit = false;
+    for l in 0..LANES {
+        let d = [c.center[0][l] - r.center[0], c.center[1][l] - r.center[1]];
+        // The centre in the rectangle's frame, and how far outside it is.
+        let x = d[0] * r.u[0] + d[1] * r.u[1];
+        let y = d[0] * r.v[0] + d[1] * r.v[1];
+        let ox = (x.abs() - r.half[0]).max(0.0);
+        let oy = (y.abs() - r.half[1]).max(0.0);
+        hit |= ox * ox + oy * oy <= c.radius_sq[l];
+    }
+    hit
+}
+
+/// [`ObstacleLanes::rect_free`] for each SIMD level, as for segments.
+#[multiversion::multiversion(targets(
+    "x86_64+avx2+fma",
+    "x86_64+avx",
+    "x86_64+sse4.1",
+    "aarch64+neon"
+))]
+fn rect_free_dispatch(
+    lanes: &ObstacleLanes<2>,
+    center: [f64; 2],
+    turn: (f64, f64),
+    half: [f64; 2],
+) -> bool {
+    lanes.rect_free_generic(center, turn, half)
 }
 
 /// The one place the SIMD level is chosen: the same arithmetic compiled for
@@ -437,7 +544,7 @@ fn ball_chunk<const D: usize>(part: &[([f64; D], f64)]) -> BallChunk<D> {
 mod tests {
     use super::*;
     use crate::geometry::CollisionWorld;
-    use crate::geometry::world::{Vec2, Vec3};
+    use crate::geometry::world::{Pose2, Vec2, Vec3};
     use proptest::prelude::*;
 
     /// Uniform draws in [0, 1) from a seeded generator.
@@ -502,6 +609,21 @@ mod tests {
             prop_assert_eq!(lanes.segment_free(a, b), world.first_hit_segment2(va, vb).is_none());
             prop_assert_eq!(lanes.point_free(a), world.first_hit_point2(va).is_none());
             prop_assert_eq!(lanes.segment_free(a, a), lanes.point_free(a));
+        }
+
+        /// Rectangles (any heading, thin or square) agree with parry's
+        /// cuboid test, obstacle by obstacle.
+        #[test]
+        fn rectangles_agree_with_parry(n in 0usize..23, seed in 0u64..1000,
+                                       c in prop::array::uniform2(0.0f64..32.0),
+                                       angle in -4.0f64..4.0,
+                                       half in prop::array::uniform2(0.05f64..3.0)) {
+            let obs = obstacles2(n, seed);
+            let lanes = ObstacleLanes::<2>::build(&obs);
+            let world = CollisionWorld::build(2, &obs);
+            let pose = Pose2::new(Vec2::new(c[0], c[1]), angle);
+            let hit = world.first_hit_cuboid2(&pose, Vec2::new(half[0], half[1])).is_some();
+            prop_assert_eq!(lanes.rect_free(c, angle.sin_cos(), half), !hit);
         }
 
         #[test]

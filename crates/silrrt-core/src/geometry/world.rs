@@ -1,11 +1,9 @@
 //! The collision world: every obstacle of a scene as parry shapes, built once.
 //!
 //! Two query paths exist on purpose:
-//! - the *fast* path (`*_free`) is what planners call. Points and segments
-//!   (the point robots) go through [`ObstacleLanes`], exact tests of four
-//!   obstacles at once; rectangles (the rigid body, the snake's links) are
-//!   free at once when their bounding box meets none of the lanes' obstacle
-//!   boxes, and go through one parry [`Compound`] otherwise;
+//! - the *fast* path (`*_free`) is what planners call. Points, segments
+//!   (the point robots) and rectangles (the rigid body, the snake's links)
+//!   go through [`ObstacleLanes`], exact tests of four obstacles at once;
 //! - the *audit* path (`first_hit_*`) tests obstacles one by one with a
 //!   different parry query, and is what the path validator and the scene
 //!   loader's diagnostics call. Keeping them apart lets the validator catch a
@@ -13,7 +11,7 @@
 
 use super::lanes::ObstacleLanes;
 use super::obstacle::Obstacle;
-use parry2d::shape::{Compound as Compound2, SharedShape as Shared2};
+use parry2d::shape::SharedShape as Shared2;
 use parry3d::shape::SharedShape as Shared3;
 
 /// A 2D pose (translation and angle), in parry's f64 types.
@@ -25,7 +23,8 @@ pub type Vec2 = parry2d::math::Vector;
 /// A 3D vector.
 pub type Vec3 = parry3d::math::Vector;
 
-/// Obstacles as parry shapes, with a BVH-backed compound for fast queries.
+/// Obstacles as parry shapes (the audit path), and laid out in lanes (the
+/// fast path).
 ///
 /// One world exists per scene, so the variants' difference in size (the 2D
 /// compound) costs nothing worth a box.
@@ -33,8 +32,6 @@ pub type Vec3 = parry3d::math::Vector;
 pub enum CollisionWorld {
     /// A 2D workspace.
     Planar {
-        /// All obstacles in one compound; `None` when there are none.
-        compound: Option<Compound2>,
         /// Each obstacle with its pose, in scene order.
         parts: Vec<(Pose2, Shared2)>,
         /// All obstacles, laid out for point and segment tests.
@@ -57,13 +54,8 @@ impl CollisionWorld {
     pub fn build(dims: usize, obstacles: &[Obstacle]) -> Self {
         if dims == 2 {
             let parts: Vec<(Pose2, Shared2)> = obstacles.iter().filter_map(part2).collect();
-            let compound = (!parts.is_empty()).then(|| Compound2::new(parts.clone()));
             let lanes = ObstacleLanes::build(obstacles);
-            CollisionWorld::Planar {
-                compound,
-                parts,
-                lanes,
-            }
+            CollisionWorld::Planar { parts, lanes }
         } else {
             let parts: Vec<(Pose3, Shared3)> = obstacles.iter().filter_map(part3).collect();
             let lanes = ObstacleLanes::build(obstacles);
@@ -84,12 +76,10 @@ impl CollisionWorld {
         self.len() == 0
     }
 
-    fn planar(&self) -> (Option<&Compound2>, &[(Pose2, Shared2)]) {
+    fn planar_parts(&self) -> &[(Pose2, Shared2)] {
         match self {
-            CollisionWorld::Planar {
-                compound, parts, ..
-            } => (compound.as_ref(), parts),
-            CollisionWorld::Spatial { .. } => (None, &[]),
+            CollisionWorld::Planar { parts, .. } => parts,
+            CollisionWorld::Spatial { .. } => &[],
         }
     }
 
@@ -118,34 +108,17 @@ impl CollisionWorld {
         }
     }
 
-    /// Whether a rectangle of half extents `half` at `pose` touches no obstacle.
-    ///
-    /// A rectangle whose bounding box meets no obstacle's (most poses of a
-    /// plan, in open space) is free without a parry query; the others get
-    /// parry's exact test against the compound. The answer is parry's
-    /// either way, so plans are the same as with parry alone.
+    /// Whether a rectangle of half extents `half` at `pose` touches no obstacle
+    /// (exact, through [`ObstacleLanes::rect_free`]).
     pub fn cuboid2_free(&self, pose: &Pose2, half: Vec2) -> bool {
-        let CollisionWorld::Planar {
-            compound: Some(c),
-            lanes,
-            ..
-        } = self
-        else {
-            return true;
-        };
-        let (cos, sin) = (pose.rotation.re.abs(), pose.rotation.im.abs());
-        let t = pose.translation;
-        let (ex, ey) = (cos * half.x + sin * half.y, sin * half.x + cos * half.y);
-        // Inflated as the obstacles' boxes are, so rounding never shrinks it.
-        let margin = 1e-9 * (1.0 + t.x.abs() + t.y.abs() + ex + ey);
-        let (ex, ey) = (ex + margin, ey + margin);
-        if !lanes.box_may_meet([t.x - ex, t.y - ey], [t.x + ex, t.y + ey]) {
-            return true;
+        match self {
+            CollisionWorld::Planar { lanes, .. } => {
+                let t = pose.translation;
+                let turn = (pose.rotation.im, pose.rotation.re);
+                lanes.rect_free([t.x, t.y], turn, [half.x, half.y])
+            }
+            CollisionWorld::Spatial { .. } => true,
         }
-        let cuboid = parry2d::shape::Cuboid::new(half);
-        !parry2d::query::intersection_test(&Pose2::identity(), c, pose, &cuboid)
-            .map(|r| r.intersecting)
-            .unwrap_or(true)
     }
 
     /// Whether a 3D point touches no obstacle (true in a 2D world).
@@ -198,7 +171,7 @@ impl CollisionWorld {
     }
 
     fn first_hit2(&self, pose: &Pose2, shape: &dyn parry2d::shape::Shape) -> Option<usize> {
-        self.planar().1.iter().position(|(p, s)| {
+        self.planar_parts().iter().position(|(p, s)| {
             parry2d::query::intersection_test(pose, shape, p, s.as_ref())
                 .map(|r| r.intersecting)
                 .unwrap_or(true)
