@@ -54,15 +54,14 @@ pub fn run(a: DaggerArgs) -> Result<()> {
     );
     // Fine-tuning keeps the base model's architecture; the options (and so
     // the provenance) say which it is.
-    let looping = a.looping.train_options()?;
-    let base = silrrt::model::Models::load(&f.model, &looping.backend.device())?;
+    let base = silrrt::model::ModelMeta::read(&f.model)?;
     let train = silrrt::train::TrainOptions {
         iterations: a
             .looping
             .iterations_or(DaggerOptions::default().train.iterations),
-        ..looping
+        ..a.looping.train_options()?
     }
-    .with_architecture_of(&base.meta.sampler);
+    .with_architecture_of(&base.sampler);
     let opts = DaggerOptions {
         rounds: a.rounds,
         problems: a.problems,

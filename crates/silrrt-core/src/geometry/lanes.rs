@@ -97,7 +97,7 @@ struct BallChunk<const D: usize> {
 }
 
 /// A scene's obstacles of dimension `D` (2 or 3), laid out for the exact
-/// segment tests of the point robots.
+/// tests of the point robots' segments and, in 2D, of rectangles.
 #[derive(Clone, Debug)]
 pub struct ObstacleLanes<const D: usize> {
     boxes: Vec<BoxChunk<D>>,

@@ -25,16 +25,12 @@ pub type Vec3 = parry3d::math::Vector;
 
 /// Obstacles as parry shapes (the audit path), and laid out in lanes (the
 /// fast path).
-///
-/// One world exists per scene, so the variants' difference in size (the 2D
-/// compound) costs nothing worth a box.
-#[allow(clippy::large_enum_variant)]
 pub enum CollisionWorld {
     /// A 2D workspace.
     Planar {
         /// Each obstacle with its pose, in scene order.
         parts: Vec<(Pose2, Shared2)>,
-        /// All obstacles, laid out for point and segment tests.
+        /// All obstacles, laid out for point, segment and rectangle tests.
         lanes: ObstacleLanes<2>,
     },
     /// A 3D workspace (only the point robot moves in one).

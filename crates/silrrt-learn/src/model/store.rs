@@ -117,6 +117,69 @@ pub enum ModelError {
     },
 }
 
+impl ModelMeta {
+    /// Reads and checks a model folder's `model.json` (format, the sizes of
+    /// its environment, the bounds of its hyper-parameters), without its
+    /// weights: what a command needs to know what a model is.
+    pub fn read(dir: &Path) -> Result<ModelMeta, ModelError> {
+        let meta_path = dir.join("model.json");
+        let text = std::fs::read_to_string(&meta_path).map_err(io(&meta_path))?;
+        let de = &mut serde_json::Deserializer::from_str(&text);
+        let meta: ModelMeta =
+            serde_path_to_error::deserialize(de).map_err(|e| ModelError::Meta {
+                path: meta_path.display().to_string(),
+                message: format!("{}: {}", e.path(), e.inner()),
+            })?;
+        if meta.format != MODEL_FORMAT {
+            return Err(ModelError::Meta {
+                path: meta_path.display().to_string(),
+                message: format!("format: expected {MODEL_FORMAT:?}, got {:?}", meta.format),
+            });
+        }
+        let expected = ModelMeta::for_env(meta.env);
+        let dims_ok = meta.sampler.point_dim == expected.sampler.point_dim
+            && meta.sampler.token_dim == expected.sampler.token_dim
+            && meta.sampler.out_dim == expected.sampler.out_dim
+            && meta.estimator.point_dim == expected.estimator.point_dim
+            && meta.estimator.token_dim == expected.estimator.token_dim;
+        if !dims_ok {
+            return Err(ModelError::Meta {
+                path: meta_path.display().to_string(),
+                message: format!(
+                    "input/output sizes do not match the `{}` environment",
+                    meta.env.name()
+                ),
+            });
+        }
+        let s = &meta.sampler;
+        let bad = if !(1..=MAX_COMPONENTS).contains(&s.components) {
+            Some(format!(
+                "sampler.components must be 1–{MAX_COMPONENTS}, got {}",
+                s.components
+            ))
+        } else if s.local_points > MAX_LOCAL_POINTS {
+            Some(format!(
+                "sampler.local_points must be 0–{MAX_LOCAL_POINTS}, got {}",
+                s.local_points
+            ))
+        } else if !(1..=MAX_DECODER_BLOCKS).contains(&s.decoder_blocks) {
+            Some(format!(
+                "sampler.decoder_blocks must be 1–{MAX_DECODER_BLOCKS}, got {}",
+                s.decoder_blocks
+            ))
+        } else {
+            None
+        };
+        if let Some(message) = bad {
+            return Err(ModelError::Meta {
+                path: meta_path.display().to_string(),
+                message,
+            });
+        }
+        Ok(meta)
+    }
+}
+
 /// A loaded sampler and estimator.
 #[derive(Debug)]
 pub struct Models {
@@ -185,60 +248,7 @@ impl Models {
     /// Loads a model folder onto `device`.
     pub fn load(dir: impl AsRef<Path>, device: &Device) -> Result<Models, ModelError> {
         let dir = dir.as_ref().to_path_buf();
-        let meta_path = dir.join("model.json");
-        let text = std::fs::read_to_string(&meta_path).map_err(io(&meta_path))?;
-        let de = &mut serde_json::Deserializer::from_str(&text);
-        let meta: ModelMeta =
-            serde_path_to_error::deserialize(de).map_err(|e| ModelError::Meta {
-                path: meta_path.display().to_string(),
-                message: format!("{}: {}", e.path(), e.inner()),
-            })?;
-        if meta.format != MODEL_FORMAT {
-            return Err(ModelError::Meta {
-                path: meta_path.display().to_string(),
-                message: format!("format: expected {MODEL_FORMAT:?}, got {:?}", meta.format),
-            });
-        }
-        let expected = ModelMeta::for_env(meta.env);
-        let dims_ok = meta.sampler.point_dim == expected.sampler.point_dim
-            && meta.sampler.token_dim == expected.sampler.token_dim
-            && meta.sampler.out_dim == expected.sampler.out_dim
-            && meta.estimator.point_dim == expected.estimator.point_dim
-            && meta.estimator.token_dim == expected.estimator.token_dim;
-        if !dims_ok {
-            return Err(ModelError::Meta {
-                path: meta_path.display().to_string(),
-                message: format!(
-                    "input/output sizes do not match the `{}` environment",
-                    meta.env.name()
-                ),
-            });
-        }
-        let s = &meta.sampler;
-        let bad = if !(1..=MAX_COMPONENTS).contains(&s.components) {
-            Some(format!(
-                "sampler.components must be 1–{MAX_COMPONENTS}, got {}",
-                s.components
-            ))
-        } else if s.local_points > MAX_LOCAL_POINTS {
-            Some(format!(
-                "sampler.local_points must be 0–{MAX_LOCAL_POINTS}, got {}",
-                s.local_points
-            ))
-        } else if !(1..=MAX_DECODER_BLOCKS).contains(&s.decoder_blocks) {
-            Some(format!(
-                "sampler.decoder_blocks must be 1–{MAX_DECODER_BLOCKS}, got {}",
-                s.decoder_blocks
-            ))
-        } else {
-            None
-        };
-        if let Some(message) = bad {
-            return Err(ModelError::Meta {
-                path: meta_path.display().to_string(),
-                message,
-            });
-        }
+        let meta = ModelMeta::read(&dir)?;
         let sampler = load_module(
             meta.sampler.init(device),
             &dir.join("sampler.bpk"),
