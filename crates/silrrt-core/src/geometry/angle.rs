@@ -3,10 +3,30 @@
 use std::f64::consts::{PI, TAU};
 
 /// Wraps an angle to `[-pi, pi)`.
+#[inline]
 pub fn wrap(a: f64) -> f64 {
-    let w = (a + PI).rem_euclid(TAU) - PI;
+    let w = rem_tau(a + PI) - PI;
     // rem_euclid can return TAU itself for tiny negative inputs.
     if w >= PI { w - TAU } else { w }
+}
+
+/// `x.rem_euclid(TAU)`, to the bit, without the remainder call for the
+/// values a planner meets (`x` within one turn of `[0, TAU)`): there the
+/// remainder is `x`, `x - TAU` (exact, as `TAU / 2 <= x <= 2 TAU`) or, for
+/// `-TAU < x < 0`, `x + TAU`, the sum `rem_euclid` itself makes (at
+/// `-TAU` it returns `-0.0`, so that one goes the long way). The
+/// remainder (a software `fmod`) was a twentieth of a rigid-body plan.
+#[inline]
+fn rem_tau(x: f64) -> f64 {
+    if (0.0..TAU).contains(&x) {
+        x
+    } else if (TAU..2.0 * TAU).contains(&x) {
+        x - TAU
+    } else if x > -TAU && x < 0.0 {
+        x + TAU
+    } else {
+        x.rem_euclid(TAU)
+    }
 }
 
 /// The signed shortest-arc difference `b - a`, in `[-pi, pi)`.
@@ -25,6 +45,30 @@ mod tests {
             assert!((-PI..PI).contains(&w), "{a} -> {w}");
             assert!(((a - w) / TAU - ((a - w) / TAU).round()).abs() < 1e-9);
         }
+    }
+
+    #[test]
+    fn the_remainder_is_rem_euclid_to_the_bit() {
+        let mut values = vec![0.0, -0.0, TAU, -TAU, 2.0 * TAU, PI, -PI, 1e-300, -1e-300];
+        // Each side of every branch's edges, and a sweep over several turns.
+        for edge in [0.0, TAU, 2.0 * TAU, -TAU] {
+            let mut x: f64 = edge;
+            for _ in 0..4 {
+                x = x.next_up();
+                values.push(x);
+            }
+            let mut x: f64 = edge;
+            for _ in 0..4 {
+                x = x.next_down();
+                values.push(x);
+            }
+        }
+        values.extend((0..20_000).map(|i| -20.0 + i as f64 * 0.002_000_3));
+        values.extend([f64::INFINITY, f64::NEG_INFINITY, 1e17, -1e17]);
+        for x in values {
+            assert_eq!(rem_tau(x).to_bits(), x.rem_euclid(TAU).to_bits(), "{x:e}");
+        }
+        assert!(rem_tau(f64::NAN).is_nan());
     }
 
     #[test]

@@ -6,7 +6,7 @@
 //! the scene loader can report it and the tests can re-check every path.
 
 use super::Robot;
-use super::checker::snake_self_collides;
+use super::checker::rects_meet_by_parry;
 use crate::config::Config;
 use crate::geometry::world::{Vec2, Vec3};
 use crate::geometry::{Bounds, CollisionWorld};
@@ -101,7 +101,9 @@ pub fn diagnose(
                     return Err(Invalidity::Collision(i));
                 }
             }
-            if snake_self_collides(&body) {
+            if let [first, _, last] = body.rects()
+                && rects_meet_by_parry(first, last)
+            {
                 return Err(Invalidity::SelfCollision);
             }
             Ok(())

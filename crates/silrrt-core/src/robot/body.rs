@@ -101,27 +101,51 @@ impl Body {
     }
 }
 
+impl Body {
+    /// No rectangles: what [`Robot::fill_body`] starts from. All zeros
+    /// (the unused slots are never read), which the compiler sets with a few
+    /// stores where any other constant is copied in by a call.
+    pub const EMPTY: Body = Body {
+        rects: [Rect {
+            cx: 0.0,
+            cy: 0.0,
+            angle: 0.0,
+            hx: 0.0,
+            hy: 0.0,
+            turn: (0.0, 0.0),
+        }; 3],
+        len: 0,
+    };
+}
+
 impl Robot {
     /// The body of a planar rectangle robot or snake at `q`; `None` for the
     /// point robots, whose body is their position.
     pub fn body(&self, q: &Config) -> Option<Body> {
-        let empty = Rect::turned(0.0, 0.0, 0.0, (0.0, 1.0), 0.0, 0.0);
+        let mut body = Body::EMPTY;
+        self.fill_body(q, &mut body).then_some(body)
+    }
+
+    /// [`Robot::body`] written into `body`, which a collision check keeps
+    /// on its stack: returning the 200-byte body cost a copy per pose
+    /// checked. False (and `body` left empty) for the point robots.
+    #[inline]
+    pub fn fill_body(&self, q: &Config, body: &mut Body) -> bool {
         match *self {
-            Robot::Point2d | Robot::Point3d => None,
-            Robot::Rigid2d(r) => Some(Body {
-                rects: [
-                    Rect::new(q[0], q[1], q[2], r.half_extents[0], r.half_extents[1]),
-                    empty,
-                    empty,
-                ],
-                len: 1,
-            }),
+            Robot::Point2d | Robot::Point3d => {
+                body.len = 0;
+                false
+            }
+            Robot::Rigid2d(r) => {
+                body.rects[0] = Rect::new(q[0], q[1], q[2], r.half_extents[0], r.half_extents[1]);
+                body.len = 1;
+                true
+            }
             Robot::Snake2d(s) => {
-                let mut rects = [empty; 3];
                 let (mut x, mut y) = (q[0], q[1]);
                 let mut phi = q[2];
                 let half_len = s.link_length * 0.5;
-                for (i, rect) in rects.iter_mut().enumerate() {
+                for (i, rect) in body.rects.iter_mut().enumerate() {
                     if i > 0 {
                         phi += q[2 + i];
                     }
@@ -137,7 +161,8 @@ impl Robot {
                     x += s.link_length * cs;
                     y += s.link_length * sn;
                 }
-                Some(Body { rects, len: 3 })
+                body.len = 3;
+                true
             }
         }
     }

@@ -1,7 +1,10 @@
 //! The planners' collision checker: configuration and motion validity
 //! through the scene's collision world, with a counter of checks.
 
-use super::{Robot, body::Body};
+use super::{
+    Robot,
+    body::{Body, Rect},
+};
 use crate::config::Config;
 use crate::geometry::world::{Vec2, Vec3};
 use crate::geometry::{Bounds, CollisionWorld};
@@ -79,9 +82,10 @@ impl<'a> CollisionChecker<'a> {
     }
 
     fn body_free(&self, q: &Config) -> bool {
-        let Some(body) = self.robot.body(q) else {
+        let mut body = Body::EMPTY;
+        if !self.robot.fill_body(q, &mut body) {
             return false;
-        };
+        }
         let inside = body.rects().iter().all(|r| {
             r.corners()
                 .iter()
@@ -128,17 +132,39 @@ impl<'a> CollisionChecker<'a> {
 }
 
 /// Whether links 1 and 3 of a snake body overlap (false for other bodies).
+///
+/// Links whose circumscribed circles are apart cannot meet, and parry is
+/// not asked: within the default joint limits (pi/4) links 1 and 3 are
+/// always that far apart, and parry's test was a seventh of a snake plan.
 pub fn snake_self_collides(body: &Body) -> bool {
-    let rects = body.rects();
-    if rects.len() < 3 {
-        return false;
+    match body.rects() {
+        [a, _, c] => !circles_apart(a, c) && rects_meet_by_parry(a, c),
+        _ => false,
     }
-    let (a, c) = (rects[0], rects[2]);
+}
+
+/// Whether two rectangles overlap (touching counts), by parry's test alone:
+/// the validator's self-collision test, which shares nothing with the
+/// planners' shortcut in [`snake_self_collides`].
+pub fn rects_meet_by_parry(a: &Rect, c: &Rect) -> bool {
     let ca = parry2d::shape::Cuboid::new(a.half());
     let cc = parry2d::shape::Cuboid::new(c.half());
     parry2d::query::intersection_test(&a.pose(), &ca, &c.pose(), &cc)
         .map(|r| r.intersecting)
         .unwrap_or(true)
+}
+
+/// Whether the circles circumscribing `a` and `c` are apart, with a margin
+/// far above rounding, so that `true` always means the rectangles are.
+fn circles_apart(a: &Rect, c: &Rect) -> bool {
+    let ([ax, ay], [cx, cy]) = (a.center(), c.center());
+    let radius = |r: &Rect| {
+        let [hx, hy] = r.half_extents();
+        (hx * hx + hy * hy).sqrt()
+    };
+    let reach = (radius(a) + radius(c)) * (1.0 + 1e-9) + 1e-9;
+    let (dx, dy) = (cx - ax, cy - ay);
+    dx * dx + dy * dy > reach * reach
 }
 
 #[cfg(test)]
@@ -215,5 +241,53 @@ mod tests {
         let r = Robot::Snake2d(Snake2d::default());
         let mut ch = CollisionChecker::new(&r, &b, &w, 0.1);
         assert!(!ch.config_valid(&c(&[10.0, 10.0, 0.0, 0.9, 0.0])));
+    }
+
+    proptest::proptest! {
+        /// The circle test only skips parry where parry finds the links
+        /// apart: over snakes that can fold back on themselves, of every
+        /// shape, both answers occur and agree.
+        #[test]
+        fn self_collision_agrees_with_parry(
+            length in 0.2f64..4.0,
+            width in 0.05f64..3.0,
+            heading in -4.0f64..4.0,
+            q1 in -3.2f64..3.2,
+            q2 in -3.2f64..3.2,
+        ) {
+            let snake = Robot::Snake2d(Snake2d {
+                link_length: length,
+                link_width: width,
+                joint_limit: 3.2,
+                ..Snake2d::default()
+            });
+            let body = snake.body(&c(&[5.0, -3.0, heading, q1, q2])).unwrap();
+            let links = body.rects();
+            proptest::prop_assert_eq!(
+                snake_self_collides(&body),
+                rects_meet_by_parry(&links[0], &links[2])
+            );
+        }
+    }
+
+    #[test]
+    fn circles_apart_never_hides_a_touch() {
+        // Two rectangles corner to corner along their diagonal, where the
+        // circles and the rectangles touch at one point: moved apart from
+        // touching by less than 1e-6, the circle test must leave every case
+        // that parry calls a hit to parry.
+        let (mut hits, mut skipped) = (0, 0);
+        for i in -1000..=1000 {
+            let stretch = 1.0 + i as f64 * 1e-9;
+            let a = Rect::new(0.0, 0.0, 0.0, 1.0, 0.2);
+            let c = Rect::new(2.0 * stretch, 0.4 * stretch, 0.0, 1.0, 0.2);
+            let parry = rects_meet_by_parry(&a, &c);
+            if circles_apart(&a, &c) {
+                assert!(!parry, "stretch {stretch}");
+                skipped += 1;
+            }
+            hits += parry as usize;
+        }
+        assert!(hits > 100 && skipped > 100, "{hits} {skipped}");
     }
 }
