@@ -118,17 +118,23 @@ fn decoder_heads(c: &mut Criterion) {
     let two = ModelMeta::for_env(silrrt::generate::Env::TwoD)
         .sampler
         .decoder_blocks;
-    for (components, k, how, blocks, padded) in [
-        (1, 0, Joint, two, true),
-        (1, 0, Joint, two, false),
-        (4, 0, Joint, two, false),
-        (1, 16, Joint, two, false),
-        (4, 16, Joint, two, false),
-        (4, 16, Separate, two, false),
-        (4, 16, Separate, 1, false),
-        (8, 16, Joint, two, false),
+    let wide = ModelMeta::for_env(silrrt::generate::Env::TwoD)
+        .sampler
+        .width;
+    for (components, k, how, blocks, width, padded) in [
+        (1, 0, Joint, two, wide, true),
+        (1, 0, Joint, two, wide, false),
+        (4, 0, Joint, two, wide, false),
+        (1, 16, Joint, two, wide, false),
+        (1, 16, Joint, two, 48, false),
+        (4, 16, Joint, two, wide, false),
+        (4, 16, Separate, two, wide, false),
+        (4, 16, Separate, 1, wide, false),
+        (4, 16, Separate, 1, 48, false),
+        (8, 16, Joint, two, wide, false),
     ] {
         let mut meta = ModelMeta::for_env(silrrt::generate::Env::TwoD);
+        meta.sampler.width = width;
         meta.sampler.decoder_blocks = blocks;
         meta.sampler.components = components;
         meta.sampler.local_points = k;

@@ -483,6 +483,8 @@ fn train_takes_several_sets_and_the_head_options_and_the_model_plans() {
         "8",
         "--decoder-blocks",
         "1",
+        "--width",
+        "32",
         "--figure-format",
         "svg",
     ]));
@@ -505,6 +507,7 @@ fn train_takes_several_sets_and_the_head_options_and_the_model_plans() {
     assert_eq!(meta["sampler"]["components"], 3);
     assert_eq!(meta["sampler"]["local_points"], 8);
     assert_eq!(meta["sampler"]["decoder_blocks"], 1);
+    assert_eq!(meta["sampler"]["width"], 32);
     let prov: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(model.join("provenance.json")).unwrap())
             .unwrap();
@@ -543,6 +546,10 @@ fn train_takes_several_sets_and_the_head_options_and_the_model_plans() {
     let bad = train(&["--components", "0"]);
     assert!(!bad.status.success());
     assert!(String::from_utf8_lossy(&bad.stderr).contains("--components"));
+    let bad = train(&["--width", "30"]);
+    assert!(!bad.status.success());
+    let err = String::from_utf8_lossy(&bad.stderr);
+    assert!(err.contains("--width") && err.contains("heads"), "{err}");
     let other = dir.path().join("3d");
     let out = generate("3d", "train", 1, &other);
     expect_success(&out);

@@ -112,15 +112,20 @@ fn causal_decoder_ignores_tokens_after_the_readout() {
 fn fresh_head_variants(dev: &Device) -> Vec<Models> {
     use silrrt::model::LocalAttention;
     let two = ModelMeta::for_env(Env::TwoD).sampler.decoder_blocks;
+    let wide = ModelMeta::for_env(Env::TwoD).sampler.width;
     [
-        (1, 0, LocalAttention::Joint, two),
-        (4, 16, LocalAttention::Joint, two),
-        (4, 16, LocalAttention::Separate, two),
-        (4, 16, LocalAttention::Separate, 1),
+        (1, 0, LocalAttention::Joint, two, wide),
+        (4, 16, LocalAttention::Joint, two, wide),
+        (4, 16, LocalAttention::Separate, two, wide),
+        (4, 16, LocalAttention::Separate, 1, wide),
+        // A narrower network: heads of 12, products of 48 columns.
+        (1, 16, LocalAttention::Joint, two, 48),
+        (4, 16, LocalAttention::Separate, 1, 48),
     ]
     .into_iter()
-    .map(|(components, k, how, blocks)| {
+    .map(|(components, k, how, blocks, width)| {
         let mut meta = ModelMeta::for_env(Env::TwoD);
+        meta.sampler.width = width;
         meta.sampler.decoder_blocks = blocks;
         meta.sampler.components = components;
         meta.sampler.local_points = k;

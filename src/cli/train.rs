@@ -43,6 +43,11 @@ pub struct TrainArgs {
     /// the paper's). Fewer make each draw cheaper.
     #[arg(long)]
     decoder_blocks: Option<usize>,
+    /// The sampler's width, encoder and decoder (default: 64, the
+    /// paper's; a multiple of its 4 attention heads). Narrower makes each
+    /// draw cheaper.
+    #[arg(long)]
+    width: Option<usize>,
     /// Log the losses to Rerun.
     #[command(flatten)]
     rerun: RerunArgs,
@@ -74,6 +79,14 @@ pub fn run(a: TrainArgs) -> Result<()> {
             silrrt::model::store::MAX_DECODER_BLOCKS
         );
     }
+    if let Some(w) = a.width {
+        let heads = silrrt::model::ModelMeta::for_env(a.folders.env)
+            .sampler
+            .heads;
+        if let Some(problem) = silrrt::model::store::width_problem(w, heads) {
+            anyhow::bail!("--{problem}");
+        }
+    }
     let opts = silrrt::train::TrainOptions {
         waypoint_spacing: waypoint_spacing(a.waypoint_spacing)?,
         augment_symmetry: a.augment_symmetry,
@@ -81,6 +94,7 @@ pub fn run(a: TrainArgs) -> Result<()> {
         local_points: a.local_points,
         local_attention: a.local_attention,
         decoder_blocks: a.decoder_blocks,
+        sampler_width: a.width,
         ..a.looping.train_options()?
     };
     let bar = training_bar(opts.iterations, "train");

@@ -98,13 +98,17 @@ impl SamplerConfig {
     /// `gaussian` or `mixture-K`, with `+local-k` when local points are on,
     /// and `, N decoder blocks` where that differs from the paper's two.
     pub fn head_name(&self) -> String {
-        let name = self.head_and_local_name();
+        let mut name = self.head_and_local_name();
         let paper = SamplerConfig::new(self.point_dim, self.token_dim, self.out_dim);
         match self.decoder_blocks {
-            n if n == paper.decoder_blocks => name,
-            1 => format!("{name}, 1 decoder block"),
-            n => format!("{name}, {n} decoder blocks"),
+            n if n == paper.decoder_blocks => {}
+            1 => name.push_str(", 1 decoder block"),
+            n => name.push_str(&format!(", {n} decoder blocks")),
         }
+        if self.width != paper.width {
+            name.push_str(&format!(", width {}", self.width));
+        }
+        name
     }
 
     fn head_and_local_name(&self) -> String {

@@ -21,6 +21,26 @@ pub const MAX_LOCAL_POINTS: usize = 256;
 /// network.
 pub const MAX_DECODER_BLOCKS: usize = 8;
 
+/// The widest sampler a model may have (the paper's is 64): the same kind
+/// of bound.
+pub const MAX_WIDTH: usize = 512;
+
+/// What is wrong with a sampler width of `width` over `heads` attention
+/// heads, if anything: it must be 1–[`MAX_WIDTH`] and split evenly into
+/// the heads (burn's attention needs that). The message names the field
+/// (`width …`), for `model.json` and for `--width`.
+pub fn width_problem(width: usize, heads: usize) -> Option<String> {
+    if !(1..=MAX_WIDTH).contains(&width) {
+        Some(format!("width must be 1–{MAX_WIDTH}, got {width}"))
+    } else if heads == 0 || width % heads != 0 {
+        Some(format!(
+            "width must be a multiple of the {heads} attention heads, got {width}"
+        ))
+    } else {
+        None
+    }
+}
+
 /// `model.json`: what a model folder holds.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -167,6 +187,8 @@ impl ModelMeta {
                 "sampler.decoder_blocks must be 1–{MAX_DECODER_BLOCKS}, got {}",
                 s.decoder_blocks
             ))
+        } else if let Some(message) = width_problem(s.width, s.heads) {
+            Some(format!("sampler.{message}"))
         } else {
             None
         };
@@ -320,8 +342,11 @@ mod tests {
         Models::init(meta.clone(), &dev).save(dir.path()).unwrap();
         /// The field a spoiled config names, and how it is spoiled.
         type Case = (&'static str, fn(&mut SamplerConfig));
-        let cases: [Case; 4] = [
+        let cases: [Case; 7] = [
             ("sampler.components", |s| s.components = 0),
+            ("sampler.width", |s| s.width = 0),
+            ("sampler.width", |s| s.width = 66),
+            ("sampler.width", |s| s.width = MAX_WIDTH + 4),
             ("sampler.local_points", |s| {
                 s.local_points = MAX_LOCAL_POINTS + 1
             }),

@@ -69,6 +69,10 @@ pub struct TrainOptions {
     /// config's default, two); older runs read as `None`.
     #[serde(default)]
     pub decoder_blocks: Option<usize>,
+    /// The sampler's width, encoder and decoder (`None`: the config's
+    /// default, 64); older runs read as `None`.
+    #[serde(default)]
+    pub sampler_width: Option<usize>,
 }
 
 fn one() -> usize {
@@ -95,13 +99,14 @@ impl Default for TrainOptions {
             local_points: 0,
             local_attention: LocalAttention::Joint,
             decoder_blocks: None,
+            sampler_width: None,
         }
     }
 }
 
 impl TrainOptions {
     /// These options with the sampler architecture of `sampler` (its
-    /// components, local points and their attention, decoder blocks):
+    /// components, local points and their attention, decoder blocks, width):
     /// what a run that fine-tunes a loaded model (DAgger) trains, whatever
     /// the flags' defaults say, so that its provenance records that.
     pub fn with_architecture_of(self, sampler: &crate::model::SamplerConfig) -> TrainOptions {
@@ -110,6 +115,7 @@ impl TrainOptions {
             local_points: sampler.local_points,
             local_attention: sampler.local_attention,
             decoder_blocks: Some(sampler.decoder_blocks),
+            sampler_width: Some(sampler.width),
             ..self
         }
     }
@@ -292,6 +298,9 @@ pub fn train_data(
             meta.sampler.local_attention = opts.local_attention;
             if let Some(blocks) = opts.decoder_blocks {
                 meta.sampler.decoder_blocks = blocks;
+            }
+            if let Some(width) = opts.sampler_width {
+                meta.sampler.width = width;
             }
             Models::init(meta, &device)
         }
