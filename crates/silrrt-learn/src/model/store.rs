@@ -32,7 +32,7 @@ pub const MAX_WIDTH: usize = 512;
 pub fn width_problem(width: usize, heads: usize) -> Option<String> {
     if !(1..=MAX_WIDTH).contains(&width) {
         Some(format!("width must be 1–{MAX_WIDTH}, got {width}"))
-    } else if heads == 0 || width % heads != 0 {
+    } else if heads == 0 || !width.is_multiple_of(heads) {
         Some(format!(
             "width must be a multiple of the {heads} attention heads, got {width}"
         ))
@@ -187,10 +187,8 @@ impl ModelMeta {
                 "sampler.decoder_blocks must be 1–{MAX_DECODER_BLOCKS}, got {}",
                 s.decoder_blocks
             ))
-        } else if let Some(message) = width_problem(s.width, s.heads) {
-            Some(format!("sampler.{message}"))
         } else {
-            None
+            width_problem(s.width, s.heads).map(|m| format!("sampler.{m}"))
         };
         if let Some(message) = bad {
             return Err(ModelError::Meta {
