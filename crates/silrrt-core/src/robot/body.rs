@@ -99,9 +99,7 @@ impl Body {
     pub fn rects(&self) -> &[Rect] {
         &self.rects[..self.len]
     }
-}
 
-impl Body {
     /// No rectangles: what [`Robot::fill_body`] starts from. All zeros
     /// (the unused slots are never read), which the compiler sets with a few
     /// stores where any other constant is copied in by a call.
