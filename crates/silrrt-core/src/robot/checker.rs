@@ -104,7 +104,9 @@ impl<'a> CollisionChecker<'a> {
     ///
     /// Point robots: one exact segment test. Rigid and snake: every pose
     /// interpolated at steps of at most the scene's collision resolution
-    /// divided by [`MOTION_SUBDIVISION`].
+    /// divided by [`MOTION_SUBDIVISION`], coarse to fine (see
+    /// [`coarse_to_fine`]): the answer is the same in any order, and a
+    /// blocked motion is found sooner.
     pub fn motion_valid(&mut self, a: &Config, b: &Config) -> bool {
         match self.robot {
             Robot::Point2d => {
@@ -122,13 +124,25 @@ impl<'a> CollisionChecker<'a> {
                 let d = robot.distance(a, b);
                 let step = self.resolution / MOTION_SUBDIVISION;
                 let steps = (d / step).ceil().max(1.0) as usize;
-                (1..steps).all(|i| {
+                coarse_to_fine(steps).all(|i| {
                     let q = robot.interpolate(a, b, i as f64 / steps as f64);
                     self.config_valid(&q)
                 })
             }
         }
     }
+}
+
+/// The interior poses `1..steps` of a motion, each once, coarse to fine:
+/// the odd multiples of the largest power of two first, then of the next
+/// one down, so the first poses checked are spread over the motion and the
+/// last ones fill the gaps. An obstacle across the middle of a motion is
+/// then met after a few poses instead of half of them, as with OMPL's
+/// discrete motion validator.
+pub fn coarse_to_fine(steps: usize) -> impl Iterator<Item = usize> {
+    let top = steps.saturating_sub(1).next_power_of_two();
+    std::iter::successors(Some(top), |&s| (s > 1).then_some(s / 2))
+        .flat_map(move |s| (s..steps).step_by(2 * s))
 }
 
 /// Whether links 1 and 3 of a snake body overlap (false for other bodies).
@@ -267,6 +281,30 @@ mod tests {
                 snake_self_collides(&body),
                 rects_meet_by_parry(&links[0], &links[2])
             );
+        }
+    }
+
+    #[test]
+    fn coarse_to_fine_takes_every_interior_pose_once_spread_out_first() {
+        assert_eq!(coarse_to_fine(0).count(), 0);
+        assert_eq!(coarse_to_fine(1).count(), 0);
+        assert_eq!(coarse_to_fine(5).collect::<Vec<_>>(), vec![4, 2, 1, 3]);
+        assert_eq!(
+            coarse_to_fine(9).collect::<Vec<_>>(),
+            vec![8, 4, 2, 6, 1, 3, 5, 7]
+        );
+        for steps in 2..300 {
+            let mut order: Vec<usize> = coarse_to_fine(steps).collect();
+            // Its first poses split the motion: no gap of more than half of
+            // it is left after the first two (and one pose covers a motion
+            // of two steps).
+            let mut seen: Vec<usize> = order.iter().take(2).copied().collect();
+            seen.extend([0, steps]);
+            seen.sort_unstable();
+            let widest = seen.windows(2).map(|w| w[1] - w[0]).max().unwrap();
+            assert!(widest * 4 <= steps * 3 || steps <= 4, "{steps}: {seen:?}");
+            order.sort_unstable();
+            assert_eq!(order, (1..steps).collect::<Vec<_>>(), "{steps}");
         }
     }
 
