@@ -105,7 +105,7 @@ impl<'a> CollisionChecker<'a> {
     /// Point robots: one exact segment test. Rigid and snake: every pose
     /// interpolated at steps of at most the scene's collision resolution
     /// divided by [`MOTION_SUBDIVISION`], coarse to fine (see
-    /// [`coarse_to_fine`]): the answer is the same in any order, and a
+    /// `coarse_to_fine`): the answer is the same in any order, and a
     /// blocked motion is found sooner.
     pub fn motion_valid(&mut self, a: &Config, b: &Config) -> bool {
         match self.robot {
@@ -139,7 +139,7 @@ impl<'a> CollisionChecker<'a> {
 /// last ones fill the gaps. An obstacle across the middle of a motion is
 /// then met after a few poses instead of half of them, as with OMPL's
 /// discrete motion validator.
-pub fn coarse_to_fine(steps: usize) -> impl Iterator<Item = usize> {
+fn coarse_to_fine(steps: usize) -> impl Iterator<Item = usize> {
     let top = steps.saturating_sub(1).next_power_of_two();
     std::iter::successors(Some(top), |&s| (s > 1).then_some(s / 2))
         .flat_map(move |s| (s..steps).step_by(2 * s))
