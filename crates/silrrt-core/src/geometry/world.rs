@@ -105,14 +105,21 @@ impl CollisionWorld {
     }
 
     /// Whether a rectangle of half extents `half` at `pose` touches no obstacle
-    /// (exact, through [`ObstacleLanes::rect_free`]).
+    /// (exact): [`CollisionWorld::rect2_free`] in parry's types.
     pub fn cuboid2_free(&self, pose: &Pose2, half: Vec2) -> bool {
+        let t = pose.translation;
+        let turn = (pose.rotation.im, pose.rotation.re);
+        self.rect2_free([t.x, t.y], turn, [half.x, half.y])
+    }
+
+    /// Whether the rectangle with centre `center`, heading given by its
+    /// `(sine, cosine)` and half extents `half` touches no obstacle (exact,
+    /// through [`ObstacleLanes::rect_free`]; true in a 3D world). The
+    /// checker's path for a body's rectangles, which keep their sine and
+    /// cosine.
+    pub fn rect2_free(&self, center: [f64; 2], turn: (f64, f64), half: [f64; 2]) -> bool {
         match self {
-            CollisionWorld::Planar { lanes, .. } => {
-                let t = pose.translation;
-                let turn = (pose.rotation.im, pose.rotation.re);
-                lanes.rect_free([t.x, t.y], turn, [half.x, half.y])
-            }
+            CollisionWorld::Planar { lanes, .. } => lanes.rect_free(center, turn, half),
             CollisionWorld::Spatial { .. } => true,
         }
     }

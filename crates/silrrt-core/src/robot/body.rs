@@ -62,6 +62,11 @@ impl Rect {
         [self.hx, self.hy]
     }
 
+    /// The heading's `(sine, cosine)`, as kept.
+    pub fn turn(&self) -> (f64, f64) {
+        self.turn
+    }
+
     /// The four corners, counter-clockwise.
     pub fn corners(&self) -> [[f64; 2]; 4] {
         crate::geometry::obstacle::rect_corners_turned(

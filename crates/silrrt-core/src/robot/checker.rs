@@ -92,10 +92,10 @@ impl<'a> CollisionChecker<'a> {
                 .all(|c| self.bounds.contains2(c[0], c[1]))
         });
         inside
-            && body
-                .rects()
-                .iter()
-                .all(|r| self.world.cuboid2_free(&r.pose(), r.half()))
+            && body.rects().iter().all(|r| {
+                self.world
+                    .rect2_free(r.center(), r.turn(), r.half_extents())
+            })
             && !snake_self_collides(&body)
     }
 

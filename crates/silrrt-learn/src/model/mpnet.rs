@@ -7,7 +7,7 @@
 //! environment and the config), `mpnet.bpk` and `provenance.json`.
 
 use super::features::Features;
-use super::store::{ModelError, load_module, save_module};
+use super::store::{ModelError, load_module, read_json, save_module};
 use burn::nn::{Linear, LinearConfig, PRelu, PReluConfig};
 use burn::prelude::*;
 use burn::tensor::Distribution;
@@ -263,16 +263,7 @@ impl Mpnet {
     pub fn load(dir: impl AsRef<Path>, device: &Device) -> Result<Mpnet, ModelError> {
         let dir = dir.as_ref().to_path_buf();
         let p = dir.join("mpnet.json");
-        let text = std::fs::read_to_string(&p).map_err(|error| ModelError::Io {
-            path: p.display().to_string(),
-            error,
-        })?;
-        let de = &mut serde_json::Deserializer::from_str(&text);
-        let meta: MpnetMeta =
-            serde_path_to_error::deserialize(de).map_err(|e| ModelError::Meta {
-                path: p.display().to_string(),
-                message: format!("{}: {}", e.path(), e.inner()),
-            })?;
+        let meta: MpnetMeta = read_json(&p)?;
         let expected = MpnetConfig::for_env(meta.env);
         if meta.format != MPNET_FORMAT
             || meta.config.point_dim != expected.point_dim

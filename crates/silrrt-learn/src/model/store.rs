@@ -143,18 +143,16 @@ impl ModelMeta {
     /// weights: what a command needs to know what a model is.
     pub fn read(dir: &Path) -> Result<ModelMeta, ModelError> {
         let meta_path = dir.join("model.json");
-        let text = std::fs::read_to_string(&meta_path).map_err(io(&meta_path))?;
-        let de = &mut serde_json::Deserializer::from_str(&text);
-        let meta: ModelMeta =
-            serde_path_to_error::deserialize(de).map_err(|e| ModelError::Meta {
-                path: meta_path.display().to_string(),
-                message: format!("{}: {}", e.path(), e.inner()),
-            })?;
+        let meta: ModelMeta = read_json(&meta_path)?;
+        let refuse = |message: String| ModelError::Meta {
+            path: meta_path.display().to_string(),
+            message,
+        };
         if meta.format != MODEL_FORMAT {
-            return Err(ModelError::Meta {
-                path: meta_path.display().to_string(),
-                message: format!("format: expected {MODEL_FORMAT:?}, got {:?}", meta.format),
-            });
+            return Err(refuse(format!(
+                "format: expected {MODEL_FORMAT:?}, got {:?}",
+                meta.format
+            )));
         }
         let expected = ModelMeta::for_env(meta.env);
         let dims_ok = meta.sampler.point_dim == expected.sampler.point_dim
@@ -163,13 +161,10 @@ impl ModelMeta {
             && meta.estimator.point_dim == expected.estimator.point_dim
             && meta.estimator.token_dim == expected.estimator.token_dim;
         if !dims_ok {
-            return Err(ModelError::Meta {
-                path: meta_path.display().to_string(),
-                message: format!(
-                    "input/output sizes do not match the `{}` environment",
-                    meta.env.name()
-                ),
-            });
+            return Err(refuse(format!(
+                "input/output sizes do not match the `{}` environment",
+                meta.env.name()
+            )));
         }
         let s = &meta.sampler;
         let bad = if !(1..=MAX_COMPONENTS).contains(&s.components) {
@@ -190,13 +185,10 @@ impl ModelMeta {
         } else {
             width_problem(s.width, s.heads).map(|m| format!("sampler.{m}"))
         };
-        if let Some(message) = bad {
-            return Err(ModelError::Meta {
-                path: meta_path.display().to_string(),
-                message,
-            });
+        match bad {
+            Some(message) => Err(refuse(message)),
+            None => Ok(meta),
         }
-        Ok(meta)
     }
 }
 
@@ -211,6 +203,17 @@ pub struct Models {
     pub estimator: EstimatorNet,
     /// The folder they came from.
     pub dir: PathBuf,
+}
+
+/// Reads a JSON file of a model folder, naming the file and, on a bad
+/// value, its JSON path: `model.json` and `mpnet.json` both.
+pub(crate) fn read_json<T: serde::de::DeserializeOwned>(path: &Path) -> Result<T, ModelError> {
+    let text = std::fs::read_to_string(path).map_err(io(path))?;
+    let de = &mut serde_json::Deserializer::from_str(&text);
+    serde_path_to_error::deserialize(de).map_err(|e| ModelError::Meta {
+        path: path.display().to_string(),
+        message: format!("{}: {}", e.path(), e.inner()),
+    })
 }
 
 fn io(path: &Path) -> impl FnOnce(std::io::Error) -> ModelError + '_ {
