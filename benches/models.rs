@@ -8,7 +8,7 @@
 //! `cargo bench --bench models`.
 
 use burn::tensor::{Device, Tensor, TensorData};
-use criterion::{Criterion, criterion_group, criterion_main};
+use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
 use silrrt::Scene;
 use silrrt::model::cloud_grid::CloudGrid;
 use silrrt::model::cpu_decoder::CpuDecoder;
@@ -204,6 +204,37 @@ fn decoder_heads(c: &mut Criterion) {
                         nearest(&tokens[10..12], &mut local);
                         fast.decode(&ctx, &tokens, &local)
                     })
+                },
+            );
+            // The same with the caches evicted before each draw (1 MiB
+            // written, twice the L2 of the machine the docs quote), as a
+            // plan's collision checks may leave them: what separates a
+            // draw in a plan from one in this loop.
+            eprintln!(
+                "{}: a draw reads {} KiB of decoder weights",
+                meta.sampler.head_name(),
+                fast.weight_bytes() / 1024
+            );
+            let mut junk = vec![0u8; 1 << 20];
+            g.bench_function(
+                format!(
+                    "{}, cpu decoder, 6 tokens, caches evicted",
+                    meta.sampler.head_name()
+                ),
+                |b| {
+                    b.iter_batched(
+                        || {
+                            junk.iter_mut()
+                                .step_by(64)
+                                .for_each(|v| *v = v.wrapping_add(1))
+                        },
+                        |()| {
+                            let mut local = Vec::new();
+                            nearest(&tokens[10..12], &mut local);
+                            fast.decode(&ctx, &tokens, &local)
+                        },
+                        BatchSize::PerIteration,
+                    )
                 },
             );
         }

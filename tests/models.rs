@@ -746,6 +746,39 @@ fn the_cpu_decoder_gives_burns_mixture_within_1e_5() {
 }
 
 #[test]
+fn the_cpu_decoder_counts_the_weights_a_draw_reads() {
+    use silrrt::model::cpu_decoder::CpuDecoder;
+    let dev = cpu();
+    let nets = fresh_head_variants(&dev);
+    // The paper's head, layer by layer: a linear layer is w·w' + w', a
+    // norm 2w, an MLP a norm and w → 2w → w; the first block's keys and
+    // values come from the latents once per scene.
+    let s = &nets[0].meta.sampler;
+    let (w, td, out) = (s.width, s.token_dim, s.out_dim);
+    let linear = |a: usize, b: usize| a * b + b;
+    let norm = 2 * w;
+    let mlp = norm + linear(w, 2 * w) + linear(2 * w, w);
+    let cross = norm + 2 * linear(w, w) + mlp;
+    let causal = norm + 4 * linear(w, w) + mlp;
+    let head = linear(w, w) + linear(w, out);
+    let floats = linear(td, w)
+        + (s.context_nodes + 1) * w
+        + cross
+        + s.decoder_blocks * causal
+        + norm
+        + 2 * head;
+    assert_eq!(CpuDecoder::of(&nets[0].sampler).weight_bytes(), 4 * floats);
+    // Local points beside the latents add their embedding, and the first
+    // block's keys and values are then read by every draw.
+    let local = linear(s.point_dim + 1, w) + linear(w, w) + norm + 2 * linear(w, w);
+    let mixture = 2 * (linear(w, 4 * out) - linear(w, out)) + linear(w, w) + linear(w, 4);
+    assert_eq!(
+        CpuDecoder::of(&nets[1].sampler).weight_bytes(),
+        4 * (floats + local + mixture)
+    );
+}
+
+#[test]
 fn the_cpu_decoder_reusing_first_block_rows_gives_the_same_mixtures_to_the_bit() {
     use silrrt::model::cpu_decoder::{CpuDecoder, RowCache};
     let dev = cpu();

@@ -73,6 +73,10 @@ impl Dense {
         self.b.len()
     }
 
+    fn floats(&self) -> usize {
+        self.w.len() + self.b.len()
+    }
+
     /// `y` becomes the rows of `x` (rows of `d_in`) through the layer.
     fn rows(&self, x: &[f32], y: &mut Vec<f32>) {
         let n = x.len() / self.d_in.max(1);
@@ -93,6 +97,10 @@ impl Norm {
         let gamma = param(&n.gamma);
         let beta = n.beta.as_ref().map_or(vec![0.0; gamma.len()], param);
         Norm { gamma, beta }
+    }
+
+    fn floats(&self) -> usize {
+        self.gamma.len() + self.beta.len()
     }
 
     fn rows(&self, x: &[f32], y: &mut Vec<f32>) {
@@ -196,6 +204,13 @@ impl Attention {
             o: Dense::of(&a.output),
             heads: a.n_heads,
         }
+    }
+
+    fn floats(&self) -> usize {
+        [&self.q, &self.k, &self.v, &self.o]
+            .map(Dense::floats)
+            .iter()
+            .sum()
     }
 
     /// Every query row of `q` (rows of the width) against `keys`, head by
@@ -364,6 +379,10 @@ impl Mlp {
         }
     }
 
+    fn floats(&self) -> usize {
+        self.norm.floats() + self.up.floats() + self.down.floats()
+    }
+
     /// Adds the MLP of every row of `x` to it.
     fn residual(
         &self,
@@ -387,6 +406,10 @@ struct Head(Dense, Dense);
 impl Head {
     fn of(a: &Linear, b: &Linear) -> Head {
         Head(Dense::of(a), Dense::of(b))
+    }
+
+    fn floats(&self) -> usize {
+        self.0.floats() + self.1.floats()
     }
 
     fn rows(&self, x: &[f32], hidden: &mut Vec<f32>, y: &mut Vec<f32>) {
@@ -414,6 +437,10 @@ impl Cross {
             attn: Attention::of(attn),
             ff: Mlp::of(ff),
         }
+    }
+
+    fn floats(&self) -> usize {
+        self.norm_q.floats() + self.norm_kv.floats() + self.attn.floats() + self.ff.floats()
     }
 
     /// The transposed keys and the values of context rows (`[n][width]`).
@@ -472,6 +499,10 @@ impl Causal {
             attn: Attention::of(attn),
             ff: Mlp::of(ff),
         }
+    }
+
+    fn floats(&self) -> usize {
+        self.norm.floats() + self.attn.floats() + self.ff.floats()
     }
 
     /// Row `i` attends to rows `0..=i`; only the rows from `first` on are
@@ -569,6 +600,30 @@ impl CpuDecoder {
             log_std_range: (p.log_std_range.0 as f32, p.log_std_range.1 as f32),
             components: p.components,
         }
+    }
+
+    /// The bytes of weights one draw reads: every layer but, unless the
+    /// local points join the latents, the first block's key and value
+    /// projections, which [`CpuDecoder::context`] applied once per scene.
+    /// Why: whether they stay in the cache between draws is what separates
+    /// a draw's time in a plan from its time in a loop (`cargo bench
+    /// --bench models`, docs/learned-sampler.md).
+    pub fn weight_bytes(&self) -> usize {
+        let heads = [Some(&self.mean), Some(&self.log_std), self.weight.as_ref()];
+        let joint = self.local_embed.is_some() && self.local_cross.is_none();
+        let once_per_scene = if joint {
+            0
+        } else {
+            self.cross.norm_kv.floats() + self.cross.attn.k.floats() + self.cross.attn.v.floats()
+        };
+        let floats = self.token_embed.floats() + self.position.len() + self.cross.floats()
+            - once_per_scene
+            + self.local_embed.as_ref().map_or(0, Head::floats)
+            + self.local_cross.as_ref().map_or(0, Cross::floats)
+            + self.blocks.iter().map(Causal::floats).sum::<usize>()
+            + self.norm.floats()
+            + heads.iter().flatten().map(|h| h.floats()).sum::<usize>();
+        floats * std::mem::size_of::<f32>()
     }
 
     /// The latents' keys and values (`latents`: `[1, L, width]`).
