@@ -130,6 +130,7 @@ fn decoder_heads(c: &mut Criterion) {
         (4, 16, Joint, two, wide, false),
         (4, 16, Separate, two, wide, false),
         (4, 16, Separate, 1, wide, false),
+        (4, 8, Separate, 1, wide, false),
         (4, 16, Separate, 1, 48, false),
         (8, 16, Joint, two, wide, false),
     ] {
