@@ -197,15 +197,14 @@ fn decoder_heads(c: &mut Criterion) {
             });
             // A full branch: the target and the five newest nodes, which
             // is what most of a plan's draws decode.
+            let six_tokens = || {
+                let mut local = Vec::new();
+                nearest(&tokens[10..12], &mut local);
+                fast.decode(&ctx, &tokens, &local)
+            };
             g.bench_function(
                 format!("{}, cpu decoder, 6 tokens", meta.sampler.head_name()),
-                |b| {
-                    b.iter(|| {
-                        let mut local = Vec::new();
-                        nearest(&tokens[10..12], &mut local);
-                        fast.decode(&ctx, &tokens, &local)
-                    })
-                },
+                |b| b.iter(six_tokens),
             );
             // The same with the caches evicted before each draw (1 MiB
             // written, twice the L2 of the machine the docs quote), as a
@@ -229,11 +228,7 @@ fn decoder_heads(c: &mut Criterion) {
                                 .step_by(64)
                                 .for_each(|v| *v = v.wrapping_add(1))
                         },
-                        |()| {
-                            let mut local = Vec::new();
-                            nearest(&tokens[10..12], &mut local);
-                            fast.decode(&ctx, &tokens, &local)
-                        },
+                        |()| six_tokens(),
                         BatchSize::PerIteration,
                     )
                 },

@@ -443,6 +443,12 @@ impl Cross {
         self.norm_q.floats() + self.norm_kv.floats() + self.attn.floats() + self.ff.floats()
     }
 
+    /// The weights [`Cross::context`] applies to the context rows: read
+    /// once per scene when those rows are the latents alone.
+    fn context_floats(&self) -> usize {
+        self.norm_kv.floats() + self.attn.k.floats() + self.attn.v.floats()
+    }
+
     /// The transposed keys and the values of context rows (`[n][width]`).
     fn context(
         &self,
@@ -614,7 +620,7 @@ impl CpuDecoder {
         let once_per_scene = if joint {
             0
         } else {
-            self.cross.norm_kv.floats() + self.cross.attn.k.floats() + self.cross.attn.v.floats()
+            self.cross.context_floats()
         };
         let floats = self.token_embed.floats() + self.position.len() + self.cross.floats()
             - once_per_scene
