@@ -106,30 +106,37 @@ fn causal_decoder_ignores_tokens_after_the_readout() {
     }
 }
 
-/// Fresh 2D networks of four decoder designs: the paper's head, a mixture
+/// Fresh 2D networks of the decoder designs: the paper's head, a mixture
 /// of 4 with 16 local points beside the latents and in their own block,
-/// and the last with one causal block instead of two.
+/// the last with one causal block instead of two, two narrower ones, and
+/// the points read by the newest token alone, with the positions added
+/// before or after the cross-attention to the latents.
 fn fresh_head_variants(dev: &Device) -> Vec<Models> {
     use silrrt::model::LocalAttention;
     let two = ModelMeta::for_env(Env::TwoD).sampler.decoder_blocks;
     let wide = ModelMeta::for_env(Env::TwoD).sampler.width;
     [
-        (1, 0, LocalAttention::Joint, two, wide),
-        (4, 16, LocalAttention::Joint, two, wide),
-        (4, 16, LocalAttention::Separate, two, wide),
-        (4, 16, LocalAttention::Separate, 1, wide),
+        (1, 0, LocalAttention::Joint, two, wide, false),
+        (4, 16, LocalAttention::Joint, two, wide, false),
+        (4, 16, LocalAttention::Separate, two, wide, false),
+        (4, 16, LocalAttention::Separate, 1, wide, false),
         // A narrower network: heads of 12, products of 48 columns.
-        (1, 16, LocalAttention::Joint, two, 48),
-        (4, 16, LocalAttention::Separate, 1, 48),
+        (1, 16, LocalAttention::Joint, two, 48, false),
+        (4, 16, LocalAttention::Separate, 1, 48, false),
+        (1, 16, LocalAttention::Newest, two, wide, false),
+        (4, 8, LocalAttention::Newest, 1, wide, true),
+        (4, 8, LocalAttention::Separate, 1, wide, true),
+        (1, 0, LocalAttention::Joint, two, wide, true),
     ]
     .into_iter()
-    .map(|(components, k, how, blocks, width)| {
+    .map(|(components, k, how, blocks, width, late)| {
         let mut meta = ModelMeta::for_env(Env::TwoD);
         meta.sampler.width = width;
         meta.sampler.decoder_blocks = blocks;
         meta.sampler.components = components;
         meta.sampler.local_points = k;
         meta.sampler.local_attention = how;
+        meta.sampler.late_positions = late;
         Models::init(meta, dev)
     })
     .collect()
@@ -784,9 +791,26 @@ fn the_cpu_decoder_reusing_first_block_rows_gives_the_same_mixtures_to_the_bit()
     let dev = cpu();
     let root = env!("CARGO_MANIFEST_DIR");
     // A global-only decoder, one whose local points have their own block
-    // (both reuse rows), and a joint one (which cannot).
-    for (folder, reuses) in [("2d-paper", true), ("rigid", true), ("3d", false)] {
-        let m = Models::load(format!("{root}/assets/models/{folder}"), &dev).unwrap();
+    // (both reuse rows), and a joint one (which cannot); then fresh
+    // one-block designs with the positions added before and after the
+    // first block, of which the second reuses every row seen before.
+    let mut nets: Vec<(String, Models, bool)> =
+        [("2d-paper", true), ("rigid", true), ("3d", false)]
+            .into_iter()
+            .map(|(folder, reuses)| {
+                let m = Models::load(format!("{root}/assets/models/{folder}"), &dev).unwrap();
+                (folder.to_string(), m, reuses)
+            })
+            .collect();
+    let mut fresh = fresh_head_variants(&dev);
+    let late = fresh.remove(8);
+    let early = fresh.remove(3);
+    assert!(late.meta.sampler.late_positions && !early.meta.sampler.late_positions);
+    nets.push(("fresh, positions first".into(), early, true));
+    nets.push(("fresh, late positions".into(), late, true));
+    let mut hits = Vec::new();
+    let mut rows_and_tokens = None;
+    for (folder, m, reuses) in nets {
         let s = &m.meta.sampler;
         let (pd, td, k) = (s.point_dim, s.token_dim, s.local_points);
         let lat = m.sampler.encode(t3([1, 40, pd], &dev));
@@ -798,6 +822,7 @@ fn the_cpu_decoder_reusing_first_block_rows_gives_the_same_mixtures_to_the_bit()
                 .collect()
         };
         let mut cache = RowCache::default();
+        let mut all_rows = Vec::new();
         // A branch growing from the root past the context (six tokens),
         // then another branch beside it, then the first again.
         let mut queries: Vec<Vec<usize>> = (1..=8).map(|n| (0..n).collect()).collect();
@@ -815,10 +840,25 @@ fn the_cpu_decoder_reusing_first_block_rows_gives_the_same_mixtures_to_the_bit()
             let plain = fast.decode(&ctx, &tokens, &local);
             let reused = fast.decode_reusing(&ctx, &tokens, &local, Some(&mut cache));
             assert_eq!(plain, reused, "{folder}, branch {q:?}");
+            all_rows.extend(
+                tokens
+                    .chunks(td)
+                    .map(|r| r.iter().map(|v| v.to_bits()).collect::<Vec<_>>()),
+            );
         }
+        let distinct: std::collections::HashSet<_> = all_rows.iter().collect();
+        rows_and_tokens = Some((all_rows.len(), distinct.len()));
         assert_eq!(cache.hits > 0, reuses, "{folder}: {} hits", cache.hits);
         assert_eq!(cache.is_empty(), !reuses, "{folder}");
+        hits.push(cache.hits);
     }
+    // With late positions every row but the first sight of each token is
+    // copied; with the positions first, only rows at a place they held
+    // before.
+    let (rows, tokens) = rows_and_tokens.unwrap_or_default();
+    let (early, late) = (hits[3], hits[4]);
+    assert_eq!(late, (rows - tokens) as u64, "late positions");
+    assert!(early < late, "{early} hits against {late}");
 }
 
 #[test]

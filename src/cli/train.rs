@@ -36,7 +36,9 @@ pub struct TrainArgs {
     #[arg(long, default_value_t = silrrt::train::TrainOptions::default().local_points)]
     local_points: usize,
     /// How the decoder reads the local points: `joint` (beside the latents,
-    /// in the one cross-attention) or `separate` (a block of their own).
+    /// in the one cross-attention), `separate` (a block of their own) or
+    /// `newest` (such a block for the newest node's token alone, after the
+    /// causal blocks: the cheapest per draw).
     #[arg(long, default_value = "joint")]
     local_attention: silrrt::model::LocalAttention,
     /// Causal self-attention blocks in the sampler's decoder (default: two,
@@ -48,6 +50,11 @@ pub struct TrainArgs {
     /// draw cheaper.
     #[arg(long)]
     width: Option<usize>,
+    /// Add the decoder's position embedding after its cross-attention to
+    /// the latents, so that a plan computes that block once per tree node
+    /// instead of once per draw.
+    #[arg(long)]
+    late_positions: bool,
     /// Log the losses to Rerun.
     #[command(flatten)]
     rerun: RerunArgs,
@@ -95,6 +102,7 @@ pub fn run(a: TrainArgs) -> Result<()> {
         local_attention: a.local_attention,
         decoder_blocks: a.decoder_blocks,
         sampler_width: a.width,
+        late_positions: a.late_positions,
         ..a.looping.train_options()?
     };
     let bar = training_bar(opts.iterations, "train");

@@ -584,6 +584,11 @@ pub struct CpuDecoder {
     weight: Option<Head>,
     log_std_range: (f32, f32),
     components: usize,
+    /// The local points' block reads the last row alone, after the causal
+    /// blocks.
+    local_newest: bool,
+    /// The positions are added after the first cross-attention.
+    late_positions: bool,
 }
 
 impl CpuDecoder {
@@ -605,6 +610,8 @@ impl CpuDecoder {
             weight: p.weight.map(|(a, b)| Head::of(a, b)),
             log_std_range: (p.log_std_range.0 as f32, p.log_std_range.1 as f32),
             components: p.components,
+            local_newest: p.local_newest,
+            late_positions: p.late_positions,
         }
     }
 
@@ -693,7 +700,10 @@ impl CpuDecoder {
         let d = self.width;
         let t = w.x.len() / d.max(1);
         let td = tokens.len() / t.max(1);
-        let key = |r: usize| RowCache::key(r, &tokens[r * td..(r + 1) * td]);
+        // With the positions added after this block, a row depends on its
+        // token alone, wherever it sits.
+        let late = self.late_positions;
+        let key = |r: usize| RowCache::key(if late { 0 } else { r }, &tokens[r * td..(r + 1) * td]);
         gathered.clear();
         missing.clear();
         for r in 0..t {
@@ -740,8 +750,10 @@ impl CpuDecoder {
     ) -> (Vec<f32>, Vec<f32>, Vec<f32>) {
         let w = self.width;
         self.token_embed.rows(tokens, &mut work.x);
-        add_into(&mut work.x, &self.position);
         let t = work.x.len() / w.max(1);
+        if !self.late_positions {
+            add_into(&mut work.x, &self.position);
+        }
         let has_points = match &self.local_embed {
             Some(embed) if !local.is_empty() => {
                 embed.rows(local, &mut work.hidden, &mut work.points);
@@ -800,13 +812,48 @@ impl CpuDecoder {
         } else {
             self.cross.forward(ctx.keys(), &mut rows);
         }
-        if let (true, Some(local_cross)) = (has_points, &self.local_cross) {
+        if self.late_positions {
+            add_into(rows.x, &self.position);
+        }
+        let local_cross = self.local_cross.as_ref().filter(|_| has_points);
+        if let (Some(local_cross), false) = (local_cross, self.local_newest) {
             local_cross.forward(points, &mut rows);
         }
         let last = t.saturating_sub(1);
         let n = self.blocks.len();
         for (b, blk) in self.blocks.iter().enumerate() {
             blk.forward(work, if b + 1 == n { last } else { 0 });
+        }
+        if let (Some(local_cross), true) = (local_cross, self.local_newest) {
+            let Work {
+                x,
+                normed,
+                q,
+                heads,
+                projected,
+                hidden,
+                points_kt,
+                points_v,
+                attend,
+                ..
+            } = work;
+            let n = points_v.len() / w.max(1);
+            let points = Keys {
+                kt: points_kt,
+                stride: n,
+                n,
+                v: points_v,
+            };
+            let mut row = WorkRows {
+                x: &mut x[last * w..(last + 1) * w],
+                normed,
+                q,
+                heads,
+                projected,
+                hidden,
+                attend,
+            };
+            local_cross.forward(points, &mut row);
         }
         let row = &work.x[last * w..(last + 1) * w];
         self.norm.rows(row, &mut work.normed);

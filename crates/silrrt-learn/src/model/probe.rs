@@ -100,6 +100,7 @@ fn probe_config() -> SamplerConfig {
     c.components = d.components;
     c.local_points = d.local_points;
     c.local_attention = d.local_attention;
+    c.late_positions = d.late_positions;
     c
 }
 

@@ -9,8 +9,14 @@
 //! - `local_points > 0`: the tokens also attend to the surface points
 //!   nearest the node being extended ([`super::local`]), a detail the 32
 //!   global latents can lose. [`LocalAttention`] says how: beside the
-//!   latents in the one cross-attention (`joint`, the cheaper), or in a
-//!   cross-attention block of their own after it (`separate`).
+//!   latents in the one cross-attention (`joint`), in a cross-attention
+//!   block of their own after it (`separate`), or in such a block for the
+//!   newest node's token alone, after the causal blocks (`newest`, the
+//!   cheapest per draw);
+//! - `late_positions`: the position embedding is added after the
+//!   cross-attention to the latents, so that a node's row of it does not
+//!   depend on where the node sits in the context, and a plan computes it
+//!   once per node instead of once per draw (the CPU decoder's row cache).
 //!
 //! With the defaults (1 component, no local points) the network is the
 //! paper's, and the weight files of such models are unchanged.
@@ -67,6 +73,11 @@ pub struct SamplerConfig {
     /// How the tokens attend to the local points (unused without them).
     #[config(default = "LocalAttention::Joint")]
     pub local_attention: LocalAttention,
+    /// Whether the position embedding is added after the cross-attention
+    /// to the latents (`true`) or to the token embedding before it (the
+    /// paper's order).
+    #[config(default = false)]
+    pub late_positions: bool,
 }
 
 /// How a local-points decoder reads the points near the extended node.
@@ -78,17 +89,24 @@ pub enum LocalAttention {
     /// A second cross-attention block, to the points alone, after the one
     /// to the latents (the first design; it costs a whole block per draw).
     Separate,
+    /// Such a block for the newest node's token alone, after the causal
+    /// blocks: the points describe the geometry around the node being
+    /// extended, and only that token's output is read, so the block runs
+    /// on one row per draw instead of every token's.
+    Newest,
 }
 
 impl std::str::FromStr for LocalAttention {
     type Err = String;
 
-    /// `joint` or `separate`, as the `--local-attention` flag takes them.
+    /// `joint`, `separate` or `newest`, as the `--local-attention` flag
+    /// takes them.
     fn from_str(s: &str) -> Result<Self, Self::Err> {
         match s {
             "joint" => Ok(LocalAttention::Joint),
             "separate" => Ok(LocalAttention::Separate),
-            _ => Err(format!("expected joint or separate, got {s:?}")),
+            "newest" => Ok(LocalAttention::Newest),
+            _ => Err(format!("expected joint, separate or newest, got {s:?}")),
         }
     }
 }
@@ -108,6 +126,9 @@ impl SamplerConfig {
         if self.width != paper.width {
             name.push_str(&format!(", width {}", self.width));
         }
+        if self.late_positions {
+            name.push_str(", late positions");
+        }
         name
     }
 
@@ -121,6 +142,7 @@ impl SamplerConfig {
             let how = match self.local_attention {
                 LocalAttention::Joint => "",
                 LocalAttention::Separate => "-separate",
+                LocalAttention::Newest => "-newest",
             };
             format!("{head}+local-{}{how}", self.local_points)
         } else {
@@ -134,7 +156,7 @@ impl SamplerConfig {
         let k = self.components.max(1);
         let linear = |i, o| LinearConfig::new(i, o).init(device);
         let local = self.local_points > 0;
-        let separate = local && self.local_attention == LocalAttention::Separate;
+        let own_block = local && self.local_attention != LocalAttention::Joint;
         SamplerNet {
             encoder: PerceiverEncoder::new(
                 self.point_dim,
@@ -153,7 +175,7 @@ impl SamplerConfig {
             cross: CrossBlock::new(w, self.heads, device),
             local_embed1: local.then(|| linear(self.point_dim + 1, w)),
             local_embed2: local.then(|| linear(w, w)),
-            local_cross: separate.then(|| CrossBlock::new(w, self.heads, device)),
+            local_cross: own_block.then(|| CrossBlock::new(w, self.heads, device)),
             blocks: (0..self.decoder_blocks)
                 .map(|_| SelfBlock::new(w, self.heads, device))
                 .collect(),
@@ -169,6 +191,8 @@ impl SamplerConfig {
             log_std_max: self.log_std_max,
             components: k,
             local_points: self.local_points,
+            local_newest: local && self.local_attention == LocalAttention::Newest,
+            late_positions: self.late_positions,
         }
     }
 }
@@ -196,6 +220,11 @@ pub struct SamplerNet {
     log_std_max: f64,
     components: usize,
     local_points: usize,
+    /// The local points' block reads the newest token alone, after the
+    /// causal blocks ([`LocalAttention::Newest`]).
+    local_newest: bool,
+    /// The positions are added after the cross-attention to the latents.
+    late_positions: bool,
 }
 
 /// What the decoder reads for a batch of `B` queries.
@@ -311,6 +340,8 @@ pub(crate) struct DecoderParts<'a> {
     pub weight: Option<(&'a Linear, &'a Linear)>,
     pub log_std_range: (f64, f64),
     pub components: usize,
+    pub local_newest: bool,
+    pub late_positions: bool,
 }
 
 impl SamplerNet {
@@ -329,6 +360,8 @@ impl SamplerNet {
             weight: self.weight1.as_ref().zip(self.weight2.as_ref()),
             log_std_range: (self.log_std_min, self.log_std_max),
             components: self.components,
+            local_newest: self.local_newest,
+            late_positions: self.late_positions,
         }
     }
 
@@ -358,33 +391,54 @@ impl SamplerNet {
     pub fn decode(&self, latents: Tensor<3>, input: DecoderInput) -> Mixture {
         let [b, t, _] = input.tokens.dims();
         let pos = self.position.val().narrow(0, 0, t).unsqueeze::<3>();
-        let mut x = self.token_embed.forward(input.tokens) + pos;
+        let mut x = self.token_embed.forward(input.tokens);
+        if !self.late_positions {
+            x = x + pos.clone();
+        }
         let points = match (&self.local_embed1, &self.local_embed2, input.local) {
             (Some(e1), Some(e2), Some(local)) => {
                 Some(e2.forward(self.act.forward(e1.forward(local))))
             }
             _ => None,
         };
+        // Late positions join right after the cross-attention to the latents.
+        let late = |x: Tensor<3>| match self.late_positions {
+            true => x + pos.clone(),
+            false => x,
+        };
+        // The points the newest token reads after the causal blocks.
+        let mut newest_points = None;
         match (points, &self.local_cross) {
+            (Some(points), Some(cross)) if self.local_newest => {
+                x = late(self.cross.forward(x, latents));
+                newest_points = Some((points, cross));
+            }
             (Some(points), Some(cross)) => {
-                x = self.cross.forward(x, latents);
+                x = late(self.cross.forward(x, latents));
                 x = cross.forward(x, points);
             }
             (Some(points), None) => {
-                x = self.cross.forward(x, Tensor::cat(vec![latents, points], 1))
+                x = late(self.cross.forward(x, Tensor::cat(vec![latents, points], 1)))
             }
-            (None, _) => x = self.cross.forward(x, latents),
+            (None, _) => x = late(self.cross.forward(x, latents)),
         }
         let mask = generate_autoregressive_mask(b, t, &x.device());
         for blk in &self.blocks {
             x = blk.forward(x, Some(mask.clone()));
         }
-        let h = match input.readout {
-            Some(r) => (self.norm.forward(x) * r).sum_dim(1).squeeze_dim::<2>(1),
-            None => {
-                let [_, _, w] = x.dims();
-                self.norm.forward(x.narrow(1, t - 1, 1)).reshape([b, w])
+        let [_, _, w] = x.dims();
+        let h = match (newest_points, input.readout) {
+            (Some((points, cross)), readout) => {
+                let row = match readout {
+                    Some(r) => (x * r).sum_dim(1),
+                    None => x.narrow(1, t - 1, 1),
+                };
+                self.norm
+                    .forward(cross.forward(row, points))
+                    .reshape([b, w])
             }
+            (None, Some(r)) => (self.norm.forward(x) * r).sum_dim(1).squeeze_dim::<2>(1),
+            (None, None) => self.norm.forward(x.narrow(1, t - 1, 1)).reshape([b, w]),
         };
         let k = self.components;
         let mean = self
@@ -518,12 +572,20 @@ mod tests {
         assert_eq!(rich.head_name(), "mixture-4+local-16");
         let separate = rich.clone().with_local_attention(LocalAttention::Separate);
         assert_eq!(separate.head_name(), "mixture-4+local-16-separate");
+        let newest = rich
+            .clone()
+            .with_local_attention(LocalAttention::Newest)
+            .with_late_positions(true);
+        assert_eq!(
+            newest.head_name(),
+            "mixture-4+local-16-newest, late positions"
+        );
         let lean = separate.clone().with_decoder_blocks(1);
         assert_eq!(
             lean.head_name(),
             "mixture-4+local-16-separate, 1 decoder block"
         );
-        for config in [rich, separate] {
+        for config in [rich, separate, newest] {
             let net = config.init(&d);
             assert!(net.uses_local_points());
             let lat = net.encode(Tensor::random([1, 30, 2], Distribution::Default, &d));

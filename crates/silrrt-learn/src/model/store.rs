@@ -51,9 +51,10 @@ pub struct ModelMeta {
     pub version: u32,
     /// The environment the model was trained for.
     pub env: Env,
-    /// The sampler's hyper-parameters (`components`, `local_points` and
-    /// `local_attention`, added later, read as the paper's 1 and 0, and as
-    /// the first `Separate` design, when absent).
+    /// The sampler's hyper-parameters (`components`, `local_points`,
+    /// `local_attention` and `late_positions`, added later, read as the
+    /// paper's 1, 0 and `false`, and as the first `Separate` design, when
+    /// absent).
     #[serde(deserialize_with = "sampler_config_with_defaults")]
     pub sampler: SamplerConfig,
     /// The estimator's hyper-parameters.
@@ -74,6 +75,7 @@ where
         // Local-points models from before the joint design had a block of
         // their own for the points.
         map.entry("local_attention").or_insert("Separate".into());
+        map.entry("late_positions").or_insert(false.into());
     }
     serde_json::from_value(value).map_err(serde::de::Error::custom)
 }

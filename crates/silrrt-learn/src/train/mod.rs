@@ -73,6 +73,10 @@ pub struct TrainOptions {
     /// default, 64); older runs read as `None`.
     #[serde(default)]
     pub sampler_width: Option<usize>,
+    /// Whether the sampler adds its position embedding after the
+    /// cross-attention to the latents; older runs read as `false`.
+    #[serde(default)]
+    pub late_positions: bool,
 }
 
 fn one() -> usize {
@@ -100,6 +104,7 @@ impl Default for TrainOptions {
             local_attention: LocalAttention::Joint,
             decoder_blocks: None,
             sampler_width: None,
+            late_positions: false,
         }
     }
 }
@@ -116,6 +121,7 @@ impl TrainOptions {
             local_attention: sampler.local_attention,
             decoder_blocks: Some(sampler.decoder_blocks),
             sampler_width: Some(sampler.width),
+            late_positions: sampler.late_positions,
             ..self
         }
     }
@@ -296,6 +302,7 @@ pub fn train_data(
             meta.sampler.components = opts.components.max(1);
             meta.sampler.local_points = opts.local_points;
             meta.sampler.local_attention = opts.local_attention;
+            meta.sampler.late_positions = opts.late_positions;
             if let Some(blocks) = opts.decoder_blocks {
                 meta.sampler.decoder_blocks = blocks;
             }
