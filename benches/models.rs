@@ -11,7 +11,7 @@ use burn::tensor::{Device, Tensor, TensorData};
 use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
 use silrrt::Scene;
 use silrrt::model::cloud_grid::CloudGrid;
-use silrrt::model::cpu_decoder::CpuDecoder;
+use silrrt::model::cpu_decoder::{CpuDecoder, RowCache};
 use silrrt::model::inference_cache::InferenceCache;
 use silrrt::model::learned_sampler::{DrawOptions, plan_sil_rrt_star, read_mixture};
 use silrrt::model::local::{push_nearest_points, push_nearest_points_by_grid};
@@ -110,7 +110,7 @@ fn decoder_heads(c: &mut Criterion) {
         .collect();
     let tokens: Vec<f32> = (0..12).map(|i| i as f32 / 12.0).collect();
     let one_hot = vec![0f32, 0.0, 1.0, 0.0, 0.0, 0.0];
-    use silrrt::model::LocalAttention::{Joint, Separate};
+    use silrrt::model::LocalAttention::{Joint, Newest, Separate};
     // The first row is the decoder pass the planner made before 2026-12-15
     // (padded to 6 tokens, a one-hot readout): the reference of the cost
     // target. The others are the pass it makes now (the target and two
@@ -121,20 +121,28 @@ fn decoder_heads(c: &mut Criterion) {
     let wide = ModelMeta::for_env(silrrt::generate::Env::TwoD)
         .sampler
         .width;
-    for (components, k, how, blocks, width, padded) in [
-        (1, 0, Joint, two, wide, true),
-        (1, 0, Joint, two, wide, false),
-        (4, 0, Joint, two, wide, false),
-        (1, 16, Joint, two, wide, false),
-        (1, 16, Joint, two, 48, false),
-        (4, 16, Joint, two, wide, false),
-        (4, 16, Separate, two, wide, false),
-        (4, 16, Separate, 1, wide, false),
-        (4, 8, Separate, 1, wide, false),
-        (4, 16, Separate, 1, 48, false),
-        (8, 16, Joint, two, wide, false),
+    // The last three are the designs of 2026-12-18 with the positions added
+    // after the cross-attention to the latents (`late`; the rigid body's
+    // model since then), and the local points read by the newest token
+    // alone.
+    for (components, k, how, blocks, width, padded, late) in [
+        (1, 0, Joint, two, wide, true, false),
+        (1, 0, Joint, two, wide, false, false),
+        (4, 0, Joint, two, wide, false, false),
+        (1, 16, Joint, two, wide, false, false),
+        (1, 16, Joint, two, 48, false, false),
+        (4, 16, Joint, two, wide, false, false),
+        (4, 16, Separate, two, wide, false, false),
+        (4, 16, Separate, 1, wide, false, false),
+        (4, 8, Separate, 1, wide, false, false),
+        (4, 16, Separate, 1, 48, false, false),
+        (8, 16, Joint, two, wide, false, false),
+        (4, 8, Separate, 1, wide, false, true),
+        (4, 8, Newest, 1, wide, false, true),
+        (1, 16, Newest, 1, wide, false, true),
     ] {
         let mut meta = ModelMeta::for_env(silrrt::generate::Env::TwoD);
+        meta.sampler.late_positions = late;
         meta.sampler.width = width;
         meta.sampler.decoder_blocks = blocks;
         meta.sampler.components = components;
@@ -205,6 +213,34 @@ fn decoder_heads(c: &mut Criterion) {
             g.bench_function(
                 format!("{}, cpu decoder, 6 tokens", meta.sampler.head_name()),
                 |b| b.iter(six_tokens),
+            );
+            // A child's draw after its parent's in the same plan: the
+            // parent's query (the target and the five nodes before the
+            // newest) fills the plan's row cache first, as in a plan,
+            // where most rows of a draw were seen by an earlier one.
+            let parent: Vec<f32> = [&tokens[..2], &[0.9, -0.3][..], &tokens[2..10]].concat();
+            g.bench_function(
+                format!(
+                    "{}, cpu decoder, 6 tokens, parent first",
+                    meta.sampler.head_name()
+                ),
+                |b| {
+                    b.iter_batched(
+                        || {
+                            let mut cache = RowCache::default();
+                            let mut local = Vec::new();
+                            nearest(&tokens[8..10], &mut local);
+                            fast.decode_reusing(&ctx, &parent, &local, Some(&mut cache));
+                            cache
+                        },
+                        |mut cache| {
+                            let mut local = Vec::new();
+                            nearest(&tokens[10..12], &mut local);
+                            fast.decode_reusing(&ctx, &tokens, &local, Some(&mut cache))
+                        },
+                        BatchSize::SmallInput,
+                    )
+                },
             );
             // The same with the caches evicted before each draw (1 MiB
             // written, twice the L2 of the machine the docs quote), as a

@@ -113,8 +113,10 @@ impl std::str::FromStr for LocalAttention {
 
 impl SamplerConfig {
     /// A short name of the head and decoder, for tables and provenance:
-    /// `gaussian` or `mixture-K`, with `+local-k` when local points are on,
-    /// and `, N decoder blocks` where that differs from the paper's two.
+    /// `gaussian` or `mixture-K`, with `+local-k` when local points are on
+    /// (and `-separate` or `-newest` for their block), `+late` with late
+    /// positions, and `, N decoder blocks` where that differs from the
+    /// paper's two.
     pub fn head_name(&self) -> String {
         let mut name = self.head_and_local_name();
         let paper = SamplerConfig::new(self.point_dim, self.token_dim, self.out_dim);
@@ -126,13 +128,15 @@ impl SamplerConfig {
         if self.width != paper.width {
             name.push_str(&format!(", width {}", self.width));
         }
-        if self.late_positions {
-            name.push_str(", late positions");
-        }
         name
     }
 
     fn head_and_local_name(&self) -> String {
+        let late = if self.late_positions { "+late" } else { "" };
+        format!("{}{late}", self.head_and_points_name())
+    }
+
+    fn head_and_points_name(&self) -> String {
         let head = if self.components <= 1 {
             "gaussian".to_string()
         } else {
@@ -576,10 +580,7 @@ mod tests {
             .clone()
             .with_local_attention(LocalAttention::Newest)
             .with_late_positions(true);
-        assert_eq!(
-            newest.head_name(),
-            "mixture-4+local-16-newest, late positions"
-        );
+        assert_eq!(newest.head_name(), "mixture-4+local-16-newest+late");
         let lean = separate.clone().with_decoder_blocks(1);
         assert_eq!(
             lean.head_name(),
