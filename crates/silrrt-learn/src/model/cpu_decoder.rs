@@ -489,6 +489,47 @@ struct WorkRows<'a> {
     attend: &'a mut AttendWork,
 }
 
+/// A [`Work`] taken apart for a pass: the rows from `first` on, which a
+/// block writes, the local points' keys and values, which it reads, and the
+/// buffers the first block may also use.
+struct Split<'a> {
+    rows: WorkRows<'a>,
+    points: Keys<'a>,
+    kt: &'a mut Vec<f32>,
+    v: &'a mut Vec<f32>,
+    gathered: &'a mut Vec<f32>,
+    missing: &'a mut Vec<usize>,
+}
+
+impl Work {
+    /// This draw's buffers as a [`Split`], its rows of `width` from row
+    /// `first` on.
+    fn split(&mut self, width: usize, first: usize) -> Split<'_> {
+        let n = self.points_v.len() / width.max(1);
+        Split {
+            rows: WorkRows {
+                x: &mut self.x[first * width..],
+                normed: &mut self.normed,
+                q: &mut self.q,
+                heads: &mut self.heads,
+                projected: &mut self.projected,
+                hidden: &mut self.hidden,
+                attend: &mut self.attend,
+            },
+            points: Keys {
+                kt: &self.points_kt,
+                stride: n,
+                n,
+                v: &self.points_v,
+            },
+            kt: &mut self.kt,
+            v: &mut self.v,
+            gathered: &mut self.gathered,
+            missing: &mut self.missing,
+        }
+    }
+}
+
 /// A causal self-attention block.
 #[derive(Clone, Debug)]
 struct Causal {
@@ -770,37 +811,14 @@ impl CpuDecoder {
             }
             _ => false,
         };
-        let Work {
-            x,
-            normed,
-            q,
-            heads,
-            projected,
-            hidden,
-            points_kt,
-            points_v,
-            attend,
+        let Split {
+            mut rows,
+            points,
             kt,
             v,
             gathered,
             missing,
-            ..
-        } = work;
-        let mut rows = WorkRows {
-            x,
-            normed,
-            q,
-            heads,
-            projected,
-            hidden,
-            attend,
-        };
-        let points = Keys {
-            kt: points_kt,
-            stride: points_v.len() / w.max(1),
-            n: points_v.len() / w.max(1),
-            v: points_v,
-        };
+        } = work.split(w, 0);
         // The first block attends to the latents alone unless the local
         // points join them.
         if has_points && self.local_cross.is_none() {
@@ -825,35 +843,10 @@ impl CpuDecoder {
             blk.forward(work, if b + 1 == n { last } else { 0 });
         }
         if let (Some(local_cross), true) = (local_cross, self.local_newest) {
-            let Work {
-                x,
-                normed,
-                q,
-                heads,
-                projected,
-                hidden,
-                points_kt,
-                points_v,
-                attend,
-                ..
-            } = work;
-            let n = points_v.len() / w.max(1);
-            let points = Keys {
-                kt: points_kt,
-                stride: n,
-                n,
-                v: points_v,
-            };
-            let mut row = WorkRows {
-                x: &mut x[last * w..(last + 1) * w],
-                normed,
-                q,
-                heads,
-                projected,
-                hidden,
-                attend,
-            };
-            local_cross.forward(points, &mut row);
+            let Split {
+                mut rows, points, ..
+            } = work.split(w, last);
+            local_cross.forward(points, &mut rows);
         }
         let row = &work.x[last * w..(last + 1) * w];
         self.norm.rows(row, &mut work.normed);
