@@ -18,11 +18,7 @@ silrrt=${SILRRT:-silrrt}
 sets=data/sets
 mkdir -p "$out"
 
-for set in train train-hard validation validation-hard; do
-  [ -f "$sets/$env-$set/manifest.json" ] || "$silrrt" generate --env "$env" --set "$set" --out "$sets/$env-$set"
-done
-for set in train train-hard; do "$silrrt" demos --set "$sets/$env-$set"; done
-for set in validation validation-hard; do "$silrrt" certify --set "$sets/$env-$set"; done
+SILRRT=$silrrt "$(dirname "$0")/make-sets.sh" "$env" train train-hard validation validation-hard
 
 # name components local-points local-attention
 variants=("g 1 0 joint" "m4 4 0 joint" "l16 1 16 joint" "m4l16 4 16 joint" "m4l16s 4 16 separate")

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# One model on a random set and its hard counterpart, as every model choice
+# of docs/experiments/ is made: 3 seeds, one thread per run, the two runs side
+# by side, the hard set at a cap of 500 samples, with per-plan records for
+# scripts/ablation.py.
+#
+#   scripts/validate.sh ENV MODEL_DIR NAME OUT_DIR [SET]
+#
+# SET defaults to validation (so validation and validation-hard); test gives
+# test and test-hard. Writes OUT_DIR/NAME-ENV-SET{,-hard}.{json,log}.
+set -euo pipefail
+env=${1:?usage: scripts/validate.sh ENV MODEL_DIR NAME OUT_DIR [SET]}
+model=${2:?model folder}
+name=${3:?run name}
+out=${4:?output folder}
+set=${5:-validation}
+silrrt=${SILRRT:-silrrt}
+export RAYON_NUM_THREADS=1
+mkdir -p "$out"
+run() { # set-name extra-args...
+  local s=$1
+  shift
+  "$silrrt" evaluate --set "data/sets/$env-$s" --model "$model" --trials 3 --backend cpu "$@" \
+    --records "$out/$name-$env-$s.json" > "$out/$name-$env-$s.log" 2>&1
+}
+run "$set" &
+run "$set-hard" --max-samples 500
+wait
