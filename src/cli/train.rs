@@ -27,6 +27,12 @@ pub struct TrainArgs {
     /// --data's (for example `--also-data data/sets/2d-train-hard`).
     #[arg(long)]
     also_data: Vec<std::path::PathBuf>,
+    /// How often each train set gives a batch's clouds, relative to the
+    /// others: one weight per set, --data's first, then each --also-data's,
+    /// e.g. `--set-weights 1,1,2` (default: every workspace equally likely,
+    /// so a set with many workspaces crowds out one with few).
+    #[arg(long, value_delimiter = ',')]
+    set_weights: Vec<f64>,
     /// Gaussians in the sampler's output mixture (1: the paper's single
     /// Gaussian; docs/learned-sampler.md).
     #[arg(long, default_value_t = silrrt::train::TrainOptions::default().components)]
@@ -94,6 +100,11 @@ pub fn run(a: TrainArgs) -> Result<()> {
             anyhow::bail!("--{problem}");
         }
     }
+    let set_weights = (!a.set_weights.is_empty()).then(|| a.set_weights.clone());
+    if let Some(w) = &set_weights {
+        silrrt::train::data::check_set_weights(w, sets.len())
+            .map_err(|e| anyhow::anyhow!("--set-weights: {e}"))?;
+    }
     let opts = silrrt::train::TrainOptions {
         waypoint_spacing: waypoint_spacing(a.waypoint_spacing)?,
         augment_symmetry: a.augment_symmetry,
@@ -103,6 +114,7 @@ pub fn run(a: TrainArgs) -> Result<()> {
         decoder_blocks: a.decoder_blocks,
         sampler_width: a.width,
         late_positions: a.late_positions,
+        set_weights,
         ..a.looping.train_options()?
     };
     let bar = training_bar(opts.iterations, "train");

@@ -38,6 +38,33 @@ pub struct TrainingData {
     /// When true, sampler and estimator batches show each cloud, and the
     /// paths drawn for it, under a random workspace [`Symmetry`].
     pub augment: bool,
+    /// When set, each of a batch's clouds comes from loaded set `k` with
+    /// probability proportional to `set_weights[k]` (among the sets that
+    /// still have a workspace not yet in the batch), then from a workspace
+    /// of that set drawn uniformly, and once no weighted set has one left,
+    /// from the other workspaces uniformly; `None` draws every workspace equally
+    /// likely, whatever its set. Why: `train-wide`'s 1000 layouts beside
+    /// `train-hard`'s 100 would otherwise leave a hard cloud in one batch
+    /// slot of twelve. Check weights with [`check_set_weights`].
+    pub set_weights: Option<Vec<f64>>,
+}
+
+/// Why `weights` cannot weigh `sets` loaded sets, if they cannot: one
+/// weight per set, each finite and at least 0, and not all 0.
+pub fn check_set_weights(weights: &[f64], sets: usize) -> Result<(), String> {
+    if weights.len() != sets {
+        return Err(format!(
+            "{} set weights for {sets} train sets (one per set: --data, then each --also-data)",
+            weights.len()
+        ));
+    }
+    if let Some(w) = weights.iter().find(|w| !(w.is_finite() && **w >= 0.0)) {
+        return Err(format!("a set weight must be a finite number ≥ 0, got {w}"));
+    }
+    if weights.iter().all(|w| *w == 0.0) {
+        return Err("the set weights are all 0".into());
+    }
+    Ok(())
 }
 
 /// `path` with its long edges split evenly, so that consecutive waypoints
@@ -201,6 +228,7 @@ impl TrainingData {
             buffer,
             waypoint_spacing: None,
             augment: false,
+            set_weights: None,
         })
     }
 
@@ -314,17 +342,62 @@ impl TrainingData {
         (chosen, clouds, symmetries)
     }
 
-    /// `count` distinct workspaces that hold paths, drawn uniformly.
+    /// `count` distinct workspaces that hold paths, drawn uniformly, or by
+    /// [`set_weights`](Self::set_weights) when they are set (and uniformly
+    /// from the rest once no weighted set has a workspace left).
     fn choose_workspaces(&self, rng: &mut ChaCha8Rng, count: usize) -> Vec<usize> {
         let active = self.buffer.active_workspaces();
         let count = count.min(active.len()).max(1);
-        let mut chosen = Vec::with_capacity(count);
+        // Weighted sets first; what they cannot fill, uniformly.
+        let mut chosen = match &self.set_weights {
+            Some(weights) => self.choose_by_set(rng, &active, count, weights),
+            None => Vec::with_capacity(count),
+        };
         while chosen.len() < count {
             let i = (rng.random::<f64>() * active.len() as f64) as usize;
             let i = active[i.min(active.len() - 1)];
             if !chosen.contains(&i) {
                 chosen.push(i);
             }
+        }
+        chosen
+    }
+
+    /// Up to `count` distinct workspaces of `active`: for each, a set drawn
+    /// by `weights` among those with a workspace left, then one of its
+    /// workspaces uniformly. Fewer when the weighted sets run out.
+    fn choose_by_set(
+        &self,
+        rng: &mut ChaCha8Rng,
+        active: &[usize],
+        count: usize,
+        weights: &[f64],
+    ) -> Vec<usize> {
+        let mut left: Vec<Vec<usize>> = vec![Vec::new(); weights.len()];
+        for &ws in active {
+            if let Some(of_set) = left.get_mut(self.set_of[ws]) {
+                of_set.push(ws);
+            }
+        }
+        let mut chosen = Vec::with_capacity(count);
+        while chosen.len() < count {
+            let open = |k: &usize| !left[*k].is_empty() && weights[*k] > 0.0;
+            let total: f64 = (0..weights.len()).filter(open).map(|k| weights[k]).sum();
+            if total <= 0.0 {
+                break;
+            }
+            let mut r = rng.random::<f64>() * total;
+            let mut set = None;
+            for k in (0..weights.len()).filter(open) {
+                set = Some(k);
+                if r < weights[k] {
+                    break;
+                }
+                r -= weights[k];
+            }
+            let Some(k) = set else { break };
+            let j = ((rng.random::<f64>() * left[k].len() as f64) as usize).min(left[k].len() - 1);
+            chosen.push(left[k].swap_remove(j));
         }
         chosen
     }
@@ -546,6 +619,7 @@ mod tests {
             buffer,
             waypoint_spacing: spacing,
             augment: false,
+            set_weights: None,
         }
     }
 
@@ -663,6 +737,51 @@ mod tests {
             );
             assert_eq!(both.cloud(offset + ws), second.cloud(ws));
         }
+    }
+
+    #[test]
+    fn set_weights_give_each_set_its_share_of_the_batch_clouds() {
+        let dir = tempfile::tempdir().unwrap();
+        let small = test_sets::with_demos(&dir.path().join("a"), SetKind::Train, 1, 2);
+        let large = test_sets::with_demos(&dir.path().join("b"), SetKind::TrainHard, 4, 2);
+        let mut data = TrainingData::load_many(&[small, large]).unwrap();
+        let from_small = |data: &TrainingData, seed: u64| {
+            let mut rng = ChaCha8Rng::seed_from_u64(seed);
+            let mut n = 0;
+            for _ in 0..2000 {
+                let (chosen, _, _) = data.pick_clouds(&mut rng, 1);
+                n += chosen.iter().filter(|&&c| data.set_of[c] == 0).count();
+            }
+            n as f64 / 2000.0
+        };
+        // Uniform over the 5 workspaces: the small set's one in a fifth.
+        assert!((from_small(&data, 1) - 0.2).abs() < 0.04);
+        data.set_weights = Some(vec![1.0, 1.0]);
+        assert!((from_small(&data, 2) - 0.5).abs() < 0.04);
+        data.set_weights = Some(vec![0.0, 1.0]);
+        assert_eq!(from_small(&data, 3), 0.0);
+        // Asked for more clouds than a set has, the batch fills from the
+        // others, each workspace once.
+        data.set_weights = Some(vec![1.0, 0.0]);
+        let mut rng = ChaCha8Rng::seed_from_u64(4);
+        let (mut chosen, _, _) = data.pick_clouds(&mut rng, 3);
+        assert_eq!(chosen.len(), 3);
+        chosen.sort();
+        chosen.dedup();
+        assert_eq!(chosen.len(), 3);
+    }
+
+    #[test]
+    fn set_weights_are_checked() {
+        assert!(check_set_weights(&[1.0, 2.0], 2).is_ok());
+        assert!(
+            check_set_weights(&[1.0], 2)
+                .unwrap_err()
+                .contains("1 set weights")
+        );
+        assert!(check_set_weights(&[1.0, f64::NAN], 2).is_err());
+        assert!(check_set_weights(&[1.0, -1.0], 2).is_err());
+        assert!(check_set_weights(&[0.0, 0.0], 2).is_err());
     }
 
     #[test]

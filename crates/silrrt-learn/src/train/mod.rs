@@ -77,6 +77,13 @@ pub struct TrainOptions {
     /// cross-attention to the latents; older runs read as `false`.
     #[serde(default)]
     pub late_positions: bool,
+    /// How often each loaded set (the first, then the others in their
+    /// order) gives a batch's clouds, relative to the others (`None`: every
+    /// workspace equally likely, so a large added set crowds out a small
+    /// one); see [`data::TrainingData::set_weights`]. Older runs read as
+    /// `None`.
+    #[serde(default)]
+    pub set_weights: Option<Vec<f64>>,
 }
 
 fn one() -> usize {
@@ -105,6 +112,7 @@ impl Default for TrainOptions {
             decoder_blocks: None,
             sampler_width: None,
             late_positions: false,
+            set_weights: None,
         }
     }
 }
@@ -280,6 +288,7 @@ pub fn train_data(
 ) -> Result<TrainReport, TrainError> {
     data.waypoint_spacing = opts.waypoint_spacing;
     data.augment = opts.augment_symmetry;
+    data.set_weights = opts.set_weights.clone();
     let checksum = checksum.to_string();
     let env = data.env;
     let device = opts.backend.device_for(Workload::Training);
