@@ -487,6 +487,8 @@ fn train_takes_several_sets_and_the_head_options_and_the_model_plans() {
         "32",
         "--figure-format",
         "svg",
+        "--set-weights",
+        "1,3",
     ]));
     // The loss log: a row per iteration, and its curves as a vector figure.
     let csv = std::fs::read_to_string(model.join("losses.csv")).unwrap();
@@ -513,6 +515,10 @@ fn train_takes_several_sets_and_the_head_options_and_the_model_plans() {
             .unwrap();
     assert_eq!(prov["also_data"][0], b.display().to_string());
     assert_eq!(prov["options"]["components"], 3);
+    assert_eq!(
+        prov["options"]["set_weights"],
+        serde_json::json!([1.0, 3.0])
+    );
     // The data of both sets: every demonstration of each is in it.
     let demos = |s: &std::path::Path| -> usize {
         (0..2)
@@ -550,6 +556,13 @@ fn train_takes_several_sets_and_the_head_options_and_the_model_plans() {
     assert!(!bad.status.success());
     let err = String::from_utf8_lossy(&bad.stderr);
     assert!(err.contains("--width") && err.contains("heads"), "{err}");
+    let bad = train(&["--set-weights", "1"]);
+    assert!(!bad.status.success());
+    let err = String::from_utf8_lossy(&bad.stderr);
+    assert!(
+        err.contains("--set-weights") && err.contains("2 train sets"),
+        "{err}"
+    );
     let other = dir.path().join("3d");
     let out = generate("3d", "train", 1, &other);
     expect_success(&out);

@@ -754,8 +754,13 @@ mod tests {
             }
             n as f64 / 2000.0
         };
-        // Uniform over the 5 workspaces: the small set's one in a fifth.
-        assert!((from_small(&data, 1) - 0.2).abs() < 0.04);
+        // Uniform over the workspaces with paths: the small set's one in
+        // as many as there are (its one, and up to 4 of the large set's).
+        let active = data.buffer.active_workspaces();
+        let small_active = active.iter().filter(|&&c| data.set_of[c] == 0).count();
+        assert!(small_active == 1 && active.len() >= 3, "{active:?}");
+        let uniform = 1.0 / active.len() as f64;
+        assert!((from_small(&data, 1) - uniform).abs() < 0.04);
         data.set_weights = Some(vec![1.0, 1.0]);
         assert!((from_small(&data, 2) - 0.5).abs() < 0.04);
         data.set_weights = Some(vec![0.0, 1.0]);
