@@ -38,7 +38,10 @@ fn rounds_label_hard_problems_fine_tune_and_resume() {
     };
     let base = common::tiny_model(&set, dir.path(), architecture);
     let out = dir.path().join("dagger-model");
-    let run = dagger("2", &base, &set.dir, &out).output().unwrap();
+    let run = dagger("2", &base, &set.dir, &out)
+        .args(["--set-weights", "1"])
+        .output()
+        .unwrap();
     assert!(
         run.status.success(),
         "{}",
@@ -73,6 +76,10 @@ fn rounds_label_hard_problems_fine_tune_and_resume() {
             .unwrap();
     assert_eq!(prov["report"]["rounds"].as_array().unwrap().len(), 2);
     assert!(prov["command"].as_str().unwrap().contains("dagger"));
+    assert_eq!(
+        prov["options"]["train"]["set_weights"],
+        serde_json::json!([1.0])
+    );
     // The recorded training options are the base model's architecture.
     let train = &prov["options"]["train"];
     assert_eq!(train["components"], 2);

@@ -162,6 +162,39 @@ impl RunFolders {
     }
 }
 
+/// The train sets a supervised loop reads beside `--data`, and how its
+/// batches weigh them: the flags `train` and `dagger` share.
+#[derive(clap::Args, Debug)]
+pub struct TrainSets {
+    /// More train sets of the same environment whose demonstrations join
+    /// --data's (for example `--also-data data/sets/2d-train-hard`).
+    #[arg(long)]
+    pub also_data: Vec<std::path::PathBuf>,
+    /// How often each train set gives a batch's clouds, relative to the
+    /// others: one weight per set, --data's first, then each --also-data's,
+    /// e.g. `--set-weights 1,1,2` (default: every workspace equally likely,
+    /// so a set with many workspaces crowds out one with few).
+    #[arg(long, value_delimiter = ',')]
+    pub set_weights: Vec<f64>,
+}
+
+impl TrainSets {
+    /// `data` and the `--also-data` sets, each checked to be for `env`,
+    /// and the checked `--set-weights` (`None` when not given).
+    pub fn open(&self, data: &Path, env: Env) -> Result<(Vec<ProblemSet>, Option<Vec<f64>>)> {
+        let mut sets = vec![open_set(data, env)?];
+        for dir in &self.also_data {
+            sets.push(open_set(dir, env)?);
+        }
+        let weights = (!self.set_weights.is_empty()).then(|| self.set_weights.clone());
+        if let Some(w) = &weights {
+            silrrt::train::data::check_set_weights(w, sets.len())
+                .map_err(|e| anyhow::anyhow!("--set-weights: {e}"))?;
+        }
+        Ok((sets, weights))
+    }
+}
+
 /// Checks a `--waypoint-spacing`: finite and not negative (0 means "as
 /// recorded"), returned as the option the training loops take.
 pub fn waypoint_spacing(spacing: f64) -> Result<Option<f64>> {

@@ -2,19 +2,17 @@
 //! expert labelling and fine-tuning; see docs/learned-sampler.md).
 
 use super::args::training_bar;
-use super::common::{FineTuneFolders, LoopArgs, open_set};
+use super::common::{FineTuneFolders, LoopArgs, TrainSets};
 use anyhow::Result;
 use silrrt::train::dagger::{DaggerOptions, DaggerRound, DaggerWatcher, PlanOn, dagger};
-use std::path::PathBuf;
 
 /// Arguments of `silrrt dagger`.
 #[derive(clap::Args, Debug)]
 pub struct DaggerArgs {
     #[command(flatten)]
     folders: FineTuneFolders,
-    /// More train sets of the same environment (for example a hard one).
-    #[arg(long)]
-    also_data: Vec<PathBuf>,
+    #[command(flatten)]
+    sets: TrainSets,
     /// Fine-tuning per round (`--iterations` is per round).
     #[command(flatten)]
     looping: LoopArgs,
@@ -44,10 +42,7 @@ pub struct DaggerArgs {
 
 pub fn run(a: DaggerArgs) -> Result<()> {
     let f = &a.folders;
-    let mut sets = vec![open_set(&f.data, f.env)?];
-    for dir in &a.also_data {
-        sets.push(open_set(dir, f.env)?);
-    }
+    let (sets, set_weights) = a.sets.open(&f.data, f.env)?;
     anyhow::ensure!(
         a.rounds > 0 && a.problems > 0 && a.cap > 0 && a.expert_samples > 0 && a.label_copies > 0,
         "--rounds, --problems, --cap, --expert-samples and --label-copies must be positive"
@@ -59,6 +54,7 @@ pub fn run(a: DaggerArgs) -> Result<()> {
         iterations: a
             .looping
             .iterations_or(DaggerOptions::default().train.iterations),
+        set_weights,
         ..a.looping.train_options()?
     }
     .with_architecture_of(&base.sampler);
@@ -84,7 +80,7 @@ pub fn run(a: DaggerArgs) -> Result<()> {
         opts.train.seed,
         &report.data_checksum_sha256,
         serde_json::json!({
-            "also_data": a.also_data.iter().map(|p| p.display().to_string()).collect::<Vec<_>>(),
+            "also_data": a.sets.also_data.iter().map(|p| p.display().to_string()).collect::<Vec<_>>(),
             "options": opts,
             "report": report,
         }),

@@ -1,7 +1,7 @@
 //! `silrrt train`: supervised training of the sampler and the estimator.
 
 use super::args::{RerunArgs, training_bar};
-use super::common::{LoopArgs, RunFolders, open_set, waypoint_spacing};
+use super::common::{LoopArgs, RunFolders, TrainSets, waypoint_spacing};
 use super::loss_log::LossLog;
 use anyhow::Result;
 use silrrt::record::{Recorder, paths};
@@ -23,16 +23,8 @@ pub struct TrainArgs {
     /// 3D), so the encoder sees more than the set's 100 layouts.
     #[arg(long)]
     augment_symmetry: bool,
-    /// More train sets of the same environment whose demonstrations join
-    /// --data's (for example `--also-data data/sets/2d-train-hard`).
-    #[arg(long)]
-    also_data: Vec<std::path::PathBuf>,
-    /// How often each train set gives a batch's clouds, relative to the
-    /// others: one weight per set, --data's first, then each --also-data's,
-    /// e.g. `--set-weights 1,1,2` (default: every workspace equally likely,
-    /// so a set with many workspaces crowds out one with few).
-    #[arg(long, value_delimiter = ',')]
-    set_weights: Vec<f64>,
+    #[command(flatten)]
+    sets: TrainSets,
     /// Gaussians in the sampler's output mixture (1: the paper's single
     /// Gaussian; docs/learned-sampler.md).
     #[arg(long, default_value_t = silrrt::train::TrainOptions::default().components)]
@@ -69,10 +61,7 @@ pub struct TrainArgs {
 }
 
 pub fn run(a: TrainArgs) -> Result<()> {
-    let mut sets = vec![open_set(&a.folders.data, a.folders.env)?];
-    for dir in &a.also_data {
-        sets.push(open_set(dir, a.folders.env)?);
-    }
+    let (sets, set_weights) = a.sets.open(&a.folders.data, a.folders.env)?;
     anyhow::ensure!(
         (1..=silrrt::model::store::MAX_COMPONENTS).contains(&a.components),
         "--components must be 1–{}, got {}",
@@ -99,11 +88,6 @@ pub fn run(a: TrainArgs) -> Result<()> {
         if let Some(problem) = silrrt::model::store::width_problem(w, heads) {
             anyhow::bail!("--{problem}");
         }
-    }
-    let set_weights = (!a.set_weights.is_empty()).then(|| a.set_weights.clone());
-    if let Some(w) = &set_weights {
-        silrrt::train::data::check_set_weights(w, sets.len())
-            .map_err(|e| anyhow::anyhow!("--set-weights: {e}"))?;
     }
     let opts = silrrt::train::TrainOptions {
         waypoint_spacing: waypoint_spacing(a.waypoint_spacing)?,
@@ -143,7 +127,7 @@ pub fn run(a: TrainArgs) -> Result<()> {
     }
     a.folders.write_supervised_provenance(
         &opts,
-        &a.also_data,
+        &a.sets.also_data,
         &report.data_checksum_sha256,
         report.data_paths,
         &report,
