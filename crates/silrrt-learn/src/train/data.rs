@@ -42,10 +42,10 @@ pub struct TrainingData {
     /// probability proportional to `set_weights[k]` (among the sets that
     /// still have a workspace not yet in the batch), then from a workspace
     /// of that set drawn uniformly, and once no weighted set has one left,
-    /// from the other workspaces uniformly; `None` draws every workspace equally
-    /// likely, whatever its set. Why: `train-wide`'s 1000 layouts beside
-    /// `train-hard`'s 100 would otherwise leave a hard cloud in one batch
-    /// slot of twelve. Check weights with [`check_set_weights`].
+    /// from the other workspaces uniformly; `None` draws every workspace
+    /// equally likely, whatever its set. Why: beside `train-wide`'s 1000
+    /// rigid layouts, `train-hard`'s 66 with paths would otherwise fill
+    /// under 6% of a batch's slots. Check weights with [`check_set_weights`].
     pub set_weights: Option<Vec<f64>>,
 }
 
