@@ -493,6 +493,30 @@ fn sil_rrt_star_paths_are_valid_on_shipped_scenes() {
 }
 
 #[test]
+fn training_refuses_set_weights_that_do_not_fit_its_sets() {
+    use silrrt::train::{TrainError, TrainOptions, data::SetWeightsError, train};
+    let dir = tempfile::tempdir().unwrap();
+    let set = common::tiny_train_set(dir.path());
+    let opts = TrainOptions {
+        set_weights: Some(vec![1.0, 1.0]),
+        ..common::tiny_training()
+    };
+    let out = dir.path().join("model");
+    let err = train(std::slice::from_ref(&set), &out, &opts, &mut |_, _, _| {}).unwrap_err();
+    assert!(
+        matches!(
+            err,
+            TrainError::SetWeights(SetWeightsError::Count {
+                weights: 2,
+                sets: 1
+            })
+        ),
+        "{err}"
+    );
+    assert!(!out.join("model.json").exists());
+}
+
+#[test]
 fn training_resumes_from_its_checkpoint_and_writes_a_loadable_model() {
     use silrrt::train::{TrainOptions, train};
     let dir = tempfile::tempdir().unwrap();

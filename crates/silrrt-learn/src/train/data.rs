@@ -49,20 +49,41 @@ pub struct TrainingData {
     pub set_weights: Option<Vec<f64>>,
 }
 
-/// Why `weights` cannot weigh `sets` loaded sets, if they cannot: one
-/// weight per set, each finite and at least 0, and not all 0.
-pub fn check_set_weights(weights: &[f64], sets: usize) -> Result<(), String> {
+/// Why set weights cannot weigh the loaded train sets.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SetWeightsError {
+    /// Not one weight per set.
+    #[error(
+        "{weights} set weights for {sets} train sets (one per set: --data, then each --also-data)"
+    )]
+    Count {
+        /// Weights given.
+        weights: usize,
+        /// Sets loaded.
+        sets: usize,
+    },
+    /// A weight that is negative, infinite or NaN.
+    #[error("a set weight must be a finite number ≥ 0, got {0}")]
+    Value(f64),
+    /// Every weight is 0.
+    #[error("the set weights are all 0")]
+    AllZero,
+}
+
+/// Checks that `weights` can weigh `sets` loaded sets: one weight per set,
+/// each finite and at least 0, and not all 0.
+pub fn check_set_weights(weights: &[f64], sets: usize) -> Result<(), SetWeightsError> {
     if weights.len() != sets {
-        return Err(format!(
-            "{} set weights for {sets} train sets (one per set: --data, then each --also-data)",
-            weights.len()
-        ));
+        return Err(SetWeightsError::Count {
+            weights: weights.len(),
+            sets,
+        });
     }
     if let Some(w) = weights.iter().find(|w| !(w.is_finite() && **w >= 0.0)) {
-        return Err(format!("a set weight must be a finite number ≥ 0, got {w}"));
+        return Err(SetWeightsError::Value(*w));
     }
     if weights.iter().all(|w| *w == 0.0) {
-        return Err("the set weights are all 0".into());
+        return Err(SetWeightsError::AllZero);
     }
     Ok(())
 }
@@ -288,6 +309,11 @@ impl TrainingData {
         for p in all {
             self.buffer.push(p);
         }
+    }
+
+    /// Train sets loaded (one for [`load`](Self::load)).
+    pub fn set_count(&self) -> usize {
+        self.set_of.iter().max().map_or(1, |k| k + 1)
     }
 
     /// Workspaces with a cloud.
@@ -782,6 +808,7 @@ mod tests {
         assert!(
             check_set_weights(&[1.0], 2)
                 .unwrap_err()
+                .to_string()
                 .contains("1 set weights")
         );
         assert!(check_set_weights(&[1.0, f64::NAN], 2).is_err());

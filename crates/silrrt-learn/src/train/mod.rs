@@ -141,6 +141,9 @@ pub enum TrainError {
     /// The data set could not be read.
     #[error(transparent)]
     Data(#[from] SetError),
+    /// The set weights do not fit the loaded sets.
+    #[error("set weights: {0}")]
+    SetWeights(#[from] data::SetWeightsError),
     /// A model or checkpoint file could not be written or read.
     #[error(transparent)]
     Model(#[from] ModelError),
@@ -288,6 +291,9 @@ pub fn train_data(
 ) -> Result<TrainReport, TrainError> {
     data.waypoint_spacing = opts.waypoint_spacing;
     data.augment = opts.augment_symmetry;
+    if let Some(w) = &opts.set_weights {
+        data::check_set_weights(w, data.set_count())?;
+    }
     data.set_weights = opts.set_weights.clone();
     let checksum = checksum.to_string();
     let env = data.env;
