@@ -4,16 +4,19 @@
 # by side, the hard set at a cap of 500 samples, with per-plan records for
 # scripts/ablation.py.
 #
-#   scripts/validate.sh ENV MODEL_DIR NAME OUT_DIR [SET]
+#   scripts/validate.sh ENV MODEL_DIR NAME OUT_DIR [SET [ARG ...]]
 #
 # SET defaults to validation (so validation and validation-hard); test gives
-# test and test-hard. Writes OUT_DIR/NAME-ENV-SET{,-hard}.{json,log}.
+# test and test-hard. ARGs go to the random set's run alone, for example
+# `--update-provenance` on a model's one test run. Writes
+# OUT_DIR/NAME-ENV-SET{,-hard}.{json,log}.
 set -euo pipefail
 env=${1:?usage: scripts/validate.sh ENV MODEL_DIR NAME OUT_DIR [SET]}
 model=${2:?model folder}
 name=${3:?run name}
 out=${4:?output folder}
 set=${5:-validation}
+shift $(($# < 5 ? $# : 5))
 silrrt=${SILRRT:-silrrt}
 export RAYON_NUM_THREADS=1
 mkdir -p "$out"
@@ -23,6 +26,6 @@ run() { # set-name extra-args...
   "$silrrt" evaluate --set "data/sets/$env-$s" --model "$model" --trials 3 --backend cpu "$@" \
     --records "$out/$name-$env-$s.json" > "$out/$name-$env-$s.log" 2>&1
 }
-run "$set" &
+run "$set" "$@" &
 run "$set-hard" --max-samples 500
 wait
