@@ -8,7 +8,9 @@
 #
 # SET defaults to validation (so validation and validation-hard); test gives
 # test and test-hard. ARGs go to the random set's run alone, for example
-# `--update-provenance` on a model's one test run. Writes
+# `--update-provenance` on a model's one test run. PLAN_ARGS (in the
+# environment) go to both runs, for planning options such as `--fallback
+# bridge`. Writes
 # OUT_DIR/NAME-ENV-SET{,-hard}.{json,log}.
 set -euo pipefail
 env=${1:?usage: scripts/validate.sh ENV MODEL_DIR NAME OUT_DIR [SET]}
@@ -23,7 +25,8 @@ mkdir -p "$out"
 run() { # set-name extra-args...
   local s=$1
   shift
-  "$silrrt" evaluate --set "data/sets/$env-$s" --model "$model" --trials 3 --backend cpu "$@" \
+  # shellcheck disable=SC2086 # PLAN_ARGS is a list of words.
+  "$silrrt" evaluate --set "data/sets/$env-$s" --model "$model" --trials 3 --backend cpu ${PLAN_ARGS:-} "$@" \
     --records "$out/$name-$env-$s.json" > "$out/$name-$env-$s.log" 2>&1
 }
 run "$set" "$@" &

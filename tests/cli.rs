@@ -308,6 +308,42 @@ fn the_widening_flags_reach_the_sampler_and_out_of_range_ones_are_refused() {
     }
 }
 
+#[test]
+fn the_bridge_fallback_reaches_every_planner_of_evaluate_and_a_bad_sigma_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let set = one_workspace_set(dir.path());
+    let (uniform, bridge) = (dir.path().join("u.json"), dir.path().join("b.json"));
+    expect_success(&evaluate(&set, &uniform, &[]));
+    expect_success(&evaluate(&set, &bridge, &["--fallback", "bridge"]));
+    let (uniform, bridge) = (records(&uniform), records(&bridge));
+    // Every planner's draws changed: its plans differ somewhere in ten
+    // problems (SIL-RRT* through its uniform mix).
+    for planner in ["sil-rrt-star", "rrt-star", "birrt-star"] {
+        let plans = |v: &[serde_json::Value]| -> Vec<(u64, u64)> {
+            v.iter()
+                .filter(|r| r["planner"] == planner)
+                .map(|r| {
+                    let n = |k: &str| r[k].as_u64().unwrap();
+                    (n("samples"), n("collision_checks"))
+                })
+                .collect()
+        };
+        assert_ne!(plans(&uniform), plans(&bridge), "{planner}");
+    }
+    for extra in [
+        &["--fallback", "bridge", "--bridge-sigma", "0"][..],
+        &["--fallback", "gaussian"][..],
+    ] {
+        let out = evaluate(&set, &dir.path().join("x.json"), extra);
+        assert!(!out.status.success(), "{extra:?} was accepted");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(
+            err.contains("--fallback") || err.contains("--bridge-sigma"),
+            "{err}"
+        );
+    }
+}
+
 /// The first workspace of the 2D test set (10 scenarios), in `dir`.
 fn one_workspace_set(dir: &Path) -> std::path::PathBuf {
     let set = dir.join("2d-test");

@@ -914,6 +914,7 @@ fn a_mixture_query_gives_the_gaussians_a_draw_samples_from() {
         side: TreeSide::Forward,
         target: &scene.goal,
         branch: &branch,
+        fallback: silrrt::planner::Fallback::Uniform,
     };
     let drawn = sampler
         .sample(&request, &mut PlanRng::seed_from_u64(7))

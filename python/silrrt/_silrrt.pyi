@@ -128,6 +128,8 @@ def plan(
     uniform_mix: float = 0.1,
     stall_growth: float = 1.2,
     max_widening: float = 4.0,
+    fallback: str = "uniform",
+    bridge_sigma: float = 2.0,
     backend: str = "cpu",
     events: bool = False,
 ) -> PlanResult: ...

@@ -11,8 +11,9 @@ use numpy::PyArray2;
 use pyo3::prelude::*;
 use silrrt_core::generate::Env;
 use silrrt_core::named::Named;
+use silrrt_core::planner::sampler::DEFAULT_BRIDGE_SIGMA;
 use silrrt_core::planner::validate::{planner_resolution, validate_path};
-use silrrt_core::planner::{PlanOutcome, PlanSettings};
+use silrrt_core::planner::{Fallback, PlanOutcome, PlanSettings};
 use silrrt_learn::model::learned_sampler::{
     DEFAULT_MAX_WIDENING, DEFAULT_STALL_GROWTH, DEFAULT_UNIFORM_MIX, DrawOptions,
 };
@@ -120,14 +121,16 @@ pub fn planners() -> Vec<&'static str> {
 /// `model` is a `Model`, a model folder, or `None` for the shipped model of
 /// the scene's robot. Settings: `step_size`, `goal_bias`, `anytime`,
 /// `extend_steps`, `straight_line_first`, `uniform_mix`, `stall_growth`,
-/// `max_widening`, `backend` and `events` (keep the event log). The GIL is released while it plans.
+/// `max_widening`, `fallback` (`"uniform"`, or `"bridge"`: bridge-test
+/// draws for every draw that is not a learned one) with `bridge_sigma`,
+/// `backend` and `events` (keep the event log). The GIL is released while it plans.
 #[pyfunction]
 #[pyo3(signature = (
     scene, planner = "sil-rrt-star", seed = 0, max_samples = None, model = None, *,
     step_size = None, goal_bias = None, anytime = false, extend_steps = None,
     straight_line_first = false, uniform_mix = DEFAULT_UNIFORM_MIX,
-    stall_growth = DEFAULT_STALL_GROWTH, max_widening = DEFAULT_MAX_WIDENING, backend = "cpu",
-    events = false
+    stall_growth = DEFAULT_STALL_GROWTH, max_widening = DEFAULT_MAX_WIDENING,
+    fallback = "uniform", bridge_sigma = DEFAULT_BRIDGE_SIGMA, backend = "cpu", events = false
 ))]
 #[allow(clippy::too_many_arguments)]
 pub fn plan(
@@ -145,12 +148,16 @@ pub fn plan(
     uniform_mix: f64,
     stall_growth: f64,
     max_widening: f64,
+    fallback: &str,
+    bridge_sigma: f64,
     backend: &str,
     events: bool,
 ) -> PyResult<PyPlanResult> {
     let scene = scene_arg(scene)?;
     let kind = planner_arg(planner)?;
     let draws = draw_options(uniform_mix, stall_growth, max_widening).map_err(errors::plan)?;
+    let fallback = Fallback::named(fallback, bridge_sigma)
+        .map_err(|e| errors::PlanError::new_err(format!("fallback / bridge_sigma: {e}")))?;
     let defaults = PlanSettings::default();
     let step_size = step_size.unwrap_or(defaults.step_size);
     if !(step_size.is_finite() && step_size > 0.0) {
@@ -178,6 +185,7 @@ pub fn plan(
         record_events: events,
         extend_steps,
         straight_line_first,
+        fallback,
     };
     let loaded = match (kind.model(), model) {
         (None, _) => None,

@@ -59,6 +59,17 @@ def test_a_model_object_plans_and_gives_its_mixture():
     assert pickle.loads(pickle.dumps(m)).path == m.path
 
 
+def test_bridge_draws_count_their_collision_checks():
+    """Without obstacles a bridge test's 50 tries each find a free configuration,
+    so every draw tests 50 of its own, which the plan counts."""
+    d = silrrt.Scene.load(str(ROOT / "scenes" / "2d-forest.json")).to_dict()
+    d["obstacles"] = []
+    s = silrrt.Scene.from_dict(d)
+    r = silrrt.plan(s, "birrt-star", seed=0, max_samples=30, fallback="bridge")
+    assert r.samples >= 1 and r.collision_checks >= 50 * r.samples
+    assert silrrt.plan(s, "birrt-star", seed=0, max_samples=30).collision_checks < 50 * r.samples
+
+
 def test_events_are_records():
     s = silrrt.Scene.load(str(SCENES[0]))
     r = silrrt.plan(s, "birrt-star", seed=0, events=True)
@@ -77,6 +88,10 @@ def test_bad_arguments_raise(tmp_path):
         silrrt.plan(s, "sil-rrt-star", uniform_mix=2.0)
     with pytest.raises(silrrt.PlanError, match="--max-widening"):
         silrrt.plan(s, "sil-rrt-star", max_widening=0.5)
+    with pytest.raises(silrrt.PlanError, match="fallback.*expected one of uniform, bridge"):
+        silrrt.plan(s, "birrt-star", fallback="gaussian")
+    with pytest.raises(silrrt.PlanError, match="bridge_sigma.*positive"):
+        silrrt.plan(s, "birrt-star", fallback="bridge", bridge_sigma=0.0)
     with pytest.raises(silrrt.ModelError, match=str(tmp_path)):
         silrrt.plan(s, "sil-rrt-star", model=str(tmp_path))
     (tmp_path / "model.json").write_text("{ corrupt")

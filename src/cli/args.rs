@@ -5,6 +5,8 @@
 use clap::builder::{PossibleValue, TypedValueParser};
 use silrrt::model::learned_sampler::DrawOptions;
 use silrrt::named::Named;
+use silrrt::planner::Fallback;
+use silrrt::planner::sampler::DEFAULT_BRIDGE_SIGMA;
 use silrrt::record::Sink;
 use silrrt::registry::{PlanError, draw_options};
 use std::marker::PhantomData;
@@ -76,6 +78,29 @@ impl DrawArgs {
     /// The options, checked.
     pub fn options(&self) -> Result<DrawOptions, PlanError> {
         draw_options(self.uniform_mix, self.stall_growth, self.max_widening)
+    }
+}
+
+/// How the planners make a draw that is not a learned one, for the
+/// commands that plan (`plan`, `evaluate`).
+#[derive(clap::Args, Debug, Clone)]
+pub struct FallbackArgs {
+    /// Draws that are not learned ones (every draw of BiRRT*, RRT*, RRT and
+    /// RRT-Connect, SIL-RRT*'s uniform mix): `uniform` (the paper's) or
+    /// `bridge` (a bridge test for narrow passages).
+    #[arg(long, value_parser = Fallback::NAMES, default_value = "uniform")]
+    pub fallback: String,
+    /// The bridge test's std of the second configuration's offset, in
+    /// workspace units.
+    #[arg(long, default_value_t = DEFAULT_BRIDGE_SIGMA)]
+    pub bridge_sigma: f64,
+}
+
+impl FallbackArgs {
+    /// The fallback, checked.
+    pub fn fallback(&self) -> anyhow::Result<Fallback> {
+        Fallback::named(&self.fallback, self.bridge_sigma)
+            .map_err(|e| anyhow::anyhow!("--fallback / --bridge-sigma: {e}"))
     }
 }
 

@@ -1,6 +1,7 @@
 //! `silrrt evaluate`: a model's test-set numbers against RRT* and BiRRT*
 //! under docs/protocol.md §3, printed as a table and written into its provenance.
 
+use super::args::FallbackArgs;
 use super::plan::ModelArgs;
 use anyhow::{Context, Result, bail};
 use silrrt::eval::{PlanOverrides, markdown_table, run_plans, summarize};
@@ -16,6 +17,8 @@ pub struct EvaluateArgs {
     set: PathBuf,
     #[command(flatten)]
     model: ModelArgs,
+    #[command(flatten)]
+    fallback: FallbackArgs,
     /// Seeds per problem (docs/protocol.md §3: 3, seeds 0, 1, 2).
     #[arg(long, default_value_t = 3)]
     trials: u64,
@@ -55,6 +58,7 @@ pub fn run(a: EvaluateArgs) -> Result<()> {
     let device = a.model.backend.device();
     let models = a.model.load(&robot, ModelRole::Pretrained, &device)?;
     let draws = a.model.draws.options()?;
+    let fallback = a.fallback.fallback()?;
     let seeds: Vec<u64> = (0..a.trials).collect();
     // A set's scenarios share their workspace's obstacles: encode each once.
     let inference_cache = silrrt::model::inference_cache::InferenceCache::default();
@@ -78,6 +82,7 @@ pub fn run(a: EvaluateArgs) -> Result<()> {
             extend_steps: a.extend_steps,
             max_samples: a.max_samples,
             anytime: false,
+            fallback,
         },
     )?;
     if let Some(p) = &a.records {
@@ -117,6 +122,7 @@ pub fn run(a: EvaluateArgs) -> Result<()> {
             "max_widening": draws.max_widening,
             "extend_steps": a.extend_steps.unwrap_or(silrrt::planner::bidir::SIL_EXTEND_STEPS),
             "stall_growth": draws.stall_growth,
+            "fallback": fallback,
             "backend": a.model.backend.resolve().name(),
             "summaries": rows,
             "table": table,

@@ -1,6 +1,6 @@
 //! `silrrt plan` and `silrrt check`.
 
-use super::args::{DrawArgs, named};
+use super::args::{DrawArgs, FallbackArgs, named};
 use anyhow::{Context, Result};
 use burn::tensor::Device;
 use silrrt::generate::Env;
@@ -123,6 +123,8 @@ pub struct PlanArgs {
     /// the goal first, as VAMP's RRTC does (off in the benchmark).
     #[arg(long)]
     straight_line_first: bool,
+    #[command(flatten)]
+    fallback: FallbackArgs,
     /// Print exactly one JSON object on stdout.
     #[arg(long)]
     json: bool,
@@ -160,6 +162,7 @@ pub fn run(a: PlanArgs) -> Result<()> {
         record_events: a.events.is_some(),
         extend_steps: a.extend_steps,
         straight_line_first: a.straight_line_first,
+        fallback: a.fallback.fallback()?,
     };
     anyhow::ensure!(a.trials >= 1, "--trials must be at least 1");
     for k in 1..a.trials {

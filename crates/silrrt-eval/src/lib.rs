@@ -149,7 +149,7 @@ pub struct PlanRecord {
 /// Departures from docs/protocol.md §3's settings that `silrrt evaluate` can ask
 /// for, to study a model beyond the benchmark's rules. The default changes
 /// nothing, which is what the benchmark uses.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct PlanOverrides {
     /// Replaces the bidirectional planners'
     /// [`PlanSettings::extend_steps`] (`None`: each planner's default).
@@ -159,6 +159,8 @@ pub struct PlanOverrides {
     /// Keep refining until the cap (the anytime planners: RRT\*, BiRRT\*,
     /// SIL-RRT\*); each record's progress is then its cost over time.
     pub anytime: bool,
+    /// How every planner makes its draws that are not learned ones.
+    pub fallback: silrrt_core::planner::Fallback,
 }
 
 /// Runs every planner on every scenario of `set` with each seed (see
@@ -207,6 +209,7 @@ fn run_job(
         seed: job.seed,
         extend_steps: overrides.extend_steps,
         anytime: overrides.anytime,
+        fallback: overrides.fallback,
         ..PlanSettings::default()
     };
     let (out, timing) = silrrt_learn::registry::plan(&scene, job.planner, &settings, learned)

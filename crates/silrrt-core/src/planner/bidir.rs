@@ -217,10 +217,7 @@ mod tests {
 
     impl Sampler for Fixed {
         fn sample(&mut self, _: &SampleRequest<'_>, _: &mut PlanRng) -> Sample {
-            Sample {
-                config: self.0,
-                gaussian: None,
-            }
+            Sample::unchecked(self.0, None)
         }
     }
 

@@ -20,7 +20,7 @@ pub mod validate;
 use crate::config::Config;
 use crate::scene::Scene;
 pub use events::{EventLog, Gaussian, SearchEvent, TreeSide};
-pub use sampler::{PlanRng, Sample, SampleRequest, Sampler, UniformSampler};
+pub use sampler::{Fallback, PlanRng, Sample, SampleRequest, Sampler, UniformSampler};
 use serde::Serialize;
 
 /// Settings shared by every planner (defaults from docs/protocol.md §3).
@@ -50,6 +50,9 @@ pub struct PlanSettings {
     /// benchmark's planners stay the classic ones (docs/benchmark.md,
     /// "Side by side with VAMP").
     pub straight_line_first: bool,
+    /// How draws that are not learned ones are made: uniform (the default)
+    /// or by a bridge test.
+    pub fallback: Fallback,
 }
 
 impl PlanSettings {
@@ -74,6 +77,7 @@ impl Default for PlanSettings {
             seed: 0,
             record_events: false,
             extend_steps: None,
+            fallback: Fallback::Uniform,
         }
     }
 }

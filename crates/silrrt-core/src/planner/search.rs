@@ -78,8 +78,10 @@ impl<'s> Search<'s> {
             side,
             target,
             branch: &self.branch[..len],
+            fallback: self.settings.fallback,
         };
         let mut s = sampler.sample(&request, &mut self.rng);
+        self.checker.count_checks(s.checks);
         s.config = self.robot.normalize(&s.config);
         let index = self.samples as u32;
         self.samples += 1;

@@ -54,6 +54,12 @@ impl<'a> CollisionChecker<'a> {
         self.checks
     }
 
+    /// Counts `n` checks made elsewhere for this plan (a sampler's bridge
+    /// tests, on a checker of its own).
+    pub fn count_checks(&mut self, n: u64) {
+        self.checks += n;
+    }
+
     /// The robot being checked.
     pub fn robot(&self) -> &Robot {
         self.robot

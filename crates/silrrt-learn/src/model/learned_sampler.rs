@@ -20,6 +20,7 @@ use burn::tensor::{Device, Tensor, TensorData};
 use rand::{RngExt, SeedableRng};
 use silrrt_core::config::Config;
 use silrrt_core::generate::{CLOUD_POINTS, PointCloud};
+pub use silrrt_core::planner::sampler::standard_normal;
 use silrrt_core::planner::{Gaussian, PlanRng, Sample, SampleRequest, Sampler};
 use silrrt_core::scene::Scene;
 use std::sync::Arc;
@@ -351,11 +352,10 @@ impl<'m> LearnedSampler<'m> {
             .collect()
     }
 
-    fn uniform(scene: &Scene, rng: &mut PlanRng) -> Sample {
-        Sample {
-            config: scene.robot.sample_uniform(&scene.bounds, rng),
-            gaussian: None,
-        }
+    /// A draw that is not a learned one: the plan's fallback (uniform, or a
+    /// bridge test).
+    fn uniform(request: &SampleRequest<'_>, rng: &mut PlanRng) -> Sample {
+        request.fallback.sample(request.scene, rng)
     }
 }
 
@@ -442,10 +442,10 @@ impl Sampler for LearnedSampler<'_> {
             self.features,
             self.encoded.as_ref().map(|e| e.latents.clone()),
         ) else {
-            return Self::uniform(scene, rng);
+            return Self::uniform(request, rng);
         };
         if request.branch.is_empty() {
-            return Self::uniform(scene, rng);
+            return Self::uniform(request, rng);
         }
         // A draw whose tree still has the same newest node means the last
         // extension of this tree added nothing: the tree is stalled.
@@ -460,7 +460,7 @@ impl Sampler for LearnedSampler<'_> {
         stall.0 = Some(newest);
         let widen = self.draws.widening(stall.1);
         if rng.random::<f64>() < self.draws.uniform_mix {
-            return Self::uniform(scene, rng);
+            return Self::uniform(request, rng);
         }
         let started = Instant::now();
         let td = Features::token_dim(&scene.robot);
@@ -490,12 +490,12 @@ impl Sampler for LearnedSampler<'_> {
             ..
         }) = &self.decoded[side]
         else {
-            return Self::uniform(scene, rng);
+            return Self::uniform(request, rng);
         };
         let dims = scene.robot.dims();
         let components = logits.len();
         if components == 0 || mean.len() != components * dims || log_std.len() != mean.len() {
-            return Self::uniform(scene, rng);
+            return Self::uniform(request, rng);
         }
         // One component draws no extra random number, so a single-Gaussian
         // model plans exactly as before the mixture head existed.
@@ -519,13 +519,13 @@ impl Sampler for LearnedSampler<'_> {
         let config = scene
             .robot
             .clamp_into(&scene.bounds, &features.apply_offset(&newest, &offset));
-        Sample {
+        Sample::unchecked(
             config,
-            gaussian: Some(Gaussian {
+            Some(Gaussian {
                 mean: features.apply_offset(&newest, mean),
                 std,
             }),
-        }
+        )
     }
 }
 
@@ -571,13 +571,6 @@ fn softmax(logits: &[f32]) -> Vec<f64> {
     let w: Vec<f64> = logits.iter().map(|&l| ((l - top) as f64).exp()).collect();
     let total: f64 = w.iter().sum();
     w.iter().map(|wi| wi / total).collect()
-}
-
-/// A standard normal draw (Box–Muller), from the plan's portable generator.
-pub fn standard_normal(rng: &mut PlanRng) -> f64 {
-    let u1: f64 = 1.0 - rng.random::<f64>();
-    let u2: f64 = rng.random::<f64>();
-    (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
 }
 
 /// Plans with SIL-RRT* (BiRRT* over the learned sampler) and returns the
