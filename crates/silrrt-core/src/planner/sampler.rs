@@ -76,8 +76,9 @@ impl Sampler for UniformSampler {
 }
 
 /// The default std of a bridge test's second configuration, in workspace
-/// units of position: the rigid body's length less one (it is 3 by 1), so
-/// that the two colliding ends straddle a gap the body fits through.
+/// units of position: the first trial's (2026-12-12, rigid validation,
+/// docs/experiments/learned-sampler.md). On rigid validation in 2026-12-22,
+/// 3 served BiRRT\* better and 2 SIL-RRT\* (docs/experiments/hard-sets.md).
 pub const DEFAULT_BRIDGE_SIGMA: f64 = 2.0;
 
 /// How many tries a bridge test makes before it falls back to a uniform

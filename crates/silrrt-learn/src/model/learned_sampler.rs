@@ -354,7 +354,7 @@ impl<'m> LearnedSampler<'m> {
 
     /// A draw that is not a learned one: the plan's fallback (uniform, or a
     /// bridge test).
-    fn uniform(request: &SampleRequest<'_>, rng: &mut PlanRng) -> Sample {
+    fn fallback(request: &SampleRequest<'_>, rng: &mut PlanRng) -> Sample {
         request.fallback.sample(request.scene, rng)
     }
 }
@@ -442,10 +442,10 @@ impl Sampler for LearnedSampler<'_> {
             self.features,
             self.encoded.as_ref().map(|e| e.latents.clone()),
         ) else {
-            return Self::uniform(request, rng);
+            return Self::fallback(request, rng);
         };
         if request.branch.is_empty() {
-            return Self::uniform(request, rng);
+            return Self::fallback(request, rng);
         }
         // A draw whose tree still has the same newest node means the last
         // extension of this tree added nothing: the tree is stalled.
@@ -460,7 +460,7 @@ impl Sampler for LearnedSampler<'_> {
         stall.0 = Some(newest);
         let widen = self.draws.widening(stall.1);
         if rng.random::<f64>() < self.draws.uniform_mix {
-            return Self::uniform(request, rng);
+            return Self::fallback(request, rng);
         }
         let started = Instant::now();
         let td = Features::token_dim(&scene.robot);
@@ -490,12 +490,12 @@ impl Sampler for LearnedSampler<'_> {
             ..
         }) = &self.decoded[side]
         else {
-            return Self::uniform(request, rng);
+            return Self::fallback(request, rng);
         };
         let dims = scene.robot.dims();
         let components = logits.len();
         if components == 0 || mean.len() != components * dims || log_std.len() != mean.len() {
-            return Self::uniform(request, rng);
+            return Self::fallback(request, rng);
         }
         // One component draws no extra random number, so a single-Gaussian
         // model plans exactly as before the mixture head existed.
