@@ -146,20 +146,14 @@ impl Fallback {
 
 fn bridge_test(scene: &Scene, sigma: f64, rng: &mut PlanRng) -> Sample {
     let mut checker = scene.checker();
-    for _ in 0..BRIDGE_TRIES {
-        if let Some(middle) = bridge_try(scene, &mut checker, sigma, rng) {
-            return Sample {
-                config: middle,
-                gaussian: None,
-                checks: checker.checks(),
-            };
-        }
-    }
-    Sample {
-        config: scene.robot.sample_uniform(&scene.bounds, rng),
-        gaussian: None,
-        checks: checker.checks(),
-    }
+    let middle = (0..BRIDGE_TRIES).find_map(|_| bridge_try(scene, &mut checker, sigma, rng));
+    let mut sample = match middle {
+        Some(config) => Sample::unchecked(config, None),
+        // Every try failed: the last resort is the uniform fallback's draw.
+        None => Fallback::Uniform.sample(scene, rng),
+    };
+    sample.checks = checker.checks();
+    sample
 }
 
 /// One try of a bridge test: the midpoint of two colliding configurations
