@@ -201,16 +201,17 @@ fn the_python_package_compiles_its_shared_crates_with_the_workspaces_features() 
         "pyo3/extension-module",
     ]);
     assert!(python.contains_key("burn v0.22.1"), "{python:?}");
-    let mut differ = Vec::new();
-    for (package, sets) in &python {
-        if let Some(in_workspace) = workspace.get(package) {
-            for features in sets.difference(in_workspace) {
-                differ.push(format!(
-                    "{package}: [{features}], workspace {in_workspace:?}"
-                ));
-            }
-        }
-    }
+    // Equal sets, not a subset: `cargo tree` does not say which of a crate's
+    // two builds (for build scripts and proc macros, and for the code) has
+    // which features, so one set the package lacks may be its other build's.
+    let differ: Vec<String> = python
+        .iter()
+        .filter_map(|(package, sets)| {
+            let in_workspace = workspace.get(package)?;
+            (sets != in_workspace)
+                .then(|| format!("{package}: {sets:?}, in the workspace {in_workspace:?}"))
+        })
+        .collect();
     assert!(
         differ.is_empty(),
         "the Python package's build would compile these crates a second time; \
