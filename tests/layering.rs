@@ -200,7 +200,8 @@ fn the_python_package_compiles_its_shared_crates_with_the_workspaces_features() 
         "--features",
         "pyo3/extension-module",
     ]);
-    assert!(python.contains_key("burn v0.22.1"), "{python:?}");
+    // The package's graph holds burn, whichever version: an empty graph cannot pass.
+    assert!(python.keys().any(|p| p.starts_with("burn v")), "{python:?}");
     // Equal sets, not a subset: `cargo tree` does not say which of a crate's
     // two builds (for build scripts and proc macros, and for the code) has
     // which features, so one set the package lacks may be its other build's.
