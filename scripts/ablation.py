@@ -3,6 +3,8 @@
 
 Usage: scripts/ablation.py [--birrt RECORDS.json] SET_DIR NAME=RECORDS.json [NAME=RECORDS.json ...]
 
+A records file may be gzipped (`.json.gz`, as results/ keeps them).
+
 With --birrt, uniform BiRRT*'s plans come from that file for every model
 instead of from each model's own: a run with `evaluate --extend-steps N`
 gives BiRRT* the same N steps, and this compares it with the protocol's
@@ -14,12 +16,19 @@ SIL-RRT* removes, the median samples of both on the plans both solve, and
 SIL-RRT*'s success per hard-set family (workspace index % 4: wall, bug trap,
 maze, pockets; docs/protocol.md section 2). Prints Markdown tables.
 """
+import gzip
 import json
 import math
 import os
 import sys
 
 FAMILIES = ["wall", "bug trap", "maze", "pockets"]
+
+
+def load_records(path):
+    """The plan records of an `evaluate --records` file, plain or gzipped."""
+    with (gzip.open if path.endswith(".gz") else open)(path, "rt") as f:
+        return json.load(f)
 
 
 def certified(set_dir):
@@ -60,12 +69,12 @@ def main():
         baseline, args = args[1], args[2:]
     set_dir, runs = args[0], [a.split("=", 1) for a in args[1:]]
     ok = certified(set_dir)
-    fixed_bi = by_planner(json.load(open(baseline)), ok)["birrt-star"] if baseline is not None else None
+    fixed_bi = by_planner(load_records(baseline), ok)["birrt-star"] if baseline is not None else None
     print("| model | plans | SIL-RRT* | BiRRT* | BiRRT*'s failures removed | both solved | median samples SIL-RRT* / BiRRT* |")
     print("|---|---|---|---|---|---|---|")
     fam_rows = []
     for name, path in runs:
-        p = by_planner(json.load(open(path)), ok)
+        p = by_planner(load_records(path), ok)
         sil = p["sil-rrt-star"]
         bi = fixed_bi if fixed_bi is not None else p["birrt-star"]
         keys = [k for k in sil if k in bi]
