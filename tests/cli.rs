@@ -617,6 +617,93 @@ fn train_takes_several_sets_and_the_head_options_and_the_model_plans() {
 }
 
 #[test]
+fn train_fine_tunes_a_model_with_a_cosine_rate_and_records_what_it_started_from() {
+    let dir = tempfile::tempdir().unwrap();
+    let set = dir.path().join("train");
+    expect_success(&generate("2d", "train", 2, &set));
+    let out = silrrt()
+        .args(["demos", "--samples", "300", "--set"])
+        .arg(&set)
+        .output()
+        .unwrap();
+    expect_success(&out);
+    let train = |out_dir: &std::path::Path, extra: &[&str]| {
+        silrrt()
+            .args(["train", "--env", "2d", "--backend", "cpu"])
+            .args([
+                "--iterations",
+                "2",
+                "--batch",
+                "8",
+                "--clouds-per-batch",
+                "2",
+            ])
+            .arg("--data")
+            .arg(&set)
+            .arg("--out")
+            .arg(out_dir)
+            .args(extra)
+            .output()
+            .unwrap()
+    };
+    let base = dir.path().join("base");
+    expect_success(&train(&base, &["--components", "2", "--width", "32"]));
+    let base_arg = base.display().to_string();
+    let (cosine, constant) = (dir.path().join("cosine"), dir.path().join("constant"));
+    expect_success(&train(
+        &cosine,
+        &["--init-model", &base_arg, "--lr-schedule", "cosine"],
+    ));
+    expect_success(&train(&constant, &["--init-model", &base_arg]));
+    let json = |p: std::path::PathBuf| -> serde_json::Value {
+        serde_json::from_str(&std::fs::read_to_string(p).unwrap()).unwrap()
+    };
+    // The fine-tuned model keeps the base model's architecture, and its
+    // provenance names the weights it started from and the schedule.
+    let meta = json(cosine.join("model.json"));
+    assert_eq!(meta["sampler"]["components"], 2);
+    assert_eq!(meta["sampler"]["width"], 32);
+    let prov = json(cosine.join("provenance.json"));
+    assert_eq!(prov["options"]["lr_schedule"], "cosine");
+    assert_eq!(prov["options"]["components"], 2);
+    assert_eq!(prov["options"]["init_model"]["path"], base_arg);
+    let sum = prov["options"]["init_model"]["checksum_sha256"]
+        .as_str()
+        .unwrap();
+    assert_eq!(sum.len(), 64, "{sum}");
+    assert_eq!(
+        json(constant.join("provenance.json"))["options"]["lr_schedule"],
+        "constant"
+    );
+    // Both runs moved the weights, and the second step's halved rate made
+    // the cosine run's differ from the constant one's.
+    let weights = |d: &std::path::Path| std::fs::read(d.join("sampler.bpk")).unwrap();
+    assert_ne!(weights(&cosine), weights(&base));
+    assert_ne!(weights(&constant), weights(&base));
+    assert_ne!(weights(&cosine), weights(&constant));
+    // An architecture flag beside --init-model, a missing model and an
+    // unknown schedule are refused by name.
+    let bad = train(
+        &dir.path().join("x"),
+        &["--init-model", &base_arg, "--components", "4"],
+    );
+    assert!(!bad.status.success());
+    let err = String::from_utf8_lossy(&bad.stderr);
+    assert!(
+        err.contains("--init-model") && err.contains("--components"),
+        "{err}"
+    );
+    let missing = dir.path().join("nowhere").display().to_string();
+    let bad = train(&dir.path().join("x"), &["--init-model", &missing]);
+    assert!(!bad.status.success());
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("nowhere"));
+    let bad = train(&dir.path().join("x"), &["--lr-schedule", "step"]);
+    assert!(!bad.status.success());
+    let err = String::from_utf8_lossy(&bad.stderr);
+    assert!(err.contains("cosine") && err.contains("constant"), "{err}");
+}
+
+#[test]
 fn the_paper_faithful_planner_plans_with_its_shipped_model_under_its_own_name() {
     let out = silrrt()
         .args(["plan", "--scene", &root("scenes/2d-forest.json")])

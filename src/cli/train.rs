@@ -1,11 +1,11 @@
 //! `silrrt train`: supervised training of the sampler and the estimator.
 
-use super::args::{RerunArgs, training_bar};
+use super::args::{RerunArgs, named, training_bar};
 use super::common::{LoopArgs, RunFolders, TrainSets, waypoint_spacing};
 use super::loss_log::LossLog;
 use anyhow::Result;
 use silrrt::record::{Recorder, paths};
-use silrrt::train::train;
+use silrrt::train::{InitModel, LrSchedule, train};
 
 /// Arguments of `silrrt train`.
 #[derive(clap::Args, Debug)]
@@ -53,6 +53,16 @@ pub struct TrainArgs {
     /// instead of once per draw.
     #[arg(long)]
     late_positions: bool,
+    /// How the learning rate moves over the run: `constant` (the paper's)
+    /// or `cosine` (from --learning-rate at the first iteration down to
+    /// zero at the last).
+    #[arg(long, value_parser = named::<LrSchedule>(), default_value = "constant")]
+    lr_schedule: LrSchedule,
+    /// Start from this trained model folder's weights instead of fresh
+    /// ones (fine-tuning). Its architecture is kept, so the flags that set
+    /// one cannot be given beside it.
+    #[arg(long, conflicts_with_all = ["components", "local_points", "local_attention", "decoder_blocks", "width", "late_positions"])]
+    init_model: Option<std::path::PathBuf>,
     /// Log the losses to Rerun.
     #[command(flatten)]
     rerun: RerunArgs,
@@ -99,7 +109,20 @@ pub fn run(a: TrainArgs) -> Result<()> {
         sampler_width: a.width,
         late_positions: a.late_positions,
         set_weights,
+        lr_schedule: a.lr_schedule,
         ..a.looping.train_options()?
+    };
+    // Fine-tuning keeps the model's architecture; the options (and so the
+    // provenance) say which it is, and which weights it started from.
+    let opts = match &a.init_model {
+        Some(dir) => {
+            let meta = silrrt::model::ModelMeta::read(dir)?;
+            silrrt::train::TrainOptions {
+                init_model: Some(InitModel::of(dir)?),
+                ..opts.with_architecture_of(&meta.sampler)
+            }
+        }
+        None => opts,
     };
     let bar = training_bar(opts.iterations, "train");
     let rec = Recorder::open("silrrt-train", a.rerun.sink().as_ref())?;

@@ -8,6 +8,7 @@ pub mod buffer;
 pub mod dagger;
 pub mod data;
 pub mod mpnet;
+pub mod schedule;
 pub mod wsil;
 
 use crate::checkpoint::{Checkpoint, RunState};
@@ -19,6 +20,7 @@ use burn::tensor::{Device, Int, Tensor, TensorData};
 use data::TrainingData;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
+pub use schedule::LrSchedule;
 use serde::{Deserialize, Serialize};
 use silrrt_core::generate::ProblemSet;
 use silrrt_core::generate::set::SetError;
@@ -84,6 +86,37 @@ pub struct TrainOptions {
     /// `None`.
     #[serde(default)]
     pub set_weights: Option<Vec<f64>>,
+    /// How the learning rate moves over the run; older runs read as
+    /// [`LrSchedule::Constant`].
+    #[serde(default)]
+    pub lr_schedule: LrSchedule,
+    /// The model the run starts from instead of fresh weights
+    /// (fine-tuning: its architecture wins over the head options above);
+    /// `None`, and older runs: fresh weights.
+    #[serde(default)]
+    pub init_model: Option<InitModel>,
+}
+
+/// A trained model folder a run starts from, named by its path and the
+/// checksum of its files when the run began, so that the provenance says
+/// which weights were fine-tuned and a resume does not mix two of them.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct InitModel {
+    /// The model folder, as given.
+    pub path: String,
+    /// [`silrrt_core::io::dir_checksum`] of the folder.
+    pub checksum_sha256: String,
+}
+
+impl InitModel {
+    /// The model folder `dir`, with its checksum.
+    pub fn of(dir: &Path) -> Result<InitModel, TrainError> {
+        let checksum_sha256 = silrrt_core::io::dir_checksum(dir).map_err(io_err(dir))?;
+        Ok(InitModel {
+            path: dir.display().to_string(),
+            checksum_sha256,
+        })
+    }
 }
 
 fn one() -> usize {
@@ -113,6 +146,8 @@ impl Default for TrainOptions {
             sampler_width: None,
             late_positions: false,
             set_weights: None,
+            lr_schedule: LrSchedule::Constant,
+            init_model: None,
         }
     }
 }
@@ -264,8 +299,9 @@ pub fn data_checksum(sets: &[ProblemSet]) -> Result<String, TrainError> {
 }
 
 /// Trains both networks on the demonstrations of `sets` (one or more sets
-/// of one environment), writing the model folder `out`; resumes from
-/// `out/checkpoint` when it holds a compatible run.
+/// of one environment), from fresh weights or from `opts.init_model`,
+/// writing the model folder `out`; resumes from `out/checkpoint` when it
+/// holds a compatible run.
 pub fn train(
     sets: &[ProblemSet],
     out: &Path,
@@ -274,7 +310,8 @@ pub fn train(
 ) -> Result<TrainReport, TrainError> {
     let data = TrainingData::load_many(sets)?;
     let checksum = data_checksum(sets)?;
-    train_data(data, &checksum, None, out, opts, on_iteration)
+    let start = opts.init_model.as_ref().map(|m| Path::new(&m.path));
+    train_data(data, &checksum, start, out, opts, on_iteration)
 }
 
 /// Trains both networks on the paths of `data` (whose checksum names it in
@@ -353,6 +390,9 @@ pub fn train_data(
     let started = Instant::now();
     let mut recent = LossWindow::default();
     for it in start..opts.iterations {
+        let rate = opts
+            .lr_schedule
+            .rate(opts.learning_rate, it, opts.iterations);
         // Sampler: NLL of the next waypoint's offset.
         let k = meta.sampler.local_points;
         let b = data.sampler_batch(
@@ -372,7 +412,7 @@ pub fn train_data(
         let nll = models.sampler.decode(latents, input).nll(target).mean();
         let nll_value = scalar(&nll);
         let grads = GradientsParams::from_grads(nll.backward(), &models.sampler);
-        models.sampler = sampler_opt.step(opts.learning_rate, models.sampler, grads);
+        models.sampler = sampler_opt.step(rate, models.sampler, grads);
 
         // Estimator: ½ (C_real − C_est)².
         let e = data.estimator_batch(&mut rng, opts.batch, opts.clouds_per_batch);
@@ -387,7 +427,7 @@ pub fn train_data(
         let mse = (cost - pred).powf_scalar(2.0).mul_scalar(0.5).mean();
         let mse_value = scalar(&mse);
         let grads = GradientsParams::from_grads(mse.backward(), &models.estimator);
-        models.estimator = estimator_opt.step(opts.learning_rate, models.estimator, grads);
+        models.estimator = estimator_opt.step(rate, models.estimator, grads);
 
         recent.push([nll_value, mse_value, 0.0]);
         on_iteration(it + 1, nll_value, mse_value);

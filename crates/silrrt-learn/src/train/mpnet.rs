@@ -119,7 +119,10 @@ pub fn train_mpnet(
         let cae = model.net.cae_loss(clouds);
         let (plan_v, cae_v) = (scalar(&plan), scalar(&cae));
         let grads = GradientsParams::from_grads((plan + cae).backward(), &model.net);
-        model.net = opt.step(opts.learning_rate, model.net, grads);
+        let rate = opts
+            .lr_schedule
+            .rate(opts.learning_rate, it, opts.iterations);
+        model.net = opt.step(rate, model.net, grads);
         recent.push([plan_v, cae_v, 0.0]);
         on_iteration(it + 1, plan_v, cae_v);
         let done = it + 1;
