@@ -30,6 +30,16 @@ fn generate(
         .unwrap()
 }
 
+/// `silrrt demos --samples 300` on the set in `set`: a short expert run,
+/// enough for the tests' tiny sets.
+fn quick_demos(set: &std::path::Path) -> std::process::Output {
+    silrrt()
+        .args(["demos", "--samples", "300", "--set"])
+        .arg(set)
+        .output()
+        .unwrap()
+}
+
 fn root(p: &str) -> String {
     format!("{}/{p}", env!("CARGO_MANIFEST_DIR"))
 }
@@ -151,12 +161,7 @@ fn generate_then_demos_from_the_command_line() {
     let out = generate("3d", "train", 2, &set);
     expect_success(&out);
     assert!(set.join("ws-0001/scene-01.json").is_file());
-    let out = silrrt()
-        .args(["demos", "--samples", "300", "--set"])
-        .arg(&set)
-        .output()
-        .unwrap();
-    expect_success(&out);
+    expect_success(&quick_demos(&set));
     assert!(set.join("ws-0001/demos.json").is_file());
     let out = silrrt()
         .args(["demos", "--set"])
@@ -483,12 +488,7 @@ fn train_takes_several_sets_and_the_head_options_and_the_model_plans() {
     for (set, kind) in [(&a, "train"), (&b, "train-hard")] {
         let out = generate("2d", kind, 2, set);
         expect_success(&out);
-        let out = silrrt()
-            .args(["demos", "--samples", "300", "--set"])
-            .arg(set)
-            .output()
-            .unwrap();
-        expect_success(&out);
+        expect_success(&quick_demos(set));
     }
     let model = dir.path().join("m");
     let train = |extra: &[&str]| {
@@ -621,12 +621,7 @@ fn train_fine_tunes_a_model_with_a_cosine_rate_and_records_what_it_started_from(
     let dir = tempfile::tempdir().unwrap();
     let set = dir.path().join("train");
     expect_success(&generate("2d", "train", 2, &set));
-    let out = silrrt()
-        .args(["demos", "--samples", "300", "--set"])
-        .arg(&set)
-        .output()
-        .unwrap();
-    expect_success(&out);
+    expect_success(&quick_demos(&set));
     let train = |out_dir: &std::path::Path, extra: &[&str]| {
         silrrt()
             .args(["train", "--env", "2d", "--backend", "cpu"])
