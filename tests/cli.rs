@@ -676,8 +676,9 @@ fn train_fine_tunes_a_model_with_a_cosine_rate_and_records_what_it_started_from(
     assert_ne!(weights(&cosine), weights(&base));
     assert_ne!(weights(&constant), weights(&base));
     assert_ne!(weights(&cosine), weights(&constant));
-    // An architecture flag beside --init-model, a missing model, a model
-    // of another robot and an unknown schedule are refused by name.
+    // An architecture flag beside --init-model, a missing model, the output
+    // folder itself, a model of another robot and an unknown schedule are
+    // refused by name.
     let bad = train(
         &dir.path().join("x"),
         &["--init-model", &base_arg, "--components", "4"],
@@ -692,6 +693,10 @@ fn train_fine_tunes_a_model_with_a_cosine_rate_and_records_what_it_started_from(
     let bad = train(&dir.path().join("x"), &["--init-model", &missing]);
     assert!(!bad.status.success());
     assert!(String::from_utf8_lossy(&bad.stderr).contains("nowhere"));
+    let bad = train(&base, &["--init-model", &base_arg]);
+    assert!(!bad.status.success());
+    let err = String::from_utf8_lossy(&bad.stderr);
+    assert!(err.contains("--init-model and --out"), "{err}");
     let rigid = root("assets/models/rigid");
     let bad = train(&dir.path().join("x"), &["--init-model", &rigid]);
     assert!(!bad.status.success());

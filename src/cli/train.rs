@@ -116,6 +116,14 @@ pub fn run(a: TrainArgs) -> Result<()> {
     // provenance) say which it is, and which weights it started from.
     let opts = match &a.init_model {
         Some(dir) => {
+            // The run writes its checkpoints and the new weights into
+            // --out, so fine-tuning in place would change the model it reads.
+            let same = |p: &std::path::Path| std::fs::canonicalize(p).ok();
+            anyhow::ensure!(
+                same(dir).is_none() || same(dir) != same(&a.folders.out),
+                "--init-model and --out are the same folder ({}): fine-tuning writes a new model folder",
+                dir.display()
+            );
             let meta = silrrt::model::ModelMeta::read(dir)?;
             silrrt::train::TrainOptions {
                 init_model: Some(InitModel::of(dir)?),

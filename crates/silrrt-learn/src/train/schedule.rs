@@ -7,7 +7,10 @@
 //! by a point of success (docs/experiments/hard-sets.md). A rate that falls
 //! to zero over the run (or over a short fine-tuning from a trained model,
 //! `silrrt train --init-model`) ends it in a low point of the loss instead
-//! of wherever the last batches left it.
+//! of wherever the last batches left it. Measured on the rigid body and the
+//! snake (results/2026-12-23-rigid-cosine, results/2026-12-23-snake-anneal):
+//! it fits the demonstrations better, unseen ones too, and plans worse, so
+//! the default stays constant.
 
 use serde::{Deserialize, Serialize};
 use silrrt_core::named::Named;
