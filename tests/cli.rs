@@ -676,6 +676,15 @@ fn train_fine_tunes_a_model_with_a_cosine_rate_and_records_what_it_started_from(
     assert_ne!(weights(&cosine), weights(&base));
     assert_ne!(weights(&constant), weights(&base));
     assert_ne!(weights(&cosine), weights(&constant));
+    // A shipped model fine-tunes too, and keeps its architecture.
+    let tuned = dir.path().join("tuned");
+    let shipped = root("assets/models/2d");
+    expect_success(&train(&tuned, &["--init-model", &shipped]));
+    let shipped_meta = json(std::path::Path::new(&shipped).join("model.json"));
+    assert_eq!(
+        json(tuned.join("model.json"))["sampler"],
+        shipped_meta["sampler"]
+    );
     // An architecture flag beside --init-model, a missing model, the output
     // folder itself, a model of another robot and an unknown schedule are
     // refused by name.
