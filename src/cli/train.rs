@@ -5,7 +5,7 @@ use super::common::{LoopArgs, RunFolders, TrainSets, waypoint_spacing};
 use super::loss_log::LossLog;
 use anyhow::Result;
 use silrrt::record::{Recorder, paths};
-use silrrt::train::{InitModel, LrSchedule, train};
+use silrrt::train::{LrSchedule, train};
 
 /// Arguments of `silrrt train`.
 #[derive(clap::Args, Debug)]
@@ -118,17 +118,13 @@ pub fn run(a: TrainArgs) -> Result<()> {
         Some(dir) => {
             // The run writes its checkpoints and the new weights into
             // --out, so fine-tuning in place would change the model it reads.
-            let same = |p: &std::path::Path| std::fs::canonicalize(p).ok();
+            let init = std::fs::canonicalize(dir).ok();
             anyhow::ensure!(
-                same(dir).is_none() || same(dir) != same(&a.folders.out),
+                init.is_none() || init != std::fs::canonicalize(&a.folders.out).ok(),
                 "--init-model and --out are the same folder ({}): fine-tuning writes a new model folder",
                 dir.display()
             );
-            let meta = silrrt::model::ModelMeta::read(dir)?;
-            silrrt::train::TrainOptions {
-                init_model: Some(InitModel::of(dir)?),
-                ..opts.with_architecture_of(&meta.sampler)
-            }
+            opts.starting_from(dir)?
         }
         None => opts,
     };

@@ -153,6 +153,18 @@ impl Default for TrainOptions {
 }
 
 impl TrainOptions {
+    /// These options for a run that fine-tunes the model folder `dir`:
+    /// its architecture ([`TrainOptions::with_architecture_of`]) and its
+    /// path and checksum as [`TrainOptions::init_model`], which `train`
+    /// then starts from.
+    pub fn starting_from(self, dir: &Path) -> Result<TrainOptions, TrainError> {
+        let meta = ModelMeta::read(dir)?;
+        Ok(TrainOptions {
+            init_model: Some(InitModel::of(dir)?),
+            ..self.with_architecture_of(&meta.sampler)
+        })
+    }
+
     /// These options with the sampler architecture of `sampler` (its
     /// components, local points and their attention, decoder blocks, width):
     /// what a run that fine-tunes a loaded model (DAgger) trains, whatever
