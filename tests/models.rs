@@ -651,6 +651,7 @@ fn every_learned_draw_lies_in_the_configuration_space() {
         uniform_mix: 0.0,
         stall_growth: 2.0,
         max_widening: 1000.0,
+        free_draw_tries: 1,
     };
     let (mut learned, mut on_border) = (0, 0);
     for seed in 0..3 {
@@ -684,6 +685,68 @@ fn every_learned_draw_lies_in_the_configuration_space() {
     }
     // The widened draws did reach the border, where the clamp put them.
     assert!(learned > 100 && on_border > 0, "{learned} {on_border}");
+}
+
+#[test]
+fn free_draw_tries_keep_learned_draws_out_of_the_obstacles_within_one_sample() {
+    use silrrt::planner::events::SearchEvent;
+    let dev = cpu();
+    let root = env!("CARGO_MANIFEST_DIR");
+    let scene = Scene::load(format!("{root}/scenes/rigid-slot.json")).unwrap();
+    let m = Models::load(format!("{root}/assets/models/rigid"), &dev).unwrap();
+    let ctx = m.meta.sampler.context_nodes;
+    // Learned draws only, widened far, so that many land in the obstacles.
+    let draws = |free_draw_tries| DrawOptions {
+        uniform_mix: 0.0,
+        stall_growth: 2.0,
+        max_widening: 1000.0,
+        free_draw_tries,
+    };
+    // (learned draws, those in collision, samples, collision checks) over
+    // three seeds.
+    let run = |tries| {
+        let mut totals = (0usize, 0usize, 0usize, 0u64);
+        for seed in 0..3 {
+            let settings = PlanSettings {
+                max_samples: 100,
+                seed,
+                record_events: true,
+                ..PlanSettings::default()
+            };
+            let (out, _) =
+                plan_sil_rrt_star(&scene, &m.sampler, ctx, &dev, draws(tries), &settings, None);
+            let mut checker = scene.checker();
+            let mut events = 0;
+            for e in &out.events {
+                if let SearchEvent::Sample {
+                    config, gaussian, ..
+                } = e
+                {
+                    events += 1;
+                    if gaussian.is_some() {
+                        totals.0 += 1;
+                        totals.1 += !checker.config_valid(config) as usize;
+                    }
+                }
+            }
+            // However many configurations a draw tried, it is one sample.
+            assert_eq!(events, out.samples);
+            totals.2 += out.samples;
+            totals.3 += out.collision_checks;
+        }
+        totals
+    };
+    let (one, ten) = (run(1), run(10));
+    assert!(one.0 > 50 && ten.0 > 50, "{one:?} {ten:?}");
+    let share = |t: (usize, usize, usize, u64)| t.1 as f64 / t.0 as f64;
+    // With one try a good share of the draws collide; with ten, a draw
+    // collides only when all ten did.
+    assert!(share(one) > 0.2, "{one:?}");
+    assert!(share(ten) < share(one) / 4.0, "{one:?} {ten:?}");
+    // The configurations a draw tested count among the checks: more per
+    // sample than the extension alone makes.
+    let per_sample = |t: (usize, usize, usize, u64)| t.3 as f64 / t.2 as f64;
+    assert!(per_sample(ten) > per_sample(one), "{one:?} {ten:?}");
 }
 
 #[test]

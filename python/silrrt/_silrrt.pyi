@@ -128,6 +128,7 @@ def plan(
     uniform_mix: float = 0.1,
     stall_growth: float = 1.2,
     max_widening: float = 4.0,
+    free_draw_tries: int = 10,
     fallback: str = "uniform",
     bridge_sigma: float = 2.0,
     backend: str = "cpu",
@@ -150,4 +151,5 @@ def bench_workspaces(
     uniform_mix: float = 0.1,
     stall_growth: float = 1.2,
     max_widening: float = 4.0,
+    free_draw_tries: int = 10,
 ) -> tuple[list[dict[str, Any]], list[tuple[str, str]]]: ...

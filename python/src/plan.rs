@@ -15,7 +15,8 @@ use silrrt_core::planner::sampler::DEFAULT_BRIDGE_SIGMA;
 use silrrt_core::planner::validate::{planner_resolution, validate_path};
 use silrrt_core::planner::{Fallback, PlanOutcome, PlanSettings};
 use silrrt_learn::model::learned_sampler::{
-    DEFAULT_MAX_WIDENING, DEFAULT_STALL_GROWTH, DEFAULT_UNIFORM_MIX, DrawOptions,
+    DEFAULT_FREE_DRAW_TRIES, DEFAULT_MAX_WIDENING, DEFAULT_STALL_GROWTH, DEFAULT_UNIFORM_MIX,
+    DrawOptions,
 };
 use silrrt_learn::registry::{self, PlannerKind, draw_options};
 use std::path::PathBuf;
@@ -121,7 +122,8 @@ pub fn planners() -> Vec<&'static str> {
 /// `model` is a `Model`, a model folder, or `None` for the shipped model of
 /// the scene's robot. Settings: `step_size`, `goal_bias`, `anytime`,
 /// `extend_steps`, `straight_line_first`, `uniform_mix`, `stall_growth`,
-/// `max_widening`, `fallback` (`"uniform"`, or `"bridge"`: bridge-test
+/// `max_widening`, `free_draw_tries` (configurations a learned draw may try
+/// for a collision-free one; 1 = the paper's), `fallback` (`"uniform"`, or `"bridge"`: bridge-test
 /// draws for every draw that is not a learned one) with `bridge_sigma`,
 /// `backend` and `events` (keep the event log). The GIL is released while it plans.
 #[pyfunction]
@@ -130,7 +132,7 @@ pub fn planners() -> Vec<&'static str> {
     step_size = None, goal_bias = None, anytime = false, extend_steps = None,
     straight_line_first = false, uniform_mix = DEFAULT_UNIFORM_MIX,
     stall_growth = DEFAULT_STALL_GROWTH, max_widening = DEFAULT_MAX_WIDENING,
-    fallback = "uniform", bridge_sigma = DEFAULT_BRIDGE_SIGMA, backend = "cpu", events = false
+    free_draw_tries = DEFAULT_FREE_DRAW_TRIES, fallback = "uniform", bridge_sigma = DEFAULT_BRIDGE_SIGMA, backend = "cpu", events = false
 ))]
 #[allow(clippy::too_many_arguments)]
 pub fn plan(
@@ -148,6 +150,7 @@ pub fn plan(
     uniform_mix: f64,
     stall_growth: f64,
     max_widening: f64,
+    free_draw_tries: u32,
     fallback: &str,
     bridge_sigma: f64,
     backend: &str,
@@ -155,7 +158,8 @@ pub fn plan(
 ) -> PyResult<PyPlanResult> {
     let scene = scene_arg(scene)?;
     let kind = planner_arg(planner)?;
-    let draws = draw_options(uniform_mix, stall_growth, max_widening).map_err(errors::plan)?;
+    let draws = draw_options(uniform_mix, stall_growth, max_widening, free_draw_tries)
+        .map_err(errors::plan)?;
     let fallback = Fallback::named(fallback, bridge_sigma)
         .map_err(|e| errors::PlanError::new_err(format!("fallback / bridge_sigma: {e}")))?;
     let defaults = PlanSettings::default();

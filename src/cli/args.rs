@@ -72,12 +72,22 @@ pub struct DrawArgs {
     /// The largest widening of a stalled tree's Gaussian (`inf`: none).
     #[arg(long, default_value_t = DrawOptions::default().max_widening)]
     pub max_widening: f64,
+    /// How many configurations a learned draw may sample from its mixture
+    /// to find a collision-free one, all in one sample (1 = the paper's: a
+    /// draw may collide).
+    #[arg(long, default_value_t = DrawOptions::default().free_draw_tries)]
+    pub free_draw_tries: u32,
 }
 
 impl DrawArgs {
     /// The options, checked.
     pub fn options(&self) -> Result<DrawOptions, PlanError> {
-        draw_options(self.uniform_mix, self.stall_growth, self.max_widening)
+        draw_options(
+            self.uniform_mix,
+            self.stall_growth,
+            self.max_widening,
+            self.free_draw_tries,
+        )
     }
 }
 

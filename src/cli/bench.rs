@@ -400,6 +400,10 @@ fn ompl_log_of(
                     settings.push(("uniform mix REAL".into(), a.draws.uniform_mix.to_string()));
                     settings.push(("stall growth REAL".into(), a.draws.stall_growth.to_string()));
                     settings.push(("max widening REAL".into(), a.draws.max_widening.to_string()));
+                    settings.push((
+                        "free draw tries INTEGER".into(),
+                        a.draws.free_draw_tries.to_string(),
+                    ));
                 }
             }
             settings.push(("anytime BOOLEAN".into(), (a.anytime as u8).to_string()));

@@ -122,6 +122,7 @@ pub fn run(a: EvaluateArgs) -> Result<()> {
             "max_widening": draws.max_widening,
             "extend_steps": a.extend_steps.unwrap_or(silrrt::planner::bidir::SIL_EXTEND_STEPS),
             "stall_growth": draws.stall_growth,
+            "free_draw_tries": draws.free_draw_tries,
             "fallback": fallback,
             "backend": a.model.backend.resolve().name(),
             "summaries": rows,

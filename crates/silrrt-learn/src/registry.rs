@@ -219,8 +219,9 @@ pub fn check_uniform_mix(mix: f64) -> Result<(), PlanError> {
 }
 
 /// Checks SIL-RRT\*'s draw options: the uniform mix in [0, 1]
-/// (`--uniform-mix`), a stall growth of at least 1 (`--stall-growth`) and a
-/// largest widening of at least 1 (`--max-widening`; infinity for none).
+/// (`--uniform-mix`), a stall growth of at least 1 (`--stall-growth`), a
+/// largest widening of at least 1 (`--max-widening`; infinity for none) and
+/// at least one try per learned draw (`--free-draw-tries`).
 pub fn check_draw_options(draws: &DrawOptions) -> Result<(), PlanError> {
     check_uniform_mix(draws.uniform_mix)?;
     let at_least_one = |option: &'static str, v: f64| {
@@ -234,7 +235,8 @@ pub fn check_draw_options(draws: &DrawOptions) -> Result<(), PlanError> {
         }
     };
     at_least_one("--stall-growth", draws.stall_growth)?;
-    at_least_one("--max-widening", draws.max_widening)
+    at_least_one("--max-widening", draws.max_widening)?;
+    at_least_one("--free-draw-tries", f64::from(draws.free_draw_tries))
 }
 
 /// SIL-RRT\*'s draw options from a user's values, checked as
@@ -244,11 +246,13 @@ pub fn draw_options(
     uniform_mix: f64,
     stall_growth: f64,
     max_widening: f64,
+    free_draw_tries: u32,
 ) -> Result<DrawOptions, PlanError> {
     let draws = DrawOptions {
         uniform_mix,
         stall_growth,
         max_widening,
+        free_draw_tries,
     };
     check_draw_options(&draws)?;
     Ok(draws)
@@ -521,6 +525,13 @@ mod tests {
                     ..DrawOptions::default()
                 },
                 "--max-widening",
+            ),
+            (
+                DrawOptions {
+                    free_draw_tries: 0,
+                    ..DrawOptions::default()
+                },
+                "--free-draw-tries",
             ),
         ] {
             let e = check_draw_options(&draws).unwrap_err().to_string();

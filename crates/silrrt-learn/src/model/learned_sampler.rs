@@ -54,6 +54,10 @@ pub struct DrawOptions {
     /// The largest factor that widening reaches; see
     /// [`DEFAULT_MAX_WIDENING`].
     pub max_widening: f64,
+    /// How many configurations a learned draw may sample from its mixture
+    /// to find a collision-free one (1: the paper's, a draw may collide);
+    /// see [`DEFAULT_FREE_DRAW_TRIES`].
+    pub free_draw_tries: u32,
 }
 
 impl Default for DrawOptions {
@@ -62,6 +66,7 @@ impl Default for DrawOptions {
             uniform_mix: DEFAULT_UNIFORM_MIX,
             stall_growth: DEFAULT_STALL_GROWTH,
             max_widening: DEFAULT_MAX_WIDENING,
+            free_draw_tries: DEFAULT_FREE_DRAW_TRIES,
         }
     }
 }
@@ -187,6 +192,23 @@ pub const DEFAULT_STALL_GROWTH: f64 = 1.2;
 /// grows to at most 4 times the network's std (see
 /// [`DEFAULT_STALL_GROWTH`] for the measurement).
 pub const DEFAULT_MAX_WIDENING: f64 = 4.0;
+
+/// The default [`DrawOptions::free_draw_tries`]: a learned draw samples its
+/// mixture (a component by its weight, then its Gaussian) up to 10 times
+/// and returns the first configuration that is collision-free, else the
+/// last one; the configurations it tests count among the plan's collision
+/// checks, and the draw is still one sample (docs/protocol.md §3).
+///
+/// Why: a learned draw lies within about a step of the tree, so a draw in
+/// collision usually adds nothing, and before a gap or in a pocket most of
+/// a tree's mixture is in the obstacles. Since 2026-12-23; on the
+/// validation sets (`scripts/validate.sh`, 3 seeds, certified problems,
+/// results/2026-12-23-valid-draws) 10 tries against 1 solved 98.96%
+/// against 97.89% of the rigid body's `validation` and 72.42% against
+/// 62.78% of `validation-hard`, the snake's 99.73% against 99.20% and
+/// 58.28% against 51.41%. Free uniform draws, tried for BiRRT\* the same
+/// way, solved fewer hard problems, so uniform draws stay the paper's.
+pub const DEFAULT_FREE_DRAW_TRIES: u32 = 10;
 
 impl<'m> LearnedSampler<'m> {
     /// A sampler running `net` on `device`.
@@ -497,16 +519,64 @@ impl Sampler for LearnedSampler<'_> {
         if components == 0 || mean.len() != components * dims || log_std.len() != mean.len() {
             return Self::fallback(request, rng);
         }
+        let mixture = DrawnMixture {
+            logits,
+            mean,
+            log_std,
+            dims,
+        };
+        let tries = self.draws.free_draw_tries.max(1);
+        let mut checker = (tries > 1).then(|| scene.checker());
+        let mut tried = 0;
+        loop {
+            let (config, gaussian) = mixture.draw(&features, &newest, widen, scene, rng);
+            tried += 1;
+            // The last try is not tested: the extension tests it anyway.
+            let free = match checker.as_mut() {
+                Some(c) if tried < tries => c.config_valid(&config),
+                _ => true,
+            };
+            if free {
+                let mut sample = Sample::unchecked(config, Some(gaussian));
+                sample.checks = checker.map_or(0, |c| c.checks());
+                return sample;
+            }
+        }
+    }
+}
+
+/// A decoded mixture as a learned draw samples it: flat logits, means and
+/// log-stds of `dims` values per component.
+struct DrawnMixture<'a> {
+    logits: &'a [f32],
+    mean: &'a [f32],
+    log_std: &'a [f32],
+    dims: usize,
+}
+
+impl DrawnMixture<'_> {
+    /// One configuration: a component by its weight, then its Gaussian
+    /// around `newest`, widened by `widen`, moved into the configuration
+    /// space; with the Gaussian it came from.
+    fn draw(
+        &self,
+        features: &Features,
+        newest: &Config,
+        widen: f64,
+        scene: &Scene,
+        rng: &mut PlanRng,
+    ) -> (Config, Gaussian) {
+        let dims = self.dims;
         // One component draws no extra random number, so a single-Gaussian
         // model plans exactly as before the mixture head existed.
-        let c = if components > 1 {
-            pick_component(logits, rng.random::<f64>())
+        let c = if self.logits.len() > 1 {
+            pick_component(self.logits, rng.random::<f64>())
         } else {
             0
         };
         let (mean, log_std) = (
-            &mean[c * dims..(c + 1) * dims],
-            &log_std[c * dims..(c + 1) * dims],
+            &self.mean[c * dims..(c + 1) * dims],
+            &self.log_std[c * dims..(c + 1) * dims],
         );
         let mut offset = vec![0f32; dims];
         let mut std = Config::zeros(dims);
@@ -518,14 +588,12 @@ impl Sampler for LearnedSampler<'_> {
         // A draw outside the configuration space is moved to its border.
         let config = scene
             .robot
-            .clamp_into(&scene.bounds, &features.apply_offset(&newest, &offset));
-        Sample::unchecked(
-            config,
-            Some(Gaussian {
-                mean: features.apply_offset(&newest, mean),
-                std,
-            }),
-        )
+            .clamp_into(&scene.bounds, &features.apply_offset(newest, &offset));
+        let gaussian = Gaussian {
+            mean: features.apply_offset(newest, mean),
+            std,
+        };
+        (config, gaussian)
     }
 }
 
@@ -606,6 +674,7 @@ mod tests {
             uniform_mix: 0.3,
             stall_growth: 1.2,
             max_widening: 4.0,
+            free_draw_tries: 1,
         };
         assert_eq!(draws.widening(0), 1.0);
         assert!((draws.widening(1) - 1.2).abs() < 1e-12);
