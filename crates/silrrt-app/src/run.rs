@@ -9,7 +9,9 @@ use silrrt_core::planner::replay::SearchSnapshot;
 use silrrt_core::planner::{PlanOutcome, PlanSettings};
 use silrrt_core::scene::Scene;
 use silrrt_learn::model::inference_cache::InferenceCache;
-use silrrt_learn::model::learned_sampler::{DEFAULT_UNIFORM_MIX, DrawOptions};
+use silrrt_learn::model::learned_sampler::{
+    DEFAULT_FREE_DRAW_TRIES, DEFAULT_UNIFORM_MIX, DrawOptions,
+};
 use silrrt_learn::model::mpnet::Mpnet;
 use silrrt_learn::model::{BackendKind, ModelError, Models};
 use silrrt_learn::registry::{
@@ -34,6 +36,8 @@ pub struct RunSettings {
     pub seed: u64,
     /// Probability of a uniform draw in SIL-RRT*.
     pub uniform_mix: f64,
+    /// Configurations a learned draw may try for a collision-free one.
+    pub free_draw_tries: u32,
     /// Keep refining until the cap.
     pub anytime: bool,
 }
@@ -48,7 +52,19 @@ impl Default for RunSettings {
             max_samples: 500,
             seed: 0,
             uniform_mix: DEFAULT_UNIFORM_MIX,
+            free_draw_tries: DEFAULT_FREE_DRAW_TRIES,
             anytime: false,
+        }
+    }
+}
+
+impl RunSettings {
+    /// SIL-RRT\*'s draw options from the panel's values, kept in range (the
+    /// sliders allow nothing else; a value set in code is clamped).
+    pub fn draws(&self) -> DrawOptions {
+        DrawOptions {
+            free_draw_tries: self.free_draw_tries.max(1),
+            ..DrawOptions::with_uniform_mix(self.uniform_mix.clamp(0.0, 1.0))
         }
     }
 }
@@ -83,7 +99,7 @@ pub fn plan(
     };
     let device = settings.backend.device();
     let mut learned = Learned::none(&device);
-    learned.draws = DrawOptions::with_uniform_mix(settings.uniform_mix.clamp(0.0, 1.0));
+    learned.draws = settings.draws();
     if let Some(role) = settings.planner.model() {
         let dir = settings
             .model
@@ -262,6 +278,24 @@ mod tests {
         r.samples_per_second = 2.0;
         r.tick(1.0);
         assert_eq!(r.snapshot().samples, 2);
+    }
+
+    #[test]
+    fn the_panels_draw_settings_reach_the_planner_in_range() {
+        let d = RunSettings::default().draws();
+        assert_eq!(d, DrawOptions::default());
+        let set = RunSettings {
+            uniform_mix: 1.5,
+            free_draw_tries: 0,
+            ..RunSettings::default()
+        }
+        .draws();
+        assert_eq!((set.uniform_mix, set.free_draw_tries), (1.0, 1));
+        let paper = RunSettings {
+            free_draw_tries: 1,
+            ..RunSettings::default()
+        };
+        assert_eq!(paper.draws().free_draw_tries, 1);
     }
 
     #[test]

@@ -268,6 +268,11 @@ pub(super) fn planner_section(app: &mut App, ui: &mut Ui) {
             ui.label("uniform mix");
             ui.add(egui::Slider::new(&mut run.uniform_mix, 0.0..=1.0));
         });
+        ui.horizontal(|ui| {
+            ui.label("free draw tries");
+            ui.add(egui::Slider::new(&mut run.free_draw_tries, 1..=50))
+                .on_hover_text("configurations a learned draw may try for a collision-free one (1: the paper's)");
+        });
     }
     drag1(ui, "step size", &mut run.step_size, 0.05);
     run.step_size = run.step_size.max(0.01);
