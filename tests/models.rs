@@ -739,10 +739,12 @@ fn free_draw_tries_keep_learned_draws_out_of_the_obstacles_within_one_sample() {
     let (one, ten) = (run(1), run(10));
     assert!(one.0 > 50 && ten.0 > 50, "{one:?} {ten:?}");
     let share = |t: (usize, usize, usize, u64)| t.1 as f64 / t.0 as f64;
-    // With one try a good share of the draws collide; with ten, a draw
-    // collides only when all ten did.
-    assert!(share(one) > 0.2, "{one:?}");
-    assert!(share(ten) < share(one) / 4.0, "{one:?} {ten:?}");
+    // With one try half the draws collide; with ten, a draw collides only
+    // when no try was free and reachable by a free first step, and its
+    // last, untested one collides (about one draw in five here: the slot's
+    // mouth is narrow).
+    assert!(share(one) > 0.4, "{one:?}");
+    assert!(share(ten) < share(one) / 2.0, "{one:?} {ten:?}");
     // The configurations a draw tested count among the checks: more per
     // sample than the extension alone makes.
     let per_sample = |t: (usize, usize, usize, u64)| t.3 as f64 / t.2 as f64;
@@ -978,6 +980,7 @@ fn a_mixture_query_gives_the_gaussians_a_draw_samples_from() {
         target: &scene.goal,
         branch: &branch,
         fallback: silrrt::planner::Fallback::Uniform,
+        step_size: PlanSettings::default().step_size,
     };
     let drawn = sampler
         .sample(&request, &mut PlanRng::seed_from_u64(7))

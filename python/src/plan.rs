@@ -123,7 +123,8 @@ pub fn planners() -> Vec<&'static str> {
 /// the scene's robot. Settings: `step_size`, `goal_bias`, `anytime`,
 /// `extend_steps`, `straight_line_first`, `uniform_mix`, `stall_growth`,
 /// `max_widening`, `free_draw_tries` (configurations a learned draw may try
-/// for a collision-free one; 1 = the paper's), `fallback` (`"uniform"`, or `"bridge"`: bridge-test
+/// for one that is free and reachable by a free first step; 1 = the
+/// paper's), `fallback` (`"uniform"`, or `"bridge"`: bridge-test
 /// draws for every draw that is not a learned one) with `bridge_sigma`,
 /// `backend` and `events` (keep the event log). The GIL is released while it plans.
 #[pyfunction]

@@ -36,7 +36,8 @@ pub struct RunSettings {
     pub seed: u64,
     /// Probability of a uniform draw in SIL-RRT*.
     pub uniform_mix: f64,
-    /// Configurations a learned draw may try for a collision-free one.
+    /// Configurations a learned draw may try for one that is free and
+    /// reachable by a free first step.
     pub free_draw_tries: u32,
     /// Keep refining until the cap.
     pub anytime: bool,

@@ -271,7 +271,7 @@ pub(super) fn planner_section(app: &mut App, ui: &mut Ui) {
         ui.horizontal(|ui| {
             ui.label("free draw tries");
             ui.add(egui::Slider::new(&mut run.free_draw_tries, 1..=50))
-                .on_hover_text("configurations a learned draw may try for a collision-free one (1: the paper's)");
+                .on_hover_text("configurations a learned draw may try for one that is free and reachable by a free first step (1: the paper's)");
         });
     }
     drag1(ui, "step size", &mut run.step_size, 0.05);

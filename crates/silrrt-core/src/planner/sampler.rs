@@ -27,6 +27,9 @@ pub struct SampleRequest<'a> {
     /// How a draw that is not a learned one is made (the plan's
     /// [`PlanSettings::fallback`](super::PlanSettings::fallback)).
     pub fallback: Fallback,
+    /// The plan's largest extension ([`PlanSettings::step_size`](super::PlanSettings::step_size)):
+    /// how far the first step towards the draw will go.
+    pub step_size: f64,
 }
 
 /// One draw.

@@ -79,6 +79,7 @@ impl<'s> Search<'s> {
             target,
             branch: &self.branch[..len],
             fallback: self.settings.fallback,
+            step_size: self.settings.step_size,
         };
         let mut s = sampler.sample(&request, &mut self.rng);
         self.checker.count_checks(s.checks);

@@ -22,6 +22,7 @@ use silrrt_core::config::Config;
 use silrrt_core::generate::{CLOUD_POINTS, PointCloud};
 pub use silrrt_core::planner::sampler::standard_normal;
 use silrrt_core::planner::{Gaussian, PlanRng, Sample, SampleRequest, Sampler};
+use silrrt_core::robot::CollisionChecker;
 use silrrt_core::scene::Scene;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
@@ -55,8 +56,8 @@ pub struct DrawOptions {
     /// [`DEFAULT_MAX_WIDENING`].
     pub max_widening: f64,
     /// How many configurations a learned draw may sample from its mixture
-    /// to find a collision-free one (1: the paper's, a draw may collide);
-    /// see [`DEFAULT_FREE_DRAW_TRIES`].
+    /// to find one that is free and reachable by a free first step (1: the
+    /// paper's, a draw may collide); see [`DEFAULT_FREE_DRAW_TRIES`].
     pub free_draw_tries: u32,
 }
 
@@ -195,19 +196,22 @@ pub const DEFAULT_MAX_WIDENING: f64 = 4.0;
 
 /// The default [`DrawOptions::free_draw_tries`]: a learned draw samples its
 /// mixture (a component by its weight, then its Gaussian) up to 10 times
-/// and returns the first configuration that is collision-free, else the
-/// last one; the configurations it tests count among the plan's collision
-/// checks, and the draw is still one sample (docs/protocol.md §3).
+/// and returns the first configuration that is collision-free and whose
+/// first step from the tree's newest node is free too, else the last one;
+/// the configurations and motions it tests count among the plan's
+/// collision checks, and the draw is still one sample (docs/protocol.md §3).
 ///
 /// Why: a learned draw lies within about a step of the tree, so a draw in
-/// collision usually adds nothing, and before a gap or in a pocket most of
-/// a tree's mixture is in the obstacles. Since 2026-12-23; on the
-/// validation sets (`scripts/validate.sh`, 3 seeds, certified problems,
-/// results/2026-12-23-valid-draws) 10 tries against 1 solved 98.96%
-/// against 97.89% of the rigid body's `validation` and 72.42% against
-/// 62.78% of `validation-hard`, the snake's 99.73% against 99.20% and
-/// 58.28% against 51.41%. Free uniform draws, tried for BiRRT\* the same
-/// way, solved fewer hard problems, so uniform draws stay the paper's.
+/// collision, or behind an obstacle, usually adds nothing, and before a gap
+/// or in a pocket most of a tree's mixture is in the obstacles. Since
+/// 2026-12-23; on the validation sets (`scripts/validate.sh`, 3 seeds,
+/// certified problems, results/2026-12-23-valid-draws), against the
+/// paper's single try: the rigid body's `validation` 97.89% → 99.03% and
+/// `validation-hard` 62.78% → 76.35%, the snake's 99.20% → 99.77% and
+/// 51.41% → 64.63% (median samples 169 → 60). Testing the configuration
+/// alone gave 98.96%, 72.42%, 99.73% and 58.28%; 3 and 30 tries were worse
+/// than 10 on one set or another. Free uniform draws, tried for BiRRT\* the
+/// same way, solved fewer hard problems, so uniform draws stay the paper's.
 pub const DEFAULT_FREE_DRAW_TRIES: u32 = 10;
 
 impl<'m> LearnedSampler<'m> {
@@ -533,7 +537,9 @@ impl Sampler for LearnedSampler<'_> {
             tried += 1;
             // The last try is not tested: the extension tests it anyway.
             let free = match checker.as_mut() {
-                Some(c) if tried < tries => c.config_valid(&config),
+                Some(c) if tried < tries => {
+                    reachable(c, scene, &newest, &config, request.step_size)
+                }
                 _ => true,
             };
             if free {
@@ -542,6 +548,23 @@ impl Sampler for LearnedSampler<'_> {
                 return sample;
             }
         }
+    }
+}
+
+/// Whether a learned draw's `config` is worth extending towards: it is
+/// collision-free, and so is the first step towards it from the tree's
+/// newest node `newest` (which its Gaussian is centred on, and which is
+/// usually the node the extension starts from), at most `step` long.
+fn reachable(
+    checker: &mut CollisionChecker<'_>,
+    scene: &Scene,
+    newest: &Config,
+    config: &Config,
+    step: f64,
+) -> bool {
+    checker.config_valid(config) && {
+        let first = scene.robot.steer(newest, config, step);
+        checker.motion_valid(newest, &first)
     }
 }
 
@@ -666,7 +689,56 @@ pub fn plan_sil_rrt_star(
 
 #[cfg(test)]
 mod tests {
-    use super::{DrawOptions, pick_component};
+    use super::{DrawOptions, pick_component, reachable};
+    use silrrt_core::config::Config;
+    use silrrt_core::scene::Scene;
+
+    #[test]
+    fn a_draw_is_reachable_when_it_and_the_first_step_towards_it_are_free() {
+        // A point in a 32-wide square; a wall from x = 10 to 11 across y in
+        // [0, 20].
+        let scene = Scene::from_json(
+            "wall.json",
+            r#"{"version": 1, "name": "wall", "robot": {"kind": "point2d"},
+            "bounds": {"min": [0, 0], "max": [32, 32]},
+            "obstacles": [{"box": {"center": [10.5, 10], "half_extents": [0.5, 10]}}],
+            "start": [1, 1], "goal": [30, 1]}"#,
+        )
+        .unwrap();
+        let q = |x: f64, y: f64| Config::from_slice(&[x, y]).unwrap();
+        let mut checker = scene.checker();
+        let newest = q(9.0, 5.0);
+        // Free, on the near side.
+        assert!(reachable(&mut checker, &scene, &newest, &q(8.0, 6.0), 2.0));
+        // In the wall.
+        assert!(!reachable(
+            &mut checker,
+            &scene,
+            &newest,
+            &q(10.5, 5.0),
+            2.0
+        ));
+        // Free, but the step towards it crosses the wall.
+        assert!(!reachable(
+            &mut checker,
+            &scene,
+            &newest,
+            &q(11.5, 5.0),
+            2.0
+        ));
+        // Free and far: only the first step counts, and it is free.
+        assert!(reachable(&mut checker, &scene, &newest, &q(9.0, 30.0), 2.0));
+        // Beyond the wall and far, the first step (2 long) stops short of it.
+        assert!(reachable(&mut checker, &scene, &newest, &q(30.0, 5.0), 0.9));
+        assert!(!reachable(
+            &mut checker,
+            &scene,
+            &newest,
+            &q(30.0, 5.0),
+            2.0
+        ));
+        assert!(checker.checks() > 6);
+    }
 
     #[test]
     fn a_stalled_tree_widens_by_the_growth_up_to_the_largest_widening() {
