@@ -708,35 +708,19 @@ mod tests {
         let q = |x: f64, y: f64| Config::from_slice(&[x, y]).unwrap();
         let mut checker = scene.checker();
         let newest = q(9.0, 5.0);
+        let mut reach = |x, y, step| reachable(&mut checker, &scene, &newest, &q(x, y), step);
         // Free, on the near side.
-        assert!(reachable(&mut checker, &scene, &newest, &q(8.0, 6.0), 2.0));
+        assert!(reach(8.0, 6.0, 2.0));
         // In the wall.
-        assert!(!reachable(
-            &mut checker,
-            &scene,
-            &newest,
-            &q(10.5, 5.0),
-            2.0
-        ));
+        assert!(!reach(10.5, 5.0, 2.0));
         // Free, but the step towards it crosses the wall.
-        assert!(!reachable(
-            &mut checker,
-            &scene,
-            &newest,
-            &q(11.5, 5.0),
-            2.0
-        ));
+        assert!(!reach(11.5, 5.0, 2.0));
         // Free and far: only the first step counts, and it is free.
-        assert!(reachable(&mut checker, &scene, &newest, &q(9.0, 30.0), 2.0));
-        // Beyond the wall and far, the first step (2 long) stops short of it.
-        assert!(reachable(&mut checker, &scene, &newest, &q(30.0, 5.0), 0.9));
-        assert!(!reachable(
-            &mut checker,
-            &scene,
-            &newest,
-            &q(30.0, 5.0),
-            2.0
-        ));
+        assert!(reach(9.0, 30.0, 2.0));
+        // Beyond the wall and far: a first step of 0.9 stops short of the
+        // wall (at x = 9.9), one of 2 runs into it.
+        assert!(reach(30.0, 5.0, 0.9));
+        assert!(!reach(30.0, 5.0, 2.0));
         assert!(checker.checks() > 6);
     }
 
