@@ -80,8 +80,14 @@ def bench(
     models: Optional[str] = None,
     backend: str = "cpu",
     shards: Optional[int] = None,
+    **draws: Any,
 ) -> list:
     """The rows of ``silrrt bench --env ENV --set SET`` (one dict per plan).
+
+    ``draws`` are SIL-RRT*'s draw options, passed on to
+    :func:`bench_workspaces`: ``uniform_mix``, ``stall_growth``,
+    ``max_widening`` and ``free_draw_tries`` (the command line's defaults
+    when left out).
 
     The set is read from ``{sets}/{env}-{set}`` and generated there first if
     missing. ``workspaces`` keeps the first N. Without an ``executor`` every
@@ -101,7 +107,7 @@ def bench(
     if workspaces is not None:
         chosen = chosen[:workspaces]
     args = (problem_set.path, planners, seeds)
-    kwargs = {"models": models, "backend": backend}
+    kwargs = {"models": models, "backend": backend, **draws}
     if executor is None:
         rows, _absent = bench_workspaces(*args, workspaces=chosen, **kwargs)
     else:
