@@ -38,6 +38,8 @@ fn a_short_wsil_run_writes_a_model_and_a_rerun_stream() {
             "--waypoint-spacing",
             "2",
             "--augment-symmetry",
+            "--collect-free-draw-tries",
+            "3",
         ])
         .arg("--record")
         .arg(&rrd)
@@ -57,6 +59,7 @@ fn a_short_wsil_run_writes_a_model_and_a_rerun_stream() {
     assert_eq!(prov["options"]["waypoint_spacing"], 2.0);
     assert_eq!(prov["options"]["augment_symmetry"], true);
     assert_eq!(prov["options"]["collect_extend_steps"], 1);
+    assert_eq!(prov["options"]["collect_free_draw_tries"], 3);
     assert_eq!(prov["report"]["iterations"], 6);
     // The loss log and its curves: one row per iteration, a parsable SVG.
     let csv = std::fs::read_to_string(out.join("losses.csv")).unwrap();

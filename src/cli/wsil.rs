@@ -64,6 +64,11 @@ pub struct WsilArgs {
     /// classic extension, which gives shorter paths to imitate).
     #[arg(long, default_value_t = silrrt::train::wsil::DEFAULT_COLLECT_EXTEND_STEPS)]
     collect_extend_steps: usize,
+    /// Free-draw tries of the SIL-RRT* that collects episodes (1: the
+    /// paper's draw, which the shipped WSIL models were collected with; see
+    /// `silrrt plan --help`, whose default is 10).
+    #[arg(long, default_value_t = silrrt::train::wsil::DEFAULT_COLLECT_FREE_DRAW_TRIES)]
+    collect_free_draw_tries: u32,
     /// Draw every Nth episode in full in Rerun.
     #[arg(long, default_value_t = WsilOptions::default().log_episode_every)]
     log_episode_every: usize,
@@ -93,6 +98,10 @@ pub fn run(a: WsilArgs) -> Result<()> {
         "--k-divisor must be positive and K, λ finite"
     );
     super::common::check_at_least_one("--collect-extend-steps", Some(a.collect_extend_steps))?;
+    super::common::check_at_least_one(
+        "--collect-free-draw-tries",
+        Some(a.collect_free_draw_tries as usize),
+    )?;
     let opts = WsilOptions {
         iterations: l.iterations_or(WsilOptions::default().iterations),
         seed: l.seed,
@@ -119,6 +128,7 @@ pub fn run(a: WsilArgs) -> Result<()> {
         waypoint_spacing: super::common::waypoint_spacing(a.waypoint_spacing)?,
         augment_symmetry: a.augment_symmetry,
         collect_extend_steps: a.collect_extend_steps,
+        collect_free_draw_tries: a.collect_free_draw_tries,
     };
     let rec = Recorder::open("silrrt-wsil", a.rerun.sink().as_ref())?;
     let mut watcher = Watcher {

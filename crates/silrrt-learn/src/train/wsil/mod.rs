@@ -22,7 +22,8 @@ pub mod watch;
 
 pub use loss::{estimator_mask, masked_half_mse, sampler_loss, weight};
 pub use options::{
-    DEFAULT_COLLECT_EXTEND_STEPS, DEFAULT_WAYPOINT_SPACING, WsilOptions, epsilon, k_at,
+    DEFAULT_COLLECT_EXTEND_STEPS, DEFAULT_COLLECT_FREE_DRAW_TRIES, DEFAULT_WAYPOINT_SPACING,
+    WsilOptions, epsilon, k_at,
 };
 pub use run::{WsilRun, checkpoint_options};
 pub use watch::{EpisodeCounts, EpisodeTick, EveryEpisode, WsilReport, WsilTick, WsilWatcher};

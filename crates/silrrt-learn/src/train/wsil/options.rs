@@ -75,6 +75,25 @@ pub struct WsilOptions {
     /// see [`DEFAULT_COLLECT_EXTEND_STEPS`].
     #[serde(default = "default_collect_extend_steps")]
     pub collect_extend_steps: usize,
+    /// Free-draw tries of the SIL-RRT\* that collects episodes (see
+    /// [`crate::model::learned_sampler::DrawOptions::free_draw_tries`]).
+    /// One, the paper's draw, by default, and what runs saved before this
+    /// option used; see [`DEFAULT_COLLECT_FREE_DRAW_TRIES`].
+    #[serde(default = "default_collect_free_draw_tries")]
+    pub collect_free_draw_tries: u32,
+}
+
+/// The default [`WsilOptions::collect_free_draw_tries`]: one try, the
+/// paper's draw, although SIL-RRT\* plans with
+/// [`crate::model::learned_sampler::DEFAULT_FREE_DRAW_TRIES`].
+///
+/// The shipped WSIL models were collected so (before 2026-12-23), and a
+/// default that followed the planner's would make their commands collect
+/// other episodes; free draws in the collection are not measured.
+pub const DEFAULT_COLLECT_FREE_DRAW_TRIES: u32 = 1;
+
+fn default_collect_free_draw_tries() -> u32 {
+    DEFAULT_COLLECT_FREE_DRAW_TRIES
 }
 
 /// The default [`WsilOptions::collect_extend_steps`]: one step, although
@@ -116,6 +135,7 @@ impl Default for WsilOptions {
             waypoint_spacing: Some(DEFAULT_WAYPOINT_SPACING),
             augment_symmetry: false,
             collect_extend_steps: DEFAULT_COLLECT_EXTEND_STEPS,
+            collect_free_draw_tries: DEFAULT_COLLECT_FREE_DRAW_TRIES,
         }
     }
 }
@@ -179,5 +199,18 @@ mod tests {
         o.as_object_mut().unwrap().remove("estimator_on_rrt_paths");
         let o: WsilOptions = serde_json::from_value(o).unwrap();
         assert!(!o.estimator_on_rrt_paths);
+    }
+
+    #[test]
+    fn old_option_files_collect_with_the_papers_single_try() {
+        let tuned = WsilOptions {
+            collect_free_draw_tries: 10,
+            ..WsilOptions::default()
+        };
+        let mut o = serde_json::to_value(tuned).unwrap();
+        o.as_object_mut().unwrap().remove("collect_free_draw_tries");
+        let o: WsilOptions = serde_json::from_value(o).unwrap();
+        assert_eq!(o.collect_free_draw_tries, 1);
+        assert_eq!(WsilOptions::default().collect_free_draw_tries, 1);
     }
 }

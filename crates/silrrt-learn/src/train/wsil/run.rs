@@ -238,7 +238,10 @@ impl<'a> WsilRun<'a> {
                     &net,
                     self.meta.sampler.context_nodes,
                     &self.plain,
-                    DrawOptions::with_uniform_mix(self.opts.uniform_mix),
+                    DrawOptions {
+                        free_draw_tries: self.opts.collect_free_draw_tries,
+                        ..DrawOptions::with_uniform_mix(self.opts.uniform_mix)
+                    },
                     &settings,
                     // The weights change after every episode: no latents
                     // to share between episodes.
