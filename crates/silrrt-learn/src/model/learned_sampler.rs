@@ -552,9 +552,13 @@ impl Sampler for LearnedSampler<'_> {
 }
 
 /// Whether a learned draw's `config` is worth extending towards: it is
-/// collision-free, and so is the first step towards it from the tree's
-/// newest node `newest` (which its Gaussian is centred on, and which is
-/// usually the node the extension starts from), at most `step` long.
+/// collision-free, and so is the motion of the first step towards it from
+/// the tree's newest node `newest` (which its Gaussian is centred on, and
+/// which is usually the node the extension starts from), at most `step`
+/// long. The motion test covers the poses between the step's ends, as
+/// [`CollisionChecker::motion_valid`] does: the step's end is the draw
+/// itself when the draw lies within a step, and is left to the extension
+/// otherwise.
 fn reachable(
     checker: &mut CollisionChecker<'_>,
     scene: &Scene,
