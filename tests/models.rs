@@ -702,10 +702,24 @@ fn free_draw_tries_keep_learned_draws_out_of_the_obstacles_within_one_sample() {
         max_widening: 1000.0,
         free_draw_tries,
     };
-    // (learned draws, those in collision, samples, collision checks) over
-    // three seeds.
+    /// Counts over three seeds.
+    #[derive(Debug, Default)]
+    struct Totals {
+        learned: usize,
+        colliding: usize,
+        samples: usize,
+        checks: u64,
+    }
+    impl Totals {
+        fn colliding_share(&self) -> f64 {
+            self.colliding as f64 / self.learned as f64
+        }
+        fn checks_per_sample(&self) -> f64 {
+            self.checks as f64 / self.samples as f64
+        }
+    }
     let run = |tries| {
-        let mut totals = (0usize, 0usize, 0usize, 0u64);
+        let mut totals = Totals::default();
         for seed in 0..3 {
             let settings = PlanSettings {
                 max_samples: 100,
@@ -724,31 +738,35 @@ fn free_draw_tries_keep_learned_draws_out_of_the_obstacles_within_one_sample() {
                 {
                     events += 1;
                     if gaussian.is_some() {
-                        totals.0 += 1;
-                        totals.1 += !checker.config_valid(config) as usize;
+                        totals.learned += 1;
+                        totals.colliding += !checker.config_valid(config) as usize;
                     }
                 }
             }
             // However many configurations a draw tried, it is one sample.
             assert_eq!(events, out.samples);
-            totals.2 += out.samples;
-            totals.3 += out.collision_checks;
+            totals.samples += out.samples;
+            totals.checks += out.collision_checks;
         }
         totals
     };
     let (one, ten) = (run(1), run(10));
-    assert!(one.0 > 50 && ten.0 > 50, "{one:?} {ten:?}");
-    let share = |t: (usize, usize, usize, u64)| t.1 as f64 / t.0 as f64;
+    assert!(one.learned > 50 && ten.learned > 50, "{one:?} {ten:?}");
     // With one try half the draws collide; with ten, a draw collides only
     // when no try was free and reachable by a free first step, and its
     // last, untested one collides (about one draw in five here: the slot's
     // mouth is narrow).
-    assert!(share(one) > 0.4, "{one:?}");
-    assert!(share(ten) < share(one) / 2.0, "{one:?} {ten:?}");
+    assert!(one.colliding_share() > 0.4, "{one:?}");
+    assert!(
+        ten.colliding_share() < one.colliding_share() / 2.0,
+        "{one:?} {ten:?}"
+    );
     // The configurations a draw tested count among the checks: more per
     // sample than the extension alone makes.
-    let per_sample = |t: (usize, usize, usize, u64)| t.3 as f64 / t.2 as f64;
-    assert!(per_sample(ten) > per_sample(one), "{one:?} {ten:?}");
+    assert!(
+        ten.checks_per_sample() > one.checks_per_sample(),
+        "{one:?} {ten:?}"
+    );
 }
 
 #[test]

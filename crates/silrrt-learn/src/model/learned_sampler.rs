@@ -18,7 +18,7 @@ use super::local::push_local_context;
 use super::{DecoderInput, Features, Mixture, SamplerNet};
 use burn::tensor::{Device, Tensor, TensorData};
 use rand::{RngExt, SeedableRng};
-use silrrt_core::config::Config;
+use silrrt_core::config::{Config, MAX_DIMS};
 use silrrt_core::generate::{CLOUD_POINTS, PointCloud};
 pub use silrrt_core::planner::sampler::standard_normal;
 use silrrt_core::planner::{Gaussian, PlanRng, Sample, SampleRequest, Sampler};
@@ -359,21 +359,18 @@ impl<'m> LearnedSampler<'m> {
         let d = self.decode(&features, encoded.latents.clone(), tokens, &newest, scene);
         let dims = scene.robot.dims();
         let weights = softmax(&d.logits);
+        let mixture = DrawnMixture {
+            logits: &d.logits,
+            mean: &d.mean,
+            log_std: &d.log_std,
+            dims,
+        };
         (0..d.logits.len())
             .filter(|c| d.mean.len() >= (c + 1) * dims && d.log_std.len() >= (c + 1) * dims)
-            .map(|c| {
-                let mean = &d.mean[c * dims..(c + 1) * dims];
-                let mut std = Config::zeros(dims);
-                for i in 0..dims {
-                    std[i] = (d.log_std[c * dims + i] as f64).exp() * features.offset_scale(i);
-                }
-                Component {
-                    weight: weights[c],
-                    gaussian: Gaussian {
-                        mean: features.apply_offset(&newest, mean),
-                        std,
-                    },
-                }
+            .map(|c| Component {
+                weight: weights[c],
+                // Unwidened: the network's own distribution.
+                gaussian: mixture.gaussian(c, &features, &newest, 1.0),
             })
             .collect()
     }
@@ -533,7 +530,7 @@ impl Sampler for LearnedSampler<'_> {
         let mut checker = (tries > 1).then(|| scene.checker());
         let mut tried = 0;
         loop {
-            let (config, gaussian) = mixture.draw(&features, &newest, widen, scene, rng);
+            let (config, c) = mixture.draw(&features, &newest, widen, scene, rng);
             tried += 1;
             // The last try is not tested: the extension tests it anyway.
             let free = match checker.as_mut() {
@@ -543,6 +540,7 @@ impl Sampler for LearnedSampler<'_> {
                 _ => true,
             };
             if free {
+                let gaussian = mixture.gaussian(c, &features, &newest, widen);
                 let mut sample = Sample::unchecked(config, Some(gaussian));
                 sample.checks = checker.map_or(0, |c| c.checks());
                 return sample;
@@ -582,9 +580,18 @@ struct DrawnMixture<'a> {
 }
 
 impl DrawnMixture<'_> {
+    /// Component `c`'s means and log-stds.
+    fn component(&self, c: usize) -> (&[f32], &[f32]) {
+        let d = self.dims;
+        (
+            &self.mean[c * d..(c + 1) * d],
+            &self.log_std[c * d..(c + 1) * d],
+        )
+    }
+
     /// One configuration: a component by its weight, then its Gaussian
     /// around `newest`, widened by `widen`, moved into the configuration
-    /// space; with the Gaussian it came from.
+    /// space; with the component it came from.
     fn draw(
         &self,
         features: &Features,
@@ -592,8 +599,7 @@ impl DrawnMixture<'_> {
         widen: f64,
         scene: &Scene,
         rng: &mut PlanRng,
-    ) -> (Config, Gaussian) {
-        let dims = self.dims;
+    ) -> (Config, usize) {
         // One component draws no extra random number, so a single-Gaussian
         // model plans exactly as before the mixture head existed.
         let c = if self.logits.len() > 1 {
@@ -601,26 +607,33 @@ impl DrawnMixture<'_> {
         } else {
             0
         };
-        let (mean, log_std) = (
-            &self.mean[c * dims..(c + 1) * dims],
-            &self.log_std[c * dims..(c + 1) * dims],
-        );
-        let mut offset = vec![0f32; dims];
-        let mut std = Config::zeros(dims);
-        for i in 0..dims {
+        let (mean, log_std) = self.component(c);
+        // On the stack: a draw may make up to `free_draw_tries` of these.
+        let mut offset = [0f32; MAX_DIMS];
+        for i in 0..self.dims {
             let s = (log_std[i] as f64).exp() * widen;
             offset[i] = (mean[i] as f64 + s * standard_normal(rng)) as f32;
-            std[i] = s * features.offset_scale(i);
         }
         // A draw outside the configuration space is moved to its border.
-        let config = scene
-            .robot
-            .clamp_into(&scene.bounds, &features.apply_offset(newest, &offset));
-        let gaussian = Gaussian {
+        let config = scene.robot.clamp_into(
+            &scene.bounds,
+            &features.apply_offset(newest, &offset[..self.dims]),
+        );
+        (config, c)
+    }
+
+    /// Component `c`'s Gaussian in configuration space around `newest`,
+    /// widened by `widen`: what a draw from it reports.
+    fn gaussian(&self, c: usize, features: &Features, newest: &Config, widen: f64) -> Gaussian {
+        let (mean, log_std) = self.component(c);
+        let mut std = Config::zeros(self.dims);
+        for i in 0..self.dims {
+            std[i] = (log_std[i] as f64).exp() * widen * features.offset_scale(i);
+        }
+        Gaussian {
             mean: features.apply_offset(newest, mean),
             std,
-        };
-        (config, gaussian)
+        }
     }
 }
 
