@@ -21,6 +21,16 @@ fn cpu() -> Device {
     d
 }
 
+/// The CPU device, the shipped scene `scenes/SCENE.json` and the shipped
+/// model folder `assets/models/FOLDER`.
+fn shipped(scene: &str, folder: &str) -> (Device, Scene, Models) {
+    let dev = cpu();
+    let root = env!("CARGO_MANIFEST_DIR");
+    let scene = Scene::load(format!("{root}/scenes/{scene}.json")).unwrap();
+    let m = Models::load(format!("{root}/assets/models/{folder}"), &dev).unwrap();
+    (dev, scene, m)
+}
+
 fn ramp(shape: &[usize], device: &Device) -> Vec<f32> {
     let _ = device;
     let n: usize = shape.iter().product();
@@ -591,10 +601,7 @@ fn plan_learned(
 
 #[test]
 fn a_stalled_tree_resamples_its_cached_mixture_and_plans_exactly_as_without() {
-    let dev = cpu();
-    let root = env!("CARGO_MANIFEST_DIR");
-    let scene = Scene::load(format!("{root}/scenes/2d-two-rooms.json")).unwrap();
-    let m = Models::load(format!("{root}/assets/models/2d"), &dev).unwrap();
+    let (_, scene, m) = shipped("2d-two-rooms", "2d");
     let (mut reused, mut saved_calls) = (0, 0);
     for seed in 0..4 {
         let run = |reuse: bool| plan_learned(&m, &scene, seed, |s| s.reuse_decoded = reuse);
@@ -615,10 +622,7 @@ fn a_stalled_tree_resamples_its_cached_mixture_and_plans_exactly_as_without() {
 
 #[test]
 fn reusing_first_block_rows_leaves_every_plan_the_same() {
-    let dev = cpu();
-    let root = env!("CARGO_MANIFEST_DIR");
-    let scene = Scene::load(format!("{root}/scenes/rigid-warehouse.json")).unwrap();
-    let m = Models::load(format!("{root}/assets/models/rigid"), &dev).unwrap();
+    let (_, scene, m) = shipped("rigid-warehouse", "rigid");
     let mut rows_reused = 0;
     for seed in 0..3 {
         let run = |reuse: bool| plan_learned(&m, &scene, seed, |s| s.reuse_rows = reuse);
@@ -638,10 +642,7 @@ fn reusing_first_block_rows_leaves_every_plan_the_same() {
 fn every_learned_draw_lies_in_the_configuration_space() {
     use silrrt::planner::events::SearchEvent;
     use silrrt::robot::Robot;
-    let dev = cpu();
-    let root = env!("CARGO_MANIFEST_DIR");
-    let scene = Scene::load(format!("{root}/scenes/snake-gap.json")).unwrap();
-    let m = Models::load(format!("{root}/assets/models/snake"), &dev).unwrap();
+    let (dev, scene, m) = shipped("snake-gap", "snake");
     let Robot::Snake2d(snake) = scene.robot else {
         panic!("snake-gap is a snake scene")
     };
@@ -690,10 +691,7 @@ fn every_learned_draw_lies_in_the_configuration_space() {
 #[test]
 fn free_draw_tries_keep_learned_draws_out_of_the_obstacles_within_one_sample() {
     use silrrt::planner::events::SearchEvent;
-    let dev = cpu();
-    let root = env!("CARGO_MANIFEST_DIR");
-    let scene = Scene::load(format!("{root}/scenes/rigid-slot.json")).unwrap();
-    let m = Models::load(format!("{root}/assets/models/rigid"), &dev).unwrap();
+    let (dev, scene, m) = shipped("rigid-slot", "rigid");
     let ctx = m.meta.sampler.context_nodes;
     // Learned draws only, widened far, so that many land in the obstacles.
     let draws = |free_draw_tries| DrawOptions {
@@ -772,10 +770,7 @@ fn free_draw_tries_keep_learned_draws_out_of_the_obstacles_within_one_sample() {
 #[test]
 fn plans_on_the_same_obstacles_share_cached_latents_and_plan_as_without() {
     use silrrt::model::inference_cache::InferenceCache;
-    let dev = cpu();
-    let root = env!("CARGO_MANIFEST_DIR");
-    let scene = Scene::load(format!("{root}/scenes/rigid-slot.json")).unwrap();
-    let m = Models::load(format!("{root}/assets/models/rigid"), &dev).unwrap();
+    let (dev, scene, m) = shipped("rigid-slot", "rigid");
     let cache = InferenceCache::default();
     let plan = |seed, cache: Option<(&InferenceCache, u8)>| {
         let settings = PlanSettings {
