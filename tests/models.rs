@@ -638,6 +638,19 @@ fn reusing_first_block_rows_leaves_every_plan_the_same() {
     assert!(rows_reused > 0);
 }
 
+/// Draw options of learned draws only (no uniform mix), a stalled tree's
+/// Gaussian twice as wide per draw in a row that added nothing, up to 1000
+/// times: draws that reach far from the tree, with `free_draw_tries` tries
+/// each.
+fn far_learned_draws(free_draw_tries: u32) -> DrawOptions {
+    DrawOptions {
+        uniform_mix: 0.0,
+        stall_growth: 2.0,
+        max_widening: 1000.0,
+        free_draw_tries,
+    }
+}
+
 #[test]
 fn every_learned_draw_lies_in_the_configuration_space() {
     use silrrt::planner::events::SearchEvent;
@@ -646,14 +659,9 @@ fn every_learned_draw_lies_in_the_configuration_space() {
     let Robot::Snake2d(snake) = scene.robot else {
         panic!("snake-gap is a snake scene")
     };
-    // Learned draws only, widened far: without the clamp, many would fall
-    // past the workspace's border or the joint limits.
-    let draws = DrawOptions {
-        uniform_mix: 0.0,
-        stall_growth: 2.0,
-        max_widening: 1000.0,
-        free_draw_tries: 1,
-    };
+    // Without the clamp, many of these draws would fall past the
+    // workspace's border or the joint limits.
+    let draws = far_learned_draws(1);
     let (mut learned, mut on_border) = (0, 0);
     for seed in 0..3 {
         let settings = PlanSettings {
@@ -693,13 +701,6 @@ fn free_draw_tries_keep_learned_draws_out_of_the_obstacles_within_one_sample() {
     use silrrt::planner::events::SearchEvent;
     let (dev, scene, m) = shipped("rigid-slot", "rigid");
     let ctx = m.meta.sampler.context_nodes;
-    // Learned draws only, widened far, so that many land in the obstacles.
-    let draws = |free_draw_tries| DrawOptions {
-        uniform_mix: 0.0,
-        stall_growth: 2.0,
-        max_widening: 1000.0,
-        free_draw_tries,
-    };
     /// Counts over three seeds.
     #[derive(Debug, Default)]
     struct Totals {
@@ -725,8 +726,9 @@ fn free_draw_tries_keep_learned_draws_out_of_the_obstacles_within_one_sample() {
                 record_events: true,
                 ..PlanSettings::default()
             };
-            let (out, _) =
-                plan_sil_rrt_star(&scene, &m.sampler, ctx, &dev, draws(tries), &settings, None);
+            // Widened far, so that many land in the obstacles.
+            let draws = far_learned_draws(tries);
+            let (out, _) = plan_sil_rrt_star(&scene, &m.sampler, ctx, &dev, draws, &settings, None);
             let mut checker = scene.checker();
             let mut events = 0;
             for e in &out.events {

@@ -133,7 +133,8 @@ pub fn planners() -> Vec<&'static str> {
     step_size = None, goal_bias = None, anytime = false, extend_steps = None,
     straight_line_first = false, uniform_mix = DEFAULT_UNIFORM_MIX,
     stall_growth = DEFAULT_STALL_GROWTH, max_widening = DEFAULT_MAX_WIDENING,
-    free_draw_tries = DEFAULT_FREE_DRAW_TRIES, fallback = "uniform", bridge_sigma = DEFAULT_BRIDGE_SIGMA, backend = "cpu", events = false
+    free_draw_tries = DEFAULT_FREE_DRAW_TRIES, fallback = "uniform",
+    bridge_sigma = DEFAULT_BRIDGE_SIGMA, backend = "cpu", events = false
 ))]
 #[allow(clippy::too_many_arguments)]
 pub fn plan(
