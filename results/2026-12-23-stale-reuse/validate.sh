@@ -1,0 +1,16 @@
+# Success runs: k = 2, 3, then k = 1 (the variable unset), all four envs.
+set -e
+cd /work/main
+S=${SILRRT:-/tmp/silrrt-reuse}
+O=${O:-/tmp/reuse}; mkdir -p $O
+for k in 2 3 1; do
+  for env in rigid snake 2d 3d; do
+    if [ $k = 1 ]; then
+      SILRRT=$S scripts/validate.sh $env assets/models/$env k1 $O
+    else
+      SILRRT_PROBE_REUSE=$k SILRRT=$S scripts/validate.sh $env assets/models/$env k$k $O
+    fi
+    echo "$(date +%T) k=$k $env done"
+  done
+done
+echo ALL DONE
