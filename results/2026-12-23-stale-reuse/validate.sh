@@ -1,14 +1,15 @@
-# Success runs: k = 2, 3, then k = 1 (the variable unset), all four envs.
+# Success runs: k = 2, 3, then k = 1 (the variable unset), all four envs; the second form:
+# SILRRT=/tmp/silrrt-reuse2 KS="3 5" CONTINUE=1 PREFIX=c (its records named c3-…, c5-…).
 set -e
 cd /work/main
 S=${SILRRT:-/tmp/silrrt-reuse}
 O=${O:-/tmp/reuse}; mkdir -p $O
-for k in 2 3 1; do
+for k in ${KS:-2 3 1}; do
   for env in rigid snake 2d 3d; do
     if [ $k = 1 ]; then
       SILRRT=$S scripts/validate.sh $env assets/models/$env k1 $O
     else
-      SILRRT_PROBE_REUSE=$k SILRRT=$S scripts/validate.sh $env assets/models/$env k$k $O
+      SILRRT_PROBE_CONTINUE=${CONTINUE:-0} SILRRT_PROBE_REUSE=$k SILRRT=$S scripts/validate.sh $env assets/models/$env ${PREFIX:-k}$k $O
     fi
     echo "$(date +%T) k=$k $env done"
   done
