@@ -604,7 +604,13 @@ fn a_stalled_tree_resamples_its_cached_mixture_and_plans_exactly_as_without() {
     let (_, scene, m) = shipped("2d-two-rooms", "2d");
     let (mut reused, mut saved_calls) = (0, 0);
     for seed in 0..4 {
-        let run = |reuse: bool| plan_learned(&m, &scene, seed, |s| s.reuse_decoded = reuse);
+        // One draw per changed input: the re-samples here are the stalls'.
+        let run = |reuse: bool| {
+            plan_learned(&m, &scene, seed, |s| {
+                s.reuse_decoded = reuse;
+                s.draws.mixture_draws = 1;
+            })
+        };
         let ((a, ta), (b, tb)) = (run(true), run(false));
         assert_eq!(a.path, b.path, "seed {seed}");
         assert_eq!((a.samples, a.solved), (b.samples, b.solved), "seed {seed}");
@@ -648,7 +654,36 @@ fn far_learned_draws(free_draw_tries: u32) -> DrawOptions {
         stall_growth: 2.0,
         max_widening: 1000.0,
         free_draw_tries,
+        ..DrawOptions::default()
     }
+}
+
+#[test]
+fn a_tree_draws_from_one_mixture_while_its_branch_goes_on() {
+    let (_, scene, m) = shipped("rigid-warehouse", "rigid");
+    // Over five seeds: (decoder calls, learned draws) with `k` draws per
+    // mixture, along the branch or anywhere.
+    let totals = |k: u32, anywhere: bool| {
+        let (mut calls, mut draws) = (0, 0);
+        for seed in 0..5 {
+            let (out, t) = plan_learned(&m, &scene, seed, |s| {
+                s.draws.mixture_draws = k;
+                s.draws.mixture_draws_anywhere = anywhere;
+            });
+            assert!(out.solved, "k {k} seed {seed}");
+            calls += t.decodes;
+            draws += t.decodes + t.reused;
+        }
+        (calls as f64 / draws as f64, draws)
+    };
+    let (one, _) = totals(1, false);
+    let (along, along_draws) = totals(5, false);
+    let (anywhere, anywhere_draws) = totals(5, true);
+    assert!(along_draws > 20 && anywhere_draws > 20);
+    // A branch that goes on draws from its last mixture instead of
+    // decoding; following a moved end too decodes less still.
+    assert!(along < one, "{along} {one}");
+    assert!(anywhere < along, "{anywhere} {along}");
 }
 
 #[test]

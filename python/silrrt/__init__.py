@@ -86,8 +86,8 @@ def bench(
 
     ``draws`` are SIL-RRT*'s draw options, passed on to
     :func:`bench_workspaces`: ``uniform_mix``, ``stall_growth``,
-    ``max_widening`` and ``free_draw_tries`` (the command line's defaults
-    when left out).
+    ``max_widening``, ``free_draw_tries``, ``mixture_draws`` and
+    ``mixture_draws_anywhere`` (the command line's defaults when left out).
 
     The set is read from ``{sets}/{env}-{set}`` and generated there first if
     missing. ``workspaces`` keeps the first N. Without an ``executor`` every

@@ -129,6 +129,8 @@ def plan(
     stall_growth: float = 1.2,
     max_widening: float = 4.0,
     free_draw_tries: int = 10,
+    mixture_draws: int = 3,
+    mixture_draws_anywhere: bool = False,
     fallback: str = "uniform",
     bridge_sigma: float = 2.0,
     backend: str = "cpu",
@@ -152,4 +154,6 @@ def bench_workspaces(
     stall_growth: float = 1.2,
     max_widening: float = 4.0,
     free_draw_tries: int = 10,
+    mixture_draws: int = 3,
+    mixture_draws_anywhere: bool = False,
 ) -> tuple[list[dict[str, Any]], list[tuple[str, str]]]: ...

@@ -16,7 +16,8 @@ use silrrt_eval::lineup::Lineup;
 use silrrt_eval::{PlanOverrides, jobs, run_jobs};
 use silrrt_learn::model::inference_cache::InferenceCache;
 use silrrt_learn::model::learned_sampler::{
-    DEFAULT_FREE_DRAW_TRIES, DEFAULT_MAX_WIDENING, DEFAULT_STALL_GROWTH, DEFAULT_UNIFORM_MIX,
+    DEFAULT_FREE_DRAW_TRIES, DEFAULT_MAX_WIDENING, DEFAULT_MIXTURE_DRAWS, DEFAULT_STALL_GROWTH,
+    DEFAULT_UNIFORM_MIX, DrawOptions,
 };
 use std::path::PathBuf;
 
@@ -43,13 +44,15 @@ pub fn open_or_generate(
 /// dict per plan with the columns of `silrrt bench`'s `records.csv`, in
 /// the benchmark's job order (workspace, scenario, planner, seed), and
 /// `(planner, why)` for each planner that could not run. SIL-RRT\*'s
-/// draws take `uniform_mix`, `stall_growth`, `max_widening` and
-/// `free_draw_tries`, as `plan`'s.
+/// draws take `uniform_mix`, `stall_growth`, `max_widening`,
+/// `free_draw_tries`, `mixture_draws` and `mixture_draws_anywhere`, as
+/// `plan`'s.
 #[pyfunction]
 #[pyo3(signature = (
     set_path, planners, seeds, workspaces = None, models = None, backend = "cpu",
     uniform_mix = DEFAULT_UNIFORM_MIX, stall_growth = DEFAULT_STALL_GROWTH,
-    max_widening = DEFAULT_MAX_WIDENING, free_draw_tries = DEFAULT_FREE_DRAW_TRIES
+    max_widening = DEFAULT_MAX_WIDENING, free_draw_tries = DEFAULT_FREE_DRAW_TRIES,
+    mixture_draws = DEFAULT_MIXTURE_DRAWS, mixture_draws_anywhere = false
 ))]
 #[allow(clippy::too_many_arguments)]
 pub fn bench_workspaces<'py>(
@@ -64,13 +67,17 @@ pub fn bench_workspaces<'py>(
     stall_growth: f64,
     max_widening: f64,
     free_draw_tries: u32,
+    mixture_draws: u32,
+    mixture_draws_anywhere: bool,
 ) -> PyResult<Bound<'py, PyTuple>> {
-    let draws = silrrt_learn::registry::draw_options(
+    let draws = silrrt_learn::registry::draw_options(DrawOptions {
         uniform_mix,
         stall_growth,
         max_widening,
         free_draw_tries,
-    )
+        mixture_draws,
+        mixture_draws_anywhere,
+    })
     .map_err(errors::plan)?;
     let backend = backend_arg(backend)?;
     let models = models.unwrap_or_else(default_models_dir);

@@ -15,8 +15,8 @@ use silrrt_core::planner::sampler::DEFAULT_BRIDGE_SIGMA;
 use silrrt_core::planner::validate::{planner_resolution, validate_path};
 use silrrt_core::planner::{Fallback, PlanOutcome, PlanSettings};
 use silrrt_learn::model::learned_sampler::{
-    DEFAULT_FREE_DRAW_TRIES, DEFAULT_MAX_WIDENING, DEFAULT_STALL_GROWTH, DEFAULT_UNIFORM_MIX,
-    DrawOptions,
+    DEFAULT_FREE_DRAW_TRIES, DEFAULT_MAX_WIDENING, DEFAULT_MIXTURE_DRAWS, DEFAULT_STALL_GROWTH,
+    DEFAULT_UNIFORM_MIX, DrawOptions,
 };
 use silrrt_learn::registry::{self, PlannerKind, draw_options};
 use std::path::PathBuf;
@@ -124,7 +124,9 @@ pub fn planners() -> Vec<&'static str> {
 /// `extend_steps`, `straight_line_first`, `uniform_mix`, `stall_growth`,
 /// `max_widening`, `free_draw_tries` (configurations a learned draw may try
 /// for one that is free and reachable by a free first step; 1 = the
-/// paper's), `fallback` (`"uniform"`, or `"bridge"`: bridge-test
+/// paper's), `mixture_draws` (learned draws a tree may take from one
+/// decoded mixture while its branch goes on; 1 = decode whenever the input
+/// changed) with `mixture_draws_anywhere`, `fallback` (`"uniform"`, or `"bridge"`: bridge-test
 /// draws for every draw that is not a learned one) with `bridge_sigma`,
 /// `backend` and `events` (keep the event log). The GIL is released while it plans.
 #[pyfunction]
@@ -133,7 +135,8 @@ pub fn planners() -> Vec<&'static str> {
     step_size = None, goal_bias = None, anytime = false, extend_steps = None,
     straight_line_first = false, uniform_mix = DEFAULT_UNIFORM_MIX,
     stall_growth = DEFAULT_STALL_GROWTH, max_widening = DEFAULT_MAX_WIDENING,
-    free_draw_tries = DEFAULT_FREE_DRAW_TRIES, fallback = "uniform",
+    free_draw_tries = DEFAULT_FREE_DRAW_TRIES, mixture_draws = DEFAULT_MIXTURE_DRAWS,
+    mixture_draws_anywhere = false, fallback = "uniform",
     bridge_sigma = DEFAULT_BRIDGE_SIGMA, backend = "cpu", events = false
 ))]
 #[allow(clippy::too_many_arguments)]
@@ -153,6 +156,8 @@ pub fn plan(
     stall_growth: f64,
     max_widening: f64,
     free_draw_tries: u32,
+    mixture_draws: u32,
+    mixture_draws_anywhere: bool,
     fallback: &str,
     bridge_sigma: f64,
     backend: &str,
@@ -160,8 +165,15 @@ pub fn plan(
 ) -> PyResult<PyPlanResult> {
     let scene = scene_arg(scene)?;
     let kind = planner_arg(planner)?;
-    let draws = draw_options(uniform_mix, stall_growth, max_widening, free_draw_tries)
-        .map_err(errors::plan)?;
+    let draws = draw_options(DrawOptions {
+        uniform_mix,
+        stall_growth,
+        max_widening,
+        free_draw_tries,
+        mixture_draws,
+        mixture_draws_anywhere,
+    })
+    .map_err(errors::plan)?;
     let fallback = Fallback::named(fallback, bridge_sigma)
         .map_err(|e| errors::PlanError::new_err(format!("fallback / bridge_sigma: {e}")))?;
     let defaults = PlanSettings::default();

@@ -78,17 +78,29 @@ pub struct DrawArgs {
     /// collide).
     #[arg(long, default_value_t = DrawOptions::default().free_draw_tries)]
     pub free_draw_tries: u32,
+    /// How many learned draws in a row a tree may take from one decoded
+    /// mixture while its branch goes on, each around the tree's newest node
+    /// (1 = run the decoder whenever its input changed).
+    #[arg(long, default_value_t = DrawOptions::default().mixture_draws)]
+    pub mixture_draws: u32,
+    /// Let those draws follow a tree end that moved elsewhere too (by a
+    /// connection, or an extension from another node): fewer decoder calls,
+    /// for about a point less of the hard sets.
+    #[arg(long)]
+    pub mixture_draws_anywhere: bool,
 }
 
 impl DrawArgs {
     /// The options, checked.
     pub fn options(&self) -> Result<DrawOptions, PlanError> {
-        draw_options(
-            self.uniform_mix,
-            self.stall_growth,
-            self.max_widening,
-            self.free_draw_tries,
-        )
+        draw_options(DrawOptions {
+            uniform_mix: self.uniform_mix,
+            stall_growth: self.stall_growth,
+            max_widening: self.max_widening,
+            free_draw_tries: self.free_draw_tries,
+            mixture_draws: self.mixture_draws,
+            mixture_draws_anywhere: self.mixture_draws_anywhere,
+        })
     }
 }
 

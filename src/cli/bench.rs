@@ -404,6 +404,14 @@ fn ompl_log_of(
                         "free draw tries INTEGER".into(),
                         a.draws.free_draw_tries.to_string(),
                     ));
+                    settings.push((
+                        "mixture draws INTEGER".into(),
+                        a.draws.mixture_draws.to_string(),
+                    ));
+                    settings.push((
+                        "mixture draws anywhere BOOLEAN".into(),
+                        (a.draws.mixture_draws_anywhere as u8).to_string(),
+                    ));
                 }
             }
             settings.push(("anytime BOOLEAN".into(), (a.anytime as u8).to_string()));

@@ -101,7 +101,7 @@ pub fn run(a: EvaluateArgs) -> Result<()> {
     );
     for r in rows.iter().filter(|r| r.planner == "sil-rrt-star") {
         println!(
-            "sil-rrt-star: encoder {:.3} ms per plan, decoder {:.3} ms per call; {:.1}% of learned draws re-sampled a stalled tree's mixture",
+            "sil-rrt-star: encoder {:.3} ms per plan, decoder {:.3} ms per call; {:.1}% of learned draws re-sampled their tree's last mixture",
             r.encode_ms,
             r.decode_ms_per_call,
             100.0 * r.reused_share
@@ -123,6 +123,8 @@ pub fn run(a: EvaluateArgs) -> Result<()> {
             "extend_steps": a.extend_steps.unwrap_or(silrrt::planner::bidir::SIL_EXTEND_STEPS),
             "stall_growth": draws.stall_growth,
             "free_draw_tries": draws.free_draw_tries,
+            "mixture_draws": draws.mixture_draws,
+            "mixture_draws_anywhere": draws.mixture_draws_anywhere,
             "fallback": fallback,
             "backend": a.model.backend.resolve().name(),
             "summaries": rows,

@@ -220,8 +220,9 @@ pub fn check_uniform_mix(mix: f64) -> Result<(), PlanError> {
 
 /// Checks SIL-RRT\*'s draw options: the uniform mix in [0, 1]
 /// (`--uniform-mix`), a stall growth of at least 1 (`--stall-growth`), a
-/// largest widening of at least 1 (`--max-widening`; infinity for none) and
-/// at least one try per learned draw (`--free-draw-tries`).
+/// largest widening of at least 1 (`--max-widening`; infinity for none), at
+/// least one try per learned draw (`--free-draw-tries`) and at least one
+/// draw per decoded mixture (`--mixture-draws`).
 pub fn check_draw_options(draws: &DrawOptions) -> Result<(), PlanError> {
     check_uniform_mix(draws.uniform_mix)?;
     let at_least_one = |option: &'static str, v: f64| {
@@ -236,24 +237,14 @@ pub fn check_draw_options(draws: &DrawOptions) -> Result<(), PlanError> {
     };
     at_least_one("--stall-growth", draws.stall_growth)?;
     at_least_one("--max-widening", draws.max_widening)?;
-    at_least_one("--free-draw-tries", f64::from(draws.free_draw_tries))
+    at_least_one("--free-draw-tries", f64::from(draws.free_draw_tries))?;
+    at_least_one("--mixture-draws", f64::from(draws.mixture_draws))
 }
 
 /// SIL-RRT\*'s draw options from a user's values, checked as
 /// [`check_draw_options`] does: what the command line and the Python
 /// package build from their flags and arguments.
-pub fn draw_options(
-    uniform_mix: f64,
-    stall_growth: f64,
-    max_widening: f64,
-    free_draw_tries: u32,
-) -> Result<DrawOptions, PlanError> {
-    let draws = DrawOptions {
-        uniform_mix,
-        stall_growth,
-        max_widening,
-        free_draw_tries,
-    };
+pub fn draw_options(draws: DrawOptions) -> Result<DrawOptions, PlanError> {
     check_draw_options(&draws)?;
     Ok(draws)
 }
@@ -532,6 +523,13 @@ mod tests {
                     ..DrawOptions::default()
                 },
                 "--free-draw-tries",
+            ),
+            (
+                DrawOptions {
+                    mixture_draws: 0,
+                    ..DrawOptions::default()
+                },
+                "--mixture-draws",
             ),
         ] {
             let e = check_draw_options(&draws).unwrap_err().to_string();

@@ -59,6 +59,15 @@ pub struct DrawOptions {
     /// to find one that is free and reachable by a free first step (1: the
     /// paper's, a draw may collide); see [`DEFAULT_FREE_DRAW_TRIES`].
     pub free_draw_tries: u32,
+    /// How many learned draws in a row a tree may take from one decoded
+    /// mixture while its branch goes on (1: the decoder runs whenever its
+    /// input changed); see [`DEFAULT_MIXTURE_DRAWS`].
+    pub mixture_draws: u32,
+    /// Whether those draws also follow a tree end that moved elsewhere (a
+    /// connection, or an extension from another node): fewer decoder calls
+    /// for about a point less of the hard sets (false by default; see
+    /// [`DEFAULT_MIXTURE_DRAWS`]).
+    pub mixture_draws_anywhere: bool,
 }
 
 impl Default for DrawOptions {
@@ -68,6 +77,8 @@ impl Default for DrawOptions {
             stall_growth: DEFAULT_STALL_GROWTH,
             max_widening: DEFAULT_MAX_WIDENING,
             free_draw_tries: DEFAULT_FREE_DRAW_TRIES,
+            mixture_draws: DEFAULT_MIXTURE_DRAWS,
+            mixture_draws_anywhere: false,
         }
     }
 }
@@ -111,7 +122,8 @@ pub struct NetTiming {
     /// Decoder calls.
     pub decodes: u32,
     /// Learned draws that re-sampled a tree's cached mixture instead of
-    /// calling the decoder (its input had not changed).
+    /// calling the decoder (its input had not changed, or its end had
+    /// moved along the branch: [`DrawOptions::mixture_draws`]).
     pub reused: u32,
     /// Token rows of the CPU decoder's first block copied from earlier
     /// draws of the plan instead of computed ([`RowCache`]).
@@ -157,6 +169,9 @@ pub struct LearnedSampler<'m> {
     pub reuse_decoded: bool,
     /// Per tree: the last decoded mixture.
     decoded: [Option<DecodedDraw>; 2],
+    /// Per tree: draws since its last decode that re-sampled the mixture
+    /// after the tree's end had moved ([`DrawOptions::mixture_draws`]).
+    moved_draws: [u32; 2],
     /// Whether draws on burn's CPU backend run the decoder by
     /// [`CpuDecoder`] (true) or through burn (false; same mixtures within
     /// 1e-5, about four times slower).
@@ -214,6 +229,26 @@ pub const DEFAULT_MAX_WIDENING: f64 = 4.0;
 /// same way, solved fewer hard problems, so uniform draws stay the paper's.
 pub const DEFAULT_FREE_DRAW_TRIES: u32 = 10;
 
+/// The default [`DrawOptions::mixture_draws`]: after a decoder call, a tree
+/// takes up to 3 learned draws from that mixture, each around its newest
+/// node at the time, while its branch goes on (the newest node at the
+/// tree's previous draw is an ancestor of the newest now); when the branch
+/// does not go on (a connection moved the tree's end, or an extension went
+/// out from another node), the decoder runs again. Draws whose decoder
+/// input did not change re-sample as before and do not count.
+///
+/// Why: the mixture is an offset from the newest node (the next step along
+/// the branch), and a decoder call is about half of a rigid plan's time
+/// where uniform BiRRT\* needs more than 100 samples. Since 2026-12-23
+/// (results/2026-12-23-stale-reuse, 3 seeds, certified problems): on the
+/// validation sets success stays within 0.1 / 1 point of one call per
+/// changed input in all four envs, and the rigid and snake time cells fall
+/// by 1–10% (k = 5 was level with 3). Following a moved end too
+/// (`mixture_draws_anywhere`) takes about a quarter off those cells but
+/// lost 1.1 points of 2D validation-hard at k = 3 and up to 1.9 points of
+/// a hard set at k = 2, so it is an option, off by default.
+pub const DEFAULT_MIXTURE_DRAWS: u32 = 3;
+
 impl<'m> LearnedSampler<'m> {
     /// A sampler running `net` on `device`.
     pub fn new(
@@ -235,6 +270,7 @@ impl<'m> LearnedSampler<'m> {
             stall: [(None, 0), (None, 0)],
             reuse_decoded: true,
             decoded: [None, None],
+            moved_draws: [0, 0],
             use_cpu_decoder: true,
             cpu: None,
             rows: RowCache::default(),
@@ -432,6 +468,7 @@ impl Sampler for LearnedSampler<'_> {
         self.timing = NetTiming::default();
         self.stall = [(None, 0), (None, 0)];
         self.decoded = [None, None];
+        self.moved_draws = [0, 0];
         self.rows.clear();
         let features = Features::new(scene.robot, scene.bounds);
         self.features = Some(features);
@@ -475,6 +512,12 @@ impl Sampler for LearnedSampler<'_> {
         let newest = request.branch[request.branch.len() - 1];
         let side = (request.side == silrrt_core::planner::TreeSide::Backward) as usize;
         let stall = &mut self.stall[side];
+        // The tree's end at its last draw is an ancestor of the end now:
+        // the branch went on, and the step the mixture predicted still
+        // points along it.
+        let continued = stall
+            .0
+            .is_some_and(|p| request.branch[..request.branch.len() - 1].contains(&p));
         stall.1 = if stall.0 == Some(newest) {
             stall.1 + 1
         } else {
@@ -498,9 +541,16 @@ impl Sampler for LearnedSampler<'_> {
         let same_input = self.decoded[side]
             .as_ref()
             .is_some_and(|d| self.reuse_decoded && d.tokens == tokens);
+        let moved_ok = self.decoded[side].is_some()
+            && self.moved_draws[side] + 1 < self.draws.mixture_draws
+            && (continued || self.draws.mixture_draws_anywhere);
         if same_input {
             self.timing.reused += 1;
+        } else if moved_ok {
+            self.moved_draws[side] += 1;
+            self.timing.reused += 1;
         } else {
+            self.moved_draws[side] = 0;
             let d = self.decode(&features, latents, tokens, &newest, scene);
             self.timing.decode += started.elapsed();
             self.timing.decodes += 1;
@@ -748,6 +798,8 @@ mod tests {
             stall_growth: 1.2,
             max_widening: 4.0,
             free_draw_tries: 1,
+            mixture_draws: 1,
+            mixture_draws_anywhere: false,
         };
         assert_eq!(draws.widening(0), 1.0);
         assert!((draws.widening(1) - 1.2).abs() < 1e-12);

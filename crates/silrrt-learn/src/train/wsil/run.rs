@@ -238,8 +238,10 @@ impl<'a> WsilRun<'a> {
                     &net,
                     self.meta.sampler.context_nodes,
                     &self.plain,
+                    // The paper's decoding: one call per changed input.
                     DrawOptions {
                         free_draw_tries: self.opts.collect_free_draw_tries,
+                        mixture_draws: 1,
                         ..DrawOptions::with_uniform_mix(self.opts.uniform_mix)
                     },
                     &settings,
