@@ -276,7 +276,7 @@ fn extend_steps_changes_the_plan_and_zero_is_refused() {
 }
 
 #[test]
-fn the_widening_flags_reach_the_sampler_and_out_of_range_ones_are_refused() {
+fn the_widening_and_mixture_flags_reach_the_sampler_and_out_of_range_ones_are_refused() {
     let plan = |widening: &[&str]| {
         silrrt()
             .args(["plan", "--scene", &root("scenes/snake-gap.json")])
@@ -301,10 +301,16 @@ fn the_widening_flags_reach_the_sampler_and_out_of_range_ones_are_refused() {
     let wide = runs(plan(&["--stall-growth", "3", "--max-widening", "1000"]));
     assert_eq!(off.len(), 5);
     assert_ne!(off, wide);
+    // A tree that draws again from its last mixture after its end moved
+    // grows another tree than one that decodes at every changed input.
+    let decode_each = runs(plan(&["--mixture-draws", "1"]));
+    let reuse = runs(plan(&["--mixture-draws", "3", "--mixture-draws-anywhere"]));
+    assert_ne!(decode_each, reuse);
     for (flag, value) in [
         ("--stall-growth", "0.5"),
         ("--max-widening", "0"),
         ("--uniform-mix", "1.5"),
+        ("--mixture-draws", "0"),
     ] {
         let out = plan(&[flag, value]);
         assert!(!out.status.success(), "{flag} {value} was accepted");

@@ -90,6 +90,8 @@ def test_bad_arguments_raise(tmp_path):
         silrrt.plan(s, "sil-rrt-star", max_widening=0.5)
     with pytest.raises(silrrt.PlanError, match="--free-draw-tries"):
         silrrt.plan(s, "sil-rrt-star", free_draw_tries=0)
+    with pytest.raises(silrrt.PlanError, match="--mixture-draws"):
+        silrrt.plan(s, "sil-rrt-star", mixture_draws=0)
     with pytest.raises(silrrt.PlanError, match="fallback.*expected one of uniform, bridge"):
         silrrt.plan(s, "birrt-star", fallback="gaussian")
     with pytest.raises(silrrt.PlanError, match="bridge_sigma.*positive"):
