@@ -10,7 +10,7 @@ use silrrt_core::planner::{PlanOutcome, PlanSettings};
 use silrrt_core::scene::Scene;
 use silrrt_learn::model::inference_cache::InferenceCache;
 use silrrt_learn::model::learned_sampler::{
-    DEFAULT_FREE_DRAW_TRIES, DEFAULT_UNIFORM_MIX, DrawOptions,
+    DEFAULT_FREE_DRAW_TRIES, DEFAULT_MIXTURE_DRAWS, DEFAULT_UNIFORM_MIX, DrawOptions,
 };
 use silrrt_learn::model::mpnet::Mpnet;
 use silrrt_learn::model::{BackendKind, ModelError, Models};
@@ -39,6 +39,11 @@ pub struct RunSettings {
     /// Configurations a learned draw may try for one that is free and
     /// reachable by a free first step.
     pub free_draw_tries: u32,
+    /// Learned draws a tree may take from one decoded mixture while its
+    /// branch goes on (1: a decoder call per changed input).
+    pub mixture_draws: u32,
+    /// Whether those draws also follow a tree end that moved elsewhere.
+    pub mixture_draws_anywhere: bool,
     /// Keep refining until the cap.
     pub anytime: bool,
 }
@@ -54,6 +59,8 @@ impl Default for RunSettings {
             seed: 0,
             uniform_mix: DEFAULT_UNIFORM_MIX,
             free_draw_tries: DEFAULT_FREE_DRAW_TRIES,
+            mixture_draws: DEFAULT_MIXTURE_DRAWS,
+            mixture_draws_anywhere: false,
             anytime: false,
         }
     }
@@ -65,6 +72,8 @@ impl RunSettings {
     pub fn draws(&self) -> DrawOptions {
         DrawOptions {
             free_draw_tries: self.free_draw_tries.max(1),
+            mixture_draws: self.mixture_draws.max(1),
+            mixture_draws_anywhere: self.mixture_draws_anywhere,
             ..DrawOptions::with_uniform_mix(self.uniform_mix.clamp(0.0, 1.0))
         }
     }
@@ -288,10 +297,13 @@ mod tests {
         let set = RunSettings {
             uniform_mix: 1.5,
             free_draw_tries: 0,
+            mixture_draws: 0,
+            mixture_draws_anywhere: true,
             ..RunSettings::default()
         }
         .draws();
         assert_eq!((set.uniform_mix, set.free_draw_tries), (1.0, 1));
+        assert_eq!((set.mixture_draws, set.mixture_draws_anywhere), (1, true));
         let paper = RunSettings {
             free_draw_tries: 1,
             ..RunSettings::default()

@@ -273,6 +273,13 @@ pub(super) fn planner_section(app: &mut App, ui: &mut Ui) {
             ui.add(egui::Slider::new(&mut run.free_draw_tries, 1..=50))
                 .on_hover_text("configurations a learned draw may try for one that is free and reachable by a free first step (1: the paper's)");
         });
+        ui.horizontal(|ui| {
+            ui.label("mixture draws");
+            ui.add(egui::Slider::new(&mut run.mixture_draws, 1..=10))
+                .on_hover_text("learned draws a tree may take from one decoded mixture while its branch goes on (1: a decoder call per changed input)");
+        });
+        ui.checkbox(&mut run.mixture_draws_anywhere, "mixture draws anywhere")
+            .on_hover_text("also after the tree's end moved elsewhere: fewer decoder calls, about a point less of the hard sets");
     }
     drag1(ui, "step size", &mut run.step_size, 0.05);
     run.step_size = run.step_size.max(0.01);
