@@ -1,14 +1,12 @@
 //! Names from Python (planner, environment, set, backend) as the core's
-//! enums, with the same lists of choices as the command line's errors, and
-//! SIL-RRT\*'s draw arguments as checked options.
+//! enums, with the same lists of choices as the command line's errors.
 
 use crate::errors;
 use pyo3::prelude::*;
 use silrrt_core::generate::{Env, SetKind};
 use silrrt_core::named::Named;
 use silrrt_learn::model::BackendKind;
-use silrrt_learn::model::learned_sampler::DrawOptions;
-use silrrt_learn::registry::{PlannerKind, draw_options};
+use silrrt_learn::registry::PlannerKind;
 
 /// `name` as a `T`, or the message listing `T`'s names (`what` names the
 /// argument).
@@ -29,27 +27,6 @@ pub fn backend_arg(name: &str) -> PyResult<BackendKind> {
 /// A planner name, as on the command line.
 pub fn planner_arg(name: &str) -> PyResult<PlannerKind> {
     named("planner", name).map_err(errors::PlanError::new_err)
-}
-
-/// SIL-RRT\*'s draw options from `plan`'s and `bench_workspaces`' arguments,
-/// checked as the command line's flags are (the error names the flag).
-pub fn draws_arg(
-    uniform_mix: f64,
-    stall_growth: f64,
-    max_widening: f64,
-    free_draw_tries: u32,
-    mixture_draws: u32,
-    mixture_draws_anywhere: bool,
-) -> PyResult<DrawOptions> {
-    draw_options(DrawOptions {
-        uniform_mix,
-        stall_growth,
-        max_widening,
-        free_draw_tries,
-        mixture_draws,
-        mixture_draws_anywhere,
-    })
-    .map_err(errors::plan)
 }
 
 /// An environment name: "2d", "rigid", "3d" or "snake".

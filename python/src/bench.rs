@@ -3,7 +3,7 @@
 //! [`bench_workspaces`], in this process or on an executor's workers, and
 //! merges them.
 
-use crate::args::{backend_arg, draws_arg, env_arg, set_arg};
+use crate::args::{backend_arg, env_arg, set_arg};
 use crate::convert;
 use crate::errors;
 use crate::model::default_models_dir;
@@ -17,7 +17,7 @@ use silrrt_eval::{PlanOverrides, jobs, run_jobs};
 use silrrt_learn::model::inference_cache::InferenceCache;
 use silrrt_learn::model::learned_sampler::{
     DEFAULT_FREE_DRAW_TRIES, DEFAULT_MAX_WIDENING, DEFAULT_MIXTURE_DRAWS, DEFAULT_STALL_GROWTH,
-    DEFAULT_UNIFORM_MIX,
+    DEFAULT_UNIFORM_MIX, DrawOptions,
 };
 use std::path::PathBuf;
 
@@ -70,14 +70,15 @@ pub fn bench_workspaces<'py>(
     mixture_draws: u32,
     mixture_draws_anywhere: bool,
 ) -> PyResult<Bound<'py, PyTuple>> {
-    let draws = draws_arg(
+    let draws = silrrt_learn::registry::draw_options(DrawOptions {
         uniform_mix,
         stall_growth,
         max_widening,
         free_draw_tries,
         mixture_draws,
         mixture_draws_anywhere,
-    )?;
+    })
+    .map_err(errors::plan)?;
     let backend = backend_arg(backend)?;
     let models = models.unwrap_or_else(default_models_dir);
     let (rows, absent) = py.detach(move || -> PyResult<(String, Vec<(String, String)>)> {

@@ -2,7 +2,7 @@
 //! planner through the planner registry, with the GIL released while it
 //! runs, and the independent audit of a path.
 
-use crate::args::{backend_arg, draws_arg, planner_arg};
+use crate::args::{backend_arg, planner_arg};
 use crate::convert;
 use crate::errors;
 use crate::model::{LoadedModel, PyModel, shipped_model_dir};
@@ -18,7 +18,7 @@ use silrrt_learn::model::learned_sampler::{
     DEFAULT_FREE_DRAW_TRIES, DEFAULT_MAX_WIDENING, DEFAULT_MIXTURE_DRAWS, DEFAULT_STALL_GROWTH,
     DEFAULT_UNIFORM_MIX, DrawOptions,
 };
-use silrrt_learn::registry::{self, PlannerKind};
+use silrrt_learn::registry::{self, PlannerKind, draw_options};
 use std::path::PathBuf;
 use std::sync::Arc;
 
@@ -165,14 +165,15 @@ pub fn plan(
 ) -> PyResult<PyPlanResult> {
     let scene = scene_arg(scene)?;
     let kind = planner_arg(planner)?;
-    let draws = draws_arg(
+    let draws = draw_options(DrawOptions {
         uniform_mix,
         stall_growth,
         max_widening,
         free_draw_tries,
         mixture_draws,
         mixture_draws_anywhere,
-    )?;
+    })
+    .map_err(errors::plan)?;
     let fallback = Fallback::named(fallback, bridge_sigma)
         .map_err(|e| errors::PlanError::new_err(format!("fallback / bridge_sigma: {e}")))?;
     let defaults = PlanSettings::default();
