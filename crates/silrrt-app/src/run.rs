@@ -9,9 +9,7 @@ use silrrt_core::planner::replay::SearchSnapshot;
 use silrrt_core::planner::{PlanOutcome, PlanSettings};
 use silrrt_core::scene::Scene;
 use silrrt_learn::model::inference_cache::InferenceCache;
-use silrrt_learn::model::learned_sampler::{
-    DEFAULT_FREE_DRAW_TRIES, DEFAULT_MIXTURE_DRAWS, DEFAULT_UNIFORM_MIX, DrawOptions,
-};
+use silrrt_learn::model::learned_sampler::DrawOptions;
 use silrrt_learn::model::mpnet::Mpnet;
 use silrrt_learn::model::{BackendKind, ModelError, Models};
 use silrrt_learn::registry::{
@@ -34,16 +32,10 @@ pub struct RunSettings {
     pub max_samples: usize,
     /// Seed.
     pub seed: u64,
-    /// Probability of a uniform draw in SIL-RRT*.
-    pub uniform_mix: f64,
-    /// Configurations a learned draw may try for one that is free and
-    /// reachable by a free first step.
-    pub free_draw_tries: u32,
-    /// Learned draws a tree may take from one decoded mixture while its
-    /// branch goes on (1: a decoder call per changed input).
-    pub mixture_draws: u32,
-    /// Whether those draws also follow a tree end that moved elsewhere.
-    pub mixture_draws_anywhere: bool,
+    /// SIL-RRT\*'s draws as the panel sets them (its uniform mix, free-draw
+    /// tries and mixture draws; the rest at their defaults), clamped by
+    /// [`RunSettings::draws`].
+    pub draws: DrawOptions,
     /// Keep refining until the cap.
     pub anytime: bool,
 }
@@ -57,10 +49,7 @@ impl Default for RunSettings {
             step_size: PlanSettings::default().step_size,
             max_samples: 500,
             seed: 0,
-            uniform_mix: DEFAULT_UNIFORM_MIX,
-            free_draw_tries: DEFAULT_FREE_DRAW_TRIES,
-            mixture_draws: DEFAULT_MIXTURE_DRAWS,
-            mixture_draws_anywhere: false,
+            draws: DrawOptions::default(),
             anytime: false,
         }
     }
@@ -70,11 +59,12 @@ impl RunSettings {
     /// SIL-RRT\*'s draw options from the panel's values, kept in range (the
     /// sliders allow nothing else; a value set in code is clamped).
     pub fn draws(&self) -> DrawOptions {
+        let d = self.draws;
         DrawOptions {
-            free_draw_tries: self.free_draw_tries.max(1),
-            mixture_draws: self.mixture_draws.max(1),
-            mixture_draws_anywhere: self.mixture_draws_anywhere,
-            ..DrawOptions::with_uniform_mix(self.uniform_mix.clamp(0.0, 1.0))
+            uniform_mix: d.uniform_mix.clamp(0.0, 1.0),
+            free_draw_tries: d.free_draw_tries.max(1),
+            mixture_draws: d.mixture_draws.max(1),
+            ..d
         }
     }
 }
@@ -295,17 +285,23 @@ mod tests {
         let d = RunSettings::default().draws();
         assert_eq!(d, DrawOptions::default());
         let set = RunSettings {
-            uniform_mix: 1.5,
-            free_draw_tries: 0,
-            mixture_draws: 0,
-            mixture_draws_anywhere: true,
+            draws: DrawOptions {
+                uniform_mix: 1.5,
+                free_draw_tries: 0,
+                mixture_draws: 0,
+                mixture_draws_anywhere: true,
+                ..DrawOptions::default()
+            },
             ..RunSettings::default()
         }
         .draws();
         assert_eq!((set.uniform_mix, set.free_draw_tries), (1.0, 1));
         assert_eq!((set.mixture_draws, set.mixture_draws_anywhere), (1, true));
         let paper = RunSettings {
-            free_draw_tries: 1,
+            draws: DrawOptions {
+                free_draw_tries: 1,
+                ..DrawOptions::default()
+            },
             ..RunSettings::default()
         };
         assert_eq!(paper.draws().free_draw_tries, 1);

@@ -266,19 +266,19 @@ pub(super) fn planner_section(app: &mut App, ui: &mut Ui) {
             });
         ui.horizontal(|ui| {
             ui.label("uniform mix");
-            ui.add(egui::Slider::new(&mut run.uniform_mix, 0.0..=1.0));
+            ui.add(egui::Slider::new(&mut run.draws.uniform_mix, 0.0..=1.0));
         });
         ui.horizontal(|ui| {
             ui.label("free draw tries");
-            ui.add(egui::Slider::new(&mut run.free_draw_tries, 1..=50))
+            ui.add(egui::Slider::new(&mut run.draws.free_draw_tries, 1..=50))
                 .on_hover_text("configurations a learned draw may try for one that is free and reachable by a free first step (1: the paper's)");
         });
         ui.horizontal(|ui| {
             ui.label("mixture draws");
-            ui.add(egui::Slider::new(&mut run.mixture_draws, 1..=10))
+            ui.add(egui::Slider::new(&mut run.draws.mixture_draws, 1..=10))
                 .on_hover_text("learned draws a tree may take from one decoded mixture while its branch goes on (1: a decoder call per changed input)");
         });
-        ui.checkbox(&mut run.mixture_draws_anywhere, "mixture draws anywhere")
+        ui.checkbox(&mut run.draws.mixture_draws_anywhere, "mixture draws anywhere")
             .on_hover_text("also after the tree's end moved elsewhere: fewer decoder calls, about a point less of the hard sets");
     }
     drag1(ui, "step size", &mut run.step_size, 0.05);

@@ -512,12 +512,8 @@ impl Sampler for LearnedSampler<'_> {
         let newest = request.branch[request.branch.len() - 1];
         let side = (request.side == silrrt_core::planner::TreeSide::Backward) as usize;
         let stall = &mut self.stall[side];
-        // The tree's end at its last draw is an ancestor of the end now:
-        // the branch went on, and the step the mixture predicted still
-        // points along it.
-        let continued = stall
-            .0
-            .is_some_and(|p| request.branch[..request.branch.len() - 1].contains(&p));
+        // The tree's end at its last draw, for the branch test below.
+        let last_end = stall.0;
         stall.1 = if stall.0 == Some(newest) {
             stall.1 + 1
         } else {
@@ -541,9 +537,14 @@ impl Sampler for LearnedSampler<'_> {
         let same_input = self.decoded[side]
             .as_ref()
             .is_some_and(|d| self.reuse_decoded && d.tokens == tokens);
+        // The tree's end at its last draw is an ancestor of the end now:
+        // the branch went on, and the step the mixture predicted still
+        // points along it.
+        let continued =
+            || last_end.is_some_and(|p| request.branch[..request.branch.len() - 1].contains(&p));
         let moved_ok = self.decoded[side].is_some()
             && self.moved_draws[side] + 1 < self.draws.mixture_draws
-            && (continued || self.draws.mixture_draws_anywhere);
+            && (self.draws.mixture_draws_anywhere || continued());
         if same_input {
             self.timing.reused += 1;
         } else if moved_ok {
