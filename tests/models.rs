@@ -687,6 +687,56 @@ fn a_tree_draws_from_one_mixture_while_its_branch_goes_on() {
 }
 
 #[test]
+fn what_a_learned_draw_proved_free_is_not_tested_again_and_plans_are_unchanged() {
+    use silrrt::model::LearnedSampler;
+    use silrrt::planner::bidir::SilRrtStar;
+    use silrrt::planner::{PlanRng, Planner, Sample, SampleRequest, Sampler};
+    use silrrt::robot::ProvenFree;
+    /// The learned sampler with its proofs dropped: the plan's checker
+    /// tests everything itself, as it did before proofs were handed on.
+    struct Forgetful<'m>(LearnedSampler<'m>);
+    impl Sampler for Forgetful<'_> {
+        fn begin(&mut self, scene: &Scene) {
+            self.0.begin(scene);
+        }
+        fn sample(&mut self, request: &SampleRequest<'_>, rng: &mut PlanRng) -> Sample {
+            let mut s = self.0.sample(request, rng);
+            s.proven = ProvenFree::default();
+            s
+        }
+    }
+    for (scene, folder) in [("rigid-warehouse", "rigid"), ("snake-gap", "snake")] {
+        let (_, scene, m) = shipped(scene, folder);
+        let sampler = || {
+            LearnedSampler::new(
+                &m.sampler,
+                m.meta.sampler.context_nodes,
+                cpu(),
+                DEFAULT_UNIFORM_MIX,
+            )
+        };
+        let (mut with, mut without) = (0, 0);
+        for seed in 0..3 {
+            let settings = PlanSettings {
+                max_samples: 300,
+                seed,
+                ..PlanSettings::default()
+            };
+            let a = SilRrtStar.plan(&scene, &mut sampler(), &settings);
+            let b = SilRrtStar.plan(&scene, &mut Forgetful(sampler()), &settings);
+            assert_eq!(
+                (a.solved, a.samples, a.nodes, &a.path),
+                (b.solved, b.samples, b.nodes, &b.path),
+                "{folder} seed {seed}"
+            );
+            with += a.collision_checks;
+            without += b.collision_checks;
+        }
+        assert!(with < without, "{folder}: {with} checks against {without}");
+    }
+}
+
+#[test]
 fn every_learned_draw_lies_in_the_configuration_space() {
     use silrrt::planner::events::SearchEvent;
     use silrrt::robot::Robot;

@@ -4,7 +4,7 @@
 
 use super::events::{Gaussian, TreeSide};
 use crate::config::Config;
-use crate::robot::CollisionChecker;
+use crate::robot::{CollisionChecker, ProvenFree};
 use crate::scene::Scene;
 use rand::RngExt;
 
@@ -42,6 +42,9 @@ pub struct Sample {
     /// Configurations the sampler tested for collision to make this draw
     /// (a bridge test's); the plan counts them among its collision checks.
     pub checks: u64,
+    /// What those tests found free, which the plan's checker then answers
+    /// without testing again.
+    pub proven: ProvenFree,
 }
 
 impl Sample {
@@ -51,6 +54,7 @@ impl Sample {
             config,
             gaussian,
             checks: 0,
+            proven: ProvenFree::default(),
         }
     }
 }

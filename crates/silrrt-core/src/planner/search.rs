@@ -83,6 +83,7 @@ impl<'s> Search<'s> {
         };
         let mut s = sampler.sample(&request, &mut self.rng);
         self.checker.count_checks(s.checks);
+        self.checker.take_proven(s.proven);
         s.config = self.robot.normalize(&s.config);
         let index = self.samples as u32;
         self.samples += 1;

@@ -20,16 +20,36 @@ use crate::geometry::{Bounds, CollisionWorld};
 /// half the resolution the planner's poses include all of the audit's.
 pub const MOTION_SUBDIVISION: f64 = 2.0;
 
+/// What a sampler's own collision tests found free while it made a draw,
+/// handed to the plan's checker so that the extension which follows does not
+/// test it again (see [`CollisionChecker::take_proven`]).
+///
+/// Why: a learned draw is tested free together with the first step towards
+/// it from the tree's newest node, and the extension then usually takes
+/// exactly that step, from exactly that node: the same poses, tested twice.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ProvenFree {
+    /// A configuration found valid.
+    pub config: Option<Config>,
+    /// A motion `(from, to)` whose interior poses were found valid, as
+    /// [`CollisionChecker::motion_valid`] tests them.
+    pub motion: Option<(Config, Config)>,
+}
+
 /// Checks configurations and motions for one plan, counting every check.
 ///
 /// One *check* is one configuration tested (all links of a snake count as
-/// one) or one exact segment test for the point robots.
+/// one) or one exact segment test for the point robots. A configuration or
+/// motion that matches, bit for bit, the [`ProvenFree`] the checker holds is
+/// answered valid without a test and counts nothing: the test was made, and
+/// counted, where the proof came from.
 pub struct CollisionChecker<'a> {
     robot: &'a Robot,
     bounds: &'a Bounds,
     world: &'a CollisionWorld,
     resolution: f64,
     checks: u64,
+    proven: ProvenFree,
 }
 
 impl<'a> CollisionChecker<'a> {
@@ -46,7 +66,15 @@ impl<'a> CollisionChecker<'a> {
             world,
             resolution,
             checks: 0,
+            proven: ProvenFree::default(),
         }
+    }
+
+    /// Holds `proven` (replacing what was held) for the tests that follow.
+    /// The caller vouches that it was found with a checker of the same
+    /// scene, so that a test would give the same answer.
+    pub fn take_proven(&mut self, proven: ProvenFree) {
+        self.proven = proven;
     }
 
     /// The number of checks made so far.
@@ -68,6 +96,9 @@ impl<'a> CollisionChecker<'a> {
     /// Whether `q` is a valid configuration (finite, inside the bounds, within
     /// joint limits, no collision, no self-collision).
     pub fn config_valid(&mut self, q: &Config) -> bool {
+        if self.proven.config == Some(*q) {
+            return true;
+        }
         self.checks += 1;
         if !q.is_finite() {
             return false;
@@ -114,6 +145,9 @@ impl<'a> CollisionChecker<'a> {
     /// `coarse_to_fine`): the answer is the same in any order, and a
     /// blocked motion is found sooner.
     pub fn motion_valid(&mut self, a: &Config, b: &Config) -> bool {
+        if self.proven.motion == Some((*a, *b)) {
+            return true;
+        }
         match self.robot {
             Robot::Point2d => {
                 self.checks += 1;
@@ -243,6 +277,32 @@ mod tests {
         let z = c(&[19.0, 16.0, 0.0]);
         assert!(ch.config_valid(&a) && ch.config_valid(&z));
         assert!(!ch.motion_valid(&a, &z));
+    }
+
+    #[test]
+    fn what_was_proven_free_is_answered_without_a_check_and_nothing_else_is() {
+        let b = Bounds::cube(2, 0.0, 32.0);
+        let w = wall();
+        let r = Robot::Rigid2d(Rigid2d::default());
+        let mut ch = CollisionChecker::new(&r, &b, &w, 0.1);
+        let a = c(&[10.0, 30.0, 0.0]);
+        let z = c(&[12.0, 30.0, 0.0]);
+        assert!(ch.config_valid(&z) && ch.motion_valid(&a, &z));
+        let tested = ch.checks();
+        assert!(tested > 2, "a 2-long rigid motion tests many poses");
+        ch.take_proven(ProvenFree {
+            config: Some(z),
+            motion: Some((a, z)),
+        });
+        assert!(ch.config_valid(&z) && ch.motion_valid(&a, &z));
+        assert_eq!(ch.checks(), tested);
+        // The reverse motion, another pose and a blocked motion are tested.
+        assert!(ch.motion_valid(&z, &a));
+        assert!(ch.checks() > tested + 2);
+        let before = ch.checks();
+        assert!(!ch.config_valid(&c(&[16.0, 16.0, 0.0])));
+        assert!(!ch.motion_valid(&c(&[13.0, 16.0, 0.0]), &c(&[19.0, 16.0, 0.0])));
+        assert!(ch.checks() > before + 1);
     }
 
     #[test]

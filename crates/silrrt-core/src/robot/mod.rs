@@ -13,7 +13,7 @@ use rand::RngExt;
 use serde::{Deserialize, Serialize};
 
 pub use body::Rect;
-pub use checker::CollisionChecker;
+pub use checker::{CollisionChecker, ProvenFree};
 
 /// A rectangle robot that translates and rotates in the plane.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]

@@ -22,7 +22,7 @@ use silrrt_core::config::{Config, MAX_DIMS};
 use silrrt_core::generate::{CLOUD_POINTS, PointCloud};
 pub use silrrt_core::planner::sampler::standard_normal;
 use silrrt_core::planner::{Gaussian, PlanRng, Sample, SampleRequest, Sampler};
-use silrrt_core::robot::CollisionChecker;
+use silrrt_core::robot::{CollisionChecker, ProvenFree};
 use silrrt_core::scene::Scene;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
@@ -584,16 +584,17 @@ impl Sampler for LearnedSampler<'_> {
             let (config, c) = mixture.draw(&features, &newest, widen, scene, rng);
             tried += 1;
             // The last try is not tested: the extension tests it anyway.
-            let free = match checker.as_mut() {
+            let found = match checker.as_mut() {
                 Some(c) if tried < tries => {
                     reachable(c, scene, &newest, &config, request.step_size)
                 }
-                _ => true,
+                _ => Some(ProvenFree::default()),
             };
-            if free {
+            if let Some(proven) = found {
                 let gaussian = mixture.gaussian(c, &features, &newest, widen);
                 let mut sample = Sample::unchecked(config, Some(gaussian));
                 sample.checks = checker.map_or(0, |c| c.checks());
+                sample.proven = proven;
                 return sample;
             }
         }
@@ -607,18 +608,22 @@ impl Sampler for LearnedSampler<'_> {
 /// long. The motion test covers the poses between the step's ends, as
 /// [`CollisionChecker::motion_valid`] does: the step's end is the draw
 /// itself when the draw lies within a step, and is left to the extension
-/// otherwise.
+/// otherwise. `Some` holds what was found free, for the plan's checker.
 fn reachable(
     checker: &mut CollisionChecker<'_>,
     scene: &Scene,
     newest: &Config,
     config: &Config,
     step: f64,
-) -> bool {
-    checker.config_valid(config) && {
-        let first = scene.robot.steer(newest, config, step);
-        checker.motion_valid(newest, &first)
+) -> Option<ProvenFree> {
+    if !checker.config_valid(config) {
+        return None;
     }
+    let first = scene.robot.steer(newest, config, step);
+    checker.motion_valid(newest, &first).then_some(ProvenFree {
+        config: Some(*config),
+        motion: Some((*newest, first)),
+    })
 }
 
 /// A decoded mixture as a learned draw samples it: flat logits, means and
@@ -776,7 +781,8 @@ mod tests {
         let q = |x: f64, y: f64| Config::from_slice(&[x, y]).unwrap();
         let mut checker = scene.checker();
         let newest = q(9.0, 5.0);
-        let mut reach = |x, y, step| reachable(&mut checker, &scene, &newest, &q(x, y), step);
+        let mut reach =
+            |x, y, step| reachable(&mut checker, &scene, &newest, &q(x, y), step).is_some();
         // Free, on the near side.
         assert!(reach(8.0, 6.0, 2.0));
         // In the wall.
@@ -790,6 +796,13 @@ mod tests {
         assert!(reach(30.0, 5.0, 0.9));
         assert!(!reach(30.0, 5.0, 2.0));
         assert!(checker.checks() > 6);
+        // What it found free: the draw, and the first step's motion (to the
+        // draw when it lies within a step, short of it otherwise).
+        let proven = reachable(&mut checker, &scene, &newest, &q(9.0, 30.0), 2.0).unwrap();
+        assert_eq!(proven.config, Some(q(9.0, 30.0)));
+        assert_eq!(proven.motion, Some((newest, q(9.0, 7.0))));
+        let near = reachable(&mut checker, &scene, &newest, &q(8.0, 6.0), 2.0).unwrap();
+        assert_eq!(near.motion, Some((newest, q(8.0, 6.0))));
     }
 
     #[test]
