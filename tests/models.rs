@@ -1051,6 +1051,72 @@ fn the_cpu_decoder_reusing_first_block_rows_gives_the_same_mixtures_to_the_bit()
 }
 
 #[test]
+fn a_free_draws_first_step_is_tested_from_the_node_nearest_it() {
+    use rand::SeedableRng;
+    use silrrt::model::learned_sampler::LearnedSampler;
+    use silrrt::planner::tree::Tree;
+    use silrrt::planner::{PlanRng, SampleRequest, Sampler, TreeSide};
+    let dev = cpu();
+    // A wall from x = 15.5 to 16.5, y in [4, 28]; the tree's newest node
+    // just before it, another node just behind it.
+    let scene = Scene::from_json(
+        "wall.json",
+        r#"{"version": 1, "name": "wall", "robot": {"kind": "point2d"},
+        "bounds": {"min": [0, 0], "max": [32, 32]},
+        "obstacles": [{"box": {"center": [16, 16], "half_extents": [0.5, 12]}}],
+        "start": [2, 16], "goal": [30, 16]}"#,
+    )
+    .unwrap();
+    let q = |x: f64, y: f64| silrrt::Config::from_slice(&[x, y]).unwrap();
+    let mut tree = Tree::new(&scene.robot, scene.start, 8);
+    let behind = tree.add(q(17.0, 16.5), 0, 15.0);
+    let newest = tree.add(q(15.0, 16.0), 0, 13.0);
+    assert_ne!(behind, newest);
+    let branch = [scene.start, q(15.0, 16.0)];
+    let folder = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/assets/models"))
+        .join(model_folder(Env::TwoD, ModelRole::Pretrained));
+    let m = Models::load(&folder, &dev).unwrap();
+    // Draws past the wall (x > 16.5), out of 300, with the tree in the
+    // request and without it (the first step then starts at the newest
+    // node, from which every step past the wall is blocked).
+    let past_the_wall = |with_tree: bool| {
+        let mut s = LearnedSampler::new(&m.sampler, m.meta.sampler.context_nodes, dev.clone(), 0.0)
+            .with_draw_options(DrawOptions {
+                uniform_mix: 0.0,
+                free_draw_tries: 50,
+                ..DrawOptions::default()
+            });
+        s.begin(&scene);
+        let request = SampleRequest {
+            scene: &scene,
+            side: TreeSide::Forward,
+            target: &scene.goal,
+            branch: &branch,
+            fallback: silrrt::planner::Fallback::Uniform,
+            step_size: PlanSettings::default().step_size,
+            tree: with_tree.then_some(&tree),
+        };
+        let mut checker = scene.checker();
+        let mut past = 0;
+        for seed in 0..300 {
+            let c = s.sample(&request, &mut PlanRng::seed_from_u64(seed)).config;
+            if c[0] > 16.5 {
+                past += 1;
+                // Its first step goes from the node behind the wall, free.
+                let first = scene.robot.steer(&q(17.0, 16.5), &c, 2.0);
+                assert!(!with_tree || checker.motion_valid(&q(17.0, 16.5), &first));
+            }
+        }
+        past
+    };
+    let (with, without) = (past_the_wall(true), past_the_wall(false));
+    assert!(
+        with > without,
+        "{with} draws past the wall against {without}"
+    );
+}
+
+#[test]
 fn a_mixture_query_gives_the_gaussians_a_draw_samples_from() {
     use rand::SeedableRng;
     use silrrt::model::learned_sampler::LearnedSampler;
@@ -1081,6 +1147,7 @@ fn a_mixture_query_gives_the_gaussians_a_draw_samples_from() {
         branch: &branch,
         fallback: silrrt::planner::Fallback::Uniform,
         step_size: PlanSettings::default().step_size,
+        tree: None,
     };
     let drawn = sampler
         .sample(&request, &mut PlanRng::seed_from_u64(7))

@@ -164,6 +164,17 @@ impl KdTree {
         (len == 1).then_some((best[0].1, best[0].0))
     }
 
+    /// [`nearest`](Self::nearest) without the tree's scratch buffers, for a
+    /// reader that holds the tree shared (a sampler asking where an extension
+    /// would start): the same search, so the same point, at the price of a
+    /// stack allocated per call on a tree past the linear scan.
+    pub fn nearest_shared(&self, q: &Config) -> Option<(u32, f64)> {
+        let mut best = [(f64::INFINITY, NONE)];
+        let mut len = 0;
+        self.search_in(q, &mut best, &mut len, &mut Vec::new(), &mut Vec::new());
+        (len == 1).then_some((best[0].1, best[0].0))
+    }
+
     /// The `k` nearest points as `(squared distance, index)`, closest first,
     /// written into `out` (cleared first).
     pub fn k_nearest(&mut self, q: &Config, k: usize, out: &mut Vec<(f64, u32)>) {
@@ -178,8 +189,26 @@ impl KdTree {
         out.truncate(len);
     }
 
-    /// Branch-and-bound search filling `best` (sorted, `len` used entries).
+    /// Branch-and-bound search filling `best` (sorted, `len` used entries),
+    /// with the tree's own scratch buffers.
     fn search(&mut self, q: &Config, best: &mut [(f64, u32)], len: &mut usize) {
+        let (mut stack, mut scan) = (
+            std::mem::take(&mut self.stack),
+            std::mem::take(&mut self.scan),
+        );
+        self.search_in(q, best, len, &mut stack, &mut scan);
+        (self.stack, self.scan) = (stack, scan);
+    }
+
+    /// [`search`](Self::search) with the scratch buffers given.
+    fn search_in(
+        &self,
+        q: &Config,
+        best: &mut [(f64, u32)],
+        len: &mut usize,
+        stack: &mut Vec<Frame>,
+        all: &mut Vec<(f64, u32)>,
+    ) {
         if self.points.is_empty() || best.is_empty() {
             return;
         }
@@ -189,7 +218,6 @@ impl KdTree {
             return;
         }
         if self.points.len() < LINEAR_SCAN_BELOW {
-            let mut all = std::mem::take(&mut self.scan);
             all.clear();
             all.extend(
                 self.points
@@ -204,7 +232,6 @@ impl KdTree {
             all[..k].sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
             best[..k].copy_from_slice(&all[..k]);
             *len = k;
-            self.scan = all;
             return;
         }
         let mut lo = [f64::NEG_INFINITY; MAX_DIMS];
@@ -215,7 +242,6 @@ impl KdTree {
                 hi[i] = PI;
             }
         }
-        let mut stack = std::mem::take(&mut self.stack);
         stack.clear();
         stack.push(Frame {
             node: 0,
@@ -269,7 +295,6 @@ impl KdTree {
                 stack.push(near);
             }
         }
-        self.stack = stack;
     }
 }
 
@@ -358,6 +383,8 @@ mod tests {
             let (i, d) = tree.nearest(&q).unwrap();
             assert!((d - want[0]).abs() < 1e-9);
             assert!((robot.distance_sq(&q, &pts[i as usize]) - d).abs() < 1e-9);
+            // The shared search finds the same point, ties included.
+            assert_eq!(tree.nearest_shared(&q), Some((i, d)));
         }
     }
 

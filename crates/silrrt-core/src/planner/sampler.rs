@@ -3,6 +3,7 @@
 //! [`Fallback`] that makes every draw that is not a learned one.
 
 use super::events::{Gaussian, TreeSide};
+use super::tree::Tree;
 use crate::config::Config;
 use crate::robot::{CollisionChecker, ProvenFree};
 use crate::scene::Scene;
@@ -30,6 +31,10 @@ pub struct SampleRequest<'a> {
     /// The plan's largest extension ([`PlanSettings::step_size`](super::PlanSettings::step_size)):
     /// how far the first step towards the draw will go.
     pub step_size: f64,
+    /// The tree itself, for a sampler that tests where an extension towards
+    /// its draw would go: the extension starts from the node nearest the
+    /// draw (`None`: from the newest node, the last of `branch`).
+    pub tree: Option<&'a Tree>,
 }
 
 /// One draw.

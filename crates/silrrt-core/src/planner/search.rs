@@ -80,6 +80,7 @@ impl<'s> Search<'s> {
             branch: &self.branch[..len],
             fallback: self.settings.fallback,
             step_size: self.settings.step_size,
+            tree: Some(tree),
         };
         let mut s = sampler.sample(&request, &mut self.rng);
         self.checker.count_checks(s.checks);

@@ -144,6 +144,13 @@ impl Tree {
         (i, d2.sqrt())
     }
 
+    /// [`nearest`](Self::nearest) for a reader that holds the tree shared:
+    /// the same node (see [`KdTree::nearest_shared`]).
+    pub fn nearest_shared(&self, q: &Config) -> (u32, f64) {
+        let (i, d2) = self.nn.nearest_shared(q).unwrap_or((0, 0.0));
+        (i, d2.sqrt())
+    }
+
     /// The `k` nearest nodes as (squared distance, node), closest first.
     pub fn k_nearest(&mut self, q: &Config, k: usize, out: &mut Vec<(f64, u32)>) {
         self.nn.k_nearest(q, k, out);

@@ -212,7 +212,8 @@ pub const DEFAULT_MAX_WIDENING: f64 = 4.0;
 /// The default [`DrawOptions::free_draw_tries`]: a learned draw samples its
 /// mixture (a component by its weight, then its Gaussian) up to 10 times
 /// and returns the first configuration that is collision-free and whose
-/// first step from the tree's newest node is free too, else the last one;
+/// first step from the tree's node nearest to it (where the extension
+/// starts) is free too, else the last one;
 /// the configurations and motions it tests count among the plan's
 /// collision checks, and the draw is still one sample (docs/protocol.md §3).
 ///
@@ -227,6 +228,13 @@ pub const DEFAULT_MAX_WIDENING: f64 = 4.0;
 /// alone gave 98.96%, 72.42%, 99.73% and 58.28%; 3 and 30 tries were worse
 /// than 10 on one set or another. Free uniform draws, tried for BiRRT\* the
 /// same way, solved fewer hard problems, so uniform draws stay the paper's.
+///
+/// The first step was tested from the tree's newest node until 2026-12-23;
+/// from the nearest node (results/2026-12-23-nearest-free, the same
+/// validation runs) the hard sets gained 1.5–2.8 points: the rigid body's
+/// validation-hard 75.84% → 78.62%, the snake's 65.31% → 67.39%, 2D's
+/// 89.51% → 91.03% and 3D's 72.05% → 73.84%, the validation sets level or
+/// better.
 pub const DEFAULT_FREE_DRAW_TRIES: u32 = 10;
 
 /// The default [`DrawOptions::mixture_draws`]: after a decoder call, a tree
@@ -586,7 +594,11 @@ impl Sampler for LearnedSampler<'_> {
             // The last try is not tested: the extension tests it anyway.
             let found = match checker.as_mut() {
                 Some(c) if tried < tries => {
-                    reachable(c, scene, &newest, &config, request.step_size)
+                    // Where the extension will start: the node nearest the draw.
+                    let from = request
+                        .tree
+                        .map_or(newest, |t| *t.config(t.nearest_shared(&config).0));
+                    reachable(c, scene, &from, &config, request.step_size)
                 }
                 _ => Some(ProvenFree::default()),
             };
@@ -603,26 +615,26 @@ impl Sampler for LearnedSampler<'_> {
 
 /// Whether a learned draw's `config` is worth extending towards: it is
 /// collision-free, and so is the motion of the first step towards it from
-/// the tree's newest node `newest` (which its Gaussian is centred on, and
-/// which is usually the node the extension starts from), at most `step`
-/// long. The motion test covers the poses between the step's ends, as
+/// `from`, the tree's node nearest to it (where the extension starts; the
+/// newest node, which its Gaussian is centred on, when the request holds no
+/// tree), at most `step` long. The motion test covers the poses between the step's ends, as
 /// [`CollisionChecker::motion_valid`] does: the step's end is the draw
 /// itself when the draw lies within a step, and is left to the extension
 /// otherwise. `Some` holds what was found free, for the plan's checker.
 fn reachable(
     checker: &mut CollisionChecker<'_>,
     scene: &Scene,
-    newest: &Config,
+    from: &Config,
     config: &Config,
     step: f64,
 ) -> Option<ProvenFree> {
     if !checker.config_valid(config) {
         return None;
     }
-    let first = scene.robot.steer(newest, config, step);
-    checker.motion_valid(newest, &first).then_some(ProvenFree {
+    let first = scene.robot.steer(from, config, step);
+    checker.motion_valid(from, &first).then_some(ProvenFree {
         config: Some(*config),
-        motion: Some((*newest, first)),
+        motion: Some((*from, first)),
     })
 }
 
