@@ -661,11 +661,13 @@ fn far_learned_draws(free_draw_tries: u32) -> DrawOptions {
 #[test]
 fn a_tree_draws_from_one_mixture_while_its_branch_goes_on() {
     let (_, scene, m) = shipped("rigid-warehouse", "rigid");
-    // Over five seeds: (decoder calls, learned draws) with `k` draws per
-    // mixture, along the branch or anywhere.
+    // Over 30 seeds: (decoder calls, learned draws) with `k` draws per
+    // mixture, along the branch or anywhere (2026-12-23: 0.82, 0.72 and
+    // 0.27 calls per learned draw; over five seeds the first two came
+    // within 0.5% of each other).
     let totals = |k: u32, anywhere: bool| {
         let (mut calls, mut draws) = (0, 0);
-        for seed in 0..5 {
+        for seed in 0..30 {
             let (out, t) = plan_learned(&m, &scene, seed, |s| {
                 s.draws.mixture_draws = k;
                 s.draws.mixture_draws_anywhere = anywhere;
@@ -1050,12 +1052,29 @@ fn the_cpu_decoder_reusing_first_block_rows_gives_the_same_mixtures_to_the_bit()
     assert!(early < late, "{early} hits against {late}");
 }
 
+/// What a planner asks the forward tree's sampler for, at the default step.
+fn forward_request<'a>(
+    scene: &'a Scene,
+    branch: &'a [silrrt::Config],
+    tree: Option<&'a silrrt::planner::tree::Tree>,
+) -> silrrt::planner::SampleRequest<'a> {
+    silrrt::planner::SampleRequest {
+        scene,
+        side: silrrt::planner::TreeSide::Forward,
+        target: &scene.goal,
+        branch,
+        fallback: silrrt::planner::Fallback::Uniform,
+        step_size: PlanSettings::default().step_size,
+        tree,
+    }
+}
+
 #[test]
 fn a_free_draws_first_step_is_tested_from_the_node_nearest_it() {
     use rand::SeedableRng;
     use silrrt::model::learned_sampler::LearnedSampler;
     use silrrt::planner::tree::Tree;
-    use silrrt::planner::{PlanRng, SampleRequest, Sampler, TreeSide};
+    use silrrt::planner::{PlanRng, Sampler};
     let dev = cpu();
     // A wall from x = 15.5 to 16.5, y in [4, 28]; the tree's newest node
     // just before it, another node just behind it.
@@ -1087,15 +1106,7 @@ fn a_free_draws_first_step_is_tested_from_the_node_nearest_it() {
                 ..DrawOptions::default()
             });
         s.begin(&scene);
-        let request = SampleRequest {
-            scene: &scene,
-            side: TreeSide::Forward,
-            target: &scene.goal,
-            branch: &branch,
-            fallback: silrrt::planner::Fallback::Uniform,
-            step_size: PlanSettings::default().step_size,
-            tree: with_tree.then_some(&tree),
-        };
+        let request = forward_request(&scene, &branch, with_tree.then_some(&tree));
         let mut checker = scene.checker();
         let mut past = 0;
         for seed in 0..300 {
@@ -1120,7 +1131,7 @@ fn a_free_draws_first_step_is_tested_from_the_node_nearest_it() {
 fn a_mixture_query_gives_the_gaussians_a_draw_samples_from() {
     use rand::SeedableRng;
     use silrrt::model::learned_sampler::LearnedSampler;
-    use silrrt::planner::{PlanRng, SampleRequest, Sampler, TreeSide};
+    use silrrt::planner::{PlanRng, Sampler};
     let dev = cpu();
     let scene = Scene::load(concat!(
         env!("CARGO_MANIFEST_DIR"),
@@ -1140,15 +1151,7 @@ fn a_mixture_query_gives_the_gaussians_a_draw_samples_from() {
     // A learned draw (no uniform mix, no stall) samples one of them.
     let mut sampler = LearnedSampler::new(&m.sampler, k, dev.clone(), 0.0);
     sampler.begin(&scene);
-    let request = SampleRequest {
-        scene: &scene,
-        side: TreeSide::Forward,
-        target: &scene.goal,
-        branch: &branch,
-        fallback: silrrt::planner::Fallback::Uniform,
-        step_size: PlanSettings::default().step_size,
-        tree: None,
-    };
+    let request = forward_request(&scene, &branch, None);
     let drawn = sampler
         .sample(&request, &mut PlanRng::seed_from_u64(7))
         .gaussian

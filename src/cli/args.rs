@@ -73,8 +73,8 @@ pub struct DrawArgs {
     #[arg(long, default_value_t = DrawOptions::default().max_widening)]
     pub max_widening: f64,
     /// How many configurations a learned draw may sample from its mixture
-    /// to find one that is free and whose first step from the tree's newest
-    /// node is free, all in one sample (1 = the paper's: a draw may
+    /// to find one that is free and whose first step from the tree's node
+    /// nearest to it is free, all in one sample (1 = the paper's: a draw may
     /// collide).
     #[arg(long, default_value_t = DrawOptions::default().free_draw_tries)]
     pub free_draw_tries: u32,
