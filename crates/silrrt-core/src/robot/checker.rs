@@ -25,8 +25,8 @@ pub const MOTION_SUBDIVISION: f64 = 2.0;
 /// test it again (see [`CollisionChecker::take_proven`]).
 ///
 /// Why: a learned draw is tested free together with the first step towards
-/// it from the tree's newest node, and the extension then usually takes
-/// exactly that step, from exactly that node: the same poses, tested twice.
+/// it from the tree node nearest to it, and the extension then takes exactly
+/// that step, from exactly that node: the same poses, tested twice.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct ProvenFree {
     /// A configuration found valid.
