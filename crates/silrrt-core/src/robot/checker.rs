@@ -96,9 +96,13 @@ impl<'a> CollisionChecker<'a> {
     /// Whether `q` is a valid configuration (finite, inside the bounds, within
     /// joint limits, no collision, no self-collision).
     pub fn config_valid(&mut self, q: &Config) -> bool {
-        if self.proven.config == Some(*q) {
-            return true;
-        }
+        self.proven.config == Some(*q) || self.pose_valid(q)
+    }
+
+    /// [`config_valid`](Self::config_valid) without asking what was proven
+    /// free: for the poses inside a motion (a proof would give the same
+    /// answer, and the comparison stays off the checker's innermost loop).
+    fn pose_valid(&mut self, q: &Config) -> bool {
         self.checks += 1;
         if !q.is_finite() {
             return false;
@@ -166,7 +170,7 @@ impl<'a> CollisionChecker<'a> {
                 let steps = (d / step).ceil().max(1.0) as usize;
                 coarse_to_fine(steps).all(|i| {
                     let q = robot.interpolate(a, b, i as f64 / steps as f64);
-                    self.config_valid(&q)
+                    self.pose_valid(&q)
                 })
             }
         }
