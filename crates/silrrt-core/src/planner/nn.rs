@@ -31,6 +31,15 @@ pub struct KdTree {
     scan: Vec<(f64, u32)>,
 }
 
+/// A search's buffers, kept by a reader that searches a tree it holds
+/// shared ([`KdTree::nearest_shared`]), so that its searches allocate
+/// nothing after the first ones.
+#[derive(Clone, Debug, Default)]
+pub struct SearchScratch {
+    stack: Vec<Frame>,
+    scan: Vec<(f64, u32)>,
+}
+
 #[derive(Clone, Copy, Debug)]
 struct Frame {
     node: u32,
@@ -164,14 +173,20 @@ impl KdTree {
         (len == 1).then_some((best[0].1, best[0].0))
     }
 
-    /// [`nearest`](Self::nearest) without the tree's scratch buffers, for a
-    /// reader that holds the tree shared (a sampler asking where an extension
-    /// would start): the same search, so the same point, at the price of a
-    /// stack allocated per call on a tree past the linear scan.
-    pub fn nearest_shared(&self, q: &Config) -> Option<(u32, f64)> {
+    /// [`nearest`](Self::nearest) with the caller's scratch buffers instead
+    /// of the tree's, for a reader that holds the tree shared (a sampler
+    /// asking where an extension would start): the same search, so the same
+    /// point, and no allocation once `scratch` has grown.
+    pub fn nearest_shared(&self, q: &Config, scratch: &mut SearchScratch) -> Option<(u32, f64)> {
         let mut best = [(f64::INFINITY, NONE)];
         let mut len = 0;
-        self.search_in(q, &mut best, &mut len, &mut Vec::new(), &mut Vec::new());
+        self.search_in(
+            q,
+            &mut best,
+            &mut len,
+            &mut scratch.stack,
+            &mut scratch.scan,
+        );
         (len == 1).then_some((best[0].1, best[0].0))
     }
 
@@ -370,7 +385,7 @@ mod tests {
             tree.insert(p);
             pts.push(p);
         }
-        let mut out = Vec::new();
+        let (mut out, mut scratch) = (Vec::new(), SearchScratch::default());
         for _ in 0..20 {
             let q = robot.sample_uniform(&bounds, &mut rng);
             tree.k_nearest(&q, k, &mut out);
@@ -384,7 +399,7 @@ mod tests {
             assert!((d - want[0]).abs() < 1e-9);
             assert!((robot.distance_sq(&q, &pts[i as usize]) - d).abs() < 1e-9);
             // The shared search finds the same point, ties included.
-            assert_eq!(tree.nearest_shared(&q), Some((i, d)));
+            assert_eq!(tree.nearest_shared(&q, &mut scratch), Some((i, d)));
         }
     }
 

@@ -1,7 +1,7 @@
 //! A search tree: nodes with parents and costs-to-root, children as intrusive
 //! linked lists (so rewiring never allocates), and a k-d tree for neighbours.
 
-use super::nn::KdTree;
+use super::nn::{KdTree, SearchScratch};
 use crate::config::Config;
 use crate::robot::Robot;
 
@@ -144,10 +144,11 @@ impl Tree {
         (i, d2.sqrt())
     }
 
-    /// [`nearest`](Self::nearest) for a reader that holds the tree shared:
-    /// the same node (see [`KdTree::nearest_shared`]).
-    pub fn nearest_shared(&self, q: &Config) -> (u32, f64) {
-        let (i, d2) = self.nn.nearest_shared(q).unwrap_or((0, 0.0));
+    /// [`nearest`](Self::nearest) for a reader that holds the tree shared,
+    /// with its own search buffers: the same node (see
+    /// [`KdTree::nearest_shared`]).
+    pub fn nearest_shared(&self, q: &Config, scratch: &mut SearchScratch) -> (u32, f64) {
+        let (i, d2) = self.nn.nearest_shared(q, scratch).unwrap_or((0, 0.0));
         (i, d2.sqrt())
     }
 

@@ -20,6 +20,7 @@ use burn::tensor::{Device, Tensor, TensorData};
 use rand::{RngExt, SeedableRng};
 use silrrt_core::config::{Config, MAX_DIMS};
 use silrrt_core::generate::{CLOUD_POINTS, PointCloud};
+use silrrt_core::planner::nn::SearchScratch;
 pub use silrrt_core::planner::sampler::standard_normal;
 use silrrt_core::planner::{Gaussian, PlanRng, Sample, SampleRequest, Sampler};
 use silrrt_core::robot::{CollisionChecker, ProvenFree};
@@ -184,6 +185,9 @@ pub struct LearnedSampler<'m> {
     /// Whether draws use `rows` (true; false computes every row, which
     /// tests use to check that nothing else changes).
     pub reuse_rows: bool,
+    /// The buffers of the free test's nearest-node searches, kept between
+    /// draws so that they allocate nothing.
+    nearest_scratch: SearchScratch,
 }
 
 /// The default [`DrawOptions::stall_growth`]: after `n` draws in a row
@@ -283,6 +287,7 @@ impl<'m> LearnedSampler<'m> {
             cpu: None,
             rows: RowCache::default(),
             reuse_rows: true,
+            nearest_scratch: SearchScratch::default(),
         }
     }
 
@@ -595,10 +600,13 @@ impl Sampler for LearnedSampler<'_> {
             let found = match checker.as_mut() {
                 Some(c) if tried < tries => {
                     // Where the extension will start: the node nearest the draw.
-                    let from = request
-                        .tree
-                        .map_or(newest, |t| *t.config(t.nearest_shared(&config).0));
-                    reachable(c, scene, &from, &config, request.step_size)
+                    let scratch = &mut self.nearest_scratch;
+                    let from = || {
+                        request
+                            .tree
+                            .map_or(newest, |t| *t.config(t.nearest_shared(&config, scratch).0))
+                    };
+                    reachable(c, scene, from, &config, request.step_size)
                 }
                 _ => Some(ProvenFree::default()),
             };
@@ -615,26 +623,28 @@ impl Sampler for LearnedSampler<'_> {
 
 /// Whether a learned draw's `config` is worth extending towards: it is
 /// collision-free, and so is the motion of the first step towards it from
-/// `from`, the tree's node nearest to it (where the extension starts; the
+/// `from()`, the tree's node nearest to it (where the extension starts; the
 /// newest node, which its Gaussian is centred on, when the request holds no
-/// tree), at most `step` long. The motion test covers the poses between the
+/// tree), at most `step` long. `from` is asked only for a free `config`, so
+/// a colliding try costs no nearest-node search. The motion test covers the poses between the
 /// step's ends, as [`CollisionChecker::motion_valid`] does: the step's end is the draw
 /// itself when the draw lies within a step, and is left to the extension
 /// otherwise. `Some` holds what was found free, for the plan's checker.
 fn reachable(
     checker: &mut CollisionChecker<'_>,
     scene: &Scene,
-    from: &Config,
+    from: impl FnOnce() -> Config,
     config: &Config,
     step: f64,
 ) -> Option<ProvenFree> {
     if !checker.config_valid(config) {
         return None;
     }
-    let first = scene.robot.steer(from, config, step);
-    checker.motion_valid(from, &first).then_some(ProvenFree {
+    let from = from();
+    let first = scene.robot.steer(&from, config, step);
+    checker.motion_valid(&from, &first).then_some(ProvenFree {
         config: Some(*config),
-        motion: Some((*from, first)),
+        motion: Some((from, first)),
     })
 }
 
@@ -794,7 +804,7 @@ mod tests {
         let mut checker = scene.checker();
         let newest = q(9.0, 5.0);
         let mut reach =
-            |x, y, step| reachable(&mut checker, &scene, &newest, &q(x, y), step).is_some();
+            |x, y, step| reachable(&mut checker, &scene, || newest, &q(x, y), step).is_some();
         // Free, on the near side.
         assert!(reach(8.0, 6.0, 2.0));
         // In the wall.
@@ -810,10 +820,10 @@ mod tests {
         assert!(checker.checks() > 6);
         // What it found free: the draw, and the first step's motion (to the
         // draw when it lies within a step, short of it otherwise).
-        let proven = reachable(&mut checker, &scene, &newest, &q(9.0, 30.0), 2.0).unwrap();
+        let proven = reachable(&mut checker, &scene, || newest, &q(9.0, 30.0), 2.0).unwrap();
         assert_eq!(proven.config, Some(q(9.0, 30.0)));
         assert_eq!(proven.motion, Some((newest, q(9.0, 7.0))));
-        let near = reachable(&mut checker, &scene, &newest, &q(8.0, 6.0), 2.0).unwrap();
+        let near = reachable(&mut checker, &scene, || newest, &q(8.0, 6.0), 2.0).unwrap();
         assert_eq!(near.motion, Some((newest, q(8.0, 6.0))));
     }
 
