@@ -825,6 +825,17 @@ mod tests {
         assert_eq!(proven.motion, Some((newest, q(9.0, 7.0))));
         let near = reachable(&mut checker, &scene, || newest, &q(8.0, 6.0), 2.0).unwrap();
         assert_eq!(near.motion, Some((newest, q(8.0, 6.0))));
+        // The start (a nearest-node search in a plan) is asked for a free
+        // draw alone: once for a free one, never for one in the wall.
+        let asked = std::cell::Cell::new(0);
+        let from = || {
+            asked.set(asked.get() + 1);
+            newest
+        };
+        assert!(reachable(&mut checker, &scene, from, &q(10.5, 5.0), 2.0).is_none());
+        assert_eq!(asked.get(), 0);
+        assert!(reachable(&mut checker, &scene, from, &q(8.0, 6.0), 2.0).is_some());
+        assert_eq!(asked.get(), 1);
     }
 
     #[test]
