@@ -27,8 +27,8 @@ pub struct KdTree {
     left: Vec<u32>,
     right: Vec<u32>,
     axis: Vec<u8>,
-    stack: Vec<Frame>,
-    scan: Vec<(f64, u32)>,
+    /// The tree's own search buffers ([`KdTree::nearest`], [`KdTree::k_nearest`]).
+    scratch: SearchScratch,
 }
 
 /// A search's buffers, kept by a reader that searches a tree it holds
@@ -72,8 +72,10 @@ impl KdTree {
             left: Vec::with_capacity(capacity),
             right: Vec::with_capacity(capacity),
             axis: Vec::with_capacity(capacity),
-            stack: Vec::with_capacity(64),
-            scan: Vec::with_capacity(LINEAR_SCAN_BELOW),
+            scratch: SearchScratch {
+                stack: Vec::with_capacity(64),
+                scan: Vec::with_capacity(LINEAR_SCAN_BELOW),
+            },
         }
     }
 
@@ -167,10 +169,10 @@ impl KdTree {
 
     /// The index and squared distance of the nearest point; `None` when empty.
     pub fn nearest(&mut self, q: &Config) -> Option<(u32, f64)> {
-        let mut best = [(f64::INFINITY, NONE)];
-        let mut len = 0;
-        self.search(q, &mut best, &mut len);
-        (len == 1).then_some((best[0].1, best[0].0))
+        let mut scratch = std::mem::take(&mut self.scratch);
+        let found = self.nearest_shared(q, &mut scratch);
+        self.scratch = scratch;
+        found
     }
 
     /// [`nearest`](Self::nearest) with the caller's scratch buffers instead
@@ -180,13 +182,7 @@ impl KdTree {
     pub fn nearest_shared(&self, q: &Config, scratch: &mut SearchScratch) -> Option<(u32, f64)> {
         let mut best = [(f64::INFINITY, NONE)];
         let mut len = 0;
-        self.search_in(
-            q,
-            &mut best,
-            &mut len,
-            &mut scratch.stack,
-            &mut scratch.scan,
-        );
+        self.search_in(q, &mut best, &mut len, scratch);
         (len == 1).then_some((best[0].1, best[0].0))
     }
 
@@ -207,12 +203,9 @@ impl KdTree {
     /// Branch-and-bound search filling `best` (sorted, `len` used entries),
     /// with the tree's own scratch buffers.
     fn search(&mut self, q: &Config, best: &mut [(f64, u32)], len: &mut usize) {
-        let (mut stack, mut scan) = (
-            std::mem::take(&mut self.stack),
-            std::mem::take(&mut self.scan),
-        );
-        self.search_in(q, best, len, &mut stack, &mut scan);
-        (self.stack, self.scan) = (stack, scan);
+        let mut scratch = std::mem::take(&mut self.scratch);
+        self.search_in(q, best, len, &mut scratch);
+        self.scratch = scratch;
     }
 
     /// [`search`](Self::search) with the scratch buffers given.
@@ -221,9 +214,9 @@ impl KdTree {
         q: &Config,
         best: &mut [(f64, u32)],
         len: &mut usize,
-        stack: &mut Vec<Frame>,
-        all: &mut Vec<(f64, u32)>,
+        scratch: &mut SearchScratch,
     ) {
+        let SearchScratch { stack, scan: all } = scratch;
         if self.points.is_empty() || best.is_empty() {
             return;
         }

@@ -626,10 +626,11 @@ impl Sampler for LearnedSampler<'_> {
 /// `from()`, the tree's node nearest to it (where the extension starts; the
 /// newest node, which its Gaussian is centred on, when the request holds no
 /// tree), at most `step` long. `from` is asked only for a free `config`, so
-/// a colliding try costs no nearest-node search. The motion test covers the poses between the
-/// step's ends, as [`CollisionChecker::motion_valid`] does: the step's end is the draw
-/// itself when the draw lies within a step, and is left to the extension
-/// otherwise. `Some` holds what was found free, for the plan's checker.
+/// a colliding try costs no nearest-node search. The motion test covers the
+/// poses between the step's ends, as [`CollisionChecker::motion_valid`]
+/// does: the step's end is the draw itself when the draw lies within a step,
+/// and is left to the extension otherwise. `Some` holds what was found free,
+/// for the plan's checker.
 fn reachable(
     checker: &mut CollisionChecker<'_>,
     scene: &Scene,
