@@ -661,7 +661,7 @@ impl CpuDecoder {
     /// projections, which [`CpuDecoder::context`] applied once per scene.
     /// Why: whether they stay in the cache between draws is what separates
     /// a draw's time in a plan from its time in a loop (`cargo bench
-    /// --bench models`, docs/learned-sampler.md).
+    /// --bench models`, docs/experiments/speed.md).
     pub fn weight_bytes(&self) -> usize {
         let heads = [Some(&self.mean), Some(&self.log_std), self.weight.as_ref()];
         let joint = self.local_embed.is_some() && self.local_cross.is_none();
