@@ -169,10 +169,7 @@ impl KdTree {
 
     /// The index and squared distance of the nearest point; `None` when empty.
     pub fn nearest(&mut self, q: &Config) -> Option<(u32, f64)> {
-        let mut scratch = std::mem::take(&mut self.scratch);
-        let found = self.nearest_shared(q, &mut scratch);
-        self.scratch = scratch;
-        found
+        self.with_own_scratch(|tree, scratch| tree.nearest_shared(q, scratch))
     }
 
     /// [`nearest`](Self::nearest) with the caller's scratch buffers instead
@@ -196,19 +193,23 @@ impl KdTree {
         out.resize(k.min(self.points.len()), (f64::INFINITY, NONE));
         let mut len = 0;
         let cap = out.len();
-        self.search(q, &mut out[..cap], &mut len);
+        self.with_own_scratch(|tree, scratch| {
+            tree.search_in(q, &mut out[..cap], &mut len, scratch)
+        });
         out.truncate(len);
     }
 
-    /// Branch-and-bound search filling `best` (sorted, `len` used entries),
-    /// with the tree's own scratch buffers.
-    fn search(&mut self, q: &Config, best: &mut [(f64, u32)], len: &mut usize) {
+    /// Runs `f` on the tree with the tree's own search buffers, lent out for
+    /// the call (the searches read the tree shared and write the buffers).
+    fn with_own_scratch<R>(&mut self, f: impl FnOnce(&KdTree, &mut SearchScratch) -> R) -> R {
         let mut scratch = std::mem::take(&mut self.scratch);
-        self.search_in(q, best, len, &mut scratch);
+        let result = f(self, &mut scratch);
         self.scratch = scratch;
+        result
     }
 
-    /// [`search`](Self::search) with the scratch buffers given.
+    /// Branch-and-bound search filling `best` (sorted, `len` used entries),
+    /// in the buffers of `scratch`.
     fn search_in(
         &self,
         q: &Config,
