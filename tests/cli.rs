@@ -525,6 +525,8 @@ fn train_takes_several_sets_and_the_head_options_and_the_model_plans() {
         "8",
         "--decoder-blocks",
         "1",
+        "--context-nodes",
+        "2",
         "--width",
         "32",
         "--figure-format",
@@ -551,6 +553,7 @@ fn train_takes_several_sets_and_the_head_options_and_the_model_plans() {
     assert_eq!(meta["sampler"]["components"], 3);
     assert_eq!(meta["sampler"]["local_points"], 8);
     assert_eq!(meta["sampler"]["decoder_blocks"], 1);
+    assert_eq!(meta["sampler"]["context_nodes"], 2);
     assert_eq!(meta["sampler"]["width"], 32);
     let prov: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(model.join("provenance.json")).unwrap())

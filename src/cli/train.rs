@@ -43,6 +43,11 @@ pub struct TrainArgs {
     /// the paper's). Fewer make each draw cheaper.
     #[arg(long)]
     decoder_blocks: Option<usize>,
+    /// Branch nodes the sampler's decoder reads besides the target (default:
+    /// five, the paper's). Fewer make each draw cheaper: a draw's rows are
+    /// these nodes and the target.
+    #[arg(long)]
+    context_nodes: Option<usize>,
     /// The sampler's width, encoder and decoder (default: 64, the
     /// paper's; a multiple of its 4 attention heads). Narrower makes each
     /// draw cheaper.
@@ -61,7 +66,7 @@ pub struct TrainArgs {
     /// Start from this trained model folder's weights instead of fresh
     /// ones (fine-tuning). Its architecture is kept, so the flags that set
     /// one cannot be given beside it.
-    #[arg(long, conflicts_with_all = ["components", "local_points", "local_attention", "decoder_blocks", "width", "late_positions"])]
+    #[arg(long, conflicts_with_all = ["components", "local_points", "local_attention", "decoder_blocks", "context_nodes", "width", "late_positions"])]
     init_model: Option<std::path::PathBuf>,
     /// Log the losses to Rerun.
     #[command(flatten)]
@@ -91,6 +96,13 @@ pub fn run(a: TrainArgs) -> Result<()> {
             silrrt::model::store::MAX_DECODER_BLOCKS
         );
     }
+    if let Some(n) = a.context_nodes {
+        anyhow::ensure!(
+            (1..=silrrt::model::store::MAX_CONTEXT_NODES).contains(&n),
+            "--context-nodes must be 1–{}, got {n}",
+            silrrt::model::store::MAX_CONTEXT_NODES
+        );
+    }
     if let Some(w) = a.width {
         let heads = silrrt::model::ModelMeta::for_env(a.folders.env)
             .sampler
@@ -106,6 +118,7 @@ pub fn run(a: TrainArgs) -> Result<()> {
         local_points: a.local_points,
         local_attention: a.local_attention,
         decoder_blocks: a.decoder_blocks,
+        context_nodes: a.context_nodes,
         sampler_width: a.width,
         late_positions: a.late_positions,
         set_weights,

@@ -125,6 +125,9 @@ impl SamplerConfig {
             1 => name.push_str(", 1 decoder block"),
             n => name.push_str(&format!(", {n} decoder blocks")),
         }
+        if self.context_nodes != paper.context_nodes {
+            name.push_str(&format!(", {} context nodes", self.context_nodes));
+        }
         if self.width != paper.width {
             name.push_str(&format!(", width {}", self.width));
         }

@@ -20,6 +20,9 @@ pub const MAX_LOCAL_POINTS: usize = 256;
 /// two): a bound that keeps a corrupt `model.json` from asking for a huge
 /// network.
 pub const MAX_DECODER_BLOCKS: usize = 8;
+/// The most branch nodes a sampler's decoder may read (the paper's reads
+/// five): the same kind of bound, on the rows of each draw.
+pub const MAX_CONTEXT_NODES: usize = 32;
 
 /// The widest sampler a model may have (the paper's is 64): the same kind
 /// of bound.
@@ -184,6 +187,11 @@ impl ModelMeta {
                 "sampler.decoder_blocks must be 1–{MAX_DECODER_BLOCKS}, got {}",
                 s.decoder_blocks
             ))
+        } else if !(1..=MAX_CONTEXT_NODES).contains(&s.context_nodes) {
+            Some(format!(
+                "sampler.context_nodes must be 1–{MAX_CONTEXT_NODES}, got {}",
+                s.context_nodes
+            ))
         } else {
             width_problem(s.width, s.heads).map(|m| format!("sampler.{m}"))
         };
@@ -345,7 +353,7 @@ mod tests {
         Models::init(meta.clone(), &dev).save(dir.path()).unwrap();
         /// The field a spoiled config names, and how it is spoiled.
         type Case = (&'static str, fn(&mut SamplerConfig));
-        let cases: [Case; 7] = [
+        let cases: [Case; 9] = [
             ("sampler.components", |s| s.components = 0),
             ("sampler.width", |s| s.width = 0),
             ("sampler.width", |s| s.width = 66),
@@ -356,6 +364,10 @@ mod tests {
             ("sampler.decoder_blocks", |s| s.decoder_blocks = 0),
             ("sampler.decoder_blocks", |s| {
                 s.decoder_blocks = MAX_DECODER_BLOCKS + 1
+            }),
+            ("sampler.context_nodes", |s| s.context_nodes = 0),
+            ("sampler.context_nodes", |s| {
+                s.context_nodes = MAX_CONTEXT_NODES + 1
             }),
         ];
         for (field, spoil) in cases {

@@ -71,6 +71,10 @@ pub struct TrainOptions {
     /// config's default, two); older runs read as `None`.
     #[serde(default)]
     pub decoder_blocks: Option<usize>,
+    /// Branch nodes the sampler's decoder reads besides the target (`None`:
+    /// the config's default, the paper's five); older runs read as `None`.
+    #[serde(default)]
+    pub context_nodes: Option<usize>,
     /// The sampler's width, encoder and decoder (`None`: the config's
     /// default, 64); older runs read as `None`.
     #[serde(default)]
@@ -143,6 +147,7 @@ impl Default for TrainOptions {
             local_points: 0,
             local_attention: LocalAttention::Joint,
             decoder_blocks: None,
+            context_nodes: None,
             sampler_width: None,
             late_positions: false,
             set_weights: None,
@@ -166,7 +171,8 @@ impl TrainOptions {
     }
 
     /// These options with the sampler architecture of `sampler` (its
-    /// components, local points and their attention, decoder blocks, width):
+    /// components, local points and their attention, decoder blocks, context
+    /// nodes, width):
     /// what a run that fine-tunes a loaded model (DAgger) trains, whatever
     /// the flags' defaults say, so that its provenance records that.
     pub fn with_architecture_of(self, sampler: &crate::model::SamplerConfig) -> TrainOptions {
@@ -175,6 +181,7 @@ impl TrainOptions {
             local_points: sampler.local_points,
             local_attention: sampler.local_attention,
             decoder_blocks: Some(sampler.decoder_blocks),
+            context_nodes: Some(sampler.context_nodes),
             sampler_width: Some(sampler.width),
             late_positions: sampler.late_positions,
             ..self
@@ -369,6 +376,9 @@ pub fn train_data(
             meta.sampler.late_positions = opts.late_positions;
             if let Some(blocks) = opts.decoder_blocks {
                 meta.sampler.decoder_blocks = blocks;
+            }
+            if let Some(nodes) = opts.context_nodes {
+                meta.sampler.context_nodes = nodes;
             }
             if let Some(width) = opts.sampler_width {
                 meta.sampler.width = width;
