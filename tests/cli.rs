@@ -518,6 +518,13 @@ fn train_takes_several_sets_and_the_head_options_and_the_model_plans() {
             .output()
             .unwrap()
     };
+    // A context of no branch nodes is refused by the flag's name, and
+    // nothing is written.
+    let refused = train(&["--context-nodes", "0"]);
+    assert!(!refused.status.success());
+    let err = String::from_utf8_lossy(&refused.stderr);
+    assert!(err.contains("--context-nodes"), "{err}");
+    assert!(!model.exists());
     expect_success(&train(&[
         "--components",
         "3",
