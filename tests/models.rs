@@ -909,7 +909,9 @@ fn the_cpu_decoder_gives_burns_mixture_within_1e_5() {
         let lat = m.sampler.encode(t3([1, 40, pd], &dev));
         let fast = CpuDecoder::of(&m.sampler);
         let ctx = fast.context(&lat);
-        for t in [1, 3, 6] {
+        // A query holds the target and at most `context_nodes` nodes.
+        let full = s.context_nodes + 1;
+        for t in [1, 3, 6].into_iter().filter(|&t| t <= full) {
             let tokens: Vec<f32> = (0..t * td)
                 .map(|i| ((i * 7 % 11) as f32 - 5.0) / 6.0)
                 .collect();
