@@ -77,31 +77,19 @@ pub struct TrainArgs {
 
 pub fn run(a: TrainArgs) -> Result<()> {
     let (sets, set_weights) = a.sets.open(&a.folders.data, a.folders.env)?;
-    anyhow::ensure!(
-        (1..=silrrt::model::store::MAX_COMPONENTS).contains(&a.components),
-        "--components must be 1–{}, got {}",
-        silrrt::model::store::MAX_COMPONENTS,
-        a.components
-    );
-    anyhow::ensure!(
-        a.local_points <= silrrt::model::store::MAX_LOCAL_POINTS,
-        "--local-points must be 0–{}, got {}",
-        silrrt::model::store::MAX_LOCAL_POINTS,
-        a.local_points
-    );
-    if let Some(n) = a.decoder_blocks {
-        anyhow::ensure!(
-            (1..=silrrt::model::store::MAX_DECODER_BLOCKS).contains(&n),
-            "--decoder-blocks must be 1–{}, got {n}",
-            silrrt::model::store::MAX_DECODER_BLOCKS
-        );
-    }
-    if let Some(n) = a.context_nodes {
-        anyhow::ensure!(
-            (1..=silrrt::model::store::MAX_CONTEXT_NODES).contains(&n),
-            "--context-nodes must be 1–{}, got {n}",
-            silrrt::model::store::MAX_CONTEXT_NODES
-        );
+    use silrrt::model::store::{
+        MAX_COMPONENTS, MAX_CONTEXT_NODES, MAX_DECODER_BLOCKS, MAX_LOCAL_POINTS, range_problem,
+    };
+    let bounds = [
+        ("--components", Some(a.components), 1..=MAX_COMPONENTS),
+        ("--local-points", Some(a.local_points), 0..=MAX_LOCAL_POINTS),
+        ("--decoder-blocks", a.decoder_blocks, 1..=MAX_DECODER_BLOCKS),
+        ("--context-nodes", a.context_nodes, 1..=MAX_CONTEXT_NODES),
+    ];
+    for (flag, value, range) in bounds {
+        if let Some(problem) = value.and_then(|v| range_problem(flag, v, range)) {
+            anyhow::bail!(problem);
+        }
     }
     if let Some(w) = a.width {
         let heads = silrrt::model::ModelMeta::for_env(a.folders.env)

@@ -28,6 +28,23 @@ pub const MAX_CONTEXT_NODES: usize = 32;
 /// of bound.
 pub const MAX_WIDTH: usize = 512;
 
+/// `"{name} must be {lo}–{hi}, got {value}"` when `value` is outside
+/// `range`: the one wording of a size bound, for `model.json`'s fields
+/// (`name` the field) and for `silrrt train`'s flags (`name` the flag).
+pub fn range_problem(
+    name: &str,
+    value: usize,
+    range: std::ops::RangeInclusive<usize>,
+) -> Option<String> {
+    (!range.contains(&value)).then(|| {
+        format!(
+            "{name} must be {}–{}, got {value}",
+            range.start(),
+            range.end()
+        )
+    })
+}
+
 /// What is wrong with a sampler width of `width` over `heads` attention
 /// heads, if anything: it must be 1–[`MAX_WIDTH`] and split evenly into
 /// the heads (burn's attention needs that). The message names the field
@@ -172,29 +189,23 @@ impl ModelMeta {
             )));
         }
         let s = &meta.sampler;
-        let bad = if !(1..=MAX_COMPONENTS).contains(&s.components) {
-            Some(format!(
-                "sampler.components must be 1–{MAX_COMPONENTS}, got {}",
-                s.components
-            ))
-        } else if s.local_points > MAX_LOCAL_POINTS {
-            Some(format!(
-                "sampler.local_points must be 0–{MAX_LOCAL_POINTS}, got {}",
-                s.local_points
-            ))
-        } else if !(1..=MAX_DECODER_BLOCKS).contains(&s.decoder_blocks) {
-            Some(format!(
-                "sampler.decoder_blocks must be 1–{MAX_DECODER_BLOCKS}, got {}",
-                s.decoder_blocks
-            ))
-        } else if !(1..=MAX_CONTEXT_NODES).contains(&s.context_nodes) {
-            Some(format!(
-                "sampler.context_nodes must be 1–{MAX_CONTEXT_NODES}, got {}",
-                s.context_nodes
-            ))
-        } else {
-            width_problem(s.width, s.heads).map(|m| format!("sampler.{m}"))
-        };
+        let bad = range_problem("sampler.components", s.components, 1..=MAX_COMPONENTS)
+            .or_else(|| range_problem("sampler.local_points", s.local_points, 0..=MAX_LOCAL_POINTS))
+            .or_else(|| {
+                range_problem(
+                    "sampler.decoder_blocks",
+                    s.decoder_blocks,
+                    1..=MAX_DECODER_BLOCKS,
+                )
+            })
+            .or_else(|| {
+                range_problem(
+                    "sampler.context_nodes",
+                    s.context_nodes,
+                    1..=MAX_CONTEXT_NODES,
+                )
+            })
+            .or_else(|| width_problem(s.width, s.heads).map(|m| format!("sampler.{m}")));
         match bad {
             Some(message) => Err(refuse(message)),
             None => Ok(meta),
