@@ -701,6 +701,38 @@ fn train_fine_tunes_a_model_with_a_cosine_rate_and_records_what_it_started_from(
         json(tuned.join("model.json"))["sampler"],
         shipped_meta["sampler"]
     );
+    // --local-points beside --init-model changes only how many points a
+    // model that reads them reads: the weights fit, and the run moves them.
+    let points = dir.path().join("points");
+    expect_success(&train(&points, &["--local-points", "4", "--width", "32"]));
+    let (points_arg, fewer) = (points.display().to_string(), dir.path().join("fewer"));
+    expect_success(&train(
+        &fewer,
+        &["--init-model", &points_arg, "--local-points", "2"],
+    ));
+    assert_eq!(json(fewer.join("model.json"))["sampler"]["local_points"], 2);
+    assert_eq!(json(fewer.join("model.json"))["sampler"]["width"], 32);
+    let prov = json(fewer.join("provenance.json"));
+    assert_eq!(prov["options"]["local_points"], 2);
+    assert_eq!(prov["options"]["init_model"]["path"], points_arg);
+    assert_ne!(weights(&fewer), weights(&points));
+    // Without the flag the model's own count is kept.
+    let same = dir.path().join("same");
+    expect_success(&train(&same, &["--init-model", &points_arg]));
+    assert_eq!(json(same.join("model.json"))["sampler"]["local_points"], 4);
+    // A model without local points cannot gain them, nor one drop them.
+    for (from, k) in [(&base_arg, "4"), (&points_arg, "0")] {
+        let bad = train(
+            &dir.path().join("x"),
+            &["--init-model", from, "--local-points", k],
+        );
+        assert!(!bad.status.success());
+        let err = String::from_utf8_lossy(&bad.stderr);
+        assert!(
+            err.contains(from.as_str()) && err.contains("local points"),
+            "{err}"
+        );
+    }
     // An architecture flag beside --init-model, a missing model, the output
     // folder itself, a model of another robot and an unknown schedule are
     // refused by name.

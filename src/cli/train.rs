@@ -30,9 +30,11 @@ pub struct TrainArgs {
     #[arg(long, default_value_t = silrrt::train::TrainOptions::default().components)]
     components: usize,
     /// Surface points nearest the extended node that the decoder attends to
-    /// (0: the paper's global-only decoder).
-    #[arg(long, default_value_t = silrrt::train::TrainOptions::default().local_points)]
-    local_points: usize,
+    /// (0, the default: the paper's global-only decoder). Beside
+    /// --init-model it changes how many a model that reads local points
+    /// reads (the weights fit any count); without it the model's own count.
+    #[arg(long)]
+    local_points: Option<usize>,
     /// How the decoder reads the local points: `joint` (beside the latents,
     /// in the one cross-attention), `separate` (a block of their own) or
     /// `newest` (such a block for the newest node's token alone, after the
@@ -65,8 +67,8 @@ pub struct TrainArgs {
     lr_schedule: LrSchedule,
     /// Start from this trained model folder's weights instead of fresh
     /// ones (fine-tuning). Its architecture is kept, so the flags that set
-    /// one cannot be given beside it.
-    #[arg(long, conflicts_with_all = ["components", "local_points", "local_attention", "decoder_blocks", "context_nodes", "width", "late_positions"])]
+    /// one cannot be given beside it, but for --local-points.
+    #[arg(long, conflicts_with_all = ["components", "local_attention", "decoder_blocks", "context_nodes", "width", "late_positions"])]
     init_model: Option<std::path::PathBuf>,
     /// Log the losses to Rerun.
     #[command(flatten)]
@@ -82,7 +84,7 @@ pub fn run(a: TrainArgs) -> Result<()> {
     };
     let bounds = [
         ("--components", Some(a.components), 1..=MAX_COMPONENTS),
-        ("--local-points", Some(a.local_points), 0..=MAX_LOCAL_POINTS),
+        ("--local-points", a.local_points, 0..=MAX_LOCAL_POINTS),
         ("--decoder-blocks", a.decoder_blocks, 1..=MAX_DECODER_BLOCKS),
         ("--context-nodes", a.context_nodes, 1..=MAX_CONTEXT_NODES),
     ];
@@ -103,7 +105,9 @@ pub fn run(a: TrainArgs) -> Result<()> {
         waypoint_spacing: waypoint_spacing(a.waypoint_spacing)?,
         augment_symmetry: a.augment_symmetry,
         components: a.components,
-        local_points: a.local_points,
+        local_points: a
+            .local_points
+            .unwrap_or(silrrt::train::TrainOptions::default().local_points),
         local_attention: a.local_attention,
         decoder_blocks: a.decoder_blocks,
         context_nodes: a.context_nodes,
@@ -125,7 +129,11 @@ pub fn run(a: TrainArgs) -> Result<()> {
                 "--init-model and --out are the same folder ({}): fine-tuning writes a new model folder",
                 dir.display()
             );
-            opts.starting_from(dir)?
+            let opts = opts.starting_from(dir)?;
+            silrrt::train::TrainOptions {
+                local_points: a.local_points.unwrap_or(opts.local_points),
+                ..opts
+            }
         }
         None => opts,
     };

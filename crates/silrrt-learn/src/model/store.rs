@@ -291,8 +291,20 @@ impl Models {
 
     /// Loads a model folder onto `device`.
     pub fn load(dir: impl AsRef<Path>, device: &Device) -> Result<Models, ModelError> {
+        let meta = ModelMeta::read(dir.as_ref())?;
+        Models::load_as(dir, meta, device)
+    }
+
+    /// Loads a model folder's weights into the networks of `meta` instead of
+    /// its own `model.json`: for fine-tuning with a setting that leaves the
+    /// weights' shapes alone (how many local points the decoder reads). A
+    /// `meta` whose shapes differ fails as a corrupt weight file would.
+    pub fn load_as(
+        dir: impl AsRef<Path>,
+        meta: ModelMeta,
+        device: &Device,
+    ) -> Result<Models, ModelError> {
         let dir = dir.as_ref().to_path_buf();
-        let meta = ModelMeta::read(&dir)?;
         let sampler = load_module(
             meta.sampler.init(device),
             &dir.join("sampler.bpk"),

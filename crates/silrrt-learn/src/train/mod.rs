@@ -22,8 +22,8 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 pub use schedule::LrSchedule;
 use serde::{Deserialize, Serialize};
-use silrrt_core::generate::ProblemSet;
 use silrrt_core::generate::set::SetError;
+use silrrt_core::generate::{Env, ProblemSet};
 use std::path::Path;
 use std::time::Instant;
 
@@ -189,6 +189,34 @@ impl TrainOptions {
     }
 }
 
+/// The architecture a run that fine-tunes `dir` trains: the model's own,
+/// with `opts.local_points` in place of its count of local points. That
+/// count sizes no weight (each point goes through the same layers), so a
+/// decoder that reads points can be fine-tuned to read fewer or more; one
+/// that reads none has no layers for them, and one that reads some cannot
+/// drop them.
+fn fine_tuned_meta(dir: &Path, env: Env, opts: &TrainOptions) -> Result<ModelMeta, TrainError> {
+    let mut meta = ModelMeta::read(dir)?;
+    let path = || dir.display().to_string();
+    if meta.env != env {
+        return Err(TrainError::ModelEnv {
+            path: path(),
+            model: meta.env.name(),
+            data: env.name(),
+        });
+    }
+    let (model, asked) = (meta.sampler.local_points, opts.local_points);
+    if (model == 0) != (asked == 0) {
+        return Err(TrainError::LocalPoints {
+            path: path(),
+            model,
+            asked,
+        });
+    }
+    meta.sampler.local_points = asked;
+    Ok(meta)
+}
+
 /// Why training failed.
 #[derive(Debug, thiserror::Error)]
 pub enum TrainError {
@@ -218,6 +246,19 @@ pub enum TrainError {
         model: &'static str,
         /// The data's environment.
         data: &'static str,
+    },
+    /// Fine-tuning asked a model to start or stop reading local points
+    /// (only their count can change; see [`TrainOptions::local_points`]).
+    #[error(
+        "{path}: the model's decoder reads {model} local points; fine-tuning can change how many it reads, but not to or from 0 (asked: {asked})"
+    )]
+    LocalPoints {
+        /// The model folder.
+        path: String,
+        /// The model's count.
+        model: usize,
+        /// The count asked for.
+        asked: usize,
     },
     /// The data set is for another environment than asked.
     #[error("{path}: the set is for `{found}`, --env says `{wanted}`")]
@@ -357,17 +398,7 @@ pub fn train_data(
     device.seed(opts.seed);
     let device = device.autodiff();
     let mut models = match start {
-        Some(dir) => {
-            let m = Models::load(dir, &device)?;
-            if m.meta.env != env {
-                return Err(TrainError::ModelEnv {
-                    path: dir.display().to_string(),
-                    model: m.meta.env.name(),
-                    data: env.name(),
-                });
-            }
-            m
-        }
+        Some(dir) => Models::load_as(dir, fine_tuned_meta(dir, env, opts)?, &device)?,
         None => {
             let mut meta = ModelMeta::for_env(env);
             meta.sampler.components = opts.components.max(1);
