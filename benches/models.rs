@@ -124,12 +124,14 @@ fn decoder_heads(c: &mut Criterion) {
     // The last three are the designs of 2026-12-18 with the positions added
     // after the cross-attention to the latents (`late`; the rigid body's
     // model since then), and the local points read by the newest token
-    // alone.
+    // alone. One Gaussian with 8 joint points is the snake's design since
+    // 2026-12-24 (its two context nodes make the three tokens here).
     for (components, k, how, blocks, width, padded, late) in [
         (1, 0, Joint, two, wide, true, false),
         (1, 0, Joint, two, wide, false, false),
         (4, 0, Joint, two, wide, false, false),
         (1, 16, Joint, two, wide, false, false),
+        (1, 8, Joint, two, wide, false, false),
         (1, 16, Joint, two, 48, false, false),
         (4, 16, Joint, two, wide, false, false),
         (4, 16, Separate, two, wide, false, false),
