@@ -401,4 +401,24 @@ mod tests {
             assert!(e.contains("model.json") && e.contains(field), "{e}");
         }
     }
+
+    #[test]
+    fn weights_load_into_another_count_of_local_points_but_not_another_width() {
+        let dev = Device::flex();
+        let dir = tempfile::tempdir().unwrap();
+        let mut meta = ModelMeta::for_env(Env::TwoD);
+        meta.sampler.local_points = 16;
+        Models::init(meta.clone(), &dev).save(dir.path()).unwrap();
+        let mut fewer = meta.clone();
+        fewer.sampler.local_points = 4;
+        let m = Models::load_as(dir.path(), fewer, &dev).unwrap();
+        assert_eq!(m.sampler.local_points(), 4);
+        let mut narrower = meta;
+        narrower.sampler.width = 32;
+        let e = Models::load_as(dir.path(), narrower, &dev)
+            .err()
+            .expect("a width the weights do not have")
+            .to_string();
+        assert!(e.contains("sampler.bpk"), "{e}");
+    }
 }
