@@ -416,8 +416,8 @@ mod tests {
         let mut narrower = meta;
         narrower.sampler.width = 32;
         let e = Models::load_as(dir.path(), narrower, &dev)
-            .err()
-            .expect("a width the weights do not have")
+            .map(|_| ())
+            .expect_err("a width the weights do not have")
             .to_string();
         assert!(e.contains("sampler.bpk"), "{e}");
     }
