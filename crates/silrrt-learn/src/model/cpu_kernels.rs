@@ -324,18 +324,30 @@ mod tests {
             .map(|i| ((i * 7 % 13) as f32 - 6.0) / 5.0)
             .collect();
         let bias: Vec<f32> = (0..d_out).map(|j| j as f32 / 10.0).collect();
-        // 13 rows: a tile of six, one of four, one of two and one alone.
-        let rows = 13;
-        let x: Vec<f32> = (0..rows * d_in).map(|i| (i % 9) as f32 - 3.5).collect();
-        let mut y = vec![0.0; rows * d_out];
-        product(&x, d_in, &w[2..], stride, &bias, &mut y);
-        for r in 0..rows {
-            for j in 0..d_out {
-                let want: f32 = bias[j]
-                    + (0..d_in)
-                        .map(|i| x[r * d_in + i] * w[2 + i * stride + j])
-                        .sum::<f32>();
-                assert!((y[r * d_out + j] - want).abs() < 1e-4, "row {r} col {j}");
+        // 1 to 13 rows: every row block (six, four, two, one) and their
+        // sequences.
+        for rows in 1..=13 {
+            let x: Vec<f32> = (0..rows * d_in).map(|i| (i % 9) as f32 - 3.5).collect();
+            let mut y = vec![0.0; rows * d_out];
+            product(&x, d_in, &w[2..], stride, &bias, &mut y);
+            for r in 0..rows {
+                // The row alone gives the same values to the bit: the row
+                // blocks change no result, so neither does a query's length.
+                let mut alone = vec![0.0; d_out];
+                let xr = &x[r * d_in..(r + 1) * d_in];
+                product(xr, d_in, &w[2..], stride, &bias, &mut alone);
+                assert_eq!(
+                    &y[r * d_out..(r + 1) * d_out],
+                    &alone[..],
+                    "{rows} rows, row {r}"
+                );
+                for j in 0..d_out {
+                    let want: f32 = bias[j]
+                        + (0..d_in)
+                            .map(|i| x[r * d_in + i] * w[2 + i * stride + j])
+                            .sum::<f32>();
+                    assert!((y[r * d_out + j] - want).abs() < 1e-4, "row {r} col {j}");
+                }
             }
         }
     }
