@@ -12,6 +12,8 @@
 # CANDIDATE is NAME=MODEL_DIR, optionally followed by evaluate's flags and
 # environment variables for that candidate's runs alone:
 # NAME=MODEL_DIR,--flag=VALUE,VAR=VALUE (an item starting with -- is a flag).
+# SILRRT=PATH among them runs that candidate with another binary (two builds
+# of the same model side by side); SILRRT in the environment sets the default.
 # SETS (default "validation validation-hard") are the set names; a set
 # ending in -hard runs at a cap of 500 samples. PASSES defaults to 2.
 # PLAN_ARGS go to every run. Writes OUT_DIR/NAME-ENV-SET-PASS.log, prints a
@@ -44,12 +46,19 @@ for pass in $(seq 1 "$passes"); do
       model=${parts[0]}
       vars=()
       flags=()
+      bin=$silrrt
       for part in "${parts[@]:1}"; do
-        if [ "${part#--}" != "$part" ]; then flags+=("$part"); else vars+=("$part"); fi
+        if [ "${part#--}" != "$part" ]; then
+          flags+=("$part")
+        elif [ "${part#SILRRT=}" != "$part" ]; then
+          bin=${part#SILRRT=}
+        else
+          vars+=("$part")
+        fi
       done
       log="$out/$name-$env-$set-$pass.log"
       # shellcheck disable=SC2086 # cap and PLAN_ARGS are lists of words.
-      env "${vars[@]}" "$silrrt" evaluate --set "data/sets/$env-$set" --model "$model" \
+      env "${vars[@]}" "$bin" evaluate --set "data/sets/$env-$set" --model "$model" \
         --trials 3 --backend cpu $cap ${PLAN_ARGS:-} "${flags[@]}" > "$log" 2>&1
       read -r ratio sil birrt <<< "$(cell "$log")" || true
       echo "$(date +%T) $env $set $name pass $pass: ${ratio:-none}× (${sil:-?} / ${birrt:-?} ms) $(grep -o 'decoder [0-9.]* ms per call' "$log" || true)"
