@@ -733,6 +733,47 @@ fn train_fine_tunes_a_model_with_a_cosine_rate_and_records_what_it_started_from(
             "{err}"
         );
     }
+    // --decoder-blocks beside --init-model keeps the model's first blocks:
+    // the model reads back with one, plans, and the run moved its weights.
+    let lean = dir.path().join("lean");
+    expect_success(&train(
+        &lean,
+        &["--init-model", &base_arg, "--decoder-blocks", "1"],
+    ));
+    assert_eq!(
+        json(lean.join("model.json"))["sampler"]["decoder_blocks"],
+        1
+    );
+    assert_eq!(json(lean.join("model.json"))["sampler"]["components"], 2);
+    let prov = json(lean.join("provenance.json"));
+    assert_eq!(prov["options"]["decoder_blocks"], 1);
+    assert_eq!(prov["options"]["init_model"]["path"], base_arg);
+    assert!(weights(&lean).len() < weights(&base).len());
+    let lean_arg = lean.display().to_string();
+    expect_success(
+        &silrrt()
+            .args(["plan", "--scene", &root("scenes/2d-forest.json")])
+            .args(["--planner", "sil-rrt-star", "--backend", "cpu", "--model"])
+            .arg(&lean_arg)
+            .output()
+            .unwrap(),
+    );
+    // Without the flag the model's own count is kept; more blocks than the
+    // model has cannot be added.
+    assert_eq!(
+        json(same.join("model.json"))["sampler"]["decoder_blocks"],
+        2
+    );
+    let bad = train(
+        &dir.path().join("x"),
+        &["--init-model", &lean_arg, "--decoder-blocks", "2"],
+    );
+    assert!(!bad.status.success());
+    let err = String::from_utf8_lossy(&bad.stderr);
+    assert!(
+        err.contains(lean_arg.as_str()) && err.contains("causal block"),
+        "{err}"
+    );
     // An architecture flag beside --init-model, a missing model, the output
     // folder itself, a model of another robot and an unknown schedule are
     // refused by name.

@@ -42,7 +42,9 @@ pub struct TrainArgs {
     #[arg(long, default_value = "joint")]
     local_attention: silrrt::model::LocalAttention,
     /// Causal self-attention blocks in the sampler's decoder (default: two,
-    /// the paper's). Fewer make each draw cheaper.
+    /// the paper's). Fewer make each draw cheaper. Beside --init-model it
+    /// keeps the model's first this many blocks and drops the others;
+    /// without it the model's own.
     #[arg(long)]
     decoder_blocks: Option<usize>,
     /// Branch nodes the sampler's decoder reads besides the target (default:
@@ -67,8 +69,9 @@ pub struct TrainArgs {
     lr_schedule: LrSchedule,
     /// Start from this trained model folder's weights instead of fresh
     /// ones (fine-tuning). Its architecture is kept, so the flags that set
-    /// one cannot be given beside it, but for --local-points.
-    #[arg(long, conflicts_with_all = ["components", "local_attention", "decoder_blocks", "context_nodes", "width", "late_positions"])]
+    /// one cannot be given beside it, but for --local-points and
+    /// --decoder-blocks.
+    #[arg(long, conflicts_with_all = ["components", "local_attention", "context_nodes", "width", "late_positions"])]
     init_model: Option<std::path::PathBuf>,
     /// Log the losses to Rerun.
     #[command(flatten)]
@@ -132,6 +135,7 @@ pub fn run(a: TrainArgs) -> Result<()> {
             let opts = opts.starting_from(dir)?;
             silrrt::train::TrainOptions {
                 local_points: a.local_points.unwrap_or(opts.local_points),
+                decoder_blocks: a.decoder_blocks.or(opts.decoder_blocks),
                 ..opts
             }
         }

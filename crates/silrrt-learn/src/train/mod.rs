@@ -68,7 +68,8 @@ pub struct TrainOptions {
     #[serde(default = "separate")]
     pub local_attention: LocalAttention,
     /// Causal self-attention blocks in the sampler's decoder (`None`: the
-    /// config's default, two); older runs read as `None`.
+    /// config's default, two); older runs read as `None`. A run that
+    /// fine-tunes a model keeps that model's first this many blocks.
     #[serde(default)]
     pub decoder_blocks: Option<usize>,
     /// Branch nodes the sampler's decoder reads besides the target (`None`:
@@ -214,7 +215,30 @@ fn fine_tuned_meta(dir: &Path, env: Env, opts: &TrainOptions) -> Result<ModelMet
         });
     }
     meta.sampler.local_points = asked;
+    let (model, asked) = (meta.sampler.decoder_blocks, opts.decoder_blocks);
+    if let Some(asked) = asked.filter(|&k| k == 0 || k > model) {
+        return Err(TrainError::DecoderBlocks {
+            path: path(),
+            model,
+            asked,
+        });
+    }
     Ok(meta)
+}
+
+/// The models a run that fine-tunes `dir` starts from: its weights in the
+/// architecture of [`fine_tuned_meta`], with only the first
+/// `opts.decoder_blocks` causal decoder blocks where that is fewer than
+/// the model's (later blocks are dropped; earlier ones cannot be added).
+fn fine_tuned_models(
+    dir: &Path,
+    env: Env,
+    opts: &TrainOptions,
+    device: &Device,
+) -> Result<Models, TrainError> {
+    let meta = fine_tuned_meta(dir, env, opts)?;
+    let keep = opts.decoder_blocks.unwrap_or(meta.sampler.decoder_blocks);
+    Ok(Models::load_as(dir, meta, device)?.with_first_decoder_blocks(keep))
 }
 
 /// Why training failed.
@@ -253,6 +277,20 @@ pub enum TrainError {
         "{path}: the model's decoder reads {model} local points; fine-tuning can change how many it reads, but not to or from 0 (asked: {asked})"
     )]
     LocalPoints {
+        /// The model folder.
+        path: String,
+        /// The model's count.
+        model: usize,
+        /// The count asked for.
+        asked: usize,
+    },
+    /// Fine-tuning asked a model for more causal decoder blocks than it
+    /// has, or none (later blocks can be dropped, but not added; see
+    /// [`TrainOptions::decoder_blocks`]).
+    #[error(
+        "{path}: the model's decoder has {model} causal block(s); fine-tuning can keep its first 1 to {model} of them, not {asked}"
+    )]
+    DecoderBlocks {
         /// The model folder.
         path: String,
         /// The model's count.
@@ -398,7 +436,7 @@ pub fn train_data(
     device.seed(opts.seed);
     let device = device.autodiff();
     let mut models = match start {
-        Some(dir) => Models::load_as(dir, fine_tuned_meta(dir, env, opts)?, &device)?,
+        Some(dir) => fine_tuned_models(dir, env, opts, &device)?,
         None => {
             let mut meta = ModelMeta::for_env(env);
             meta.sampler.components = opts.components.max(1);
