@@ -657,6 +657,12 @@ fn train_fine_tunes_a_model_with_a_cosine_rate_and_records_what_it_started_from(
             .output()
             .unwrap()
     };
+    // A run that must fail: its error message.
+    let refused = |out_dir: &std::path::Path, extra: &[&str]| -> String {
+        let out = train(out_dir, extra);
+        assert!(!out.status.success(), "{extra:?} was not refused");
+        String::from_utf8_lossy(&out.stderr).into_owned()
+    };
     let base = dir.path().join("base");
     expect_success(&train(&base, &["--components", "2", "--width", "32"]));
     let base_arg = base.display().to_string();
@@ -722,12 +728,10 @@ fn train_fine_tunes_a_model_with_a_cosine_rate_and_records_what_it_started_from(
     assert_eq!(json(same.join("model.json"))["sampler"]["local_points"], 4);
     // A model without local points cannot gain them, nor one drop them.
     for (from, k) in [(&base_arg, "4"), (&points_arg, "0")] {
-        let bad = train(
+        let err = refused(
             &dir.path().join("x"),
             &["--init-model", from, "--local-points", k],
         );
-        assert!(!bad.status.success());
-        let err = String::from_utf8_lossy(&bad.stderr);
         assert!(
             err.contains(from.as_str()) && err.contains("local points"),
             "{err}"
@@ -764,12 +768,10 @@ fn train_fine_tunes_a_model_with_a_cosine_rate_and_records_what_it_started_from(
         json(same.join("model.json"))["sampler"]["decoder_blocks"],
         2
     );
-    let bad = train(
+    let err = refused(
         &dir.path().join("x"),
         &["--init-model", &lean_arg, "--decoder-blocks", "2"],
     );
-    assert!(!bad.status.success());
-    let err = String::from_utf8_lossy(&bad.stderr);
     assert!(
         err.contains(lean_arg.as_str()) && err.contains("causal block"),
         "{err}"
@@ -777,35 +779,26 @@ fn train_fine_tunes_a_model_with_a_cosine_rate_and_records_what_it_started_from(
     // An architecture flag beside --init-model, a missing model, the output
     // folder itself, a model of another robot and an unknown schedule are
     // refused by name.
-    let bad = train(
+    let err = refused(
         &dir.path().join("x"),
         &["--init-model", &base_arg, "--components", "4"],
     );
-    assert!(!bad.status.success());
-    let err = String::from_utf8_lossy(&bad.stderr);
     assert!(
         err.contains("--init-model") && err.contains("--components"),
         "{err}"
     );
     let missing = dir.path().join("nowhere").display().to_string();
-    let bad = train(&dir.path().join("x"), &["--init-model", &missing]);
-    assert!(!bad.status.success());
-    assert!(String::from_utf8_lossy(&bad.stderr).contains("nowhere"));
-    let bad = train(&base, &["--init-model", &base_arg]);
-    assert!(!bad.status.success());
-    let err = String::from_utf8_lossy(&bad.stderr);
+    let err = refused(&dir.path().join("x"), &["--init-model", &missing]);
+    assert!(err.contains("nowhere"), "{err}");
+    let err = refused(&base, &["--init-model", &base_arg]);
     assert!(err.contains("--init-model and --out"), "{err}");
     let rigid = root("assets/models/rigid");
-    let bad = train(&dir.path().join("x"), &["--init-model", &rigid]);
-    assert!(!bad.status.success());
-    let err = String::from_utf8_lossy(&bad.stderr);
+    let err = refused(&dir.path().join("x"), &["--init-model", &rigid]);
     assert!(
         err.contains("assets/models/rigid") && err.contains("`2d`"),
         "{err}"
     );
-    let bad = train(&dir.path().join("x"), &["--lr-schedule", "step"]);
-    assert!(!bad.status.success());
-    let err = String::from_utf8_lossy(&bad.stderr);
+    let err = refused(&dir.path().join("x"), &["--lr-schedule", "step"]);
     assert!(err.contains("cosine") && err.contains("constant"), "{err}");
 }
 

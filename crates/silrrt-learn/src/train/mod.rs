@@ -195,7 +195,9 @@ impl TrainOptions {
 /// count sizes no weight (each point goes through the same layers), so a
 /// decoder that reads points can be fine-tuned to read fewer or more; one
 /// that reads none has no layers for them, and one that reads some cannot
-/// drop them.
+/// drop them. The weights load in this architecture, so it keeps the
+/// model's causal blocks; it only checks that `opts.decoder_blocks`, if
+/// set, keeps 1 to all of them ([`fine_tuned_models`] drops the rest).
 fn fine_tuned_meta(dir: &Path, env: Env, opts: &TrainOptions) -> Result<ModelMeta, TrainError> {
     let mut meta = ModelMeta::read(dir)?;
     let path = || dir.display().to_string();
