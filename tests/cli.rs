@@ -738,7 +738,7 @@ fn train_fine_tunes_a_model_with_a_cosine_rate_and_records_what_it_started_from(
         );
     }
     // --decoder-blocks beside --init-model keeps the model's first blocks:
-    // the model reads back with one, plans, and the run moved its weights.
+    // the model reads back with one, its weights shrink, and it plans.
     let lean = dir.path().join("lean");
     expect_success(&train(
         &lean,

@@ -196,8 +196,7 @@ impl TrainOptions {
 /// decoder that reads points can be fine-tuned to read fewer or more; one
 /// that reads none has no layers for them, and one that reads some cannot
 /// drop them. The weights load in this architecture, so it keeps the
-/// model's causal blocks; it only checks that `opts.decoder_blocks`, if
-/// set, keeps 1 to all of them ([`fine_tuned_models`] drops the rest).
+/// model's causal blocks ([`fine_tuned_models`] drops what it must).
 fn fine_tuned_meta(dir: &Path, env: Env, opts: &TrainOptions) -> Result<ModelMeta, TrainError> {
     let mut meta = ModelMeta::read(dir)?;
     let path = || dir.display().to_string();
@@ -217,21 +216,13 @@ fn fine_tuned_meta(dir: &Path, env: Env, opts: &TrainOptions) -> Result<ModelMet
         });
     }
     meta.sampler.local_points = asked;
-    let (model, asked) = (meta.sampler.decoder_blocks, opts.decoder_blocks);
-    if let Some(asked) = asked.filter(|&k| k == 0 || k > model) {
-        return Err(TrainError::DecoderBlocks {
-            path: path(),
-            model,
-            asked,
-        });
-    }
     Ok(meta)
 }
 
 /// The models a run that fine-tunes `dir` starts from: its weights in the
 /// architecture of [`fine_tuned_meta`], with only the first
 /// `opts.decoder_blocks` causal decoder blocks where that is fewer than
-/// the model's (later blocks are dropped; earlier ones cannot be added).
+/// the model's (later blocks are dropped; blocks cannot be added).
 fn fine_tuned_models(
     dir: &Path,
     env: Env,
@@ -239,7 +230,15 @@ fn fine_tuned_models(
     device: &Device,
 ) -> Result<Models, TrainError> {
     let meta = fine_tuned_meta(dir, env, opts)?;
-    let keep = opts.decoder_blocks.unwrap_or(meta.sampler.decoder_blocks);
+    let model = meta.sampler.decoder_blocks;
+    let keep = opts.decoder_blocks.unwrap_or(model);
+    if keep == 0 || keep > model {
+        return Err(TrainError::DecoderBlocks {
+            path: dir.display().to_string(),
+            model,
+            asked: keep,
+        });
+    }
     Ok(Models::load_as(dir, meta, device)?.with_first_decoder_blocks(keep))
 }
 
