@@ -1,5 +1,0 @@
-# Both candidates on the rigid body's validation sets (3 seeds; hard at cap 500).
-cd /work/main
-export SILRRT=$HOME/.cache/silrrt-target/release/silrrt
-scripts/validate.sh rigid out/rigid-wide wide /tmp/wide/validation
-scripts/validate.sh rigid out/rigid-wide-2b wide-2b /tmp/wide/validation
