@@ -18,6 +18,9 @@ fn quiet_mesa_device_select() {
     if !has_display && std::env::var_os("NODEVICE_SELECT").is_none() {
         // SAFETY: this runs first thing in `main`, before any other thread
         // exists, so nothing can read the environment concurrently.
-        unsafe { std::env::set_var("NODEVICE_SELECT", "1") };
+        #[allow(unsafe_code)]
+        unsafe {
+            std::env::set_var("NODEVICE_SELECT", "1")
+        };
     }
 }

@@ -36,10 +36,10 @@ for s in $SCENES; do
   if [ -f "$PATHS" ]; then "$SILRRT" check "$s" --paths "$PATHS" >> "$AUDIT" 2>&1 || true; fi
   for p in rrt-connect rrt-star; do
     # One process plans every seed, as VAMP's loop does.
-    scripts/plan-runs.sh "$SILRRT" "$s" "$p" "$SEEDS" >> "$CSV"
+    bench/plan-runs.sh "$SILRRT" "$s" "$p" "$SEEDS" >> "$CSV"
   done
   # Our RRT-Connect with VAMP's first move: the straight line before the search.
-  scripts/plan-runs.sh "$SILRRT" "$s" rrt-connect "$SEEDS" rrt-connect-line --straight-line-first >> "$CSV"
+  bench/plan-runs.sh "$SILRRT" "$s" rrt-connect "$SEEDS" rrt-connect-line --straight-line-first >> "$CSV"
 done
 python3 bench/vamp/summarize.py "$CSV" "$AUDIT" "$SEEDS" > "$RESULTS/results.md.tmp"
 mv "$RESULTS/results.md.tmp" "$RESULTS/results.md"

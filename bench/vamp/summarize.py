@@ -7,7 +7,7 @@ cost; then our RRT-Connect's median time over VAMP's RRTC's; then the audit.
 import os
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "scripts"))
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), ".."))
 from runs_summary import machine, median, read_runs, solved  # noqa: E402
 
 

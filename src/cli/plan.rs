@@ -217,7 +217,7 @@ pub struct CheckArgs {
     #[arg(required = true)]
     scenes: Vec<PathBuf>,
     /// Also validate paths on the (single) scene: a file of JSON lines, each
-    /// an array of waypoints, as another planner (e.g. `ompl/`) wrote
+    /// an array of waypoints, as another planner (e.g. `bench/ompl/`) wrote
     /// them. Each is checked by the independent audit (obstacle by obstacle)
     /// at the planners' own motion resolution.
     #[arg(long, value_name = "FILE")]

@@ -224,7 +224,7 @@ pub const DEFAULT_MAX_WIDENING: f64 = 4.0;
 /// Why: a learned draw lies within about a step of the tree, so a draw in
 /// collision, or behind an obstacle, usually adds nothing, and before a gap
 /// or in a pocket most of a tree's mixture is in the obstacles. Since
-/// 2026-12-23; on the validation sets (`scripts/validate.sh`, 3 seeds,
+/// 2026-12-23; on the validation sets (`scripts/experiments/validate.sh`, 3 seeds,
 /// certified problems, results/2026-12-23-valid-draws), against the
 /// paper's single try: the rigid body's `validation` 97.89% → 99.03% and
 /// `validation-hard` 62.78% → 76.35%, the snake's 99.20% → 99.77% and

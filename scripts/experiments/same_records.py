@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Whether two `silrrt evaluate --records` files hold the same plans.
 
-Usage: scripts/same_records.py A.json[.gz] B.json[.gz] [--ignore FIELD]...
+Usage: scripts/experiments/same_records.py A.json[.gz] B.json[.gz] [--ignore FIELD]...
 
 Plans are matched by (planner, workspace, scenario, seed) and compared in
 every field but the times (time_ms, encode_ms, decode_ms and the timed

@@ -2,9 +2,9 @@
 # One model on a random set and its hard counterpart, as every model choice
 # of docs/experiments/ is made: 3 seeds, one thread per run, the two runs side
 # by side, the hard set at a cap of 500 samples, with per-plan records for
-# scripts/ablation.py.
+# scripts/experiments/ablation.py.
 #
-#   scripts/validate.sh ENV MODEL_DIR NAME OUT_DIR [SET [ARG ...]]
+#   scripts/experiments/validate.sh ENV MODEL_DIR NAME OUT_DIR [SET [ARG ...]]
 #
 # SET defaults to validation (so validation and validation-hard); test gives
 # test and test-hard. ARGs go to the random set's run alone, for example
@@ -13,7 +13,7 @@
 # bridge`. Writes
 # OUT_DIR/NAME-ENV-SET{,-hard}.{json,log}.
 set -euo pipefail
-env=${1:?usage: scripts/validate.sh ENV MODEL_DIR NAME OUT_DIR [SET]}
+env=${1:?usage: scripts/experiments/validate.sh ENV MODEL_DIR NAME OUT_DIR [SET]}
 model=${2:?model folder}
 name=${3:?run name}
 out=${4:?output folder}

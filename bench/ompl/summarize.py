@@ -1,10 +1,10 @@
-"""Summarise ompl/out/runs.csv: per scene and planner, success and the
+"""Summarise bench/ompl/out/runs.csv: per scene and planner, success and the
 median time to first solution and cost; then ours / OMPL for RRT* against
 RRTstar and RRT-Connect against RRTConnect."""
 import os
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "scripts"))
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), ".."))
 from runs_summary import machine, median, read_runs, solved  # noqa: E402
 
 rows, by = read_runs(sys.argv[1])

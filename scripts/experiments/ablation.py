@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Summarise `silrrt evaluate --records` files of several models on one set.
 
-Usage: scripts/ablation.py [--birrt RECORDS.json] SET_DIR NAME=RECORDS.json [NAME=RECORDS.json ...]
+Usage: scripts/experiments/ablation.py [--birrt RECORDS.json] SET_DIR NAME=RECORDS.json [NAME=RECORDS.json ...]
 
 A records file may be gzipped (`.json.gz`, as results/ keeps them).
 

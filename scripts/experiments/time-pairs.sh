@@ -7,7 +7,7 @@
 # uniform BiRRT*'s, on problems both solve where BiRRT* needs more than 100
 # samples (both planners in the same run, `silrrt evaluate`'s table).
 #
-#   scripts/time-pairs.sh ENV OUT_DIR CANDIDATE...
+#   scripts/experiments/time-pairs.sh ENV OUT_DIR CANDIDATE...
 #
 # CANDIDATE is NAME=MODEL_DIR, optionally followed by evaluate's flags and
 # environment variables for that candidate's runs alone:
@@ -19,7 +19,7 @@
 # PLAN_ARGS go to every run. Writes OUT_DIR/NAME-ENV-SET-PASS.log, prints a
 # line per run, then each candidate's mean cell per set.
 set -euo pipefail
-env=${1:?usage: scripts/time-pairs.sh ENV OUT_DIR NAME=MODEL[,VAR=VALUE...]...}
+env=${1:?usage: scripts/experiments/time-pairs.sh ENV OUT_DIR NAME=MODEL[,VAR=VALUE...]...}
 out=${2:?output folder}
 shift 2
 [ $# -gt 0 ] || { echo "no candidate given" >&2; exit 2; }

@@ -5,20 +5,20 @@
 # model's evaluation on the validation sets. Every step is skipped when its output exists, so a killed run is
 # resumed by running it again.
 #
-#   scripts/hard-ablation.sh ENV [OUT_DIR] [TRIALS]
+#   scripts/experiments/hard-ablation.sh ENV [OUT_DIR] [TRIALS]
 #
 # ENV is 2d, rigid, 3d or snake; models and records go to OUT_DIR
 # (default data/ablation/ENV); TRIALS seeds per problem (default 1).
-# Summarise with scripts/ablation.py (the last lines print the command).
+# Summarise with scripts/experiments/ablation.py (the last lines print the command).
 set -euo pipefail
-env=${1:?usage: scripts/hard-ablation.sh ENV [OUT_DIR] [TRIALS]}
+env=${1:?usage: scripts/experiments/hard-ablation.sh ENV [OUT_DIR] [TRIALS]}
 out=${2:-data/ablation/$env}
 trials=${3:-1}
 silrrt=${SILRRT:-silrrt}
 sets=data/sets
 mkdir -p "$out"
 
-SILRRT=$silrrt "$(dirname "$0")/make-sets.sh" "$env" train train-hard validation validation-hard
+SILRRT=$silrrt "$(dirname "$0")/../make-sets.sh" "$env" train train-hard validation validation-hard
 
 # name components local-points local-attention
 variants=("g 1 0 joint" "m4 4 0 joint" "l16 1 16 joint" "m4l16 4 16 joint" "m4l16s 4 16 separate")
@@ -44,4 +44,4 @@ for name in g m4 l16 m4l16 m4l16s m4l16-dagger; do evaluate "$name" "$out/$name"
 
 runs=""
 for name in paper g m4 l16 m4l16 m4l16s m4l16-dagger; do runs="$runs $name=$out/vh-$name.json"; done
-echo "summary: scripts/ablation.py $sets/$env-validation-hard$runs"
+echo "summary: scripts/experiments/ablation.py $sets/$env-validation-hard$runs"

@@ -1,7 +1,7 @@
-"""What the side-by-side summarisers (ompl/summarize.py, bench/vamp/summarize.py) share:
+"""What the side-by-side summarisers (bench/ompl/summarize.py, bench/vamp/summarize.py) share:
 the machine line, per-run rows grouped by (scene, planner), and their medians over solved runs.
 
-A run row is one line of the runs CSV that scripts/plan-runs.sh and the other planners' drivers
+A run row is one line of the runs CSV that bench/plan-runs.sh and the other planners' drivers
 write: scene,planner,seed,solved,time_ms,cost,checks.
 """
 import csv

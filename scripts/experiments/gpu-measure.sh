@@ -4,12 +4,12 @@
 # `--backend auto`'s probe picks for planning and for training, beside the
 # CPU, on the same machine. Writes everything under $OUT (default out/gpu).
 #
-#   OUT=out/gpu scripts/gpu-measure.sh
+#   OUT=out/gpu scripts/experiments/gpu-measure.sh
 #
 # Needs the Rust toolchain; builds the CLI and the model benches first
 # (about 5 minutes on 16 cores).
 set -euo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 OUT="${OUT:-out/gpu}"
 mkdir -p "$OUT"
 { date -u; nvidia-smi -L 2>/dev/null || echo "no nvidia-smi"; nproc; } > "$OUT/machine.txt"

@@ -4,11 +4,11 @@
 # pays process start-up), each to its first solution: the rows the OMPL and
 # VAMP side-by-side scripts compare against.
 #
-#   scripts/plan-runs.sh SILRRT SCENE PLANNER SEEDS [LABEL [PLAN FLAGS...]]
+#   bench/plan-runs.sh SILRRT SCENE PLANNER SEEDS [LABEL [PLAN FLAGS...]]
 #
 # LABEL (default PLANNER) names the rows; the flags go to `silrrt plan`.
 set -euo pipefail
-silrrt=${1:?usage: scripts/plan-runs.sh SILRRT SCENE PLANNER SEEDS [LABEL [PLAN FLAGS...]]}
+silrrt=${1:?usage: bench/plan-runs.sh SILRRT SCENE PLANNER SEEDS [LABEL [PLAN FLAGS...]]}
 scene=$2
 planner=$3
 seeds=$4

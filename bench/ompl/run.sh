@@ -8,17 +8,17 @@
 # audit (`silrrt check SCENE --paths FILE`), so both sides plan under the
 # same validity.
 set -euo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 SEEDS="${SEEDS:-50}"
 SCENES="${SCENES:-$(ls scenes/*.json)}"
-OUT=ompl/out
+OUT=bench/ompl/out
 RESULTS="${RESULTS:-results/$(date +%F)-ompl}"
 mkdir -p "$RESULTS"
 mkdir -p "$OUT"
 if ! ls /usr/include/ompl-1.5/ompl >/dev/null 2>&1 || ! ls /usr/include/nlohmann/json.hpp >/dev/null 2>&1; then
   DEBIAN_FRONTEND=noninteractive apt-get install -y -qq libompl-dev nlohmann-json3-dev g++
 fi
-g++ -O2 -std=c++17 -I/usr/include/ompl-1.5 -I/usr/include/eigen3 ompl/ompl_bench.cpp -lompl -o "$OUT/ompl_bench"
+g++ -O2 -std=c++17 -I/usr/include/ompl-1.5 -I/usr/include/eigen3 bench/ompl/ompl_bench.cpp -lompl -o "$OUT/ompl_bench"
 export CARGO_TARGET_DIR="${CARGO_TARGET_DIR:-$HOME/.cache/silrrt-target}"
 cargo build --release -q
 SILRRT="$CARGO_TARGET_DIR/release/silrrt"
@@ -38,9 +38,9 @@ for s in $SCENES; do
   for p in rrt-star rrt-connect; do
     # One process plans every seed, as ompl_bench does, so neither side pays
     # process start-up per plan.
-    scripts/plan-runs.sh "$SILRRT" "$s" "$p" "$SEEDS" >> "$CSV"
+    bench/plan-runs.sh "$SILRRT" "$s" "$p" "$SEEDS" >> "$CSV"
   done
 done
-python3 ompl/summarize.py "$CSV" "$AUDIT" > "$RESULTS/results.md.tmp"
+python3 bench/ompl/summarize.py "$CSV" "$AUDIT" > "$RESULTS/results.md.tmp"
 mv "$RESULTS/results.md.tmp" "$RESULTS/results.md"
 cat "$RESULTS/results.md"
