@@ -111,21 +111,21 @@ fn decoder_heads(c: &mut Criterion) {
     let tokens: Vec<f32> = (0..12).map(|i| i as f32 / 12.0).collect();
     let one_hot = vec![0f32, 0.0, 1.0, 0.0, 0.0, 0.0];
     use silrrt::model::LocalAttention::{Joint, Newest, Separate};
-    // The first row is the decoder pass the planner made before 2026-12-15
-    // (padded to 6 tokens, a one-hot readout): the reference of the cost
-    // target. The others are the pass it makes now (the target and two
-    // branch nodes, the last token read).
+    // The first row is the paper's decoder pass (padded to 6 tokens, a
+    // one-hot readout): the reference of the cost target. The others are
+    // the pass the planner makes (the target and two branch nodes, the last
+    // token read).
     let two = ModelMeta::for_env(silrrt::generate::Env::TwoD)
         .sampler
         .decoder_blocks;
     let wide = ModelMeta::for_env(silrrt::generate::Env::TwoD)
         .sampler
         .width;
-    // The last three are the designs of 2026-12-18 with the positions added
-    // after the cross-attention to the latents (`late`; the rigid body's
-    // model since then), and the local points read by the newest token
-    // alone. One Gaussian with 8 joint points is the snake's design since
-    // 2026-12-24 (its two context nodes make the three tokens here).
+    // The last three are designs with the positions added after the
+    // cross-attention to the latents (`late`; the rigid body's model), and
+    // the local points read by the newest token alone. One Gaussian with 8
+    // joint points is the snake's design (its two context nodes make the
+    // three tokens here).
     for (components, k, how, blocks, width, padded, late) in [
         (1, 0, Joint, two, wide, true, false),
         (1, 0, Joint, two, wide, false, false),

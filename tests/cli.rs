@@ -297,61 +297,79 @@ fn the_widening_and_mixture_flags_reach_the_sampler_and_out_of_range_ones_are_re
             .collect()
     };
     // The snake's trees stall in the gap: how far they widen changes the plans.
-    let off = runs(plan(&["--stall-growth", "1", "--max-widening", "1"]));
-    let wide = runs(plan(&["--stall-growth", "3", "--max-widening", "1000"]));
+    let off = runs(plan(&["--draw", "stall-growth=1", "--draw", "max-widening=1"]));
+    let wide = runs(plan(&["--draw", "stall-growth=3", "--draw", "max-widening=1000"]));
     assert_eq!(off.len(), 5);
     assert_ne!(off, wide);
-    // A tree that draws again from its last mixture after its end moved
-    // grows another tree than one that decodes at every changed input.
-    let decode_each = runs(plan(&["--mixture-draws", "1"]));
-    let reuse = runs(plan(&["--mixture-draws", "3", "--mixture-draws-anywhere"]));
-    assert_ne!(decode_each, reuse);
-    for (flag, value) in [
-        ("--stall-growth", "0.5"),
-        ("--max-widening", "0"),
-        ("--uniform-mix", "1.5"),
-        ("--mixture-draws", "0"),
+    // The paper's draws (one try, a decoder call per changed input) grow
+    // other trees than the default's; spelling the preset out changes
+    // nothing, and neither does a change to the value a preset has.
+    let default = runs(plan(&[]));
+    let paper = runs(plan(&["--draws", "paper"]));
+    assert_ne!(default, paper);
+    assert_eq!(default, runs(plan(&["--draws", "default"])));
+    let by_hand = ["--draw", "free-draw-tries=1", "--draw", "mixture-draws=1"];
+    assert_eq!(paper, runs(plan(&by_hand)));
+    assert_eq!(paper, runs(plan(&["--draws", "paper", "--draw", "uniform-mix=0.1"])));
+    for (value, key) in [
+        ("stall-growth=0.5", "--draw stall-growth"),
+        ("max-widening=0", "--draw max-widening"),
+        ("uniform-mix=1.5", "--draw uniform-mix"),
+        ("mixture-draws=0", "--draw mixture-draws"),
+        ("free-draw-tries=1.5", "--draw free-draw-tries"),
+        ("tries=3", "expected KEY=VALUE"),
     ] {
-        let out = plan(&[flag, value]);
-        assert!(!out.status.success(), "{flag} {value} was accepted");
+        let out = plan(&["--draw", value]);
+        assert!(!out.status.success(), "{value} was accepted");
         let err = String::from_utf8_lossy(&out.stderr);
-        assert!(err.contains(flag), "{err}");
+        assert!(err.contains(key), "{err}");
     }
 }
 
 #[test]
-fn the_bridge_fallback_reaches_every_planner_of_evaluate_and_a_bad_sigma_is_refused() {
-    let dir = tempfile::tempdir().unwrap();
-    let set = one_workspace_set(dir.path());
-    let (uniform, bridge) = (dir.path().join("u.json"), dir.path().join("b.json"));
-    expect_success(&evaluate(&set, &uniform, &[]));
-    expect_success(&evaluate(&set, &bridge, &["--fallback", "bridge"]));
-    let (uniform, bridge) = (records(&uniform), records(&bridge));
-    // Every planner's draws changed: its plans differ somewhere in ten
-    // problems (SIL-RRT* through its uniform mix).
-    for planner in ["sil-rrt-star", "rrt-star", "birrt-star"] {
-        let plans = |v: &[serde_json::Value]| -> Vec<(u64, u64)> {
-            v.iter()
-                .filter(|r| r["planner"] == planner)
-                .map(|r| {
-                    let n = |k: &str| r[k].as_u64().unwrap();
-                    (n("samples"), n("collision_checks"))
-                })
-                .collect()
-        };
-        assert_ne!(plans(&uniform), plans(&bridge), "{planner}");
-    }
-    for extra in [
-        &["--fallback", "bridge", "--bridge-sigma", "0"][..],
-        &["--fallback", "gaussian"][..],
+fn a_sampler_replaces_a_planners_own_and_bad_combinations_are_refused() {
+    let plan = |args: &[&str]| {
+        silrrt()
+            .args(["plan", "--scene", &root("scenes/2d-forest.json"), "--json"])
+            .args(["--backend", "cpu"])
+            .args(args)
+            .output()
+            .unwrap()
+    };
+    let json = |out: std::process::Output| -> serde_json::Value {
+        expect_success(&out);
+        serde_json::from_str(String::from_utf8_lossy(&out.stdout).trim()).unwrap()
+    };
+    // A bridge test's tries count as collision checks: the same seed makes
+    // other, dearer draws than uniform ones.
+    let uniform = json(plan(&["--planner", "birrt-star"]));
+    let bridge = json(plan(&["--planner", "birrt-star+bridge"]));
+    assert_eq!(bridge["planner"], "birrt-star+bridge");
+    assert!(bridge["collision_checks"].as_u64() > uniform["collision_checks"].as_u64());
+    let flag = json(plan(&["--planner", "birrt-star", "--sampler", "bridge"]));
+    assert_eq!(flag["planner"], "birrt-star+bridge");
+    assert_eq!(flag["collision_checks"], bridge["collision_checks"]);
+    // BiRRT* with learned draws is SIL-RRT*, plan for plan.
+    let sil = json(plan(&["--planner", "sil-rrt-star"]));
+    let by_sampler = json(plan(&["--planner", "birrt-star", "--sampler", "learned"]));
+    assert_eq!(by_sampler["planner"], "sil-rrt-star");
+    assert_eq!(sil["samples"], by_sampler["samples"]);
+    assert_eq!(sil["collision_checks"], by_sampler["collision_checks"]);
+    let connect = json(plan(&["--planner", "rrt-connect+learned"]));
+    assert_eq!(connect["planner"], "rrt-connect+learned");
+    assert_eq!(connect["solved"], true);
+    for (args, says) in [
+        (&["--planner", "rrt+learned"][..], "rrt grows one"),
+        (&["--planner", "birrt"][..], "unknown planner `birrt`"),
+        (&["--planner", "mpnet-nr", "--sampler", "bridge"][..], "takes no sampler"),
+        (&["--planner", "birrt-star+bridge", "--bridge-sigma", "0"][..], "--bridge-sigma"),
+        (&["--planner", "birrt-star", "--model", "x"][..], "birrt-star runs no model"),
+        (&["--sampler", "gaussian"][..], "gaussian"),
     ] {
-        let out = evaluate(&set, &dir.path().join("x.json"), extra);
-        assert!(!out.status.success(), "{extra:?} was accepted");
+        let out = plan(args);
+        assert!(!out.status.success(), "{args:?} was accepted");
         let err = String::from_utf8_lossy(&out.stderr);
-        assert!(
-            err.contains("--fallback") || err.contains("--bridge-sigma"),
-            "{err}"
-        );
+        assert!(err.contains(says), "{args:?}: {err}");
     }
 }
 
@@ -633,7 +651,7 @@ fn train_takes_several_sets_and_the_head_options_and_the_model_plans() {
 }
 
 #[test]
-fn train_fine_tunes_a_model_with_a_cosine_rate_and_records_what_it_started_from() {
+fn train_fine_tunes_a_model_and_records_what_it_started_from() {
     let dir = tempfile::tempdir().unwrap();
     let set = dir.path().join("train");
     expect_success(&generate("2d", "train", 2, &set));
@@ -666,38 +684,26 @@ fn train_fine_tunes_a_model_with_a_cosine_rate_and_records_what_it_started_from(
     let base = dir.path().join("base");
     expect_success(&train(&base, &["--components", "2", "--width", "32"]));
     let base_arg = base.display().to_string();
-    let (cosine, constant) = (dir.path().join("cosine"), dir.path().join("constant"));
-    expect_success(&train(
-        &cosine,
-        &["--init-model", &base_arg, "--lr-schedule", "cosine"],
-    ));
-    expect_success(&train(&constant, &["--init-model", &base_arg]));
+    let tuned_base = dir.path().join("tuned-base");
+    expect_success(&train(&tuned_base, &["--init-model", &base_arg]));
     let json = |p: std::path::PathBuf| -> serde_json::Value {
         serde_json::from_str(&std::fs::read_to_string(p).unwrap()).unwrap()
     };
     // The fine-tuned model keeps the base model's architecture, and its
-    // provenance names the weights it started from and the schedule.
-    let meta = json(cosine.join("model.json"));
+    // provenance names the weights it started from.
+    let meta = json(tuned_base.join("model.json"));
     assert_eq!(meta["sampler"]["components"], 2);
     assert_eq!(meta["sampler"]["width"], 32);
-    let prov = json(cosine.join("provenance.json"));
-    assert_eq!(prov["options"]["lr_schedule"], "cosine");
+    let prov = json(tuned_base.join("provenance.json"));
     assert_eq!(prov["options"]["components"], 2);
     assert_eq!(prov["options"]["init_model"]["path"], base_arg);
     let sum = prov["options"]["init_model"]["checksum_sha256"]
         .as_str()
         .unwrap();
     assert_eq!(sum.len(), 64, "{sum}");
-    assert_eq!(
-        json(constant.join("provenance.json"))["options"]["lr_schedule"],
-        "constant"
-    );
-    // Both runs moved the weights, and the second step's halved rate made
-    // the cosine run's differ from the constant one's.
+    // The run moved the weights.
     let weights = |d: &std::path::Path| std::fs::read(d.join("sampler.bpk")).unwrap();
-    assert_ne!(weights(&cosine), weights(&base));
-    assert_ne!(weights(&constant), weights(&base));
-    assert_ne!(weights(&cosine), weights(&constant));
+    assert_ne!(weights(&tuned_base), weights(&base));
     // A shipped model fine-tunes too, and keeps its architecture.
     let tuned = dir.path().join("tuned");
     let shipped = root("assets/models/2d");
@@ -737,56 +743,19 @@ fn train_fine_tunes_a_model_with_a_cosine_rate_and_records_what_it_started_from(
             "{err}"
         );
     }
-    // --decoder-blocks beside --init-model keeps the model's first blocks:
-    // the model reads back with one, its weights shrink, and it plans.
-    let lean = dir.path().join("lean");
-    expect_success(&train(
-        &lean,
-        &["--init-model", &base_arg, "--decoder-blocks", "1"],
-    ));
-    assert_eq!(
-        json(lean.join("model.json"))["sampler"]["decoder_blocks"],
-        1
-    );
-    assert_eq!(json(lean.join("model.json"))["sampler"]["components"], 2);
-    let prov = json(lean.join("provenance.json"));
-    assert_eq!(prov["options"]["decoder_blocks"], 1);
-    assert_eq!(prov["options"]["init_model"]["path"], base_arg);
-    assert!(weights(&lean).len() < weights(&base).len());
-    let lean_arg = lean.display().to_string();
-    expect_success(
-        &silrrt()
-            .args(["plan", "--scene", &root("scenes/2d-forest.json")])
-            .args(["--planner", "sil-rrt-star", "--backend", "cpu", "--model"])
-            .arg(&lean_arg)
-            .output()
-            .unwrap(),
-    );
-    // Without the flag the model's own count is kept; more blocks than the
-    // model has cannot be added.
+    // Without the flag the model's own count of decoder blocks is kept.
     assert_eq!(
         json(same.join("model.json"))["sampler"]["decoder_blocks"],
         2
     );
-    let err = refused(
-        &dir.path().join("x"),
-        &["--init-model", &lean_arg, "--decoder-blocks", "2"],
-    );
-    assert!(
-        err.contains(lean_arg.as_str()) && err.contains("causal block"),
-        "{err}"
-    );
     // An architecture flag beside --init-model, a missing model, the output
-    // folder itself, a model of another robot and an unknown schedule are
-    // refused by name.
-    let err = refused(
-        &dir.path().join("x"),
-        &["--init-model", &base_arg, "--components", "4"],
-    );
-    assert!(
-        err.contains("--init-model") && err.contains("--components"),
-        "{err}"
-    );
+    // folder itself and a model of another robot are refused by name.
+    for flag in [["--components", "4"], ["--decoder-blocks", "1"]] {
+        let mut args = vec!["--init-model", base_arg.as_str()];
+        args.extend(flag);
+        let err = refused(&dir.path().join("x"), &args);
+        assert!(err.contains("--init-model") && err.contains(flag[0]), "{err}");
+    }
     let missing = dir.path().join("nowhere").display().to_string();
     let err = refused(&dir.path().join("x"), &["--init-model", &missing]);
     assert!(err.contains("nowhere"), "{err}");
@@ -798,8 +767,6 @@ fn train_fine_tunes_a_model_with_a_cosine_rate_and_records_what_it_started_from(
         err.contains("assets/models/rigid") && err.contains("`2d`"),
         "{err}"
     );
-    let err = refused(&dir.path().join("x"), &["--lr-schedule", "step"]);
-    assert!(err.contains("cosine") && err.contains("constant"), "{err}");
 }
 
 #[test]

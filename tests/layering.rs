@@ -207,6 +207,10 @@ fn the_python_package_compiles_its_shared_crates_with_the_workspaces_features() 
     // which features, so one set the package lacks may be its other build's.
     let differ: Vec<String> = python
         .iter()
+        // The core's `clap` feature is the command line's (the plan request's
+        // parsers): the package builds the core and the layers above it
+        // without it, which costs seconds, and no third-party crate differs.
+        .filter(|(package, _)| !package.starts_with("silrrt-"))
         .filter_map(|(package, sets)| {
             let in_workspace = workspace.get(package)?;
             (sets != in_workspace)

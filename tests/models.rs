@@ -661,16 +661,13 @@ fn far_learned_draws(free_draw_tries: u32) -> DrawOptions {
 #[test]
 fn a_tree_draws_from_one_mixture_while_its_branch_goes_on() {
     let (_, scene, m) = shipped("rigid-warehouse", "rigid");
-    // Over 30 seeds: (decoder calls, learned draws) with `k` draws per
-    // mixture, along the branch or anywhere (2026-12-23: 0.82, 0.72 and
-    // 0.27 calls per learned draw; over five seeds the first two came
-    // within 0.5% of each other).
-    let totals = |k: u32, anywhere: bool| {
+    // Over 30 seeds: decoder calls per learned draw with `k` draws per
+    // mixture along the branch.
+    let totals = |k: u32| {
         let (mut calls, mut draws) = (0, 0);
         for seed in 0..30 {
             let (out, t) = plan_learned(&m, &scene, seed, |s| {
                 s.draws.mixture_draws = k;
-                s.draws.mixture_draws_anywhere = anywhere;
             });
             assert!(out.solved, "k {k} seed {seed}");
             calls += t.decodes;
@@ -678,14 +675,11 @@ fn a_tree_draws_from_one_mixture_while_its_branch_goes_on() {
         }
         (calls as f64 / draws as f64, draws)
     };
-    let (one, _) = totals(1, false);
-    let (along, along_draws) = totals(5, false);
-    let (anywhere, anywhere_draws) = totals(5, true);
-    assert!(along_draws > 20 && anywhere_draws > 20);
-    // A branch that goes on draws from its last mixture instead of
-    // decoding; following a moved end too decodes less still.
+    let (one, _) = totals(1);
+    let (along, along_draws) = totals(5);
+    assert!(along_draws > 20);
+    // A branch that goes on draws from its last mixture instead of decoding.
     assert!(along < one, "{along} {one}");
-    assert!(anywhere < along, "{anywhere} {along}");
 }
 
 #[test]

@@ -27,6 +27,7 @@ from silrrt._silrrt import (
     generate,
     open_or_generate,
     plan,
+    plan_options,
     planners,
     validate,
 )
@@ -54,6 +55,7 @@ __all__ = [
     "generate",
     "open_or_generate",
     "plan",
+    "plan_options",
     "planners",
     "validate",
 ]
@@ -84,10 +86,10 @@ def bench(
 ) -> list:
     """The rows of ``silrrt bench --env ENV --set SET`` (one dict per plan).
 
-    ``draws`` are SIL-RRT*'s draw options, passed on to
-    :func:`bench_workspaces`: ``uniform_mix``, ``stall_growth``,
-    ``max_widening``, ``free_draw_tries``, ``mixture_draws`` and
-    ``mixture_draws_anywhere`` (the command line's defaults when left out).
+    ``draws`` are the learned draws, passed on to :func:`bench_workspaces`:
+    ``draws`` (``"default"`` or ``"paper"``) and ``draw`` (a list of
+    ``"KEY=VALUE"`` changes to the preset), as ``silrrt bench --draws
+    --draw`` takes them.
 
     The set is read from ``{sets}/{env}-{set}`` and generated there first if
     missing. ``workspaces`` keeps the first N. Without an ``executor`` every

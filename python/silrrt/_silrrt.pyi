@@ -120,23 +120,12 @@ def plan(
     max_samples: Optional[int] = None,
     model: Union[Model, str, None] = None,
     *,
-    step_size: Optional[float] = None,
-    goal_bias: Optional[float] = None,
-    anytime: bool = False,
-    extend_steps: Optional[int] = None,
-    straight_line_first: bool = False,
-    uniform_mix: float = 0.1,
-    stall_growth: float = 1.2,
-    max_widening: float = 4.0,
-    free_draw_tries: int = 10,
-    mixture_draws: int = 3,
-    mixture_draws_anywhere: bool = False,
-    fallback: str = "uniform",
-    bridge_sigma: float = 2.0,
     backend: str = "cpu",
     events: bool = False,
+    **options: Any,
 ) -> PlanResult: ...
 def planners() -> list[str]: ...
+def plan_options() -> dict[str, Any]: ...
 def validate(scene: Union[Scene, str], path: Path) -> Optional[str]: ...
 def generate(
     env: str, set: str, out: str, workspaces: Optional[int] = None, scenarios: Optional[int] = None
@@ -150,10 +139,6 @@ def bench_workspaces(
     workspaces: Optional[Sequence[int]] = None,
     models: Optional[str] = None,
     backend: str = "cpu",
-    uniform_mix: float = 0.1,
-    stall_growth: float = 1.2,
-    max_widening: float = 4.0,
-    free_draw_tries: int = 10,
-    mixture_draws: int = 3,
-    mixture_draws_anywhere: bool = False,
+    draws: str = "default",
+    draw: Sequence[str] = (),
 ) -> tuple[list[dict[str, Any]], list[tuple[str, str]]]: ...

@@ -15,10 +15,8 @@ use silrrt_core::generate::set::open_or_generate as open_or_generate_set;
 use silrrt_eval::lineup::Lineup;
 use silrrt_eval::{PlanOverrides, jobs, run_jobs};
 use silrrt_learn::model::inference_cache::InferenceCache;
-use silrrt_learn::model::learned_sampler::{
-    DEFAULT_FREE_DRAW_TRIES, DEFAULT_MAX_WIDENING, DEFAULT_MIXTURE_DRAWS, DEFAULT_STALL_GROWTH,
-    DEFAULT_UNIFORM_MIX, DrawOptions,
-};
+use silrrt_core::planner::draws::{DrawChoice, DrawOverride, DrawPreset};
+use silrrt_core::named::Named;
 use std::path::PathBuf;
 
 /// Opens set `set` of `env` in `path`, generating it first when it is not
@@ -43,16 +41,13 @@ pub fn open_or_generate(
 /// parallel over this machine's cores, and returns `(rows, absent)`: one
 /// dict per plan with the columns of `silrrt bench`'s `records.csv`, in
 /// the benchmark's job order (workspace, scenario, planner, seed), and
-/// `(planner, why)` for each planner that could not run. SIL-RRT\*'s
-/// draws take `uniform_mix`, `stall_growth`, `max_widening`,
-/// `free_draw_tries`, `mixture_draws` and `mixture_draws_anywhere`, as
-/// `plan`'s.
+/// `(planner, why)` for each planner that could not run. The learned
+/// draws take `draws` (`"default"` or `"paper"`) and `draw` (a list of
+/// `"KEY=VALUE"` changes), as `plan`'s.
 #[pyfunction]
 #[pyo3(signature = (
     set_path, planners, seeds, workspaces = None, models = None, backend = "cpu",
-    uniform_mix = DEFAULT_UNIFORM_MIX, stall_growth = DEFAULT_STALL_GROWTH,
-    max_widening = DEFAULT_MAX_WIDENING, free_draw_tries = DEFAULT_FREE_DRAW_TRIES,
-    mixture_draws = DEFAULT_MIXTURE_DRAWS, mixture_draws_anywhere = false
+    draws = "default", draw = Vec::new()
 ))]
 #[allow(clippy::too_many_arguments)]
 pub fn bench_workspaces<'py>(
@@ -63,22 +58,23 @@ pub fn bench_workspaces<'py>(
     workspaces: Option<Vec<usize>>,
     models: Option<PathBuf>,
     backend: &str,
-    uniform_mix: f64,
-    stall_growth: f64,
-    max_widening: f64,
-    free_draw_tries: u32,
-    mixture_draws: u32,
-    mixture_draws_anywhere: bool,
+    draws: &str,
+    draw: Vec<String>,
 ) -> PyResult<Bound<'py, PyTuple>> {
-    let draws = silrrt_learn::registry::draw_options(DrawOptions {
-        uniform_mix,
-        stall_growth,
-        max_widening,
-        free_draw_tries,
-        mixture_draws,
-        mixture_draws_anywhere,
-    })
-    .map_err(errors::plan)?;
+    let preset = DrawPreset::from_name(draws).ok_or_else(|| {
+        errors::PlanError::new_err(format!(
+            "draws: expected one of {}, got {draws:?}",
+            DrawPreset::names().join(", ")
+        ))
+    })?;
+    let overrides = draw
+        .iter()
+        .map(|d| d.parse::<DrawOverride>())
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(errors::plan)?;
+    let draws = DrawChoice { preset, overrides }
+        .options()
+        .map_err(errors::plan)?;
     let backend = backend_arg(backend)?;
     let models = models.unwrap_or_else(default_models_dir);
     let (rows, absent) = py.detach(move || -> PyResult<(String, Vec<(String, String)>)> {

@@ -27,6 +27,7 @@ fn _silrrt(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<model::PyModel>()?;
     m.add_function(wrap_pyfunction!(plan::plan, m)?)?;
     m.add_function(wrap_pyfunction!(plan::planners, m)?)?;
+    m.add_function(wrap_pyfunction!(plan::plan_options, m)?)?;
     m.add_function(wrap_pyfunction!(plan::validate, m)?)?;
     m.add_function(wrap_pyfunction!(sets::generate, m)?)?;
     m.add_function(wrap_pyfunction!(sets::demos, m)?)?;

@@ -2,24 +2,19 @@
 //! planner through the planner registry, with the GIL released while it
 //! runs, and the independent audit of a path.
 
-use crate::args::{backend_arg, planner_arg};
+use crate::args::backend_arg;
 use crate::convert;
 use crate::errors;
 use crate::model::{LoadedModel, PyModel, shipped_model_dir};
 use crate::scene::scene_arg;
 use numpy::PyArray2;
 use pyo3::prelude::*;
+use pyo3::types::PyDict;
 use silrrt_core::generate::Env;
 use silrrt_core::named::Named;
-use silrrt_core::planner::sampler::DEFAULT_BRIDGE_SIGMA;
 use silrrt_core::planner::validate::{planner_resolution, validate_path};
-use silrrt_core::planner::{Fallback, PlanOutcome, PlanSettings};
-use silrrt_learn::model::learned_sampler::{
-    DEFAULT_FREE_DRAW_TRIES, DEFAULT_MAX_WIDENING, DEFAULT_MIXTURE_DRAWS, DEFAULT_STALL_GROWTH,
-    DEFAULT_UNIFORM_MIX, DrawOptions,
-};
-use silrrt_learn::registry::{self, PlannerKind, draw_options};
-use std::path::PathBuf;
+use silrrt_core::planner::{PlanOutcome, PlanRequest, PlanSettings, ResolvedPlan};
+use silrrt_learn::registry::{self, PlannerKind};
 use std::sync::Arc;
 
 /// What one plan returned.
@@ -111,33 +106,36 @@ impl PyPlanResult {
     }
 }
 
-/// The planners' names, as `plan` and the command line take them.
+/// The planners' names, as `plan` and the command line take them (the
+/// presets; `ALGORITHM+SAMPLER` names any other combination).
 #[pyfunction]
 pub fn planners() -> Vec<&'static str> {
     PlannerKind::names()
 }
 
+/// The plan request's options and their defaults, as `plan` takes them
+/// (the command line's flags, with `_` for `-`).
+#[pyfunction]
+pub fn plan_options(py: Python<'_>) -> PyResult<Bound<'_, PyAny>> {
+    let text = serde_json::to_string(&PlanRequest::default()).map_err(errors::plan)?;
+    convert::json_to_py(py, &text)
+}
+
 /// Plans once on `scene` (a `Scene` or a scene file's path).
 ///
-/// `model` is a `Model`, a model folder, or `None` for the shipped model of
-/// the scene's robot. Settings: `step_size`, `goal_bias`, `anytime`,
-/// `extend_steps`, `straight_line_first`, `uniform_mix`, `stall_growth`,
-/// `max_widening`, `free_draw_tries` (configurations a learned draw may try
-/// for one that is free and reachable by a free first step; 1 = the
-/// paper's), `mixture_draws` (learned draws a tree may take from one
-/// decoded mixture while its branch goes on; 1 = decode whenever the input
-/// changed) with `mixture_draws_anywhere`, `fallback` (`"uniform"`, or `"bridge"`: bridge-test
-/// draws for every draw that is not a learned one) with `bridge_sigma`,
-/// `backend` and `events` (keep the event log). The GIL is released while it plans.
+/// `planner` is a preset (`planners()`) or `ALGORITHM+SAMPLER`
+/// (`"rrt-connect+learned"`). `model` is a `Model`, a model folder, or
+/// `None` for the shipped model of the scene's robot. Every other option of
+/// the plan request is a keyword (`plan_options()` lists them with their
+/// defaults): `sampler`, `draws` (`"default"` or `"paper"`), `draw` (a list
+/// of `"KEY=VALUE"` changes to the preset), `bridge_sigma`, `anytime`,
+/// `step_size`, `goal_bias`, `extend_steps`, `straight_line_first`,
+/// `step_limit`, `replan_limit`. `backend` runs the model and `events`
+/// keeps the event log. The GIL is released while it plans.
 #[pyfunction]
 #[pyo3(signature = (
     scene, planner = "sil-rrt-star", seed = 0, max_samples = None, model = None, *,
-    step_size = None, goal_bias = None, anytime = false, extend_steps = None,
-    straight_line_first = false, uniform_mix = DEFAULT_UNIFORM_MIX,
-    stall_growth = DEFAULT_STALL_GROWTH, max_widening = DEFAULT_MAX_WIDENING,
-    free_draw_tries = DEFAULT_FREE_DRAW_TRIES, mixture_draws = DEFAULT_MIXTURE_DRAWS,
-    mixture_draws_anywhere = false, fallback = "uniform",
-    bridge_sigma = DEFAULT_BRIDGE_SIGMA, backend = "cpu", events = false
+    backend = "cpu", events = false, **options
 ))]
 #[allow(clippy::too_many_arguments)]
 pub fn plan(
@@ -147,77 +145,44 @@ pub fn plan(
     seed: u64,
     max_samples: Option<usize>,
     model: Option<&Bound<'_, PyAny>>,
-    step_size: Option<f64>,
-    goal_bias: Option<f64>,
-    anytime: bool,
-    extend_steps: Option<usize>,
-    straight_line_first: bool,
-    uniform_mix: f64,
-    stall_growth: f64,
-    max_widening: f64,
-    free_draw_tries: u32,
-    mixture_draws: u32,
-    mixture_draws_anywhere: bool,
-    fallback: &str,
-    bridge_sigma: f64,
     backend: &str,
     events: bool,
+    options: Option<&Bound<'_, PyDict>>,
 ) -> PyResult<PyPlanResult> {
     let scene = scene_arg(scene)?;
-    let kind = planner_arg(planner)?;
-    let draws = draw_options(DrawOptions {
-        uniform_mix,
-        stall_growth,
-        max_widening,
-        free_draw_tries,
-        mixture_draws,
-        mixture_draws_anywhere,
-    })
-    .map_err(errors::plan)?;
-    let fallback = Fallback::named(fallback, bridge_sigma)
-        .map_err(|e| errors::PlanError::new_err(format!("fallback / bridge_sigma: {e}")))?;
-    let defaults = PlanSettings::default();
-    let step_size = step_size.unwrap_or(defaults.step_size);
-    if !(step_size.is_finite() && step_size > 0.0) {
-        return Err(errors::PlanError::new_err(format!(
-            "step_size: expected a positive number, got {step_size}"
-        )));
+    let given: Option<PyRef<'_, PyModel>> = model.and_then(|m| m.extract().ok());
+    let fields = PyDict::new(py);
+    if let Some(o) = options {
+        fields.update(o.as_mapping())?;
     }
-    let goal_bias = goal_bias.unwrap_or(defaults.goal_bias);
-    if !(0.0..=1.0).contains(&goal_bias) {
-        return Err(errors::PlanError::new_err(format!(
-            "goal_bias: expected a number in [0, 1], got {goal_bias}"
-        )));
+    fields.set_item("planner", planner)?;
+    fields.set_item("seed", seed)?;
+    fields.set_item("max_samples", max_samples)?;
+    if let (Some(m), None) = (model, &given) {
+        fields.set_item("model", m.str()?)?;
     }
-    if extend_steps == Some(0) {
-        return Err(errors::PlanError::new_err(
-            "extend_steps: expected at least 1, got 0",
-        ));
-    }
+    let json: serde_json::Value =
+        serde_json::from_str(&convert::py_to_json(fields.as_any())?).map_err(errors::plan)?;
+    let request = PlanRequest::from_json(json).map_err(errors::plan)?;
+    let resolved = request.resolve(&scene.robot).map_err(errors::plan)?;
     let settings = PlanSettings {
-        step_size,
-        goal_bias,
-        max_samples: max_samples.unwrap_or_else(|| kind.protocol_cap(&scene.robot)),
-        anytime,
-        seed,
         record_events: events,
-        extend_steps,
-        straight_line_first,
-        fallback,
+        ..resolved.settings.clone()
     };
-    let loaded = match (kind.model(), model) {
-        (None, _) => None,
-        (Some(role), Some(m)) => Some(match m.extract::<PyRef<'_, PyModel>>() {
-            Ok(given) => given.inner.clone(),
-            Err(_) => LoadedModel::shared(&m.extract::<PathBuf>()?, role, backend_arg(backend)?)?,
-        }),
-        (Some(role), None) => {
-            let dir = shipped_model_dir(Env::of_robot(&scene.robot), role);
+    let loaded = match resolved.combination.model {
+        Some(_) if given.is_some() => given.map(|g| g.inner.clone()),
+        Some(role) => {
+            // The shipped folders are this package's, wherever it runs.
+            let dir = match &request.model {
+                Some(dir) => dir.clone(),
+                None => shipped_model_dir(Env::of_robot(&scene.robot), role),
+            };
             Some(LoadedModel::shared(&dir, role, backend_arg(backend)?)?)
         }
+        None => None,
     };
     let dims = scene.robot.dims();
-    let out = py.detach(move || run(&scene, kind, &settings, loaded, draws))?;
+    let out = py.detach(move || run(&scene, &resolved, &settings, loaded))?;
     let events_json = events
         .then(|| serde_json::to_string(&out.events))
         .transpose()
@@ -231,12 +196,15 @@ pub fn plan(
 
 fn run(
     scene: &silrrt_core::scene::Scene,
-    kind: PlannerKind,
+    resolved: &ResolvedPlan,
     settings: &PlanSettings,
     loaded: Option<Arc<LoadedModel>>,
-    draws: DrawOptions,
 ) -> PyResult<PlanOutcome> {
-    let learned = loaded.as_ref().map(|m| m.learned(draws));
+    let mut learned = loaded.as_ref().map(|m| m.learned(resolved.draws));
+    if let Some(l) = learned.as_mut() {
+        l.mpnet_limits =
+            registry::MpnetLimits::of_request(resolved.step_limit, resolved.replan_limit);
+    }
     let env = Env::of_robot(&scene.robot);
     if let Some((m, trained)) = loaded.as_ref().and_then(|m| Some((m, m.env()?)))
         && trained != env
@@ -248,7 +216,9 @@ fn run(
             env.name()
         )));
     }
-    let (out, _) = registry::plan(scene, kind, settings, learned.as_ref()).map_err(errors::plan)?;
+    let (out, _) =
+        registry::plan_combination(scene, &resolved.combination, settings, learned.as_ref())
+            .map_err(errors::plan)?;
     Ok(out)
 }
 

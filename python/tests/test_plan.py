@@ -65,8 +65,11 @@ def test_bridge_draws_count_their_collision_checks():
     d = silrrt.Scene.load(str(ROOT / "scenes" / "2d-forest.json")).to_dict()
     d["obstacles"] = []
     s = silrrt.Scene.from_dict(d)
-    r = silrrt.plan(s, "birrt-star", seed=0, max_samples=30, fallback="bridge")
+    r = silrrt.plan(s, "birrt-star+bridge", seed=0, max_samples=30)
+    assert r.planner == "birrt-star+bridge"
     assert r.samples >= 1 and r.collision_checks >= 50 * r.samples
+    same = silrrt.plan(s, "birrt-star", seed=0, max_samples=30, sampler="bridge")
+    assert same.collision_checks == r.collision_checks
     assert silrrt.plan(s, "birrt-star", seed=0, max_samples=30).collision_checks < 50 * r.samples
 
 
@@ -80,22 +83,29 @@ def test_events_are_records():
 
 def test_bad_arguments_raise(tmp_path):
     s = silrrt.Scene.load(str(SCENES[0]))
-    with pytest.raises(silrrt.PlanError, match="planner: expected one of"):
+    with pytest.raises(silrrt.PlanError, match="unknown planner `birrt`"):
         silrrt.plan(s, "birrt")
-    with pytest.raises(silrrt.PlanError, match="step_size"):
+    with pytest.raises(silrrt.PlanError, match="rrt grows one"):
+        silrrt.plan(s, "rrt+learned")
+    with pytest.raises(silrrt.PlanError, match="--step-size"):
         silrrt.plan(s, "rrt", step_size=-1.0)
-    with pytest.raises(silrrt.PlanError, match="uniform"):
-        silrrt.plan(s, "sil-rrt-star", uniform_mix=2.0)
-    with pytest.raises(silrrt.PlanError, match="--max-widening"):
-        silrrt.plan(s, "sil-rrt-star", max_widening=0.5)
-    with pytest.raises(silrrt.PlanError, match="--free-draw-tries"):
-        silrrt.plan(s, "sil-rrt-star", free_draw_tries=0)
-    with pytest.raises(silrrt.PlanError, match="--mixture-draws"):
-        silrrt.plan(s, "sil-rrt-star", mixture_draws=0)
-    with pytest.raises(silrrt.PlanError, match="fallback.*expected one of uniform, bridge"):
-        silrrt.plan(s, "birrt-star", fallback="gaussian")
-    with pytest.raises(silrrt.PlanError, match="bridge_sigma.*positive"):
-        silrrt.plan(s, "birrt-star", fallback="bridge", bridge_sigma=0.0)
+    with pytest.raises(silrrt.PlanError, match="stepsize: not a plan option; expected one of planner"):
+        silrrt.plan(s, "rrt", stepsize=1.0)
+    with pytest.raises(silrrt.PlanError, match="--draw uniform-mix"):
+        silrrt.plan(s, "sil-rrt-star", draw=["uniform-mix=2.0"])
+    with pytest.raises(silrrt.PlanError, match="--draw max-widening"):
+        silrrt.plan(s, "sil-rrt-star", draw=["max-widening=0.5"])
+    with pytest.raises(silrrt.PlanError, match="--draw free-draw-tries"):
+        silrrt.plan(s, "sil-rrt-star", draw=["free-draw-tries=0"])
+    with pytest.raises(silrrt.PlanError, match="--draw mixture-draws"):
+        silrrt.plan(s, "sil-rrt-star", draw=["mixture-draws=0"])
+    with pytest.raises(silrrt.PlanError, match="expected KEY=VALUE"):
+        silrrt.plan(s, "sil-rrt-star", draw=["tries=3"])
+    with pytest.raises(silrrt.PlanError, match="unknown variant `fast`"):
+        silrrt.plan(s, "sil-rrt-star", draws="fast")
+    with pytest.raises(silrrt.PlanError, match="--bridge-sigma.*positive"):
+        silrrt.plan(s, "birrt-star+bridge", bridge_sigma=0.0)
+    assert silrrt.plan_options()["draws"] == "default"
     with pytest.raises(silrrt.ModelError, match=str(tmp_path)):
         silrrt.plan(s, "sil-rrt-star", model=str(tmp_path))
     (tmp_path / "model.json").write_text("{ corrupt")

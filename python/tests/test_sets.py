@@ -81,14 +81,15 @@ def test_bench_rows_and_their_shards_agree(small_set, tmp_path):
     first = silrrt.bench("2d", "test", planners, seeds=[0, 1], sets=sets, workspaces=1)
     assert without_timing(first) == without_timing([r for r in rows if r["workspace"] == 0])
     _rows, absent = silrrt.bench_workspaces(f"{sets}/2d-test", planners, [0])
-    assert absent == [("no-such-planner", "unknown planner")]
-    with pytest.raises(silrrt.PlanError, match="--max-widening"):
-        silrrt.bench_workspaces(f"{sets}/2d-test", ["sil-rrt-star"], [0], max_widening=0.5)
+    assert [a for a, _ in absent] == ["no-such-planner"]
+    assert absent[0][1].startswith("unknown planner `no-such-planner`")
+    with pytest.raises(silrrt.PlanError, match="--draw max-widening"):
+        silrrt.bench_workspaces(f"{sets}/2d-test", ["sil-rrt-star"], [0], draw=["max-widening=0.5"])
     # The draw options reach the planner through `bench` too: the paper's
     # single try plans otherwise than the default's free draws.
-    with pytest.raises(silrrt.PlanError, match="--free-draw-tries"):
-        silrrt.bench("2d", "test", ["sil-rrt-star"], seeds=[0], sets=sets, free_draw_tries=0)
-    paper = silrrt.bench("2d", "test", ["sil-rrt-star"], seeds=[0, 1], sets=sets, free_draw_tries=1)
+    with pytest.raises(silrrt.PlanError, match="--draw free-draw-tries"):
+        silrrt.bench("2d", "test", ["sil-rrt-star"], seeds=[0], sets=sets, draw=["free-draw-tries=0"])
+    paper = silrrt.bench("2d", "test", ["sil-rrt-star"], seeds=[0, 1], sets=sets, draws="paper")
     free = [r for r in rows if r["planner"] == "sil-rrt-star"]
     assert len(paper) == len(free)
     assert without_timing(paper) != without_timing(free)

@@ -1,131 +1,14 @@
-//! Argument pieces shared by the commands: value parsers for the library's
-//! named enums, the Rerun options, and the terminal progress bar the
-//! library reports through.
+//! Argument pieces shared by the commands: the value parser for the
+//! library's named enums, the Rerun options, and the terminal progress bar
+//! the library reports through. The plan request's own flags are derived on
+//! [`silrrt::planner::PlanRequest`].
 
-use clap::builder::{PossibleValue, TypedValueParser};
-use silrrt::model::learned_sampler::DrawOptions;
-use silrrt::named::Named;
-use silrrt::planner::Fallback;
-use silrrt::planner::sampler::DEFAULT_BRIDGE_SIGMA;
 use silrrt::record::Sink;
-use silrrt::registry::{PlanError, draw_options};
-use std::marker::PhantomData;
 use std::path::PathBuf;
 
-/// Parses a library enum by its fixed names (`--env 2d`, `--planner
-/// birrt-star`); `--help` lists the names.
-#[derive(Clone)]
-pub struct NamedParser<T>(PhantomData<T>);
-
-/// The value parser of a [`Named`] enum.
-pub fn named<T: Named + Send + Sync>() -> NamedParser<T> {
-    NamedParser(PhantomData)
-}
-
-impl<T: Named + Send + Sync + Clone> TypedValueParser for NamedParser<T> {
-    type Value = T;
-
-    fn parse_ref(
-        &self,
-        cmd: &clap::Command,
-        arg: Option<&clap::Arg>,
-        value: &std::ffi::OsStr,
-    ) -> Result<T, clap::Error> {
-        let text = value.to_string_lossy();
-        T::from_name(&text).ok_or_else(|| {
-            let mut err = clap::Error::new(clap::error::ErrorKind::InvalidValue).with_cmd(cmd);
-            if let Some(arg) = arg {
-                err.insert(
-                    clap::error::ContextKind::InvalidArg,
-                    clap::error::ContextValue::String(arg.to_string()),
-                );
-            }
-            err.insert(
-                clap::error::ContextKind::InvalidValue,
-                clap::error::ContextValue::String(text.into_owned()),
-            );
-            err.insert(
-                clap::error::ContextKind::ValidValue,
-                clap::error::ContextValue::Strings(
-                    T::names().into_iter().map(String::from).collect(),
-                ),
-            );
-            err
-        })
-    }
-
-    fn possible_values(&self) -> Option<Box<dyn Iterator<Item = PossibleValue> + '_>> {
-        Some(Box::new(T::names().into_iter().map(PossibleValue::new)))
-    }
-}
-
-/// SIL-RRT\*'s draw options, for every command that plans with it.
-#[derive(clap::Args, Debug, Clone)]
-pub struct DrawArgs {
-    /// Probability of a uniform draw instead of a learned one.
-    #[arg(long, default_value_t = DrawOptions::default().uniform_mix)]
-    pub uniform_mix: f64,
-    /// Factor by which a tree's Gaussian widens per draw in a row that
-    /// added nothing to it (1 = off).
-    #[arg(long, default_value_t = DrawOptions::default().stall_growth)]
-    pub stall_growth: f64,
-    /// The largest widening of a stalled tree's Gaussian (`inf`: none).
-    #[arg(long, default_value_t = DrawOptions::default().max_widening)]
-    pub max_widening: f64,
-    /// How many configurations a learned draw may sample from its mixture
-    /// to find one that is free and whose first step from the tree's node
-    /// nearest to it is free, all in one sample (1 = the paper's: a draw may
-    /// collide).
-    #[arg(long, default_value_t = DrawOptions::default().free_draw_tries)]
-    pub free_draw_tries: u32,
-    /// How many learned draws in a row a tree may take from one decoded
-    /// mixture while its branch goes on, each around the tree's newest node
-    /// (1 = run the decoder whenever its input changed).
-    #[arg(long, default_value_t = DrawOptions::default().mixture_draws)]
-    pub mixture_draws: u32,
-    /// Let those draws follow a tree end that moved elsewhere too (by a
-    /// connection, or an extension from another node): fewer decoder calls,
-    /// for about a point less of the hard sets.
-    #[arg(long)]
-    pub mixture_draws_anywhere: bool,
-}
-
-impl DrawArgs {
-    /// The options, checked.
-    pub fn options(&self) -> Result<DrawOptions, PlanError> {
-        draw_options(DrawOptions {
-            uniform_mix: self.uniform_mix,
-            stall_growth: self.stall_growth,
-            max_widening: self.max_widening,
-            free_draw_tries: self.free_draw_tries,
-            mixture_draws: self.mixture_draws,
-            mixture_draws_anywhere: self.mixture_draws_anywhere,
-        })
-    }
-}
-
-/// How the planners make a draw that is not a learned one, for the
-/// commands that plan (`plan`, `evaluate`).
-#[derive(clap::Args, Debug, Clone)]
-pub struct FallbackArgs {
-    /// Draws that are not learned ones (every draw of BiRRT*, RRT*, RRT and
-    /// RRT-Connect, SIL-RRT*'s uniform mix): `uniform` (the paper's) or
-    /// `bridge` (a bridge test for narrow passages).
-    #[arg(long, value_parser = Fallback::NAMES, default_value = "uniform")]
-    pub fallback: String,
-    /// The bridge test's std of the second configuration's offset, in
-    /// workspace units.
-    #[arg(long, default_value_t = DEFAULT_BRIDGE_SIGMA)]
-    pub bridge_sigma: f64,
-}
-
-impl FallbackArgs {
-    /// The fallback, checked.
-    pub fn fallback(&self) -> anyhow::Result<Fallback> {
-        Fallback::named(&self.fallback, self.bridge_sigma)
-            .map_err(|e| anyhow::anyhow!("--fallback / --bridge-sigma: {e}"))
-    }
-}
+/// The value parser of a named enum (`--env 2d`): the core's, so that the
+/// plan request and the commands parse names the same way.
+pub use silrrt::named::parser as named;
 
 /// The `--record FILE.rrd` / `--connect [URL]` options, for any command
 /// that can log to Rerun.

@@ -4,7 +4,7 @@
 //! the paper's layout, and figures of success rate against sample budget and
 //! against wall-clock budget (PNG or SVG).
 
-use super::args::{DrawArgs, named};
+use super::args::named;
 use anyhow::{Context, Result};
 use silrrt::certify::certified_problems;
 use silrrt::eval::certified::certified_report;
@@ -13,7 +13,9 @@ use silrrt::eval::lineup::Lineup;
 use silrrt::eval::{Job, PlanRecord, jobs, markdown_table, run_jobs, summarize};
 use silrrt::generate::{Env, ProblemSet, SetKind};
 use silrrt::model::BackendKind;
-use silrrt::registry::{ModelRole, PlannerKind, model_folder};
+use silrrt::named::Named;
+use silrrt::planner::draws::DrawChoice;
+use silrrt::registry::{Combination, ModelRole, model_folder};
 use silrrt::render::Format;
 use std::collections::{HashMap, HashSet};
 use std::path::{Path, PathBuf};
@@ -57,7 +59,8 @@ pub struct BenchArgs {
     /// Which test set (docs/protocol.md §2).
     #[arg(long, value_parser = named::<SetKind>(), default_value = "test")]
     set: SetKind,
-    /// Planners, comma-separated.
+    /// Planners, comma-separated: presets, or ALGORITHM+SAMPLER (e.g.
+    /// birrt-star+bridge, rrt-connect+learned).
     #[arg(
         long,
         value_delimiter = ',',
@@ -88,9 +91,8 @@ pub struct BenchArgs {
     /// Backend that runs the models.
     #[arg(long, value_parser = named::<BackendKind>(), default_value = "auto")]
     backend: BackendKind,
-    /// SIL-RRT*'s uniform mix and stall widening.
     #[command(flatten)]
-    draws: DrawArgs,
+    draws: DrawChoice,
     /// Plans between two writes of records.csv.
     #[arg(long, default_value_t = 2000)]
     chunk: usize,
@@ -121,7 +123,7 @@ fn key(r: &PlanRecord) -> (String, usize, usize, u64) {
 
 fn job_key(j: &Job) -> (String, usize, usize, u64) {
     (
-        j.planner.name().to_string(),
+        j.planner.name(),
         j.workspace,
         j.scenario,
         j.seed,
@@ -300,7 +302,7 @@ fn references(set: &ProblemSet, dir: &Path, jobs: &[Job]) -> Result<HashMap<(usi
 
 /// Each planner's path length over the reference (solved plans that have one).
 fn ratio_table(
-    planners: &[PlannerKind],
+    planners: &[Combination],
     records: &[PlanRecord],
     refs: &HashMap<(usize, usize), f64>,
     env: Env,
@@ -340,7 +342,7 @@ fn ratio_table(
 fn ompl_log_of(
     a: &BenchArgs,
     env: Env,
-    planners: &[PlannerKind],
+    planners: &[Combination],
     records: &[PlanRecord],
     problems: usize,
     (started, date): (Instant, std::time::SystemTime),
@@ -393,30 +395,25 @@ fn ompl_log_of(
                 "max samples INTEGER".to_string(),
                 p.protocol_cap(&robot).to_string(),
             )];
-            if let Some(role) = p.model() {
+            if let Some(role) = p.model {
                 let folder = a.models.join(model_folder(env, role));
                 settings.push(("model VARCHAR".into(), folder.display().to_string()));
                 if role != ModelRole::Mpnet {
-                    settings.push(("uniform mix REAL".into(), a.draws.uniform_mix.to_string()));
-                    settings.push(("stall growth REAL".into(), a.draws.stall_growth.to_string()));
-                    settings.push(("max widening REAL".into(), a.draws.max_widening.to_string()));
+                    let d = a.draws.options().unwrap_or_default();
+                    settings.push(("draws VARCHAR".into(), a.draws.preset.name().into()));
+                    settings.push(("uniform mix REAL".into(), d.uniform_mix.to_string()));
+                    settings.push(("stall growth REAL".into(), d.stall_growth.to_string()));
+                    settings.push(("max widening REAL".into(), d.max_widening.to_string()));
                     settings.push((
                         "free draw tries INTEGER".into(),
-                        a.draws.free_draw_tries.to_string(),
+                        d.free_draw_tries.to_string(),
                     ));
-                    settings.push((
-                        "mixture draws INTEGER".into(),
-                        a.draws.mixture_draws.to_string(),
-                    ));
-                    settings.push((
-                        "mixture draws anywhere BOOLEAN".into(),
-                        (a.draws.mixture_draws_anywhere as u8).to_string(),
-                    ));
+                    settings.push(("mixture draws INTEGER".into(), d.mixture_draws.to_string()));
                 }
             }
             settings.push(("anytime BOOLEAN".into(), (a.anytime as u8).to_string()));
             OmplPlanner {
-                name: p.name().to_string(),
+                name: p.name(),
                 settings,
                 runs: records.iter().filter(|r| r.planner == p.name()).collect(),
                 progress: a.anytime,

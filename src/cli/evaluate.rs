@@ -1,12 +1,13 @@
 //! `silrrt evaluate`: a model's test-set numbers against RRT* and BiRRT*
 //! under docs/protocol.md §3, printed as a table and written into its provenance.
 
-use super::args::FallbackArgs;
-use super::plan::ModelArgs;
+use super::plan::BackendArgs;
 use anyhow::{Context, Result, bail};
 use silrrt::eval::{PlanOverrides, markdown_table, run_plans, summarize};
 use silrrt::generate::ProblemSet;
-use silrrt::registry::{Learned, ModelRole, PlannerKind};
+use silrrt::named::Named;
+use silrrt::planner::draws::DrawChoice;
+use silrrt::registry::{Learned, ModelRole, PlannerKind, default_model_dir, load_sampler};
 use std::path::PathBuf;
 
 /// Arguments of `silrrt evaluate`.
@@ -15,10 +16,14 @@ pub struct EvaluateArgs {
     /// A test set folder (`silrrt generate --set test`).
     #[arg(long)]
     set: PathBuf,
+    /// The sampler model folder (default: the shipped one for the set's
+    /// robot, assets/models/<env>).
+    #[arg(long)]
+    model: Option<PathBuf>,
     #[command(flatten)]
-    model: ModelArgs,
+    backend: BackendArgs,
     #[command(flatten)]
-    fallback: FallbackArgs,
+    draws: DrawChoice,
     /// Seeds per problem (docs/protocol.md §3: 3, seeds 0, 1, 2).
     #[arg(long, default_value_t = 3)]
     trials: u64,
@@ -54,18 +59,21 @@ pub fn run(a: EvaluateArgs) -> Result<()> {
              provenance; drop --max-samples or --update-provenance"
         );
     }
-    super::common::log_backend(a.model.backend, silrrt::model::probe::Workload::Planning);
-    let device = a.model.backend.device();
-    let models = a.model.load(&robot, ModelRole::Pretrained, &device)?;
-    let draws = a.model.draws.options()?;
-    let fallback = a.fallback.fallback()?;
+    let draws = a.draws.options()?;
+    super::common::log_backend(a.backend.backend, silrrt::model::probe::Workload::Planning);
+    let device = a.backend.backend.device();
+    let dir = a
+        .model
+        .clone()
+        .unwrap_or_else(|| default_model_dir(set.manifest.env, ModelRole::Pretrained));
+    let models = load_sampler(&dir, &device, &robot)?;
     let seeds: Vec<u64> = (0..a.trials).collect();
     // A set's scenarios share their workspace's obstacles: encode each once.
     let inference_cache = silrrt::model::inference_cache::InferenceCache::default();
     let planners = [
-        PlannerKind::SilRrtStar,
-        PlannerKind::RrtStar,
-        PlannerKind::BirrtStar,
+        PlannerKind::SilRrtStar.combination(),
+        PlannerKind::RrtStar.combination(),
+        PlannerKind::BirrtStar.combination(),
     ];
     let records = run_plans(
         &set,
@@ -82,7 +90,6 @@ pub fn run(a: EvaluateArgs) -> Result<()> {
             extend_steps: a.extend_steps,
             max_samples: a.max_samples,
             anytime: false,
-            fallback,
         },
     )?;
     if let Some(p) = &a.records {
@@ -118,15 +125,15 @@ pub fn run(a: EvaluateArgs) -> Result<()> {
             "set_kind": set.manifest.set,
             "trials": a.trials,
             "workspaces": a.workspaces,
+            "draws": a.draws.preset.name(),
+            "draw": a.draws.overrides,
             "uniform_mix": draws.uniform_mix,
             "max_widening": draws.max_widening,
             "extend_steps": a.extend_steps.unwrap_or(silrrt::planner::bidir::SIL_EXTEND_STEPS),
             "stall_growth": draws.stall_growth,
             "free_draw_tries": draws.free_draw_tries,
             "mixture_draws": draws.mixture_draws,
-            "mixture_draws_anywhere": draws.mixture_draws_anywhere,
-            "fallback": fallback,
-            "backend": a.model.backend.resolve().name(),
+            "backend": a.backend.backend.resolve().name(),
             "summaries": rows,
             "table": table,
         });

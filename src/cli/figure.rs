@@ -3,15 +3,14 @@
 //! As PNG, every cell is the wgpu renderer's frame; as SVG, 2D cells are
 //! vector shapes from the same frame data and 3D cells embedded images.
 
-use super::args::{DrawArgs, named};
-use super::plan::{ModelArgs, run_planner};
+use super::args::named;
+use super::plan::{BackendArgs, run_request};
 use anyhow::{Context, Result, bail};
 use silrrt::generate::Env;
-use silrrt::model::BackendKind;
-use silrrt::named::Named;
-use silrrt::planner::PlanSettings;
+use silrrt::planner::draws::DrawChoice;
 use silrrt::planner::replay::SearchSnapshot;
-use silrrt::registry::{ModelRole, MpnetLimits, PlannerKind, default_model_dir};
+use silrrt::planner::{Combination, PlanRequest, PlanSettings};
+use silrrt::registry::{ModelRole, default_model_dir};
 use silrrt::render::frame::{Frame, Layers, Style, bodies_along};
 use silrrt::render::grid::{Cell, Picture, compose, compose_svg};
 use silrrt::render::{Format, Offscreen};
@@ -24,14 +23,15 @@ pub struct FigureArgs {
     /// Scene files, comma-separated: one row each.
     #[arg(long, value_delimiter = ',', required = true)]
     scenes: Vec<PathBuf>,
-    /// Planners, comma-separated: one column each. `sil-rrt-star-wsil` uses
-    /// the WSIL-tuned model in `assets/models/<env>-wsil`.
+    /// Planners, comma-separated: one column each, a preset or
+    /// ALGORITHM+SAMPLER. `sil-rrt-star-wsil` uses the WSIL-tuned model in
+    /// `assets/models/<env>-wsil`.
     #[arg(
         long,
         value_delimiter = ',',
         default_value = "rrt-star,sil-rrt-star,sil-rrt-star-wsil"
     )]
-    planners: Vec<String>,
+    planners: Vec<Combination>,
     /// The file to write.
     #[arg(long, default_value = "screenshots/trajectory-grid.png")]
     out: PathBuf,
@@ -45,21 +45,10 @@ pub struct FigureArgs {
     /// Seed of every plan.
     #[arg(long, default_value_t = 0)]
     seed: u64,
-    /// Backend that runs the models.
-    #[arg(long, value_parser = named::<BackendKind>(), default_value = "auto")]
-    backend: BackendKind,
-    /// SIL-RRT*'s uniform mix and stall widening.
     #[command(flatten)]
-    draws: DrawArgs,
-}
-
-fn parse_column(name: &str) -> Result<PlannerKind> {
-    PlannerKind::from_name(name).ok_or_else(|| {
-        anyhow::anyhow!(
-            "--planners: unknown planner `{name}` ({})",
-            <PlannerKind as Named>::names().join(", ")
-        )
-    })
+    backend: BackendArgs,
+    #[command(flatten)]
+    draws: DrawChoice,
 }
 
 /// The output file and its format: `--format` wins, then the extension.
@@ -120,11 +109,7 @@ fn image_of(p: Picture) -> Result<image::RgbaImage> {
 }
 
 pub fn run(a: FigureArgs) -> Result<()> {
-    let columns: Vec<PlannerKind> = a
-        .planners
-        .iter()
-        .map(|p| parse_column(p))
-        .collect::<Result<_>>()?;
+    let columns = &a.planners;
     let (out, format) = output(&a.out, a.format)?;
     let style = Style {
         width: a.size,
@@ -147,8 +132,8 @@ pub fn run(a: FigureArgs) -> Result<()> {
             picture: painter.paint(&Frame::scene_only(&scene, &ends))?,
             caption: format!("{n} obstacle{}", if n == 1 { "" } else { "s" }),
         }];
-        for col in &columns {
-            let role = col.model();
+        for col in columns {
+            let role = col.model;
             if let Some(role @ (ModelRole::Pretrained | ModelRole::Paper | ModelRole::Wsil)) = role
             {
                 let model_dir = default_model_dir(env, role);
@@ -165,20 +150,18 @@ pub fn run(a: FigureArgs) -> Result<()> {
                     );
                 }
             }
-            let model = ModelArgs {
-                model: None,
-                backend: a.backend,
+            let request = PlanRequest {
                 draws: a.draws.clone(),
-                step_limit: MpnetLimits::default().step_limit,
-                replan_limit: MpnetLimits::default().replan_limit,
-            };
-            let settings = PlanSettings {
-                max_samples: col.protocol_cap(&scene.robot),
                 seed: a.seed,
-                record_events: true,
-                ..Default::default()
+                ..PlanRequest::new(*col)
             };
-            let out = run_planner(&scene, *col, &model, &settings)
+            let resolved = request.resolve(&scene.robot)?;
+            let settings = PlanSettings {
+                record_events: true,
+                ..resolved.settings.clone()
+            };
+            let device = a.backend.device_for(&resolved);
+            let out = run_request(&scene, &resolved, &settings, &device)
                 .with_context(|| format!("{}: planning with {}", path.display(), col.name()))?;
             let snap = SearchSnapshot::after_all(scene.start, scene.goal, &out.events);
             let bodies = if out.path.is_empty() {
@@ -208,7 +191,7 @@ pub fn run(a: FigureArgs) -> Result<()> {
         rows.push((format!("{} ({})", scene.name, env.label()), cells));
     }
     let titles: Vec<String> = std::iter::once("Scene".to_string())
-        .chain(columns.iter().map(|c| c.label().to_string()))
+        .chain(columns.iter().map(|c| c.label()))
         .collect();
     let nrows = rows.len();
     let (width, height) = match format {

@@ -7,7 +7,7 @@ use silrrt::eval::PlanRecord;
 use silrrt::eval::budget::{success_curve, time_success};
 use silrrt::eval::paper;
 use silrrt::generate::{Env, SetKind};
-use silrrt::registry::PlannerKind;
+use silrrt::registry::Combination;
 use silrrt::render::Format;
 use silrrt::render::chart::{self, Axis, Chart, Mark, Panel, Scale, Series};
 use std::path::{Path, PathBuf};
@@ -32,7 +32,7 @@ pub fn write(chart: &Chart, dir: &Path, stem: &str, format: Format) -> Result<Pa
 pub fn budget_panel(
     env: Env,
     set: SetKind,
-    planners: &[PlannerKind],
+    planners: &[Combination],
     records: &[PlanRecord],
 ) -> Panel {
     let robot = env.robot();
@@ -42,9 +42,9 @@ pub fn budget_panel(
     };
     for (i, p) in planners.iter().enumerate() {
         let cap = p.protocol_cap(&robot);
-        let curve = success_curve(records, p.name(), cap);
+        let curve = success_curve(records, &p.name(), cap);
         panel.series.push(Series {
-            name: p.label().into(),
+            name: p.label(),
             points: curve
                 .iter()
                 .enumerate()
@@ -77,7 +77,7 @@ fn time_grid(records: &[PlanRecord]) -> Vec<f64> {
 
 /// One environment's panel of success against wall-clock budget (the time
 /// to the first solution, per planner).
-pub fn time_panel(env: Env, planners: &[PlannerKind], records: &[PlanRecord]) -> Panel {
+pub fn time_panel(env: Env, planners: &[Combination], records: &[PlanRecord]) -> Panel {
     let grid = time_grid(records);
     let refs: Vec<&PlanRecord> = records.iter().collect();
     Panel {
@@ -86,11 +86,11 @@ pub fn time_panel(env: Env, planners: &[PlannerKind], records: &[PlanRecord]) ->
             .iter()
             .enumerate()
             .map(|(i, p)| Series {
-                name: p.label().into(),
+                name: p.label(),
                 points: grid
                     .iter()
                     .copied()
-                    .zip(time_success(&refs, p.name(), &grid))
+                    .zip(time_success(&refs, &p.name(), &grid))
                     .collect(),
                 color: i,
                 faint: false,
@@ -205,7 +205,10 @@ mod tests {
             rec("rrt-star", false, 200, 5.0),
             rec("birrt-star", true, 3, 0.1),
         ];
-        let planners = [PlannerKind::RrtStar, PlannerKind::BirrtStar];
+        let planners = [
+            silrrt::registry::PlannerKind::RrtStar.combination(),
+            silrrt::registry::PlannerKind::BirrtStar.combination(),
+        ];
         let p = budget_panel(Env::TwoD, SetKind::Test, &planners, &records);
         assert_eq!(p.title, "2D point");
         assert_eq!(p.series[0].points.len(), 201);
@@ -234,7 +237,7 @@ mod tests {
             rec("birrt-star", true, 3, 2.0),
             rec("birrt-star", false, 200, 3.0),
         ];
-        let p = time_panel(Env::Rigid, &[PlannerKind::BirrtStar], &records);
+        let p = time_panel(Env::Rigid, &[silrrt::registry::PlannerKind::BirrtStar.combination()], &records);
         let pts = &p.series[0].points;
         assert!((pts[0].0 - 0.01).abs() < 1e-12 && (pts.last().unwrap().0 - 10.0).abs() < 1e-9);
         assert!(pts.windows(2).all(|w| w[0].0 < w[1].0 && w[0].1 <= w[1].1));

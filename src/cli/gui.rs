@@ -5,8 +5,7 @@ use anyhow::{Context, Result};
 use silrrt::app::window::{self, ScriptOptions};
 use silrrt::app::{App, Workbench};
 use silrrt::model::BackendKind;
-use silrrt::named::Named;
-use silrrt::registry::PlannerKind;
+use silrrt::registry::{Combination, PlannerKind};
 use silrrt::scene::Scene;
 use std::path::PathBuf;
 
@@ -19,11 +18,11 @@ pub struct GuiArgs {
     /// The scene to open (default: scenes/2d-two-rooms.json).
     #[arg(long)]
     scene: Option<PathBuf>,
-    /// The planner selected at start (rrt, rrt-star, birrt-star,
+    /// The planner selected at start: a preset (rrt, rrt-star, birrt-star,
     /// rrt-connect, sil-rrt-star, sil-rrt-star-paper, sil-rrt-star-wsil,
-    /// mpnet-nr).
+    /// mpnet-nr) or ALGORITHM+SAMPLER (rrt-connect+learned).
     #[arg(long)]
-    planner: Option<String>,
+    planner: Option<Combination>,
     /// Model folder for the learned planners.
     #[arg(long)]
     model: Option<PathBuf>,
@@ -59,12 +58,15 @@ pub fn run(a: GuiArgs) -> Result<()> {
         }
     };
     let mut app = App::new(bench);
-    if let Some(name) = &a.planner {
-        let choice = PlannerKind::from_name(name).with_context(|| {
-            let names = <PlannerKind as Named>::names();
-            format!("--planner {name}: not one of {}", names.join(", "))
-        })?;
-        app.workbench.run.planner = choice;
+    if let Some(c) = a.planner {
+        // A combination outside the presets: its algorithm's classic preset
+        // with the sampler in place of the preset's own.
+        let base = PlannerKind::ALL
+            .into_iter()
+            .find(|p| p.combination().algorithm == c.algorithm)
+            .unwrap_or(PlannerKind::BirrtStar);
+        app.workbench.run.planner = c.preset().unwrap_or(base);
+        app.workbench.run.sampler = c.preset().is_none().then_some(c.sampler);
     }
     if let Some(m) = &a.model {
         app.workbench.run.model = Some(m.clone());

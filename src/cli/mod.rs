@@ -60,6 +60,19 @@ enum Command {
     TrainMpnet(train_mpnet::TrainMpnetArgs),
     /// Open the workbench window (edit scenes, watch planners and WSIL).
     Gui(gui::GuiArgs),
+    /// Print every command and flag as Markdown: the reference part of
+    /// docs/commands.md.
+    #[command(hide = true)]
+    MarkdownHelp,
+}
+
+/// Every command and flag as Markdown, from the clap definitions.
+fn markdown_help() -> String {
+    let options = clap_markdown::MarkdownOptions::new()
+        .title("silrrt".to_string())
+        .show_footer(false)
+        .show_table_of_contents(true);
+    clap_markdown::help_markdown_custom::<Cli>(&options)
 }
 
 /// Parses the arguments, runs the command, and reports errors on stderr.
@@ -82,6 +95,10 @@ pub fn run() -> ExitCode {
         Command::Bench(a) => bench::run(a),
         Command::TrainMpnet(a) => train_mpnet::run(a),
         Command::Gui(a) => gui::run(a),
+        Command::MarkdownHelp => {
+            print!("{}", markdown_help());
+            Ok(())
+        }
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -1,92 +1,67 @@
 //! `silrrt plan` and `silrrt check`.
 
-use super::args::{DrawArgs, FallbackArgs, named};
+use super::args::named;
 use anyhow::{Context, Result};
 use burn::tensor::Device;
-use silrrt::generate::Env;
-use silrrt::model::{BackendKind, Models};
-use silrrt::planner::{PlanOutcome, PlanSettings};
-use silrrt::registry::{
-    self, Learned, ModelRole, MpnetLimits, PlannerKind, default_model_dir, load_mpnet, load_sampler,
-};
-use silrrt::robot::Robot;
+use silrrt::model::BackendKind;
+use silrrt::planner::{PlanOutcome, PlanRequest, PlanSettings, ResolvedPlan};
+use silrrt::registry::{self, Learned, ModelRole, MpnetLimits, load_mpnet, load_sampler};
 use silrrt::scene::Scene;
 use std::path::PathBuf;
 
-/// The options that pick and load a learned model.
+/// Which backend runs a learned planner's model.
 #[derive(clap::Args, Debug, Clone)]
-pub struct ModelArgs {
-    /// Model folder (default: the shipped one for the scene's robot:
-    /// assets/models/<env>, <env>-paper for sil-rrt-star-paper, <env>-wsil
-    /// for sil-rrt-star-wsil, <env>-mpnet for mpnet-nr).
-    #[arg(long)]
-    pub model: Option<PathBuf>,
+pub struct BackendArgs {
     /// Backend that runs the model.
     #[arg(long, value_parser = named::<BackendKind>(), default_value = "auto")]
     pub backend: BackendKind,
-    /// SIL-RRT*'s uniform mix and stall widening.
-    #[command(flatten)]
-    pub draws: DrawArgs,
-    /// MPNetNR: network steps per bidirectional planning call.
-    #[arg(long, default_value_t = MpnetLimits::default().step_limit)]
-    pub step_limit: usize,
-    /// MPNetNR: rounds of replanning infeasible segments.
-    #[arg(long, default_value_t = MpnetLimits::default().replan_limit)]
-    pub replan_limit: usize,
 }
 
-impl ModelArgs {
-    /// The model folder for `role` on `robot`: `--model`, or the shipped one.
-    pub fn dir(&self, robot: &Robot, role: ModelRole) -> PathBuf {
-        self.model
-            .clone()
-            .unwrap_or_else(|| default_model_dir(Env::of_robot(robot), role))
-    }
-
-    /// Loads the sampler model for a robot onto `device` and checks that it fits.
-    pub fn load(&self, robot: &Robot, role: ModelRole, device: &Device) -> Result<Models> {
-        self.draws.options()?;
-        Ok(load_sampler(&self.dir(robot, role), device, robot)?)
+impl BackendArgs {
+    /// The device of a plan that runs a model (a probe picks it for
+    /// `auto`), or burn's CPU device for one that runs none.
+    pub fn device_for(&self, resolved: &ResolvedPlan) -> Device {
+        if resolved.combination.model.is_some() {
+            super::common::log_backend(self.backend, silrrt::model::probe::Workload::Planning);
+            self.backend.device()
+        } else {
+            Device::flex()
+        }
     }
 }
 
-/// Plans on `scene` with `planner`, loading the model when it needs one.
-pub fn run_planner(
+/// Plans on `scene` as `request` asks, loading its model when it runs one;
+/// `settings` is the resolved request's, possibly with a seed or the event
+/// log changed.
+pub fn run_request(
     scene: &Scene,
-    planner: PlannerKind,
-    model: &ModelArgs,
+    resolved: &ResolvedPlan,
     settings: &PlanSettings,
+    device: &Device,
 ) -> Result<PlanOutcome> {
-    // Only a learned planner needs a device for its model (and a probe).
-    let device = if planner.model().is_some() {
-        super::common::log_backend(model.backend, silrrt::model::probe::Workload::Planning);
-        model.backend.device()
-    } else {
-        burn::tensor::Device::flex()
-    };
-    let mut learned = Learned::none(&device);
-    learned.draws = model.draws.options()?;
-    learned.mpnet_limits = MpnetLimits {
-        step_limit: model.step_limit,
-        replan_limit: model.replan_limit,
-    };
+    let mut learned = Learned::none(device);
+    learned.draws = resolved.draws;
+    learned.mpnet_limits = MpnetLimits::of_request(resolved.step_limit, resolved.replan_limit);
     let (sampler, mpnet);
-    match planner.model() {
-        None => {}
-        Some(ModelRole::Mpnet) => {
-            mpnet = load_mpnet(
-                &model.dir(&scene.robot, ModelRole::Mpnet),
-                &device,
-                &scene.robot,
-            )?;
+    match (resolved.combination.model, &resolved.model_dir) {
+        (Some(ModelRole::Mpnet), Some(dir)) => {
+            mpnet = load_mpnet(dir, device, &scene.robot)?;
             learned.mpnet = Some(&mpnet);
         }
-        Some(role) => {
-            sampler = model.load(&scene.robot, role, &device)?;
+        (Some(_), Some(dir)) => {
+            sampler = load_sampler(dir, device, &scene.robot)?;
             learned = learned.with_every_sampler(&sampler);
         }
+        _ => {}
     }
-    Ok(registry::plan(scene, planner, settings, Some(&learned))?.0)
+    Ok(registry::plan_combination(scene, &resolved.combination, settings, Some(&learned))?.0)
+}
+
+/// Resolves `request` for `scene` and plans once.
+pub fn run_planner(scene: &Scene, request: &PlanRequest, backend: &BackendArgs) -> Result<PlanOutcome> {
+    let resolved = request.resolve(&scene.robot)?;
+    let device = backend.device_for(&resolved);
+    run_request(scene, &resolved, &resolved.settings, &device)
 }
 
 /// Arguments of `silrrt plan`.
@@ -95,36 +70,10 @@ pub struct PlanArgs {
     /// The scene file.
     #[arg(long)]
     scene: PathBuf,
-    /// The planner.
-    #[arg(long, value_parser = named::<PlannerKind>(), default_value = "birrt-star")]
-    planner: PlannerKind,
     #[command(flatten)]
-    model: ModelArgs,
-    /// Seed of the plan's random generator.
-    #[arg(long, default_value_t = 0)]
-    seed: u64,
-    /// The sample cap (default: docs/protocol.md §3's cap for the robot and planner).
-    #[arg(long)]
-    max_samples: Option<usize>,
-    /// Keep refining until the cap instead of stopping at the first solution.
-    #[arg(long)]
-    anytime: bool,
-    /// Maximum extension per step, in the metric d.
-    #[arg(long, default_value_t = PlanSettings::default().step_size)]
-    step_size: f64,
-    /// Goal-sampling probability for RRT and RRT*.
-    #[arg(long, default_value_t = PlanSettings::default().goal_bias)]
-    goal_bias: f64,
-    /// Steps a draw may extend a bidirectional tree towards it (default:
-    /// the planner's own, 2 for SIL-RRT* and 1 for BiRRT* and RRT-Connect).
-    #[arg(long)]
-    extend_steps: Option<usize>,
-    /// Bidirectional planners: try the straight motion from the start to
-    /// the goal first, as VAMP's RRTC does (off in the benchmark).
-    #[arg(long)]
-    straight_line_first: bool,
+    request: PlanRequest,
     #[command(flatten)]
-    fallback: FallbackArgs,
+    backend: BackendArgs,
     /// Print exactly one JSON object on stdout.
     #[arg(long)]
     json: bool,
@@ -140,52 +89,24 @@ pub struct PlanArgs {
 
 pub fn run(a: PlanArgs) -> Result<()> {
     let scene = Scene::load(&a.scene)?;
-    anyhow::ensure!(
-        a.step_size.is_finite() && a.step_size > 0.0,
-        "--step-size must be a positive number, got {}",
-        a.step_size
-    );
-    anyhow::ensure!(
-        (0.0..=1.0).contains(&a.goal_bias),
-        "--goal-bias must be in [0, 1], got {}",
-        a.goal_bias
-    );
-    super::common::check_at_least_one("--extend-steps", a.extend_steps)?;
-    let settings = PlanSettings {
-        step_size: a.step_size,
-        goal_bias: a.goal_bias,
-        max_samples: a
-            .max_samples
-            .unwrap_or_else(|| a.planner.protocol_cap(&scene.robot)),
-        anytime: a.anytime,
-        seed: a.seed,
-        record_events: a.events.is_some(),
-        extend_steps: a.extend_steps,
-        straight_line_first: a.straight_line_first,
-        fallback: a.fallback.fallback()?,
-    };
+    let resolved = a.request.resolve(&scene.robot)?;
     anyhow::ensure!(a.trials >= 1, "--trials must be at least 1");
-    for k in 1..a.trials {
-        let s = PlanSettings {
-            seed: a.seed + k - 1,
-            ..settings.clone()
+    let device = a.backend.device_for(&resolved);
+    for k in 0..a.trials {
+        let last = k + 1 == a.trials;
+        let settings = PlanSettings {
+            seed: resolved.settings.seed + k,
+            record_events: last && a.events.is_some(),
+            ..resolved.settings.clone()
         };
-        print_outcome(
-            &run_planner(&scene, a.planner, &a.model, &s)?,
-            &scene,
-            a.json,
-        )?;
+        let out = run_request(&scene, &resolved, &settings, &device)?;
+        if last && let Some(path) = &a.events {
+            silrrt::io::write_json_atomic(path, &out.events)
+                .with_context(|| format!("writing the event log to {}", path.display()))?;
+        }
+        print_outcome(&out, &scene, a.json)?;
     }
-    let settings = PlanSettings {
-        seed: a.seed + a.trials - 1,
-        ..settings
-    };
-    let out = run_planner(&scene, a.planner, &a.model, &settings)?;
-    if let Some(path) = &a.events {
-        silrrt::io::write_json_atomic(path, &out.events)
-            .with_context(|| format!("writing the event log to {}", path.display()))?;
-    }
-    print_outcome(&out, &scene, a.json)
+    Ok(())
 }
 
 /// Prints one plan: a JSON object on one line, or a sentence.

@@ -1,28 +1,26 @@
 //! `silrrt record`: plan, replay the search, and stream rendered frames and
 //! structured layers to a Rerun `.rrd` file; also write the last frame as PNG.
 
-use super::args::named;
-use super::plan::{ModelArgs, run_planner};
+use super::plan::{BackendArgs, run_request};
 use anyhow::{Context, Result};
-use silrrt::planner::PlanSettings;
+use silrrt::planner::{PlanRequest, PlanSettings};
 use silrrt::record::session::record_plan;
 use silrrt::record::{Recorder, Sink, readback};
-use silrrt::registry::PlannerKind;
 use silrrt::render::{Offscreen, Style};
 use silrrt::scene::Scene;
 use std::path::PathBuf;
 
-/// Arguments of `silrrt record`.
+/// Arguments of `silrrt record` (the planner defaults to SIL-RRT\*).
 #[derive(clap::Args, Debug)]
+#[command(mut_arg("planner", |a| a.default_value("sil-rrt-star")))]
 pub struct RecordArgs {
     /// The scene file.
     #[arg(long)]
     scene: PathBuf,
-    /// The planner.
-    #[arg(long, value_parser = named::<PlannerKind>(), default_value = "sil-rrt-star")]
-    planner: PlannerKind,
     #[command(flatten)]
-    model: ModelArgs,
+    request: PlanRequest,
+    #[command(flatten)]
+    backend: BackendArgs,
     /// Render a frame every N samples (and one at the end).
     #[arg(long, default_value_t = 5)]
     every: u32,
@@ -32,12 +30,6 @@ pub struct RecordArgs {
     /// The last frame as PNG (default: the `.rrd` path with `.png`).
     #[arg(long)]
     png: Option<PathBuf>,
-    /// Seed of the plan's random generator.
-    #[arg(long, default_value_t = 0)]
-    seed: u64,
-    /// The sample cap (default: docs/protocol.md §3's cap for the robot and planner).
-    #[arg(long)]
-    max_samples: Option<usize>,
     /// Frame width and height in pixels.
     #[arg(long, default_value_t = 640)]
     size: u32,
@@ -49,15 +41,13 @@ pub struct RecordArgs {
 pub fn run(a: RecordArgs) -> Result<()> {
     anyhow::ensure!(a.every > 0, "--every must be at least 1");
     let scene = Scene::load(&a.scene)?;
+    let resolved = a.request.resolve(&scene.robot)?;
     let settings = PlanSettings {
-        max_samples: a
-            .max_samples
-            .unwrap_or_else(|| a.planner.protocol_cap(&scene.robot)),
-        seed: a.seed,
         record_events: true,
-        ..Default::default()
+        ..resolved.settings.clone()
     };
-    let outcome = run_planner(&scene, a.planner, &a.model, &settings)?;
+    let device = a.backend.device_for(&resolved);
+    let outcome = run_request(&scene, &resolved, &settings, &device)?;
     let mut renderer = Offscreen::headless()?;
     let rec = Recorder::open("silrrt", Some(&Sink::File(a.out.clone())))?;
     let style = Style {

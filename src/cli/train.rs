@@ -5,7 +5,7 @@ use super::common::{LoopArgs, RunFolders, TrainSets, waypoint_spacing};
 use super::loss_log::LossLog;
 use anyhow::Result;
 use silrrt::record::{Recorder, paths};
-use silrrt::train::{LrSchedule, train};
+use silrrt::train::train;
 
 /// Arguments of `silrrt train`.
 #[derive(clap::Args, Debug)]
@@ -42,9 +42,7 @@ pub struct TrainArgs {
     #[arg(long, default_value = "joint")]
     local_attention: silrrt::model::LocalAttention,
     /// Causal self-attention blocks in the sampler's decoder (default: two,
-    /// the paper's). Fewer make each draw cheaper. Beside --init-model it
-    /// keeps the model's first this many blocks and drops the others;
-    /// without it the model's own.
+    /// the paper's). Fewer make each draw cheaper.
     #[arg(long)]
     decoder_blocks: Option<usize>,
     /// Branch nodes the sampler's decoder reads besides the target (default:
@@ -62,16 +60,10 @@ pub struct TrainArgs {
     /// instead of once per draw.
     #[arg(long)]
     late_positions: bool,
-    /// How the learning rate moves over the run: `constant` (the paper's)
-    /// or `cosine` (from --learning-rate at the first iteration down to
-    /// zero at the last).
-    #[arg(long, value_parser = named::<LrSchedule>(), default_value = "constant")]
-    lr_schedule: LrSchedule,
     /// Start from this trained model folder's weights instead of fresh
     /// ones (fine-tuning). Its architecture is kept, so the flags that set
-    /// one cannot be given beside it, but for --local-points and
-    /// --decoder-blocks.
-    #[arg(long, conflicts_with_all = ["components", "local_attention", "context_nodes", "width", "late_positions"])]
+    /// one cannot be given beside it, but for --local-points.
+    #[arg(long, conflicts_with_all = ["components", "local_attention", "decoder_blocks", "context_nodes", "width", "late_positions"])]
     init_model: Option<std::path::PathBuf>,
     /// Log the losses to Rerun.
     #[command(flatten)]
@@ -117,7 +109,6 @@ pub fn run(a: TrainArgs) -> Result<()> {
         sampler_width: a.width,
         late_positions: a.late_positions,
         set_weights,
-        lr_schedule: a.lr_schedule,
         ..a.looping.train_options()?
     };
     // Fine-tuning keeps the model's architecture; the options (and so the
@@ -135,7 +126,6 @@ pub fn run(a: TrainArgs) -> Result<()> {
             let opts = opts.starting_from(dir)?;
             silrrt::train::TrainOptions {
                 local_points: a.local_points.unwrap_or(opts.local_points),
-                decoder_blocks: a.decoder_blocks.or(opts.decoder_blocks),
                 ..opts
             }
         }

@@ -92,7 +92,11 @@ pub fn run(a: WsilArgs) -> Result<()> {
         (0.0..=1.0).contains(&a.epsilon_start) && (0.0..=1.0).contains(&a.epsilon_end),
         "--epsilon-start and --epsilon-end must be in [0, 1]"
     );
-    silrrt::registry::check_uniform_mix(a.uniform_mix)?;
+    anyhow::ensure!(
+        (0.0..=1.0).contains(&a.uniform_mix),
+        "--uniform-mix must be in [0, 1], got {}",
+        a.uniform_mix
+    );
     anyhow::ensure!(
         a.k_divisor > 0.0 && a.k_start.is_finite() && a.entropy_weight.is_finite(),
         "--k-divisor must be positive and K, λ finite"

@@ -3,25 +3,27 @@
 //! grow on screen exactly as the search grew them.
 
 use silrrt_core::config::Config;
-use silrrt_core::generate::Env;
+use silrrt_core::planner::draws::{DrawChoice, DrawOptions, DrawPreset};
 use silrrt_core::planner::events::SearchEvent;
 use silrrt_core::planner::replay::SearchSnapshot;
-use silrrt_core::planner::{PlanOutcome, PlanSettings};
+use silrrt_core::planner::{PlanOutcome, PlanRequest, PlanSettings, SamplerKind};
 use silrrt_core::scene::Scene;
 use silrrt_learn::model::inference_cache::InferenceCache;
-use silrrt_learn::model::learned_sampler::DrawOptions;
 use silrrt_learn::model::mpnet::Mpnet;
 use silrrt_learn::model::{BackendKind, ModelError, Models};
 use silrrt_learn::registry::{
-    self, Learned, ModelRole, PlanError, PlannerKind, check_mpnet_env, default_model_dir,
+    self, Learned, ModelRole, MpnetLimits, PlanError, PlannerKind, check_mpnet_env,
 };
 use std::path::{Path, PathBuf};
 
-/// The knobs of one plan, set in the panel.
+/// The knobs of one plan, set in the panel; [`RunSettings::request`] turns
+/// them into the plan request every front end builds.
 #[derive(Clone, Debug, PartialEq)]
 pub struct RunSettings {
-    /// The planner.
+    /// The planner preset.
     pub planner: PlannerKind,
+    /// A sampler in place of the preset's own (`None`: the preset's).
+    pub sampler: Option<SamplerKind>,
     /// Model folder (learned planners); `None` for the shipped one.
     pub model: Option<PathBuf>,
     /// Backend for the model.
@@ -32,9 +34,10 @@ pub struct RunSettings {
     pub max_samples: usize,
     /// Seed.
     pub seed: u64,
-    /// SIL-RRT\*'s draws as the panel sets them (its uniform mix, free-draw
-    /// tries and mixture draws; the rest at their defaults), clamped by
-    /// [`RunSettings::draws`].
+    /// The learned draws' preset.
+    pub draw_preset: DrawPreset,
+    /// The learned draws as the panel's sliders set them (starting from the
+    /// preset's); clamped into range by [`RunSettings::request`].
     pub draws: DrawOptions,
     /// Keep refining until the cap.
     pub anytime: bool,
@@ -44,11 +47,13 @@ impl Default for RunSettings {
     fn default() -> Self {
         RunSettings {
             planner: PlannerKind::BirrtStar,
+            sampler: None,
             model: None,
             backend: BackendKind::Auto,
             step_size: PlanSettings::default().step_size,
             max_samples: 500,
             seed: 0,
+            draw_preset: DrawPreset::Default,
             draws: DrawOptions::default(),
             anytime: false,
         }
@@ -56,7 +61,7 @@ impl Default for RunSettings {
 }
 
 impl RunSettings {
-    /// SIL-RRT\*'s draw options from the panel's values, kept in range (the
+    /// The learned draws from the panel's values, kept in range (the
     /// sliders allow nothing else; a value set in code is clamped).
     pub fn draws(&self) -> DrawOptions {
         let d = self.draws;
@@ -65,6 +70,22 @@ impl RunSettings {
             free_draw_tries: d.free_draw_tries.max(1),
             mixture_draws: d.mixture_draws.max(1),
             ..d
+        }
+    }
+
+    /// The plan request of these settings: the preset, the sampler, and the
+    /// sliders as changes to the draw preset.
+    pub fn request(&self) -> PlanRequest {
+        PlanRequest {
+            planner: self.planner.combination(),
+            sampler: self.sampler,
+            model: self.model.clone(),
+            draws: DrawChoice::of_options(self.draw_preset, self.draws()),
+            seed: self.seed,
+            max_samples: Some(self.max_samples.max(1)),
+            anytime: self.anytime,
+            step_size: self.step_size,
+            ..PlanRequest::default()
         }
     }
 }
@@ -88,35 +109,29 @@ pub fn plan(
     settings: &RunSettings,
     cache: &mut ModelCache,
 ) -> Result<PlanOutcome, RunError> {
-    let env = Env::of_robot(&scene.robot);
+    let request = settings.request();
+    let resolved = request.resolve(&scene.robot)?;
     let plan_settings = PlanSettings {
-        step_size: settings.step_size,
-        max_samples: settings.max_samples.max(1),
-        anytime: settings.anytime,
-        seed: settings.seed,
         record_events: true,
-        ..Default::default()
+        ..resolved.settings.clone()
     };
     let device = settings.backend.device();
     let mut learned = Learned::none(&device);
-    learned.draws = settings.draws();
-    if let Some(role) = settings.planner.model() {
-        let dir = settings
-            .model
-            .clone()
-            .unwrap_or_else(|| default_model_dir(env, role));
+    learned.draws = resolved.draws;
+    learned.mpnet_limits = MpnetLimits::of_request(resolved.step_limit, resolved.replan_limit);
+    if let (Some(role), Some(dir)) = (resolved.combination.model, &resolved.model_dir) {
         match role {
             ModelRole::Mpnet => {
-                let m = cached(&mut cache.mpnet, &dir, settings.backend, || {
-                    Mpnet::load(&dir, &device)
+                let m = cached(&mut cache.mpnet, dir, settings.backend, || {
+                    Mpnet::load(dir, &device)
                 })?;
                 // A cached model may be for the robot the scene had before.
-                check_mpnet_env(m, &dir, &scene.robot)?;
+                check_mpnet_env(m, dir, &scene.robot)?;
                 learned.mpnet = Some(m);
             }
             ModelRole::Pretrained | ModelRole::Paper | ModelRole::Wsil => {
-                let (m, latents) = cached(&mut cache.sampler, &dir, settings.backend, || {
-                    Models::load(&dir, &device).map(|m| (m, InferenceCache::default()))
+                let (m, latents) = cached(&mut cache.sampler, dir, settings.backend, || {
+                    Models::load(dir, &device).map(|m| (m, InferenceCache::default()))
                 })?;
                 m.check_env(&scene.robot)?;
                 learned = learned.with_every_sampler(m);
@@ -124,7 +139,7 @@ pub fn plan(
             }
         }
     }
-    Ok(registry::plan(scene, settings.planner, &plan_settings, Some(&learned))?.0)
+    Ok(registry::plan_combination(scene, &resolved.combination, &plan_settings, Some(&learned))?.0)
 }
 
 fn cached<'a, T>(
@@ -284,27 +299,40 @@ mod tests {
     fn the_panels_draw_settings_reach_the_planner_in_range() {
         let d = RunSettings::default().draws();
         assert_eq!(d, DrawOptions::default());
+        assert!(RunSettings::default().request().draws.overrides.is_empty());
         let set = RunSettings {
             draws: DrawOptions {
                 uniform_mix: 1.5,
                 free_draw_tries: 0,
                 mixture_draws: 0,
-                mixture_draws_anywhere: true,
-                ..DrawOptions::default()
-            },
-            ..RunSettings::default()
-        }
-        .draws();
-        assert_eq!((set.uniform_mix, set.free_draw_tries), (1.0, 1));
-        assert_eq!((set.mixture_draws, set.mixture_draws_anywhere), (1, true));
-        let paper = RunSettings {
-            draws: DrawOptions {
-                free_draw_tries: 1,
                 ..DrawOptions::default()
             },
             ..RunSettings::default()
         };
-        assert_eq!(paper.draws().free_draw_tries, 1);
+        let d = set.draws();
+        assert_eq!((d.uniform_mix, d.free_draw_tries, d.mixture_draws), (1.0, 1, 1));
+        assert_eq!(set.request().draw_options().unwrap(), d);
+        let paper = RunSettings {
+            draw_preset: DrawPreset::Paper,
+            draws: DrawPreset::Paper.options(),
+            ..RunSettings::default()
+        };
+        let r = paper.request();
+        assert!(r.draws.overrides.is_empty(), "{:?}", r.draws);
+        assert_eq!(r.draw_options().unwrap().free_draw_tries, 1);
+    }
+
+    #[test]
+    fn the_panels_sampler_replaces_the_presets() {
+        let s = scene();
+        let set = RunSettings {
+            planner: PlannerKind::RrtConnect,
+            sampler: Some(SamplerKind::Bridge),
+            max_samples: 50,
+            ..RunSettings::default()
+        };
+        let out = plan(&s, &set, &mut ModelCache::default()).unwrap();
+        assert_eq!(out.planner, "rrt-connect+bridge");
     }
 
     #[test]

@@ -17,7 +17,7 @@ pub mod optimum;
 pub mod paired;
 pub mod paper;
 
-pub use silrrt_learn::registry::{Learned, PlannerKind};
+pub use silrrt_learn::registry::{Combination, Learned, PlannerKind};
 
 /// One plan to run.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -26,8 +26,8 @@ pub struct Job {
     pub workspace: usize,
     /// Scenario index.
     pub scenario: usize,
-    /// The planner.
-    pub planner: PlannerKind,
+    /// The planner and its sampler.
+    pub planner: Combination,
     /// Plan seed.
     pub seed: u64,
 }
@@ -36,7 +36,7 @@ pub struct Job {
 /// `workspaces` limits them to the first N workspaces present.
 pub fn jobs(
     set: &ProblemSet,
-    planners: &[PlannerKind],
+    planners: &[Combination],
     seeds: &[u64],
     workspaces: Option<usize>,
 ) -> Vec<Job> {
@@ -154,20 +154,18 @@ pub struct PlanOverrides {
     /// Replaces the bidirectional planners'
     /// [`PlanSettings::extend_steps`] (`None`: each planner's default).
     pub extend_steps: Option<usize>,
-    /// Replaces [`PlannerKind::protocol_cap`] for every planner (`None`: the cap).
+    /// Replaces [`Combination::protocol_cap`] for every planner (`None`: the cap).
     pub max_samples: Option<usize>,
     /// Keep refining until the cap (the anytime planners: RRT\*, BiRRT\*,
     /// SIL-RRT\*); each record's progress is then its cost over time.
     pub anytime: bool,
-    /// How every planner makes its draws that are not learned ones.
-    pub fallback: silrrt_core::planner::Fallback,
 }
 
 /// Runs every planner on every scenario of `set` with each seed (see
 /// [`run_jobs`]).
 pub fn run_plans(
     set: &ProblemSet,
-    planners: &[PlannerKind],
+    planners: &[Combination],
     seeds: &[u64],
     learned: Option<&Learned>,
     workspaces: Option<usize>,
@@ -209,10 +207,14 @@ fn run_job(
         seed: job.seed,
         extend_steps: overrides.extend_steps,
         anytime: overrides.anytime,
-        fallback: overrides.fallback,
+        fallback: job
+            .planner
+            .sampler
+            .fallback(silrrt_core::planner::sampler::DEFAULT_BRIDGE_SIGMA),
         ..PlanSettings::default()
     };
-    let (out, timing) = silrrt_learn::registry::plan(&scene, job.planner, &settings, learned)
+    let (out, timing) =
+        silrrt_learn::registry::plan_combination(&scene, &job.planner, &settings, learned)
         .map_err(|e| SetError::Format {
             path: set.dir.display().to_string(),
             message: e.to_string(),
@@ -234,7 +236,7 @@ impl PlanRecord {
         timing: silrrt_learn::model::learned_sampler::NetTiming,
     ) -> PlanRecord {
         PlanRecord {
-            planner: job.planner.name().to_string(),
+            planner: job.planner.name(),
             workspace: job.workspace,
             scenario: job.scenario,
             seed: job.seed,

@@ -12,7 +12,7 @@ use silrrt_learn::model::Models;
 use silrrt_learn::model::inference_cache::InferenceCache;
 use silrrt_learn::model::learned_sampler::DrawOptions;
 use silrrt_learn::model::mpnet::Mpnet;
-use silrrt_learn::registry::{Learned, ModelRole, MpnetLimits, PlannerKind, model_folder};
+use silrrt_learn::registry::{Combination, Learned, ModelRole, MpnetLimits, model_folder};
 use std::path::Path;
 
 /// A planner that will not run, and why.
@@ -27,7 +27,7 @@ pub struct Absent {
 /// The planners that run, those that do not, and the loaded models.
 pub struct Lineup {
     /// The planners that run, in the order asked for.
-    pub planners: Vec<PlannerKind>,
+    pub planners: Vec<Combination>,
     /// The planners that do not.
     pub absent: Vec<Absent>,
     samplers: Vec<(ModelRole, Models)>,
@@ -35,8 +35,9 @@ pub struct Lineup {
 }
 
 impl Lineup {
-    /// Resolves `names` for `env`, loading each learned planner's model from
-    /// `models_dir/<env>[-role]` onto `device`.
+    /// Resolves `names` (presets, or ALGORITHM+SAMPLER) for `env`, loading
+    /// each learned planner's model from `models_dir/<env>[-role]` onto
+    /// `device`.
     pub fn load(names: &[String], env: Env, models_dir: &Path, device: &Device) -> Lineup {
         let mut lineup = Lineup {
             planners: Vec::new(),
@@ -45,14 +46,17 @@ impl Lineup {
             mpnet: None,
         };
         for name in names {
-            let Some(p) = PlannerKind::from_name(name) else {
-                lineup.absent.push(Absent {
-                    name: name.clone(),
-                    why: "unknown planner".into(),
-                });
-                continue;
+            let p: Combination = match name.parse() {
+                Ok(p) => p,
+                Err(e) => {
+                    lineup.absent.push(Absent {
+                        name: name.clone(),
+                        why: e.to_string(),
+                    });
+                    continue;
+                }
             };
-            let loaded = match p.model() {
+            let loaded = match p.model {
                 None => Ok(()),
                 Some(ModelRole::Mpnet) => {
                     let dir = models_dir.join(model_folder(env, ModelRole::Mpnet));
@@ -120,13 +124,17 @@ mod tests {
             .map(String::from)
             .to_vec();
         let l = Lineup::load(&names, Env::TwoD, dir.path(), &Device::flex());
-        assert_eq!(l.planners, vec![PlannerKind::RrtConnect]);
+        assert_eq!(
+            l.planners,
+            vec![silrrt_learn::registry::PlannerKind::RrtConnect.combination()]
+        );
         let why: Vec<(&str, &str)> = l
             .absent
             .iter()
             .map(|a| (a.name.as_str(), a.why.as_str()))
             .collect();
-        assert_eq!(why[0], ("no-such", "unknown planner"));
+        assert_eq!(why[0].0, "no-such");
+        assert!(why[0].1.starts_with("unknown planner `no-such`"), "{why:?}");
         assert!(why[1].1.starts_with("no model at"), "{why:?}");
         assert!(why[2].1.starts_with("no MPNet model"), "{why:?}");
     }
@@ -134,9 +142,13 @@ mod tests {
     #[test]
     fn the_shipped_models_load() {
         let models = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../assets/models");
-        let names = vec!["birrt-star".to_string(), "sil-rrt-star".to_string()];
+        let names = ["birrt-star", "sil-rrt-star", "birrt-star+bridge", "rrt-connect+learned"]
+            .map(String::from)
+            .to_vec();
         let l = Lineup::load(&names, Env::TwoD, &models, &Device::flex());
         assert!(l.absent.is_empty(), "{:?}", l.absent);
+        let got: Vec<String> = l.planners.iter().map(|p| p.name()).collect();
+        assert_eq!(got, names);
         let device = Device::flex();
         assert!(
             l.learned(&device, DrawOptions::default(), None)

@@ -2,15 +2,15 @@
 //! that mark them beside ours. docs/protocol.md §4 lists the same numbers.
 
 use silrrt_core::generate::{Env, SetKind};
-use silrrt_learn::registry::PlannerKind;
+use silrrt_learn::registry::{Combination, PlannerKind};
 
 /// The paper's success rate (a fraction) of `planner` on `env`'s `set`,
 /// where it published one: Table 1 for the test sets (SIL-RRT\* without and
 /// with WSIL, RRT\*, MPNetNR; 2D, rigid, 3D) and Table 2 for the complex
 /// ones (SIL-RRT\* without and with WSIL; all four robots).
-pub fn success(env: Env, set: SetKind, planner: PlannerKind) -> Option<f64> {
+pub fn success(env: Env, set: SetKind, planner: Combination) -> Option<f64> {
     use PlannerKind::{MpnetNr, RrtStar, SilRrtStarPaper, SilRrtStarWsil};
-    let percent = match (set, env, planner) {
+    let percent = match (set, env, planner.preset()?) {
         (SetKind::Test, Env::TwoD, SilRrtStarPaper) => 99.30,
         (SetKind::Test, Env::TwoD, SilRrtStarWsil) => 99.13,
         (SetKind::Test, Env::TwoD, RrtStar) => 71.60,
@@ -50,32 +50,32 @@ mod tests {
     #[test]
     fn published_rates_only_where_the_paper_has_them() {
         assert_eq!(
-            success(Env::TwoD, SetKind::Test, PlannerKind::SilRrtStarPaper),
+            success(Env::TwoD, SetKind::Test, PlannerKind::SilRrtStarPaper.combination()),
             Some(0.993)
         );
         assert_eq!(
             success(
                 Env::Snake,
                 SetKind::TestComplex,
-                PlannerKind::SilRrtStarWsil
+                PlannerKind::SilRrtStarWsil.combination()
             ),
             Some(0.8653)
         );
         // No snake in Table 1, no uniform BiRRT* or shipped model anywhere.
         assert_eq!(
-            success(Env::Snake, SetKind::Test, PlannerKind::RrtStar),
+            success(Env::Snake, SetKind::Test, PlannerKind::RrtStar.combination()),
             None
         );
         assert_eq!(
-            success(Env::TwoD, SetKind::Test, PlannerKind::BirrtStar),
+            success(Env::TwoD, SetKind::Test, PlannerKind::BirrtStar.combination()),
             None
         );
         assert_eq!(
-            success(Env::TwoD, SetKind::Test, PlannerKind::SilRrtStar),
+            success(Env::TwoD, SetKind::Test, PlannerKind::SilRrtStar.combination()),
             None
         );
         assert_eq!(
-            success(Env::TwoD, SetKind::TestHard, PlannerKind::RrtStar),
+            success(Env::TwoD, SetKind::TestHard, PlannerKind::RrtStar.combination()),
             None
         );
         assert_eq!(table(SetKind::TestComplex), Some("Table 2"));

@@ -9,6 +9,8 @@ use silrrt_core::config::Config;
 use silrrt_core::geometry::Obstacle;
 use silrrt_core::robot::{Rigid2d, Robot, Snake2d};
 use silrrt_learn::model::BackendKind;
+use silrrt_core::named::Named;
+use silrrt_core::planner::{DrawPreset, SamplerKind};
 use silrrt_learn::registry::PlannerKind;
 use std::path::PathBuf;
 
@@ -249,7 +251,20 @@ pub(super) fn planner_section(app: &mut App, ui: &mut Ui) {
                 ui.selectable_value(&mut run.planner, c, c.name());
             }
         });
-    if run.planner.model().is_some() {
+    let sampler_name = |s: Option<SamplerKind>| s.map_or("the preset's", |s| s.name());
+    egui::ComboBox::from_label("sampler")
+        .selected_text(sampler_name(run.sampler))
+        .show_ui(ui, |ui| {
+            ui.selectable_value(&mut run.sampler, None, sampler_name(None));
+            for s in SamplerKind::ALL {
+                ui.selectable_value(&mut run.sampler, Some(*s), s.name());
+            }
+        });
+    let combination = run.request().combination();
+    if let Err(e) = &combination {
+        ui.colored_label(BAD, e.to_string());
+    }
+    if combination.is_ok_and(|c| c.model.is_some()) {
         ui.horizontal(|ui| {
             ui.label("model");
             ui.text_edit_singleline(&mut app.model_field)
@@ -264,6 +279,17 @@ pub(super) fn planner_section(app: &mut App, ui: &mut Ui) {
                     ui.selectable_value(&mut run.backend, b, b.name());
                 }
             });
+        let before = run.draw_preset;
+        egui::ComboBox::from_label("draws")
+            .selected_text(run.draw_preset.name())
+            .show_ui(ui, |ui| {
+                for p in DrawPreset::ALL {
+                    ui.selectable_value(&mut run.draw_preset, *p, p.name());
+                }
+            });
+        if run.draw_preset != before {
+            run.draws = run.draw_preset.options();
+        }
         ui.horizontal(|ui| {
             ui.label("uniform mix");
             ui.add(egui::Slider::new(&mut run.draws.uniform_mix, 0.0..=1.0));
@@ -278,8 +304,6 @@ pub(super) fn planner_section(app: &mut App, ui: &mut Ui) {
             ui.add(egui::Slider::new(&mut run.draws.mixture_draws, 1..=10))
                 .on_hover_text("learned draws a tree may take from one decoded mixture while its branch goes on (1: a decoder call per changed input)");
         });
-        ui.checkbox(&mut run.draws.mixture_draws_anywhere, "mixture draws anywhere")
-            .on_hover_text("also after the tree's end moved elsewhere: fewer decoder calls, about a point less of the hard sets");
     }
     drag1(ui, "step size", &mut run.step_size, 0.05);
     run.step_size = run.step_size.max(0.01);

@@ -21,11 +21,8 @@ use crate::scene::Scene;
 /// Why: most failures left at the cap are a tree whose end sits in a pocket
 /// or before a narrow gap; a second step towards a draw that got through
 /// the first carries the tree on, at the price of slightly longer first
-/// paths. Measured on the 2D validation set (`silrrt evaluate --set
-/// <validation> --trials 3 --extend-steps N`, 3000 plans), SIL-RRT\* success
-/// and mean path length for 1 / 2 / 3 / 4 / 21 steps: 98.73% 20.96 /
-/// 99.20% 21.61 / 99.10% 22.09 / 99.10% 22.57 / 99.03% 24.01; BiRRT\* with
-/// uniform draws goes from 97.40% to 98.03% at 2 steps.
+/// paths. On the validation sets two steps solve the most, and more steps
+/// lengthen the paths without solving more (docs/learned-sampler.md).
 pub const SIL_EXTEND_STEPS: usize = 2;
 
 /// Bidirectional RRT* with rewiring in both trees.

@@ -4,13 +4,19 @@
 //! - [`single`]: RRT (goal bias) and RRT* (k-nearest rewiring), one tree.
 //! - [`bidir`]: BiRRT* and RRT-Connect, two trees with alternating expansion
 //!   and a greedy connection attempt after each extension.
+//! - [`registry`]: algorithms combined with samplers, and the presets users
+//!   name; [`request`]: one plan request, as every front end builds it;
+//!   [`draws`]: a learned sampler's options and their presets.
 //!
 //! A *sample* is one draw from the sampler (docs/protocol.md §3); the cap bounds draws.
 
 pub mod bidir;
+pub mod draws;
 pub mod events;
 pub mod nn;
+pub mod registry;
 pub mod replay;
+pub mod request;
 pub mod sampler;
 mod search;
 pub mod single;
@@ -19,7 +25,10 @@ pub mod validate;
 
 use crate::config::Config;
 use crate::scene::Scene;
+pub use draws::{DrawOptions, DrawPreset};
 pub use events::{EventLog, Gaussian, SearchEvent, TreeSide};
+pub use registry::{Algorithm, Combination, ModelRole, PlannerKind, SamplerKind};
+pub use request::{PlanRequest, RequestError, ResolvedPlan};
 pub use sampler::{Fallback, PlanRng, Sample, SampleRequest, Sampler, UniformSampler};
 use serde::Serialize;
 

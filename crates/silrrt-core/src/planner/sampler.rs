@@ -88,9 +88,8 @@ impl Sampler for UniformSampler {
 }
 
 /// The default std of a bridge test's second configuration, in workspace
-/// units of position: the first trial's (2026-12-12, rigid validation,
-/// docs/experiments/learned-sampler.md). On rigid validation in 2026-12-22,
-/// 3 served BiRRT\* better and 2 SIL-RRT\* (docs/experiments/hard-sets.md).
+/// units of position: about a step, the width of the gaps the hard sets
+/// cut (docs/experiments/hard-sets.md has the sweep).
 pub const DEFAULT_BRIDGE_SIGMA: f64 = 2.0;
 
 /// How many tries a bridge test makes before it falls back to a uniform

@@ -28,79 +28,10 @@ use silrrt_core::scene::Scene;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
-/// The default probability of a uniform draw instead of a learned one.
-///
-/// 0.1 since 2026-12-17, with draws kept inside the configuration space
-/// ([`Robot::clamp_into`](silrrt_core::robot::Robot::clamp_into)) and the
-/// capped widening. On the validation-hard sets (`silrrt evaluate
-/// --max-samples 500 --trials 3 --uniform-mix M`) 0.1 solved 60.4% of the
-/// rigid body's certified problems against 56.3% at 0.3, 51.4% of the
-/// snake's against 47.7%, 66.2% in 3D against 63.9% and 86.4% in 2D
-/// against 86.6%; on the validation sets all four were within 0.1 points of
-/// 0.3 (docs/experiments/hard-sets.md). It was 0.3 before, measured with
-/// the 2D model on the first 30 test workspaces (98.33% at 0.3 against
-/// 97.00% at 0.5).
-pub const DEFAULT_UNIFORM_MIX: f64 = 0.1;
-
-/// What SIL-RRT\*'s sampler does around the network: how often it draws
-/// uniformly, and how it widens the mixture of a stalled tree. The options
-/// a user may set without retraining (`--uniform-mix`, `--stall-growth`,
-/// `--max-widening`); their defaults live here.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct DrawOptions {
-    /// Probability of a uniform draw instead of a learned one.
-    pub uniform_mix: f64,
-    /// Factor by which a tree's std grows per consecutive draw that left
-    /// its newest node unchanged (1 = off); see [`DEFAULT_STALL_GROWTH`].
-    pub stall_growth: f64,
-    /// The largest factor that widening reaches; see
-    /// [`DEFAULT_MAX_WIDENING`].
-    pub max_widening: f64,
-    /// How many configurations a learned draw may sample from its mixture
-    /// to find one that is free and reachable by a free first step (1: the
-    /// paper's, a draw may collide); see [`DEFAULT_FREE_DRAW_TRIES`].
-    pub free_draw_tries: u32,
-    /// How many learned draws in a row a tree may take from one decoded
-    /// mixture while its branch goes on (1: the decoder runs whenever its
-    /// input changed); see [`DEFAULT_MIXTURE_DRAWS`].
-    pub mixture_draws: u32,
-    /// Whether those draws also follow a tree end that moved elsewhere (a
-    /// connection, or an extension from another node): fewer decoder calls
-    /// for about a point less of the hard sets (false by default; see
-    /// [`DEFAULT_MIXTURE_DRAWS`]).
-    pub mixture_draws_anywhere: bool,
-}
-
-impl Default for DrawOptions {
-    fn default() -> Self {
-        DrawOptions {
-            uniform_mix: DEFAULT_UNIFORM_MIX,
-            stall_growth: DEFAULT_STALL_GROWTH,
-            max_widening: DEFAULT_MAX_WIDENING,
-            free_draw_tries: DEFAULT_FREE_DRAW_TRIES,
-            mixture_draws: DEFAULT_MIXTURE_DRAWS,
-            mixture_draws_anywhere: false,
-        }
-    }
-}
-
-impl DrawOptions {
-    /// The default options with another uniform mix.
-    pub fn with_uniform_mix(uniform_mix: f64) -> Self {
-        DrawOptions {
-            uniform_mix,
-            ..DrawOptions::default()
-        }
-    }
-
-    /// The widening of a tree after `stalls` draws in a row that added
-    /// nothing to it: `stall_growth^stalls`, at most `max_widening`.
-    pub fn widening(&self, stalls: u32) -> f64 {
-        self.stall_growth
-            .powi(stalls.min(30) as i32)
-            .min(self.max_widening)
-    }
-}
+pub use silrrt_core::planner::draws::{
+    DEFAULT_FREE_DRAW_TRIES, DEFAULT_MAX_WIDENING, DEFAULT_MIXTURE_DRAWS, DEFAULT_STALL_GROWTH,
+    DEFAULT_UNIFORM_MIX, DrawOptions,
+};
 
 /// One component of a learned draw's mixture: its weight and its Gaussian
 /// in configuration space.
@@ -189,77 +120,6 @@ pub struct LearnedSampler<'m> {
     /// draws so that they allocate nothing.
     nearest_scratch: SearchScratch,
 }
-
-/// The default [`DrawOptions::stall_growth`]: after `n` draws in a row
-/// that added nothing to a tree, that tree's Gaussian is 1.2ⁿ times wider,
-/// up to [`DEFAULT_MAX_WIDENING`]. A tree stalls when its end is in a pocket
-/// or before a wall and the model keeps pointing at it; widening lets it
-/// find the way out.
-///
-/// Until 2026-12-17 it was 1.5 with no cap, chosen on the first test
-/// workspaces with one extension step. On the validation-hard sets
-/// (`silrrt evaluate --max-samples 500 --trials 3 --stall-growth G
-/// --max-widening W`, docs/experiments/hard-sets.md) that widening reached
-/// thousands within a few dozen stalls: the draws landed far outside the
-/// workspace, and the extension then pulled the tree's outermost nodes
-/// towards the walls of the workspace. Growth 1.2 capped at 4 solved
-/// 56.8% of the rigid body's certified problems against 50.2%, 44.4% of
-/// the snake's against 38.6%, 84.9% in 2D against 82.9%, and 61.9% in 3D,
-/// the same as before; on the validation sets it was level or better.
-pub const DEFAULT_STALL_GROWTH: f64 = 1.2;
-
-/// The default [`DrawOptions::max_widening`]: a stalled tree's Gaussian
-/// grows to at most 4 times the network's std (see
-/// [`DEFAULT_STALL_GROWTH`] for the measurement).
-pub const DEFAULT_MAX_WIDENING: f64 = 4.0;
-
-/// The default [`DrawOptions::free_draw_tries`]: a learned draw samples its
-/// mixture (a component by its weight, then its Gaussian) up to 10 times
-/// and returns the first configuration that is collision-free and whose
-/// first step from the tree's node nearest to it (where the extension
-/// starts) is free too, else the last one;
-/// the configurations and motions it tests count among the plan's
-/// collision checks, and the draw is still one sample (docs/protocol.md §3).
-///
-/// Why: a learned draw lies within about a step of the tree, so a draw in
-/// collision, or behind an obstacle, usually adds nothing, and before a gap
-/// or in a pocket most of a tree's mixture is in the obstacles. Since
-/// 2026-12-23; on the validation sets (`scripts/experiments/validate.sh`, 3 seeds,
-/// certified problems, results/2026-12-23-valid-draws), against the
-/// paper's single try: the rigid body's `validation` 97.89% → 99.03% and
-/// `validation-hard` 62.78% → 76.35%, the snake's 99.20% → 99.77% and
-/// 51.41% → 64.63% (median samples 169 → 60). Testing the configuration
-/// alone gave 98.96%, 72.42%, 99.73% and 58.28%; 3 and 30 tries were worse
-/// than 10 on one set or another. Free uniform draws, tried for BiRRT\* the
-/// same way, solved fewer hard problems, so uniform draws stay the paper's.
-///
-/// The first step was tested from the tree's newest node until 2026-12-23;
-/// from the nearest node (results/2026-12-23-nearest-free, the same
-/// validation runs) the hard sets gained 1.5–2.8 points: the rigid body's
-/// validation-hard 75.84% → 78.62%, the snake's 65.31% → 67.39%, 2D's
-/// 89.51% → 91.03% and 3D's 72.05% → 73.84%, the validation sets level or
-/// better.
-pub const DEFAULT_FREE_DRAW_TRIES: u32 = 10;
-
-/// The default [`DrawOptions::mixture_draws`]: after a decoder call, a tree
-/// takes up to 3 learned draws from that mixture, each around its newest
-/// node at the time, while its branch goes on (the newest node at the
-/// tree's previous draw is an ancestor of the newest now); when the branch
-/// does not go on (a connection moved the tree's end, or an extension went
-/// out from another node), the decoder runs again. Draws whose decoder
-/// input did not change re-sample as before and do not count.
-///
-/// Why: the mixture is an offset from the newest node (the next step along
-/// the branch), and a decoder call is about half of a rigid plan's time
-/// where uniform BiRRT\* needs more than 100 samples. Since 2026-12-23
-/// (results/2026-12-23-stale-reuse, 3 seeds, certified problems): on the
-/// validation sets success stays within 0.1 / 1 point of one call per
-/// changed input in all four envs, and the rigid and snake time cells fall
-/// by 1–10% (k = 5 was level with 3). Following a moved end too
-/// (`mixture_draws_anywhere`) takes about a quarter off those cells but
-/// lost 1.1 points of 2D validation-hard at k = 3 and up to 1.9 points of
-/// a hard set at k = 2, so it is an option, off by default.
-pub const DEFAULT_MIXTURE_DRAWS: u32 = 3;
 
 impl<'m> LearnedSampler<'m> {
     /// A sampler running `net` on `device`.
@@ -557,7 +417,7 @@ impl Sampler for LearnedSampler<'_> {
             || last_end.is_some_and(|p| request.branch[..request.branch.len() - 1].contains(&p));
         let moved_ok = self.decoded[side].is_some()
             && self.moved_draws[side] + 1 < self.draws.mixture_draws
-            && (self.draws.mixture_draws_anywhere || continued());
+            && continued();
         if same_input {
             self.timing.reused += 1;
         } else if moved_ok {
@@ -760,10 +620,9 @@ fn softmax(logits: &[f32]) -> Vec<f64> {
     w.iter().map(|wi| wi / total).collect()
 }
 
-/// Plans with SIL-RRT* (BiRRT* over the learned sampler) and returns the
-/// outcome with the networks' share of the time. With an inference cache
-/// (and the network's tag in it), plans on the same obstacles encode them
-/// once, and the CPU decoder's weights are copied out once.
+/// Plans with SIL-RRT\* (BiRRT\* over the learned sampler) and returns the
+/// outcome with the networks' share of the time: [`plan_learned`] with
+/// [`SilRrtStar`](silrrt_core::planner::bidir::SilRrtStar).
 pub fn plan_sil_rrt_star(
     scene: &Scene,
     net: &SamplerNet,
@@ -773,13 +632,56 @@ pub fn plan_sil_rrt_star(
     settings: &silrrt_core::planner::PlanSettings,
     inference_cache: Option<(&InferenceCache, u8)>,
 ) -> (silrrt_core::planner::PlanOutcome, NetTiming) {
-    use silrrt_core::planner::Planner;
-    let mut sampler = LearnedSampler::new(net, context_nodes, device.clone(), draws.uniform_mix)
-        .with_draw_options(draws);
+    let net = LearnedNet {
+        net,
+        context_nodes,
+        device,
+    };
+    plan_learned(
+        scene,
+        &silrrt_core::planner::bidir::SilRrtStar,
+        net,
+        draws,
+        settings,
+        inference_cache,
+    )
+}
+
+/// A sampler network with what a plan needs to run it.
+#[derive(Clone, Copy)]
+pub struct LearnedNet<'a> {
+    /// The network.
+    pub net: &'a SamplerNet,
+    /// Branch nodes a query reads besides the target (the model's own).
+    pub context_nodes: usize,
+    /// Where it runs.
+    pub device: &'a Device,
+}
+
+/// Plans with a bidirectional tree `planner` whose draws come from the
+/// learned sampler, and returns the outcome with the networks' share of the
+/// time. With an inference cache (and the network's tag in it), plans on
+/// the same obstacles encode them once, and the CPU decoder's weights are
+/// copied out once.
+pub fn plan_learned(
+    scene: &Scene,
+    planner: &dyn silrrt_core::planner::Planner,
+    net: LearnedNet<'_>,
+    draws: DrawOptions,
+    settings: &silrrt_core::planner::PlanSettings,
+    inference_cache: Option<(&InferenceCache, u8)>,
+) -> (silrrt_core::planner::PlanOutcome, NetTiming) {
+    let mut sampler = LearnedSampler::new(
+        net.net,
+        net.context_nodes,
+        net.device.clone(),
+        draws.uniform_mix,
+    )
+    .with_draw_options(draws);
     if let Some((cache, network)) = inference_cache {
         sampler = sampler.with_inference_cache(cache, network);
     }
-    let out = silrrt_core::planner::bidir::SilRrtStar.plan(scene, &mut sampler, settings);
+    let out = planner.plan(scene, &mut sampler, settings);
     (out, sampler.timing)
 }
 
@@ -847,7 +749,6 @@ mod tests {
             max_widening: 4.0,
             free_draw_tries: 1,
             mixture_draws: 1,
-            mixture_draws_anywhere: false,
         };
         assert_eq!(draws.widening(0), 1.0);
         assert!((draws.widening(1) - 1.2).abs() < 1e-12);

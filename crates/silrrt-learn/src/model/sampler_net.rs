@@ -352,16 +352,6 @@ pub(crate) struct DecoderParts<'a> {
 }
 
 impl SamplerNet {
-    /// This network with its first `k` causal decoder blocks alone (all of
-    /// them when it has no more than `k`): where a fine-tuning run that makes
-    /// each draw cheaper starts (`silrrt train --init-model DIR
-    /// --decoder-blocks k`). The heads then read the residual stream after
-    /// block `k`, which the run teaches them to.
-    pub fn with_first_blocks(mut self, k: usize) -> SamplerNet {
-        self.blocks.truncate(k);
-        self
-    }
-
     /// How many causal decoder blocks the network runs.
     pub fn decoder_blocks(&self) -> usize {
         self.blocks.len()

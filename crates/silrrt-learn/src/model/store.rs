@@ -323,14 +323,6 @@ impl Models {
         })
     }
 
-    /// These models with the sampler's first `k` causal decoder blocks
-    /// alone, and `meta` saying so ([`SamplerNet::with_first_blocks`]).
-    pub fn with_first_decoder_blocks(mut self, k: usize) -> Models {
-        self.sampler = self.sampler.with_first_blocks(k);
-        self.meta.sampler.decoder_blocks = self.sampler.decoder_blocks();
-        self
-    }
-
     /// Saves `model.json` and both weight files into `dir`, atomically each.
     pub fn save(&self, dir: impl AsRef<Path>) -> Result<(), ModelError> {
         let dir = dir.as_ref();

@@ -43,9 +43,9 @@ pub struct TrainingData {
     /// still have a workspace not yet in the batch), then from a workspace
     /// of that set drawn uniformly, and once no weighted set has one left,
     /// from the other workspaces uniformly; `None` draws every workspace
-    /// equally likely, whatever its set. Why: beside `train-wide`'s 1000
-    /// rigid layouts, `train-hard`'s 66 with paths would otherwise fill
-    /// under 6% of a batch's slots. Check weights with [`check_set_weights`].
+    /// equally likely, whatever its set. Why: beside a large set (`train-wide`'s
+    /// 1000 rigid layouts) a small one (`train-hard`'s 66 with paths) would
+    /// otherwise fill few of a batch's slots. Check weights with [`check_set_weights`].
     pub set_weights: Option<Vec<f64>>,
 }
 

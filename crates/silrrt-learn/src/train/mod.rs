@@ -8,7 +8,6 @@ pub mod buffer;
 pub mod dagger;
 pub mod data;
 pub mod mpnet;
-pub mod schedule;
 pub mod wsil;
 
 use crate::checkpoint::{Checkpoint, RunState};
@@ -20,7 +19,6 @@ use burn::tensor::{Device, Int, Tensor, TensorData};
 use data::TrainingData;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
-pub use schedule::LrSchedule;
 use serde::{Deserialize, Serialize};
 use silrrt_core::generate::set::SetError;
 use silrrt_core::generate::{Env, ProblemSet};
@@ -91,10 +89,6 @@ pub struct TrainOptions {
     /// `None`.
     #[serde(default)]
     pub set_weights: Option<Vec<f64>>,
-    /// How the learning rate moves over the run; older runs read as
-    /// [`LrSchedule::Constant`].
-    #[serde(default)]
-    pub lr_schedule: LrSchedule,
     /// The model the run starts from instead of fresh weights
     /// (fine-tuning: its architecture wins over the head options above);
     /// `None`, and older runs: fresh weights.
@@ -152,7 +146,6 @@ impl Default for TrainOptions {
             sampler_width: None,
             late_positions: false,
             set_weights: None,
-            lr_schedule: LrSchedule::Constant,
             init_model: None,
         }
     }
@@ -195,8 +188,7 @@ impl TrainOptions {
 /// count sizes no weight (each point goes through the same layers), so a
 /// decoder that reads points can be fine-tuned to read fewer or more; one
 /// that reads none has no layers for them, and one that reads some cannot
-/// drop them. The weights load in this architecture, so it keeps the
-/// model's causal blocks ([`fine_tuned_models`] drops what it must).
+/// drop them. The weights load in this architecture.
 fn fine_tuned_meta(dir: &Path, env: Env, opts: &TrainOptions) -> Result<ModelMeta, TrainError> {
     let mut meta = ModelMeta::read(dir)?;
     let path = || dir.display().to_string();
@@ -220,9 +212,7 @@ fn fine_tuned_meta(dir: &Path, env: Env, opts: &TrainOptions) -> Result<ModelMet
 }
 
 /// The models a run that fine-tunes `dir` starts from: its weights in the
-/// architecture of [`fine_tuned_meta`], with only the first
-/// `opts.decoder_blocks` causal decoder blocks where that is fewer than
-/// the model's (later blocks are dropped; blocks cannot be added).
+/// architecture of [`fine_tuned_meta`].
 fn fine_tuned_models(
     dir: &Path,
     env: Env,
@@ -230,16 +220,7 @@ fn fine_tuned_models(
     device: &Device,
 ) -> Result<Models, TrainError> {
     let meta = fine_tuned_meta(dir, env, opts)?;
-    let model = meta.sampler.decoder_blocks;
-    let keep = opts.decoder_blocks.unwrap_or(model);
-    if keep == 0 || keep > model {
-        return Err(TrainError::DecoderBlocks {
-            path: dir.display().to_string(),
-            model,
-            asked: keep,
-        });
-    }
-    Ok(Models::load_as(dir, meta, device)?.with_first_decoder_blocks(keep))
+    Ok(Models::load_as(dir, meta, device)?)
 }
 
 /// Why training failed.
@@ -278,20 +259,6 @@ pub enum TrainError {
         "{path}: the model's decoder reads {model} local points; fine-tuning can change how many it reads, but not to or from 0 (asked: {asked})"
     )]
     LocalPoints {
-        /// The model folder.
-        path: String,
-        /// The model's count.
-        model: usize,
-        /// The count asked for.
-        asked: usize,
-    },
-    /// Fine-tuning asked a model for more causal decoder blocks than it
-    /// has, or none (later blocks can be dropped, but not added; see
-    /// [`TrainOptions::decoder_blocks`]).
-    #[error(
-        "{path}: the model's decoder has {model} causal block(s); fine-tuning can keep its first 1 to {model} of them, not {asked}"
-    )]
-    DecoderBlocks {
         /// The model folder.
         path: String,
         /// The model's count.
@@ -482,9 +449,7 @@ pub fn train_data(
     let started = Instant::now();
     let mut recent = LossWindow::default();
     for it in start..opts.iterations {
-        let rate = opts
-            .lr_schedule
-            .rate(opts.learning_rate, it, opts.iterations);
+        let rate = opts.learning_rate;
         // Sampler: NLL of the next waypoint's offset.
         let k = meta.sampler.local_points;
         let b = data.sampler_batch(

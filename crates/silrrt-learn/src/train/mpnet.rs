@@ -119,9 +119,7 @@ pub fn train_mpnet(
         let cae = model.net.cae_loss(clouds);
         let (plan_v, cae_v) = (scalar(&plan), scalar(&cae));
         let grads = GradientsParams::from_grads((plan + cae).backward(), &model.net);
-        let rate = opts
-            .lr_schedule
-            .rate(opts.learning_rate, it, opts.iterations);
+        let rate = opts.learning_rate;
         model.net = opt.step(rate, model.net, grads);
         recent.push([plan_v, cae_v, 0.0]);
         on_iteration(it + 1, plan_v, cae_v);

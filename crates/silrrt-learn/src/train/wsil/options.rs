@@ -5,11 +5,12 @@
 use crate::model::BackendKind;
 use serde::{Deserialize, Serialize};
 
-/// The uniform mix of WSIL's collecting SIL-RRT\*: 0.3, the planner's
-/// default when the shipped WSIL models were trained. The planner's own
-/// default ([`DEFAULT_UNIFORM_MIX`](crate::model::learned_sampler::DEFAULT_UNIFORM_MIX))
-/// became 0.1 on 2026-12-17, chosen for planning on the hard validation
-/// sets; WSIL's collection was not measured with it, so it keeps 0.3.
+/// The uniform mix of WSIL's collecting SIL-RRT\*: 0.3, with which the
+/// shipped WSIL models were trained. The planner's own default
+/// ([`DEFAULT_UNIFORM_MIX`](crate::model::learned_sampler::DEFAULT_UNIFORM_MIX))
+/// was chosen for planning on the hard sets; the collection keeps the mix
+/// its runs were measured with, so that their commands collect the same
+/// episodes.
 pub const WSIL_UNIFORM_MIX: f64 = 0.3;
 
 /// WSIL's options; defaults from docs/protocol.md §5.
@@ -87,9 +88,9 @@ pub struct WsilOptions {
 /// paper's draw, although SIL-RRT\* plans with
 /// [`crate::model::learned_sampler::DEFAULT_FREE_DRAW_TRIES`].
 ///
-/// The shipped WSIL models were collected so (before 2026-12-23), and a
-/// default that followed the planner's would make their commands collect
-/// other episodes; free draws in the collection are not measured.
+/// The shipped WSIL models were collected so, and a default that followed
+/// the planner's would make their commands collect other episodes; free
+/// draws in the collection are not measured.
 pub const DEFAULT_COLLECT_FREE_DRAW_TRIES: u32 = 1;
 
 fn default_collect_free_draw_tries() -> u32 {
