@@ -148,6 +148,15 @@ fn the_renderer_and_the_learned_parts_do_not_know_each_other() {
 }
 
 #[test]
+fn the_recorder_draws_plain_data_without_the_learned_parts() {
+    assert_none_of(
+        "silrrt-record",
+        &dependencies("silrrt-record"),
+        &["silrrt-learn", "burn", "egui", "winit", "clap", FEATURE_PIN],
+    );
+}
+
+#[test]
 fn the_python_package_builds_on_core_learn_and_eval_only() {
     let deps = code_dependencies("silrrt-py");
     assert_none_of(

@@ -6,7 +6,7 @@ use super::loss_log::LossLog;
 use anyhow::Result;
 use silrrt::model::probe::Workload;
 use silrrt::record::Recorder;
-use silrrt::record::wsil::WsilRecording;
+use silrrt::record::wsil::{EpisodeFrame, WsilFrame, WsilRecording};
 use silrrt::train::wsil::{WsilOptions, WsilTick, WsilWatcher, wsil};
 
 /// Arguments of `silrrt wsil`; every hyperparameter has docs/protocol.md §5's default.
@@ -200,6 +200,20 @@ impl WsilWatcher for Watcher<'_> {
             "sampler {:.3}  estimator {:.3}",
             t.sampler_loss, t.estimator_loss
         ));
-        self.recording.tick(t);
+        self.recording.log(WsilFrame {
+            iteration: t.iteration,
+            epsilon: t.epsilon,
+            k: t.k,
+            sampler_loss: t.sampler_loss,
+            estimator_loss: t.estimator_loss,
+            batch_weights: &t.batch_weights,
+            buffer_len: t.buffer_len,
+            batch_costs: &t.batch_costs,
+            episode: t.episode.as_ref().map(|ep| EpisodeFrame {
+                scene: &ep.scene,
+                outcome: &ep.outcome,
+                weight: ep.weight,
+            }),
+        });
     }
 }
