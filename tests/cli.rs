@@ -297,8 +297,18 @@ fn the_widening_and_mixture_flags_reach_the_sampler_and_out_of_range_ones_are_re
             .collect()
     };
     // The snake's trees stall in the gap: how far they widen changes the plans.
-    let off = runs(plan(&["--draw", "stall-growth=1", "--draw", "max-widening=1"]));
-    let wide = runs(plan(&["--draw", "stall-growth=3", "--draw", "max-widening=1000"]));
+    let off = runs(plan(&[
+        "--draw",
+        "stall-growth=1",
+        "--draw",
+        "max-widening=1",
+    ]));
+    let wide = runs(plan(&[
+        "--draw",
+        "stall-growth=3",
+        "--draw",
+        "max-widening=1000",
+    ]));
     assert_eq!(off.len(), 5);
     assert_ne!(off, wide);
     // The paper's draws (one try, a decoder call per changed input) grow
@@ -310,7 +320,10 @@ fn the_widening_and_mixture_flags_reach_the_sampler_and_out_of_range_ones_are_re
     assert_eq!(default, runs(plan(&["--draws", "default"])));
     let by_hand = ["--draw", "free-draw-tries=1", "--draw", "mixture-draws=1"];
     assert_eq!(paper, runs(plan(&by_hand)));
-    assert_eq!(paper, runs(plan(&["--draws", "paper", "--draw", "uniform-mix=0.1"])));
+    assert_eq!(
+        paper,
+        runs(plan(&["--draws", "paper", "--draw", "uniform-mix=0.1"]))
+    );
     for (value, key) in [
         ("stall-growth=0.5", "--draw stall-growth"),
         ("max-widening=0", "--draw max-widening"),
@@ -361,9 +374,18 @@ fn a_sampler_replaces_a_planners_own_and_bad_combinations_are_refused() {
     for (args, says) in [
         (&["--planner", "rrt+learned"][..], "rrt grows one"),
         (&["--planner", "birrt"][..], "unknown planner `birrt`"),
-        (&["--planner", "mpnet-nr", "--sampler", "bridge"][..], "takes no sampler"),
-        (&["--planner", "birrt-star+bridge", "--bridge-sigma", "0"][..], "--bridge-sigma"),
-        (&["--planner", "birrt-star", "--model", "x"][..], "birrt-star runs no model"),
+        (
+            &["--planner", "mpnet-nr", "--sampler", "bridge"][..],
+            "takes no sampler",
+        ),
+        (
+            &["--planner", "birrt-star+bridge", "--bridge-sigma", "0"][..],
+            "--bridge-sigma",
+        ),
+        (
+            &["--planner", "birrt-star", "--model", "x"][..],
+            "birrt-star runs no model",
+        ),
         (&["--sampler", "gaussian"][..], "gaussian"),
     ] {
         let out = plan(args);
@@ -754,7 +776,10 @@ fn train_fine_tunes_a_model_and_records_what_it_started_from() {
         let mut args = vec!["--init-model", base_arg.as_str()];
         args.extend(flag);
         let err = refused(&dir.path().join("x"), &args);
-        assert!(err.contains("--init-model") && err.contains(flag[0]), "{err}");
+        assert!(
+            err.contains("--init-model") && err.contains(flag[0]),
+            "{err}"
+        );
     }
     let missing = dir.path().join("nowhere").display().to_string();
     let err = refused(&dir.path().join("x"), &["--init-model", &missing]);

@@ -13,10 +13,20 @@ fn the_command_reference_is_the_clap_definitions() {
         .arg("markdown-help")
         .output()
         .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let generated = String::from_utf8(out.stdout).unwrap();
     // It is the whole interface: every command and the plan request's flags.
-    for text in ["## `silrrt plan`", "## `silrrt bench`", "--draws", "--sampler", "--planner"] {
+    for text in [
+        "## `silrrt plan`",
+        "## `silrrt bench`",
+        "--draws",
+        "--sampler",
+        "--planner",
+    ] {
         assert!(generated.contains(text), "{text} missing");
     }
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/commands.md");

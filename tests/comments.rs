@@ -52,12 +52,21 @@ fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
 #[test]
 fn the_checker_finds_history_in_comments_and_nothing_in_code() {
     assert_eq!(history_in("/// Since 2026-12-23 it draws"), Some("a date"));
-    assert_eq!(history_in("    // solved 60.4% against 56.3%"), Some("a percentage"));
+    assert_eq!(
+        history_in("    // solved 60.4% against 56.3%"),
+        Some("a percentage")
+    );
     assert_eq!(history_in("//! see results/2026-12-23-x"), Some("a date"));
-    assert_eq!(history_in("// the runs in results/x"), Some("a results/ path"));
+    assert_eq!(
+        history_in("// the runs in results/x"),
+        Some("a results/ path")
+    );
     assert_eq!(history_in("/// a mix of 0.1, kept in [0, 1]"), None);
     assert_eq!(history_in(r#"let s = format!("{:.1}%", x);"#), None);
-    assert_eq!(history_in(r#"    "2026-12-24" // a string, not a comment"#), None);
+    assert_eq!(
+        history_in(r#"    "2026-12-24" // a string, not a comment"#),
+        None
+    );
 }
 
 #[test]

@@ -11,7 +11,6 @@ use silrrt::eval::{PlanOverrides, run_plans};
 use silrrt::generate::set::generate_set;
 use silrrt::generate::{Env, ProblemSet, SetKind, Shard};
 use silrrt::model::inference_cache::InferenceCache;
-use silrrt::named::Named;
 use silrrt::planner::DrawOptions;
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -82,7 +81,13 @@ fn every_preset_plans_as_it_was_recorded() {
         for r in records {
             got.insert(
                 (env.name().into(), r.planner, r.scenario, r.seed),
-                (r.solved, r.samples, r.collision_checks, r.nodes, cost(r.cost)),
+                (
+                    r.solved,
+                    r.samples,
+                    r.collision_checks,
+                    r.nodes,
+                    cost(r.cost),
+                ),
             );
         }
     }

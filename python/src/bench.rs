@@ -12,11 +12,11 @@ use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 use silrrt_core::generate::ProblemSet;
 use silrrt_core::generate::set::open_or_generate as open_or_generate_set;
+use silrrt_core::named::Named;
+use silrrt_core::planner::draws::{DrawChoice, DrawOverride, DrawPreset};
 use silrrt_eval::lineup::Lineup;
 use silrrt_eval::{PlanOverrides, jobs, run_jobs};
 use silrrt_learn::model::inference_cache::InferenceCache;
-use silrrt_core::planner::draws::{DrawChoice, DrawOverride, DrawPreset};
-use silrrt_core::named::Named;
 use std::path::PathBuf;
 
 /// Opens set `set` of `env` in `path`, generating it first when it is not

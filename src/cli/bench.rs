@@ -122,12 +122,7 @@ fn key(r: &PlanRecord) -> (String, usize, usize, u64) {
 }
 
 fn job_key(j: &Job) -> (String, usize, usize, u64) {
-    (
-        j.planner.name(),
-        j.workspace,
-        j.scenario,
-        j.seed,
-    )
+    (j.planner.name(), j.workspace, j.scenario, j.seed)
 }
 
 pub fn run(a: BenchArgs) -> Result<()> {

@@ -7,6 +7,7 @@ use super::args::named;
 use super::plan::{BackendArgs, run_request};
 use anyhow::{Context, Result, bail};
 use silrrt::generate::Env;
+use silrrt::named::Named;
 use silrrt::planner::draws::DrawChoice;
 use silrrt::planner::replay::SearchSnapshot;
 use silrrt::planner::{Combination, PlanRequest, PlanSettings};

@@ -237,7 +237,11 @@ mod tests {
             rec("birrt-star", true, 3, 2.0),
             rec("birrt-star", false, 200, 3.0),
         ];
-        let p = time_panel(Env::Rigid, &[silrrt::registry::PlannerKind::BirrtStar.combination()], &records);
+        let p = time_panel(
+            Env::Rigid,
+            &[silrrt::registry::PlannerKind::BirrtStar.combination()],
+            &records,
+        );
         let pts = &p.series[0].points;
         assert!((pts[0].0 - 0.01).abs() < 1e-12 && (pts.last().unwrap().0 - 10.0).abs() < 1e-9);
         assert!(pts.windows(2).all(|w| w[0].0 < w[1].0 && w[0].1 <= w[1].1));

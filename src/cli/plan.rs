@@ -30,9 +30,9 @@ impl BackendArgs {
     }
 }
 
-/// Plans on `scene` as `request` asks, loading its model when it runs one;
-/// `settings` is the resolved request's, possibly with a seed or the event
-/// log changed.
+/// Plans on `scene` as a resolved request asks, loading its model when it
+/// runs one; `settings` is the resolved request's, possibly with a seed or
+/// the event log changed.
 pub fn run_request(
     scene: &Scene,
     resolved: &ResolvedPlan,
@@ -55,13 +55,6 @@ pub fn run_request(
         _ => {}
     }
     Ok(registry::plan_combination(scene, &resolved.combination, settings, Some(&learned))?.0)
-}
-
-/// Resolves `request` for `scene` and plans once.
-pub fn run_planner(scene: &Scene, request: &PlanRequest, backend: &BackendArgs) -> Result<PlanOutcome> {
-    let resolved = request.resolve(&scene.robot)?;
-    let device = backend.device_for(&resolved);
-    run_request(scene, &resolved, &resolved.settings, &device)
 }
 
 /// Arguments of `silrrt plan`.

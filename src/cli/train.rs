@@ -1,6 +1,6 @@
 //! `silrrt train`: supervised training of the sampler and the estimator.
 
-use super::args::{RerunArgs, named, training_bar};
+use super::args::{RerunArgs, training_bar};
 use super::common::{LoopArgs, RunFolders, TrainSets, waypoint_spacing};
 use super::loss_log::LossLog;
 use anyhow::Result;

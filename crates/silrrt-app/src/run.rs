@@ -310,7 +310,10 @@ mod tests {
             ..RunSettings::default()
         };
         let d = set.draws();
-        assert_eq!((d.uniform_mix, d.free_draw_tries, d.mixture_draws), (1.0, 1, 1));
+        assert_eq!(
+            (d.uniform_mix, d.free_draw_tries, d.mixture_draws),
+            (1.0, 1, 1)
+        );
         assert_eq!(set.request().draw_options().unwrap(), d);
         let paper = RunSettings {
             draw_preset: DrawPreset::Paper,

@@ -51,7 +51,10 @@ impl<T: Named + Send + Sync + Clone> clap::builder::TypedValueParser for NamedPa
         T::from_name(&text).ok_or_else(|| {
             let mut err = clap::Error::new(ErrorKind::InvalidValue).with_cmd(cmd);
             if let Some(arg) = arg {
-                err.insert(ContextKind::InvalidArg, ContextValue::String(arg.to_string()));
+                err.insert(
+                    ContextKind::InvalidArg,
+                    ContextValue::String(arg.to_string()),
+                );
             }
             err.insert(
                 ContextKind::InvalidValue,
@@ -69,7 +72,9 @@ impl<T: Named + Send + Sync + Clone> clap::builder::TypedValueParser for NamedPa
         &self,
     ) -> Option<Box<dyn Iterator<Item = clap::builder::PossibleValue> + '_>> {
         Some(Box::new(
-            T::names().into_iter().map(clap::builder::PossibleValue::new),
+            T::names()
+                .into_iter()
+                .map(clap::builder::PossibleValue::new),
         ))
     }
 }

@@ -215,10 +215,10 @@ fn run_job(
     };
     let (out, timing) =
         silrrt_learn::registry::plan_combination(&scene, &job.planner, &settings, learned)
-        .map_err(|e| SetError::Format {
-            path: set.dir.display().to_string(),
-            message: e.to_string(),
-        })?;
+            .map_err(|e| SetError::Format {
+                path: set.dir.display().to_string(),
+                message: e.to_string(),
+            })?;
     let mut record = PlanRecord::of(job, &out, timing);
     // Audited after the plan, so the time above does not include it.
     record.correct = out.solved.then(|| {

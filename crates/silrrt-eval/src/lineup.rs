@@ -142,9 +142,14 @@ mod tests {
     #[test]
     fn the_shipped_models_load() {
         let models = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../assets/models");
-        let names = ["birrt-star", "sil-rrt-star", "birrt-star+bridge", "rrt-connect+learned"]
-            .map(String::from)
-            .to_vec();
+        let names = [
+            "birrt-star",
+            "sil-rrt-star",
+            "birrt-star+bridge",
+            "rrt-connect+learned",
+        ]
+        .map(String::from)
+        .to_vec();
         let l = Lineup::load(&names, Env::TwoD, &models, &Device::flex());
         assert!(l.absent.is_empty(), "{:?}", l.absent);
         let got: Vec<String> = l.planners.iter().map(|p| p.name()).collect();

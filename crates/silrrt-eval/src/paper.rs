@@ -50,7 +50,11 @@ mod tests {
     #[test]
     fn published_rates_only_where_the_paper_has_them() {
         assert_eq!(
-            success(Env::TwoD, SetKind::Test, PlannerKind::SilRrtStarPaper.combination()),
+            success(
+                Env::TwoD,
+                SetKind::Test,
+                PlannerKind::SilRrtStarPaper.combination()
+            ),
             Some(0.993)
         );
         assert_eq!(
@@ -63,19 +67,35 @@ mod tests {
         );
         // No snake in Table 1, no uniform BiRRT* or shipped model anywhere.
         assert_eq!(
-            success(Env::Snake, SetKind::Test, PlannerKind::RrtStar.combination()),
+            success(
+                Env::Snake,
+                SetKind::Test,
+                PlannerKind::RrtStar.combination()
+            ),
             None
         );
         assert_eq!(
-            success(Env::TwoD, SetKind::Test, PlannerKind::BirrtStar.combination()),
+            success(
+                Env::TwoD,
+                SetKind::Test,
+                PlannerKind::BirrtStar.combination()
+            ),
             None
         );
         assert_eq!(
-            success(Env::TwoD, SetKind::Test, PlannerKind::SilRrtStar.combination()),
+            success(
+                Env::TwoD,
+                SetKind::Test,
+                PlannerKind::SilRrtStar.combination()
+            ),
             None
         );
         assert_eq!(
-            success(Env::TwoD, SetKind::TestHard, PlannerKind::RrtStar.combination()),
+            success(
+                Env::TwoD,
+                SetKind::TestHard,
+                PlannerKind::RrtStar.combination()
+            ),
             None
         );
         assert_eq!(table(SetKind::TestComplex), Some("Table 2"));

@@ -13,7 +13,6 @@ use crate::model::mpnet_planner::{MpnetSettings, plan_mpnet_nr};
 use crate::model::{ModelError, Models};
 use burn::tensor::Device;
 use silrrt_core::generate::Env;
-use silrrt_core::named::Named;
 use silrrt_core::planner::registry::plan_classic;
 pub use silrrt_core::planner::registry::{
     Algorithm, Combination, CombinationError, MODELS_DIR, ModelRole, PlannerKind, SamplerKind,
@@ -191,7 +190,10 @@ pub fn plan_combination(
     learned: Option<&Learned>,
 ) -> Result<(PlanOutcome, NetTiming), PlanError> {
     let Some(role) = combination.model else {
-        return Ok((plan_classic(scene, combination, settings)?, NetTiming::default()));
+        return Ok((
+            plan_classic(scene, combination, settings)?,
+            NetTiming::default(),
+        ));
     };
     let no_model = || PlanError::NoModel {
         planner: combination.name(),
@@ -285,9 +287,14 @@ mod tests {
         let m = load_sampler(&models, &device, &scene.robot).unwrap();
         let mut learned = Learned::none(&device).with_every_sampler(&m);
         learned.draws.uniform_mix = 1.5;
-        let e = plan(&scene, PlannerKind::SilRrtStar, &PlanSettings::default(), Some(&learned))
-            .unwrap_err()
-            .to_string();
+        let e = plan(
+            &scene,
+            PlannerKind::SilRrtStar,
+            &PlanSettings::default(),
+            Some(&learned),
+        )
+        .unwrap_err()
+        .to_string();
         assert!(e.starts_with("--draw uniform-mix"), "{e}");
         learned.draws = DrawOptions::default();
         let c = Combination::from_name("rrt-connect+learned").unwrap();

@@ -6,12 +6,12 @@ use burn::optim::{AdamConfig, GradientsParams};
 use burn::tensor::{Device, Tensor, TensorData};
 use silrrt_core::Scene;
 use silrrt_core::generate::Env;
+use silrrt_core::planner::PlanSettings;
+use silrrt_core::planner::validate::validate_path;
 use silrrt_learn::model::learned_sampler::{DEFAULT_UNIFORM_MIX, DrawOptions, plan_sil_rrt_star};
 use silrrt_learn::model::store::{ModelError, load_module, save_module};
 use silrrt_learn::model::{DecoderInput, SamplerNet};
 use silrrt_learn::model::{ModelMeta, Models};
-use silrrt_core::planner::PlanSettings;
-use silrrt_core::planner::validate::validate_path;
 use silrrt_learn::registry::{ModelRole, model_folder};
 
 fn cpu() -> Device {
@@ -450,7 +450,10 @@ fn wgpu_matches_cpu() {
 fn sil_rrt_star_paths_are_valid_on_shipped_scenes() {
     let dev = cpu();
     let dir = concat!(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."), "/scenes");
-    let models = concat!(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."), "/assets/models");
+    let models = concat!(
+        concat!(env!("CARGO_MANIFEST_DIR"), "/../.."),
+        "/assets/models"
+    );
     let settings = PlanSettings {
         max_samples: 20_000,
         ..PlanSettings::default()
@@ -501,8 +504,6 @@ fn sil_rrt_star_paths_are_valid_on_shipped_scenes() {
     }
 }
 
-
-
 /// A SIL-RRT\* plan of `scene` with `m`'s sampler at `seed` (300 samples at
 /// most), the sampler set up by `set` first; the outcome and its network
 /// timing.
@@ -515,9 +516,9 @@ fn plan_learned(
     silrrt_core::planner::PlanOutcome,
     silrrt_learn::model::learned_sampler::NetTiming,
 ) {
-    use silrrt_learn::model::LearnedSampler;
     use silrrt_core::planner::Planner;
     use silrrt_core::planner::bidir::SilRrtStar;
+    use silrrt_learn::model::LearnedSampler;
     let settings = PlanSettings {
         max_samples: 300,
         seed,
@@ -619,10 +620,10 @@ fn a_tree_draws_from_one_mixture_while_its_branch_goes_on() {
 
 #[test]
 fn what_a_learned_draw_proved_free_is_not_tested_again_and_plans_are_unchanged() {
-    use silrrt_learn::model::LearnedSampler;
     use silrrt_core::planner::bidir::SilRrtStar;
     use silrrt_core::planner::{PlanRng, Planner, Sample, SampleRequest, Sampler};
     use silrrt_core::robot::ProvenFree;
+    use silrrt_learn::model::LearnedSampler;
     /// The learned sampler with its proofs dropped: the plan's checker
     /// tests everything itself, as it did before proofs were handed on.
     struct Forgetful<'m>(LearnedSampler<'m>);
@@ -1003,9 +1004,9 @@ fn forward_request<'a>(
 #[test]
 fn a_free_draws_first_step_is_tested_from_the_node_nearest_it() {
     use rand::SeedableRng;
-    use silrrt_learn::model::learned_sampler::LearnedSampler;
     use silrrt_core::planner::tree::Tree;
     use silrrt_core::planner::{PlanRng, Sampler};
+    use silrrt_learn::model::learned_sampler::LearnedSampler;
     let dev = cpu();
     // A wall from x = 15.5 to 16.5, y in [4, 28]; the tree's newest node
     // just before it, another node just behind it.
@@ -1023,8 +1024,11 @@ fn a_free_draws_first_step_is_tested_from_the_node_nearest_it() {
     let newest = tree.add(q(15.0, 16.0), 0, 13.0);
     assert_ne!(behind, newest);
     let branch = [scene.start, q(15.0, 16.0)];
-    let folder = std::path::Path::new(concat!(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."), "/assets/models"))
-        .join(model_folder(Env::TwoD, ModelRole::Pretrained));
+    let folder = std::path::Path::new(concat!(
+        concat!(env!("CARGO_MANIFEST_DIR"), "/../.."),
+        "/assets/models"
+    ))
+    .join(model_folder(Env::TwoD, ModelRole::Pretrained));
     let m = Models::load(&folder, &dev).unwrap();
     // Draws past the wall (x > 16.5), out of 300, with the tree in the
     // request and without it (the first step then starts at the newest
@@ -1061,16 +1065,19 @@ fn a_free_draws_first_step_is_tested_from_the_node_nearest_it() {
 #[test]
 fn a_mixture_query_gives_the_gaussians_a_draw_samples_from() {
     use rand::SeedableRng;
-    use silrrt_learn::model::learned_sampler::LearnedSampler;
     use silrrt_core::planner::{PlanRng, Sampler};
+    use silrrt_learn::model::learned_sampler::LearnedSampler;
     let dev = cpu();
     let scene = Scene::load(concat!(
         concat!(env!("CARGO_MANIFEST_DIR"), "/../.."),
         "/scenes/2d-forest.json"
     ))
     .unwrap();
-    let folder = std::path::Path::new(concat!(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."), "/assets/models"))
-        .join(model_folder(Env::TwoD, ModelRole::Pretrained));
+    let folder = std::path::Path::new(concat!(
+        concat!(env!("CARGO_MANIFEST_DIR"), "/../.."),
+        "/assets/models"
+    ))
+    .join(model_folder(Env::TwoD, ModelRole::Pretrained));
     let m = Models::load(&folder, &dev).unwrap();
     let k = m.meta.sampler.context_nodes;
     let branch = [scene.start];
@@ -1103,4 +1110,3 @@ fn a_mixture_query_gives_the_gaussians_a_draw_samples_from() {
     let none = LearnedSampler::new(&m.sampler, k, dev, 0.0).mixture(&scene, &scene.goal, &[]);
     assert!(none.is_empty());
 }
-

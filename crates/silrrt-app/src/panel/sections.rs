@@ -7,10 +7,10 @@ use crate::edit::{Edit, Selection, center_of};
 use egui::Ui;
 use silrrt_core::config::Config;
 use silrrt_core::geometry::Obstacle;
-use silrrt_core::robot::{Rigid2d, Robot, Snake2d};
-use silrrt_learn::model::BackendKind;
 use silrrt_core::named::Named;
 use silrrt_core::planner::{DrawPreset, SamplerKind};
+use silrrt_core::robot::{Rigid2d, Robot, Snake2d};
+use silrrt_learn::model::BackendKind;
 use silrrt_learn::registry::PlannerKind;
 use std::path::PathBuf;
 

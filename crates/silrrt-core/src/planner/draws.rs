@@ -313,8 +313,16 @@ impl DrawChoice {
         let base = preset.options();
         let pairs = [
             (DrawKey::UniformMix, base.uniform_mix, options.uniform_mix),
-            (DrawKey::StallGrowth, base.stall_growth, options.stall_growth),
-            (DrawKey::MaxWidening, base.max_widening, options.max_widening),
+            (
+                DrawKey::StallGrowth,
+                base.stall_growth,
+                options.stall_growth,
+            ),
+            (
+                DrawKey::MaxWidening,
+                base.max_widening,
+                options.max_widening,
+            ),
             (
                 DrawKey::FreeDrawTries,
                 f64::from(base.free_draw_tries),
@@ -385,9 +393,15 @@ mod tests {
             ],
         };
         let o = choice.options().unwrap();
-        assert_eq!((o.uniform_mix, o.free_draw_tries, o.mixture_draws), (0.3, 5, 1));
+        assert_eq!(
+            (o.uniform_mix, o.free_draw_tries, o.mixture_draws),
+            (0.3, 5, 1)
+        );
         let json = serde_json::to_string(&choice).unwrap();
-        assert!(json.contains("\"draws\":\"paper\",\"draw\":[\"uniform-mix=0.2\""), "{json}");
+        assert!(
+            json.contains("\"draws\":\"paper\",\"draw\":[\"uniform-mix=0.2\""),
+            "{json}"
+        );
         assert_eq!(serde_json::from_str::<DrawChoice>(&json).unwrap(), choice);
         let inf: DrawOverride = "max-widening=inf".parse().unwrap();
         assert_eq!(inf.value, f64::INFINITY);
@@ -398,7 +412,11 @@ mod tests {
         let e = "uniform_mix=0.2".parse::<DrawOverride>().unwrap_err();
         assert!(e.to_string().contains("uniform-mix, stall-growth"), "{e}");
         let e = "free-draw-tries=2.5".parse::<DrawOverride>().unwrap_err();
-        assert!(e.to_string().starts_with("--draw free-draw-tries: must be a whole"), "{e}");
+        assert!(
+            e.to_string()
+                .starts_with("--draw free-draw-tries: must be a whole"),
+            "{e}"
+        );
         let e = "stall-growth=fast".parse::<DrawOverride>().unwrap_err();
         assert!(e.to_string().contains("`fast` is not a number"), "{e}");
         for (given, key) in [
@@ -420,7 +438,11 @@ mod tests {
     #[test]
     fn options_become_the_fewest_changes_to_a_preset() {
         let mut o = DrawPreset::Paper.options();
-        assert!(DrawChoice::of_options(DrawPreset::Paper, o).overrides.is_empty());
+        assert!(
+            DrawChoice::of_options(DrawPreset::Paper, o)
+                .overrides
+                .is_empty()
+        );
         o.uniform_mix = 0.25;
         o.mixture_draws = 4;
         let c = DrawChoice::of_options(DrawPreset::Paper, o);

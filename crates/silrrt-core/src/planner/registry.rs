@@ -92,8 +92,11 @@ pub enum SamplerKind {
 }
 
 impl Named for SamplerKind {
-    const ALL: &'static [SamplerKind] =
-        &[SamplerKind::Uniform, SamplerKind::Bridge, SamplerKind::Learned];
+    const ALL: &'static [SamplerKind] = &[
+        SamplerKind::Uniform,
+        SamplerKind::Bridge,
+        SamplerKind::Learned,
+    ];
 
     fn name(self) -> &'static str {
         match self {
@@ -281,7 +284,9 @@ impl PlannerKind {
     /// The core's planner, for the presets that need no model.
     pub fn classic(self) -> Option<&'static dyn Planner> {
         let c = self.combination();
-        c.model.is_none().then(|| c.algorithm.tree_planner(c.sampler))?
+        c.model
+            .is_none()
+            .then(|| c.algorithm.tree_planner(c.sampler))?
     }
 
     /// The model it needs, if any.
@@ -323,7 +328,9 @@ pub enum CombinationError {
     )]
     Unknown(String),
     /// The learned sampler draws for two trees.
-    #[error("the learned sampler draws for two trees; {0} grows one (use birrt-star or rrt-connect)")]
+    #[error(
+        "the learned sampler draws for two trees; {0} grows one (use birrt-star or rrt-connect)"
+    )]
     OneTree(&'static str),
     /// MPNetNR draws no samples.
     #[error("mpnet-nr plans with its own network and takes no sampler (got {0})")]
@@ -339,7 +346,10 @@ pub enum CombinationError {
 impl Combination {
     /// `algorithm` with `sampler`, the learned sampler with the shipped
     /// pretrained model; checked.
-    pub fn new(algorithm: Algorithm, sampler: SamplerKind) -> Result<Combination, CombinationError> {
+    pub fn new(
+        algorithm: Algorithm,
+        sampler: SamplerKind,
+    ) -> Result<Combination, CombinationError> {
         let model = match (algorithm, sampler) {
             (Algorithm::MpnetNr, SamplerKind::Uniform) => Some(ModelRole::Mpnet),
             (Algorithm::MpnetNr, s) => return Err(CombinationError::MpnetSampler(s.name())),
@@ -457,11 +467,15 @@ mod tests {
         assert_eq!(c.preset(), None);
         assert_eq!(c.name(), "rrt-connect+learned");
         assert_eq!(
-            Combination::from_name("birrt-star+learned").unwrap().preset(),
+            Combination::from_name("birrt-star+learned")
+                .unwrap()
+                .preset(),
             Some(PlannerKind::SilRrtStar)
         );
         assert_eq!(
-            Combination::from_name("birrt-star+uniform").unwrap().preset(),
+            Combination::from_name("birrt-star+uniform")
+                .unwrap()
+                .preset(),
             Some(PlannerKind::BirrtStar)
         );
         assert!(Combination::from_name("rrt+learned").is_none());
@@ -512,6 +526,9 @@ mod tests {
             assert_eq!(out.planner, k.name());
         }
         let e = plan_classic(&scene, &PlannerKind::SilRrtStar.combination(), &s).unwrap_err();
-        assert!(e.to_string().contains("sil-rrt-star needs its model"), "{e}");
+        assert!(
+            e.to_string().contains("sil-rrt-star needs its model"),
+            "{e}"
+        );
     }
 }

@@ -5,12 +5,12 @@
 //! serde fields, and [`PlanRequest::resolve`] turns it into what a planner
 //! runs with, checked, with errors that name the option.
 
+use super::PlanSettings;
 use super::draws::{DrawChoice, DrawError, DrawOptions};
 use super::registry::{
     Algorithm, Combination, CombinationError, ModelRole, SamplerKind, default_model_dir,
 };
 use super::sampler::DEFAULT_BRIDGE_SIGMA;
-use super::PlanSettings;
 use crate::generate::Env;
 use crate::named::Named;
 use crate::robot::Robot;
@@ -216,7 +216,10 @@ impl PlanRequest {
     /// refused by name with the list of those it has.
     pub fn from_json(value: serde_json::Value) -> Result<PlanRequest, RequestError> {
         let known = serde_json::to_value(PlanRequest::default()).unwrap_or_default();
-        let known: Vec<&String> = known.as_object().map(|o| o.keys().collect()).unwrap_or_default();
+        let known: Vec<&String> = known
+            .as_object()
+            .map(|o| o.keys().collect())
+            .unwrap_or_default();
         if let Some(given) = value.as_object()
             && let Some(unknown) = given.keys().find(|k| !known.contains(k))
         {
@@ -224,7 +227,11 @@ impl PlanRequest {
                 field: unknown.clone(),
                 problem: format!(
                     "not a plan option; expected one of {}",
-                    known.iter().map(|k| k.as_str()).collect::<Vec<_>>().join(", ")
+                    known
+                        .iter()
+                        .map(|k| k.as_str())
+                        .collect::<Vec<_>>()
+                        .join(", ")
                 ),
             });
         }
@@ -333,7 +340,10 @@ mod tests {
         req.sampler = Some(SamplerKind::Bridge);
         req.bridge_sigma = 3.0;
         let r = req.resolve(&Robot::Point2d).unwrap();
-        assert_eq!(r.settings.fallback, crate::planner::Fallback::Bridge { sigma: 3.0 });
+        assert_eq!(
+            r.settings.fallback,
+            crate::planner::Fallback::Bridge { sigma: 3.0 }
+        );
         // A learned preset keeps its model when asked for learned draws.
         let mut paper = PlanRequest::new(PlannerKind::SilRrtStarPaper.combination());
         paper.sampler = Some(SamplerKind::Learned);
@@ -376,20 +386,31 @@ mod tests {
 
     #[test]
     fn serde_reads_what_it_writes_and_refuses_unknown_fields() {
-        let mut req = PlanRequest::new(Combination::new(Algorithm::RrtConnect, SamplerKind::Learned).unwrap());
+        let mut req = PlanRequest::new(
+            Combination::new(Algorithm::RrtConnect, SamplerKind::Learned).unwrap(),
+        );
         req.draws.preset = crate::planner::draws::DrawPreset::Paper;
         req.draws.overrides = vec!["mixture-draws=2".parse().unwrap()];
         req.seed = 7;
         let json = serde_json::to_value(&req).unwrap();
         assert_eq!(json["planner"], "rrt-connect+learned");
-        assert_eq!((&json["draws"], &json["draw"][0]), (&"paper".into(), &"mixture-draws=2".into()));
+        assert_eq!(
+            (&json["draws"], &json["draw"][0]),
+            (&"paper".into(), &"mixture-draws=2".into())
+        );
         assert_eq!(PlanRequest::from_json(json).unwrap(), req);
         let partial =
-            PlanRequest::from_json(serde_json::json!({"planner": "sil-rrt-star", "seed": 3})).unwrap();
+            PlanRequest::from_json(serde_json::json!({"planner": "sil-rrt-star", "seed": 3}))
+                .unwrap();
         assert_eq!(partial.seed, 3);
         assert_eq!(partial.planner.preset(), Some(PlannerKind::SilRrtStar));
-        let e = PlanRequest::from_json(serde_json::json!({"seeds": 3})).unwrap_err().to_string();
-        assert!(e.starts_with("seeds: not a plan option; expected one of planner, "), "{e}");
+        let e = PlanRequest::from_json(serde_json::json!({"seeds": 3}))
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.starts_with("seeds: not a plan option; expected one of planner, "),
+            "{e}"
+        );
         let e = PlanRequest::from_json(serde_json::json!({"planner": "rrt+learned"})).unwrap_err();
         assert!(e.to_string().contains("rrt grows one"), "{e}");
         let e = PlanRequest::from_json(serde_json::json!({"planner": "birrt"})).unwrap_err();
