@@ -110,7 +110,7 @@ fn decoder_heads(c: &mut Criterion) {
         .collect();
     let tokens: Vec<f32> = (0..12).map(|i| i as f32 / 12.0).collect();
     let one_hot = vec![0f32, 0.0, 1.0, 0.0, 0.0, 0.0];
-    use silrrt::model::LocalAttention::{Joint, Newest, Separate};
+    use silrrt::model::LocalAttention::{Joint, Separate};
     // The first row is the paper's decoder pass (padded to 6 tokens, a
     // one-hot readout): the reference of the cost target. The others are
     // the pass the planner makes (the target and two branch nodes, the last
@@ -121,11 +121,10 @@ fn decoder_heads(c: &mut Criterion) {
     let wide = ModelMeta::for_env(silrrt::generate::Env::TwoD)
         .sampler
         .width;
-    // The last three are designs with the positions added after the
-    // cross-attention to the latents (`late`; the rigid body's model), and
-    // the local points read by the newest token alone. One Gaussian with 8
-    // joint points is the snake's design (its two context nodes make the
-    // three tokens here).
+    // The last is the rigid body's design, with the positions added after
+    // the cross-attention to the latents (`late`). One Gaussian with 8 joint
+    // points is the snake's design (its two context nodes make the three
+    // tokens here).
     for (components, k, how, blocks, width, padded, late) in [
         (1, 0, Joint, two, wide, true, false),
         (1, 0, Joint, two, wide, false, false),
@@ -140,8 +139,6 @@ fn decoder_heads(c: &mut Criterion) {
         (4, 16, Separate, 1, 48, false, false),
         (8, 16, Joint, two, wide, false, false),
         (4, 8, Separate, 1, wide, false, true),
-        (4, 8, Newest, 1, wide, false, true),
-        (1, 16, Newest, 1, wide, false, true),
     ] {
         let mut meta = ModelMeta::for_env(silrrt::generate::Env::TwoD);
         meta.sampler.late_positions = late;

@@ -606,7 +606,7 @@ fn train_takes_several_sets_and_the_head_options_and_the_model_plans() {
         serde_json::from_str(&std::fs::read_to_string(model.join("provenance.json")).unwrap())
             .unwrap();
     assert_eq!(prov["also_data"][0], b.display().to_string());
-    assert_eq!(prov["options"]["components"], 3);
+    assert_eq!(prov["options"]["sampler"]["components"], 3);
     assert_eq!(
         prov["options"]["set_weights"],
         serde_json::json!([1.0, 3.0])
@@ -717,7 +717,7 @@ fn train_fine_tunes_a_model_and_records_what_it_started_from() {
     assert_eq!(meta["sampler"]["components"], 2);
     assert_eq!(meta["sampler"]["width"], 32);
     let prov = json(tuned_base.join("provenance.json"));
-    assert_eq!(prov["options"]["components"], 2);
+    assert_eq!(prov["options"]["sampler"]["components"], 2);
     assert_eq!(prov["options"]["init_model"]["path"], base_arg);
     let sum = prov["options"]["init_model"]["checksum_sha256"]
         .as_str()
@@ -747,7 +747,7 @@ fn train_fine_tunes_a_model_and_records_what_it_started_from() {
     assert_eq!(json(fewer.join("model.json"))["sampler"]["local_points"], 2);
     assert_eq!(json(fewer.join("model.json"))["sampler"]["width"], 32);
     let prov = json(fewer.join("provenance.json"));
-    assert_eq!(prov["options"]["local_points"], 2);
+    assert_eq!(prov["options"]["sampler"]["local_points"], 2);
     assert_eq!(prov["options"]["init_model"]["path"], points_arg);
     assert_ne!(weights(&fewer), weights(&points));
     // Without the flag the model's own count is kept.

@@ -30,10 +30,13 @@ fn rounds_label_hard_problems_fine_tune_and_resume() {
     let dir = tempfile::tempdir().unwrap();
     // A base model whose architecture is not the flags' defaults.
     let set = common::tiny_train_set(dir.path());
+    let sampler = silrrt::model::ModelMeta::for_env(set.manifest.env)
+        .sampler
+        .with_components(2)
+        .with_local_points(4)
+        .with_decoder_blocks(1);
     let architecture = silrrt::train::TrainOptions {
-        components: 2,
-        local_points: 4,
-        decoder_blocks: Some(1),
+        sampler: Some(sampler),
         ..common::tiny_training()
     };
     let base = common::tiny_model(&set, dir.path(), architecture);
@@ -81,7 +84,7 @@ fn rounds_label_hard_problems_fine_tune_and_resume() {
         serde_json::json!([1.0])
     );
     // The recorded training options are the base model's architecture.
-    let train = &prov["options"]["train"];
+    let train = &prov["options"]["train"]["sampler"];
     assert_eq!(train["components"], 2);
     assert_eq!(train["local_points"], 4);
     assert_eq!(train["decoder_blocks"], 1);

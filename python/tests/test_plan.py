@@ -89,7 +89,7 @@ def test_bad_arguments_raise(tmp_path):
         silrrt.plan(s, "rrt+learned")
     with pytest.raises(silrrt.PlanError, match="--step-size"):
         silrrt.plan(s, "rrt", step_size=-1.0)
-    with pytest.raises(silrrt.PlanError, match="stepsize: not a plan option; expected one of planner"):
+    with pytest.raises(silrrt.PlanError, match="stepsize: not a plan option; expected one of .*step_size"):
         silrrt.plan(s, "rrt", stepsize=1.0)
     with pytest.raises(silrrt.PlanError, match="--draw uniform-mix"):
         silrrt.plan(s, "sil-rrt-star", draw=["uniform-mix=2.0"])

@@ -27,7 +27,7 @@ pub struct TrainArgs {
     sets: TrainSets,
     /// Gaussians in the sampler's output mixture (1: the paper's single
     /// Gaussian; docs/learned-sampler.md).
-    #[arg(long, default_value_t = silrrt::train::TrainOptions::default().components)]
+    #[arg(long, default_value_t = silrrt::model::SamplerConfig::new(0, 0, 0).components)]
     components: usize,
     /// Surface points nearest the extended node that the decoder attends to
     /// (0, the default: the paper's global-only decoder). Beside
@@ -36,9 +36,7 @@ pub struct TrainArgs {
     #[arg(long)]
     local_points: Option<usize>,
     /// How the decoder reads the local points: `joint` (beside the latents,
-    /// in the one cross-attention), `separate` (a block of their own) or
-    /// `newest` (such a block for the newest node's token alone, after the
-    /// causal blocks: the cheapest per draw).
+    /// in the one cross-attention) or `separate` (a block of their own).
     #[arg(long, default_value = "joint")]
     local_attention: silrrt::model::LocalAttention,
     /// Causal self-attention blocks in the sampler's decoder (default: two,
@@ -96,18 +94,19 @@ pub fn run(a: TrainArgs) -> Result<()> {
             anyhow::bail!("--{problem}");
         }
     }
+    // The architecture: the paper's network for the robot, with the flags.
+    let mut sampler = silrrt::model::ModelMeta::for_env(a.folders.env).sampler;
+    sampler.components = a.components;
+    sampler.local_points = a.local_points.unwrap_or(sampler.local_points);
+    sampler.local_attention = a.local_attention;
+    sampler.decoder_blocks = a.decoder_blocks.unwrap_or(sampler.decoder_blocks);
+    sampler.context_nodes = a.context_nodes.unwrap_or(sampler.context_nodes);
+    sampler.width = a.width.unwrap_or(sampler.width);
+    sampler.late_positions = a.late_positions;
     let opts = silrrt::train::TrainOptions {
         waypoint_spacing: waypoint_spacing(a.waypoint_spacing)?,
         augment_symmetry: a.augment_symmetry,
-        components: a.components,
-        local_points: a
-            .local_points
-            .unwrap_or(silrrt::train::TrainOptions::default().local_points),
-        local_attention: a.local_attention,
-        decoder_blocks: a.decoder_blocks,
-        context_nodes: a.context_nodes,
-        sampler_width: a.width,
-        late_positions: a.late_positions,
+        sampler: Some(sampler),
         set_weights,
         ..a.looping.train_options()?
     };
@@ -123,11 +122,11 @@ pub fn run(a: TrainArgs) -> Result<()> {
                 "--init-model and --out are the same folder ({}): fine-tuning writes a new model folder",
                 dir.display()
             );
-            let opts = opts.starting_from(dir)?;
-            silrrt::train::TrainOptions {
-                local_points: a.local_points.unwrap_or(opts.local_points),
-                ..opts
+            let mut opts = opts.starting_from(dir)?;
+            if let (Some(k), Some(sampler)) = (a.local_points, opts.sampler.as_mut()) {
+                sampler.local_points = k;
             }
+            opts
         }
         None => opts,
     };

@@ -118,8 +118,7 @@ fn causal_decoder_ignores_tokens_after_the_readout() {
 /// Fresh 2D networks of the decoder designs: the paper's head, a mixture
 /// of 4 with 16 local points beside the latents and in their own block,
 /// the last with one causal block instead of two, two narrower ones, and
-/// the points read by the newest token alone, with the positions added
-/// before or after the cross-attention to the latents.
+/// the positions added after the cross-attention to the latents.
 fn fresh_head_variants(dev: &Device) -> Vec<Models> {
     use silrrt_learn::model::LocalAttention;
     let two = ModelMeta::for_env(Env::TwoD).sampler.decoder_blocks;
@@ -132,8 +131,6 @@ fn fresh_head_variants(dev: &Device) -> Vec<Models> {
         // A narrower network: heads of 12, products of 48 columns.
         (1, 16, LocalAttention::Joint, two, 48, false),
         (4, 16, LocalAttention::Separate, 1, 48, false),
-        (1, 16, LocalAttention::Newest, two, wide, false),
-        (4, 8, LocalAttention::Newest, 1, wide, true),
         (4, 8, LocalAttention::Separate, 1, wide, true),
         (1, 0, LocalAttention::Joint, two, wide, true),
     ]
@@ -926,7 +923,7 @@ fn the_cpu_decoder_reusing_first_block_rows_gives_the_same_mixtures_to_the_bit()
             })
             .collect();
     let mut fresh = fresh_head_variants(&dev);
-    let late = fresh.remove(8);
+    let late = fresh.remove(6);
     let early = fresh.remove(3);
     assert!(late.meta.sampler.late_positions && !early.meta.sampler.late_positions);
     nets.push(("fresh, positions first".into(), early, true));

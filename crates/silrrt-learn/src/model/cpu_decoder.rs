@@ -625,9 +625,6 @@ pub struct CpuDecoder {
     weight: Option<Head>,
     log_std_range: (f32, f32),
     components: usize,
-    /// The local points' block reads the last row alone, after the causal
-    /// blocks.
-    local_newest: bool,
     /// The positions are added after the first cross-attention.
     late_positions: bool,
 }
@@ -651,7 +648,6 @@ impl CpuDecoder {
             weight: p.weight.map(|(a, b)| Head::of(a, b)),
             log_std_range: (p.log_std_range.0 as f32, p.log_std_range.1 as f32),
             components: p.components,
-            local_newest: p.local_newest,
             late_positions: p.late_positions,
         }
     }
@@ -834,19 +830,13 @@ impl CpuDecoder {
             add_into(rows.x, &self.position);
         }
         let local_cross = self.local_cross.as_ref().filter(|_| has_points);
-        if let (Some(local_cross), false) = (local_cross, self.local_newest) {
+        if let Some(local_cross) = local_cross {
             local_cross.forward(points, &mut rows);
         }
         let last = t.saturating_sub(1);
         let n = self.blocks.len();
         for (b, blk) in self.blocks.iter().enumerate() {
             blk.forward(work, if b + 1 == n { last } else { 0 });
-        }
-        if let (Some(local_cross), true) = (local_cross, self.local_newest) {
-            let Split {
-                mut rows, points, ..
-            } = work.split(w, last);
-            local_cross.forward(points, &mut rows);
         }
         let row = &work.x[last * w..(last + 1) * w];
         self.norm.rows(row, &mut work.normed);

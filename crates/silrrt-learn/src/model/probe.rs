@@ -92,16 +92,10 @@ impl Probe {
     }
 }
 
-/// The network every probe times: the 2D sampler with the default head
-/// of `silrrt train` (the time does not depend on the weights).
+/// The network every probe times: the 2D sampler that `silrrt train`
+/// trains by default, the paper's (the time does not depend on the weights).
 fn probe_config() -> SamplerConfig {
-    let d = crate::train::TrainOptions::default();
-    let mut c = ModelMeta::for_env(silrrt_core::generate::Env::TwoD).sampler;
-    c.components = d.components;
-    c.local_points = d.local_points;
-    c.local_attention = d.local_attention;
-    c.late_positions = d.late_positions;
-    c
+    ModelMeta::for_env(silrrt_core::generate::Env::TwoD).sampler
 }
 
 /// A deterministic cloud of 1000 2D points in [−1, 1]².

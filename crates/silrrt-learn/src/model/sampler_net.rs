@@ -9,10 +9,8 @@
 //! - `local_points > 0`: the tokens also attend to the surface points
 //!   nearest the node being extended ([`super::local`]), a detail the 32
 //!   global latents can lose. [`LocalAttention`] says how: beside the
-//!   latents in the one cross-attention (`joint`), in a cross-attention
-//!   block of their own after it (`separate`), or in such a block for the
-//!   newest node's token alone, after the causal blocks (`newest`, the
-//!   cheapest per draw);
+//!   latents in the one cross-attention (`joint`) or in a cross-attention
+//!   block of their own after it (`separate`);
 //! - `late_positions`: the position embedding is added after the
 //!   cross-attention to the latents, so that a node's row of it does not
 //!   depend on where the node sits in the context, and a plan computes it
@@ -89,24 +87,17 @@ pub enum LocalAttention {
     /// A second cross-attention block, to the points alone, after the one
     /// to the latents (the first design; it costs a whole block per draw).
     Separate,
-    /// Such a block for the newest node's token alone, after the causal
-    /// blocks: the points describe the geometry around the node being
-    /// extended, and only that token's output is read, so the block runs
-    /// on one row per draw instead of every token's.
-    Newest,
 }
 
 impl std::str::FromStr for LocalAttention {
     type Err = String;
 
-    /// `joint`, `separate` or `newest`, as the `--local-attention` flag
-    /// takes them.
+    /// `joint` or `separate`, as the `--local-attention` flag takes them.
     fn from_str(s: &str) -> Result<Self, Self::Err> {
         match s {
             "joint" => Ok(LocalAttention::Joint),
             "separate" => Ok(LocalAttention::Separate),
-            "newest" => Ok(LocalAttention::Newest),
-            _ => Err(format!("expected joint, separate or newest, got {s:?}")),
+            _ => Err(format!("expected joint or separate, got {s:?}")),
         }
     }
 }
@@ -114,7 +105,7 @@ impl std::str::FromStr for LocalAttention {
 impl SamplerConfig {
     /// A short name of the head and decoder, for tables and provenance:
     /// `gaussian` or `mixture-K`, with `+local-k` when local points are on
-    /// (and `-separate` or `-newest` for their block), `+late` with late
+    /// (and `-separate` for a block of their own), `+late` with late
     /// positions, and `, N decoder blocks` where that differs from the
     /// paper's two.
     pub fn head_name(&self) -> String {
@@ -149,7 +140,6 @@ impl SamplerConfig {
             let how = match self.local_attention {
                 LocalAttention::Joint => "",
                 LocalAttention::Separate => "-separate",
-                LocalAttention::Newest => "-newest",
             };
             format!("{head}+local-{}{how}", self.local_points)
         } else {
@@ -198,7 +188,6 @@ impl SamplerConfig {
             log_std_max: self.log_std_max,
             components: k,
             local_points: self.local_points,
-            local_newest: local && self.local_attention == LocalAttention::Newest,
             late_positions: self.late_positions,
         }
     }
@@ -227,9 +216,6 @@ pub struct SamplerNet {
     log_std_max: f64,
     components: usize,
     local_points: usize,
-    /// The local points' block reads the newest token alone, after the
-    /// causal blocks ([`LocalAttention::Newest`]).
-    local_newest: bool,
     /// The positions are added after the cross-attention to the latents.
     late_positions: bool,
 }
@@ -347,7 +333,6 @@ pub(crate) struct DecoderParts<'a> {
     pub weight: Option<(&'a Linear, &'a Linear)>,
     pub log_std_range: (f64, f64),
     pub components: usize,
-    pub local_newest: bool,
     pub late_positions: bool,
 }
 
@@ -372,7 +357,6 @@ impl SamplerNet {
             weight: self.weight1.as_ref().zip(self.weight2.as_ref()),
             log_std_range: (self.log_std_min, self.log_std_max),
             components: self.components,
-            local_newest: self.local_newest,
             late_positions: self.late_positions,
         }
     }
@@ -418,13 +402,7 @@ impl SamplerNet {
             true => x + pos.clone(),
             false => x,
         };
-        // The points the newest token reads after the causal blocks.
-        let mut newest_points = None;
         match (points, &self.local_cross) {
-            (Some(points), Some(cross)) if self.local_newest => {
-                x = late(self.cross.forward(x, latents));
-                newest_points = Some((points, cross));
-            }
             (Some(points), Some(cross)) => {
                 x = late(self.cross.forward(x, latents));
                 x = cross.forward(x, points);
@@ -439,18 +417,9 @@ impl SamplerNet {
             x = blk.forward(x, Some(mask.clone()));
         }
         let [_, _, w] = x.dims();
-        let h = match (newest_points, input.readout) {
-            (Some((points, cross)), readout) => {
-                let row = match readout {
-                    Some(r) => (x * r).sum_dim(1),
-                    None => x.narrow(1, t - 1, 1),
-                };
-                self.norm
-                    .forward(cross.forward(row, points))
-                    .reshape([b, w])
-            }
-            (None, Some(r)) => (self.norm.forward(x) * r).sum_dim(1).squeeze_dim::<2>(1),
-            (None, None) => self.norm.forward(x.narrow(1, t - 1, 1)).reshape([b, w]),
+        let h = match input.readout {
+            Some(r) => (self.norm.forward(x) * r).sum_dim(1).squeeze_dim::<2>(1),
+            None => self.norm.forward(x.narrow(1, t - 1, 1)).reshape([b, w]),
         };
         let k = self.components;
         let mean = self
@@ -584,17 +553,14 @@ mod tests {
         assert_eq!(rich.head_name(), "mixture-4+local-16");
         let separate = rich.clone().with_local_attention(LocalAttention::Separate);
         assert_eq!(separate.head_name(), "mixture-4+local-16-separate");
-        let newest = rich
-            .clone()
-            .with_local_attention(LocalAttention::Newest)
-            .with_late_positions(true);
-        assert_eq!(newest.head_name(), "mixture-4+local-16-newest+late");
+        let late = separate.clone().with_late_positions(true);
+        assert_eq!(late.head_name(), "mixture-4+local-16-separate+late");
         let lean = separate.clone().with_decoder_blocks(1);
         assert_eq!(
             lean.head_name(),
             "mixture-4+local-16-separate, 1 decoder block"
         );
-        for config in [rich, separate, newest] {
+        for config in [rich, separate, late] {
             let net = config.init(&d);
             assert!(net.uses_local_points());
             let lat = net.encode(Tensor::random([1, 30, 2], Distribution::Default, &d));

@@ -13,7 +13,7 @@ pub mod wsil;
 use crate::checkpoint::{Checkpoint, RunState};
 use crate::model::probe::Workload;
 use crate::model::store::ModelError;
-use crate::model::{BackendKind, DecoderInput, LocalAttention, ModelMeta, Models};
+use crate::model::{BackendKind, DecoderInput, ModelMeta, Models, SamplerConfig};
 use burn::optim::{AdamConfig, GradientsParams};
 use burn::tensor::{Device, Int, Tensor, TensorData};
 use data::TrainingData;
@@ -53,35 +53,12 @@ pub struct TrainOptions {
     /// read as false.
     #[serde(default)]
     pub augment_symmetry: bool,
-    /// Gaussians in the sampler's output mixture (1: the paper's head);
-    /// runs saved before this option read as 1.
-    #[serde(default = "one")]
-    pub components: usize,
-    /// Surface points near the extended node the sampler's decoder attends
-    /// to (0: the paper's global-only decoder); older runs read as 0.
+    /// The sampler's architecture (burn's [`SamplerConfig`], as saved in
+    /// `model.json`): `None` trains the paper's network for the data's
+    /// robot ([`ModelMeta::for_env`]). A run that fine-tunes a model holds
+    /// that model's, with its count of local points possibly changed.
     #[serde(default)]
-    pub local_points: usize,
-    /// How the decoder reads the local points; runs saved before this
-    /// option used the first design, `Separate`.
-    #[serde(default = "separate")]
-    pub local_attention: LocalAttention,
-    /// Causal self-attention blocks in the sampler's decoder (`None`: the
-    /// config's default, two); older runs read as `None`. A run that
-    /// fine-tunes a model keeps that model's first this many blocks.
-    #[serde(default)]
-    pub decoder_blocks: Option<usize>,
-    /// Branch nodes the sampler's decoder reads besides the target (`None`:
-    /// the config's default, the paper's five); older runs read as `None`.
-    #[serde(default)]
-    pub context_nodes: Option<usize>,
-    /// The sampler's width, encoder and decoder (`None`: the config's
-    /// default, 64); older runs read as `None`.
-    #[serde(default)]
-    pub sampler_width: Option<usize>,
-    /// Whether the sampler adds its position embedding after the
-    /// cross-attention to the latents; older runs read as `false`.
-    #[serde(default)]
-    pub late_positions: bool,
+    pub sampler: Option<SamplerConfig>,
     /// How often each loaded set (the first, then the others in their
     /// order) gives a batch's clouds, relative to the others (`None`: every
     /// workspace equally likely, so a large added set crowds out a small
@@ -118,14 +95,6 @@ impl InitModel {
     }
 }
 
-fn one() -> usize {
-    1
-}
-
-fn separate() -> LocalAttention {
-    LocalAttention::Separate
-}
-
 impl Default for TrainOptions {
     fn default() -> Self {
         TrainOptions {
@@ -138,13 +107,7 @@ impl Default for TrainOptions {
             backend: BackendKind::Cpu,
             waypoint_spacing: None,
             augment_symmetry: false,
-            components: 1,
-            local_points: 0,
-            local_attention: LocalAttention::Joint,
-            decoder_blocks: None,
-            context_nodes: None,
-            sampler_width: None,
-            late_positions: false,
+            sampler: None,
             set_weights: None,
             init_model: None,
         }
@@ -164,27 +127,38 @@ impl TrainOptions {
         })
     }
 
-    /// These options with the sampler architecture of `sampler` (its
-    /// components, local points and their attention, decoder blocks, context
-    /// nodes, width):
-    /// what a run that fine-tunes a loaded model (DAgger) trains, whatever
-    /// the flags' defaults say, so that its provenance records that.
-    pub fn with_architecture_of(self, sampler: &crate::model::SamplerConfig) -> TrainOptions {
+    /// These options with the sampler architecture `sampler`: what a run
+    /// that fine-tunes a loaded model (DAgger) trains, whatever the flags'
+    /// defaults say, so that its provenance records that.
+    pub fn with_architecture_of(self, sampler: &SamplerConfig) -> TrainOptions {
         TrainOptions {
-            components: sampler.components,
-            local_points: sampler.local_points,
-            local_attention: sampler.local_attention,
-            decoder_blocks: Some(sampler.decoder_blocks),
-            context_nodes: Some(sampler.context_nodes),
-            sampler_width: Some(sampler.width),
-            late_positions: sampler.late_positions,
+            sampler: Some(sampler.clone()),
             ..self
         }
+    }
+
+    /// The architecture this run trains for `env`: [`TrainOptions::sampler`],
+    /// or the paper's network. A config for another robot's inputs is
+    /// refused.
+    pub fn sampler_for(&self, env: Env) -> Result<SamplerConfig, TrainError> {
+        let paper = ModelMeta::for_env(env).sampler;
+        let Some(asked) = &self.sampler else {
+            return Ok(paper);
+        };
+        let dims = |c: &SamplerConfig| (c.point_dim, c.token_dim, c.out_dim);
+        if dims(asked) != dims(&paper) {
+            return Err(TrainError::SamplerDims {
+                env: env.name(),
+                asked: dims(asked),
+                wanted: dims(&paper),
+            });
+        }
+        Ok(asked.clone())
     }
 }
 
 /// The architecture a run that fine-tunes `dir` trains: the model's own,
-/// with `opts.local_points` in place of its count of local points. That
+/// with the local points of `opts.sampler` in place of its count. That
 /// count sizes no weight (each point goes through the same layers), so a
 /// decoder that reads points can be fine-tuned to read fewer or more; one
 /// that reads none has no layers for them, and one that reads some cannot
@@ -199,7 +173,11 @@ fn fine_tuned_meta(dir: &Path, env: Env, opts: &TrainOptions) -> Result<ModelMet
             data: env.name(),
         });
     }
-    let (model, asked) = (meta.sampler.local_points, opts.local_points);
+    let asked = opts
+        .sampler
+        .as_ref()
+        .map_or(meta.sampler.local_points, |s| s.local_points);
+    let model = meta.sampler.local_points;
     if (model == 0) != (asked == 0) {
         return Err(TrainError::LocalPoints {
             path: path(),
@@ -265,6 +243,18 @@ pub enum TrainError {
         model: usize,
         /// The count asked for.
         asked: usize,
+    },
+    /// The sampler architecture asked for reads another robot's inputs.
+    #[error(
+        "the sampler architecture has (point, token, output) dimensions {asked:?}; a `{env}` model has {wanted:?}"
+    )]
+    SamplerDims {
+        /// The environment trained.
+        env: &'static str,
+        /// The architecture's dimensions.
+        asked: (usize, usize, usize),
+        /// The environment's.
+        wanted: (usize, usize, usize),
     },
     /// The data set is for another environment than asked.
     #[error("{path}: the set is for `{found}`, --env says `{wanted}`")]
@@ -407,19 +397,7 @@ pub fn train_data(
         Some(dir) => fine_tuned_models(dir, env, opts, &device)?,
         None => {
             let mut meta = ModelMeta::for_env(env);
-            meta.sampler.components = opts.components.max(1);
-            meta.sampler.local_points = opts.local_points;
-            meta.sampler.local_attention = opts.local_attention;
-            meta.sampler.late_positions = opts.late_positions;
-            if let Some(blocks) = opts.decoder_blocks {
-                meta.sampler.decoder_blocks = blocks;
-            }
-            if let Some(nodes) = opts.context_nodes {
-                meta.sampler.context_nodes = nodes;
-            }
-            if let Some(width) = opts.sampler_width {
-                meta.sampler.width = width;
-            }
+            meta.sampler = opts.sampler_for(env)?;
             Models::init(meta, &device)
         }
     };

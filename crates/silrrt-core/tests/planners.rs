@@ -4,21 +4,20 @@
 
 use proptest::prelude::*;
 use proptest::test_runner::RngSeed;
-use silrrt::Scene;
-use silrrt::generate::{Env, SetKind, SetSpec, generate_workspace};
-use silrrt::planner::validate::validate_path;
-use silrrt::planner::{PlanOutcome, PlanSettings, SearchEvent, TreeSide};
-use silrrt::registry::PlannerKind;
+use silrrt_core::Scene;
+use silrrt_core::generate::{Env, SetKind, SetSpec, generate_workspace};
+use silrrt_core::planner::registry::PlannerKind;
+use silrrt_core::planner::validate::validate_path;
+use silrrt_core::planner::{PlanOutcome, PlanSettings, SearchEvent, TreeSide};
 
-/// A classic planner's plan, through the registry's one dispatch.
+/// A classic planner's plan, through the core's registry (no network).
 fn plan_classic(scene: &Scene, kind: PlannerKind, settings: &PlanSettings) -> PlanOutcome {
-    silrrt::registry::plan(scene, kind, settings, None)
+    silrrt_core::planner::registry::plan_classic(scene, &kind.combination(), settings)
         .expect("classic planners need no model")
-        .0
 }
 
 fn scenes() -> Vec<(String, Scene)> {
-    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes");
+    let dir = concat!(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."), "/scenes");
     let mut v: Vec<_> = std::fs::read_dir(dir)
         .unwrap()
         .map(|e| {
@@ -39,7 +38,7 @@ fn scene_named(file: &str) -> Scene {
 }
 
 /// The validator's resolution: half the scene's for rigid and snake.
-fn audit(scene: &Scene, path: &[silrrt::Config]) {
+fn audit(scene: &Scene, path: &[silrrt_core::Config]) {
     validate_path(scene, path, scene.collision_resolution / 2.0)
         .unwrap_or_else(|e| panic!("{}: invalid path: {e}", scene.name));
 }
@@ -56,7 +55,7 @@ fn every_planner_solves_every_shipped_scene() {
             assert!(out.solved, "{kind:?} failed on {file}");
             audit(&scene, &out.path);
             let cost = out.cost.unwrap();
-            let recomputed = silrrt::planner::path_cost(&scene.robot, &out.path);
+            let recomputed = silrrt_core::planner::path_cost(&scene.robot, &out.path);
             assert!((cost - recomputed).abs() < 1e-9);
             assert!(out.samples <= settings.max_samples);
             assert!(out.collision_checks > 0 && out.nodes >= 2);
@@ -79,7 +78,7 @@ fn a_huge_sample_cap_is_not_preallocated() {
 #[test]
 fn unsolvable_scene_exhausts_its_cap() {
     let scene = Scene::load(concat!(
-        env!("CARGO_MANIFEST_DIR"),
+        concat!(env!("CARGO_MANIFEST_DIR"), "/../.."),
         "/tests/data/unsolvable-2d.json"
     ))
     .unwrap();

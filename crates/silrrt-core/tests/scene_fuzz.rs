@@ -3,10 +3,10 @@
 
 use proptest::prelude::*;
 use serde_json::Value;
-use silrrt::Scene;
+use silrrt_core::Scene;
 
 fn shipped() -> Vec<Value> {
-    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes");
+    let dir = concat!(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."), "/scenes");
     let mut v: Vec<_> = std::fs::read_dir(dir)
         .unwrap()
         .map(|e| {
@@ -93,9 +93,9 @@ proptest! {
         match Scene::from_json("fuzz.json", &text) {
             Ok(s) => {
                 // Whatever loads must plan without panicking either.
-                let settings = silrrt::planner::PlanSettings { max_samples: 50, ..Default::default() };
-                for kind in silrrt::registry::PlannerKind::CLASSIC {
-                    let _ = silrrt::registry::plan(&s, kind, &settings, None);
+                let settings = silrrt_core::planner::PlanSettings { max_samples: 50, ..Default::default() };
+                for kind in silrrt_core::planner::registry::PlannerKind::CLASSIC {
+                    let _ = silrrt_core::planner::registry::plan_classic(&s, &kind.combination(), &settings);
                 }
             }
             Err(e) => prop_assert!(e.to_string().starts_with("fuzz.json: ")),

@@ -1,17 +1,24 @@
-//! The same seeds give the same plans: every preset of the benchmark's
-//! line-up, on the first workspace of each robot's test set with seeds 0–2,
-//! draws what `tests/data/same-plans.csv` recorded, sample for sample and
-//! check for check. The file holds those plans as the benchmark wrote them
-//! before the planners, samplers and models were composed by one plan
-//! request, so it shows that composing them changed no plan.
+//! The same seeds give the same plans: the uniform planners of the
+//! benchmark's line-up, on the first workspace of each robot's test set with
+//! seeds 0–2, draw what `tests/data/same-plans.csv` (beside this file) recorded, sample for
+//! sample and check for check. The file holds those plans as the benchmark
+//! wrote them before the planners, samplers and models were composed by one
+//! plan request, on another machine.
+//!
+//! The learned planners' rows are in the file too, but not compared here:
+//! burn's CPU kernels pick their SIMD width at run time, so the encoder's
+//! last bits, and with them a learned plan, can differ between processors
+//! (the uniform planners' f64 arithmetic does not). docs/benchmark.md says
+//! where every planner's records were compared before and after on one
+//! machine.
 
 use burn::tensor::Device;
-use silrrt::eval::lineup::Lineup;
-use silrrt::eval::{PlanOverrides, run_plans};
-use silrrt::generate::set::generate_set;
-use silrrt::generate::{Env, ProblemSet, SetKind, Shard};
-use silrrt::model::inference_cache::InferenceCache;
-use silrrt::planner::DrawOptions;
+use silrrt_core::generate::set::generate_set;
+use silrrt_core::generate::{Env, ProblemSet, SetKind, Shard};
+use silrrt_core::planner::DrawOptions;
+use silrrt_eval::lineup::Lineup;
+use silrrt_eval::{PlanOverrides, run_plans};
+use silrrt_learn::model::inference_cache::InferenceCache;
 use std::collections::BTreeMap;
 use std::path::Path;
 
@@ -42,20 +49,14 @@ fn cost(c: f64) -> String {
 
 #[test]
 fn every_preset_plans_as_it_was_recorded() {
-    let want = recorded();
+    let uniform = ["rrt-star", "birrt-star"];
+    let mut want = recorded();
     assert_eq!(want.len(), 4 * 6 * 10 * 3);
-    let models = Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/models");
+    want.retain(|(_, planner, _, _), _| uniform.contains(&planner.as_str()));
+    assert_eq!(want.len(), 4 * 2 * 10 * 3);
+    let models = Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../../assets/models"));
     let device = Device::flex();
-    let names: Vec<String> = [
-        "rrt-star",
-        "birrt-star",
-        "sil-rrt-star-paper",
-        "sil-rrt-star-wsil",
-        "sil-rrt-star",
-        "mpnet-nr",
-    ]
-    .map(String::from)
-    .to_vec();
+    let names: Vec<String> = uniform.map(String::from).to_vec();
     let mut got = Plans::new();
     for env in Env::ALL {
         let dir = tempfile::tempdir().unwrap();

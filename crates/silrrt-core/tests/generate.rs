@@ -1,10 +1,10 @@
 //! Problem generation: determinism (a pinned checksum), shards that add up
 //! to the whole set, and demonstrations that resume after an interruption.
 
-use silrrt::demos::{DemoOptions, load_demos, run_demos};
-use silrrt::generate::set::generate_set;
-use silrrt::generate::{Env, ProblemSet, SetKind, SetSpec, Shard};
-use silrrt::planner::validate::validate_path;
+use silrrt_core::demos::{DemoOptions, load_demos, run_demos};
+use silrrt_core::generate::set::generate_set;
+use silrrt_core::generate::{Env, ProblemSet, SetKind, SetSpec, Shard};
+use silrrt_core::planner::validate::validate_path;
 use std::collections::BTreeMap;
 use std::path::Path;
 
@@ -27,7 +27,7 @@ fn files(dir: &Path) -> BTreeMap<String, Vec<u8>> {
 }
 
 fn checksum(dir: &Path) -> String {
-    silrrt::io::dir_checksum(dir).unwrap()
+    silrrt_core::io::dir_checksum(dir).unwrap()
 }
 
 fn small(set: SetKind) -> SetSpec {
@@ -197,7 +197,8 @@ fn demos_resume_and_give_valid_paths() {
                 .unwrap();
             validate_path(&scene, &demo.path, scene.collision_resolution / 2.0).unwrap();
             assert!(
-                (silrrt::planner::path_cost(&scene.robot, &demo.path) - demo.cost).abs() < 1e-9
+                (silrrt_core::planner::path_cost(&scene.robot, &demo.path) - demo.cost).abs()
+                    < 1e-9
             );
         }
     }

@@ -1,8 +1,8 @@
 //! Every kind of malformed scene gets one clear error naming the file, the
 //! JSON path and the problem.
 
-use silrrt::Scene;
-use silrrt::scene::SceneError;
+use silrrt_core::Scene;
+use silrrt_core::scene::SceneError;
 
 const GOOD: &str = r#"{
   "version": 1,
@@ -267,7 +267,12 @@ fn save_and_load_round_trip() {
 
 #[test]
 fn every_shipped_scene_loads_and_round_trips() {
-    for entry in std::fs::read_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/scenes")).unwrap() {
+    for entry in std::fs::read_dir(concat!(
+        concat!(env!("CARGO_MANIFEST_DIR"), "/../.."),
+        "/scenes"
+    ))
+    .unwrap()
+    {
         let p = entry.unwrap().path();
         let s = Scene::load(&p).unwrap_or_else(|e| panic!("{e}"));
         let again = Scene::from_json("again", &s.to_json()).unwrap();
