@@ -408,9 +408,10 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(
-            e.starts_with("seeds: not a plan option; expected one of planner, "),
+            e.starts_with("seeds: not a plan option; expected one of "),
             "{e}"
         );
+        assert!(e.contains(" planner, ") && e.contains(" seed, "), "{e}");
         let e = PlanRequest::from_json(serde_json::json!({"planner": "rrt+learned"})).unwrap_err();
         assert!(e.to_string().contains("rrt grows one"), "{e}");
         let e = PlanRequest::from_json(serde_json::json!({"planner": "birrt"})).unwrap_err();
