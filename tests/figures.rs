@@ -2,8 +2,6 @@
 //! SVG checked element by element and, rendered by `rsvg-convert`, against
 //! the PNG; a golden image of a PNG grid; `silrrt bench --format svg`.
 
-mod common;
-
 use std::path::Path;
 use std::process::{Command, Output};
 
@@ -202,7 +200,12 @@ fn golden_png_grid() {
     let out = dir.path().join("grid.png");
     expect_success(&figure(&["scenes/2d-two-rooms.json"], &out, &[]));
     let img = image::open(&out).unwrap().to_rgba8();
-    common::assert_golden(&img, "tests/golden/figure-2d-two-rooms-160.png");
+    let golden = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/golden/figure-2d-two-rooms-160.png"
+    );
+    let update = std::env::var_os("SILRRT_UPDATE_GOLDEN").is_some();
+    silrrt::render::golden::check_golden(&img, std::path::Path::new(golden), update).unwrap();
 }
 
 /// `rsvg-convert` on the PATH; `.ci/run` installs it and sets

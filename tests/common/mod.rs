@@ -78,31 +78,3 @@ pub fn fine_tune_command(
         .arg(out);
     c
 }
-
-/// Checks `img` against the golden image at `golden` (relative to the
-/// crate): at most 0.5% of its pixels may differ by more than 8 in a
-/// channel. `SILRRT_UPDATE_GOLDEN=1` rewrites the golden image instead
-/// (look at it before committing).
-#[allow(dead_code)]
-pub fn assert_golden(img: &image::RgbaImage, golden: &str) {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(golden);
-    if std::env::var_os("SILRRT_UPDATE_GOLDEN").is_some() {
-        silrrt::render::save_png(img, &path).unwrap();
-        eprintln!("updated {}", path.display());
-        return;
-    }
-    let want = image::open(&path)
-        .unwrap_or_else(|e| panic!("{golden}: {e} (SILRRT_UPDATE_GOLDEN=1 makes it)"))
-        .to_rgba8();
-    assert_eq!(want.dimensions(), img.dimensions(), "{golden}");
-    let off = img
-        .pixels()
-        .zip(want.pixels())
-        .filter(|(a, b)| (0..3).any(|c| a.0[c].abs_diff(b.0[c]) > 8))
-        .count();
-    let total = (img.width() * img.height()) as usize;
-    assert!(
-        off * 200 <= total,
-        "{off} of {total} pixels differ from {golden} by more than 8"
-    );
-}

@@ -66,7 +66,7 @@ fn every_preset_plans_as_it_was_recorded() {
         };
         generate_set(dir.path(), env, SetKind::Test, SetKind::Test.spec(), first).unwrap();
         let set = ProblemSet::open(dir.path()).unwrap();
-        let lineup = Lineup::load(&names, env, &models, &device);
+        let lineup = Lineup::load(&names, env, models, &device);
         assert!(lineup.absent.is_empty(), "{:?}", lineup.absent);
         let cache = InferenceCache::default();
         let learned = lineup.learned(&device, DrawOptions::default(), Some(&cache));

@@ -19,6 +19,7 @@ pub mod draw2d;
 pub mod draw3d;
 pub mod format;
 pub mod frame;
+pub mod golden;
 pub mod gpu;
 pub mod grid;
 pub mod mesh;

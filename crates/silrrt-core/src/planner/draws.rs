@@ -110,8 +110,7 @@ impl DrawOptions {
             (DrawKey::FreeDrawTries, f64::from(self.free_draw_tries)),
             (DrawKey::MixtureDraws, f64::from(self.mixture_draws)),
         ] {
-            // `!(v >= 1)` also refuses NaN.
-            if !(v >= 1.0) {
+            if v.is_nan() || v < 1.0 {
                 return bad(key, format!("must be at least 1, got {v}"));
             }
         }

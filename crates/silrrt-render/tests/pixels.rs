@@ -1,21 +1,19 @@
-//! The wgpu renderer, off screen: pixel checks in 2D and 3D, a golden image,
-//! and `silrrt record`'s `.rrd` read back.
+//! The wgpu renderer, off screen: pixel checks in 2D and 3D, and a golden
+//! image.
 //!
 //! Without a GPU adapter these tests skip with a message, unless
 //! `SILRRT_REQUIRE_GPU=1` (set by `.ci/run`), which makes a missing adapter
-//! a failure. Golden images: `SILRRT_UPDATE_GOLDEN=1 cargo test --release
-//! --test render` rewrites them (check the new PNGs by eye before committing).
+//! a failure. `SILRRT_UPDATE_GOLDEN=1 cargo test --release -p silrrt-render
+//! --test pixels` rewrites the golden image (check it by eye before
+//! committing).
 
-mod common;
-
-use silrrt::config::Config;
-use silrrt::planner::replay::SearchSnapshot;
-use silrrt::render::frame::{Frame, Layers, Style};
-use silrrt::render::palette::{self, Rgba};
-use silrrt::render::view::{View2, View3};
-use silrrt::render::{Offscreen, gpu_required};
-use silrrt::scene::Scene;
-use std::process::Command;
+use silrrt_core::config::Config;
+use silrrt_core::planner::replay::SearchSnapshot;
+use silrrt_core::scene::Scene;
+use silrrt_render::frame::{Frame, Layers, Style};
+use silrrt_render::palette::{self, Rgba};
+use silrrt_render::view::{View2, View3};
+use silrrt_render::{Offscreen, gpu_required};
 
 fn renderer() -> Option<Offscreen> {
     match Offscreen::headless() {
@@ -185,16 +183,17 @@ fn msaa_frames_have_the_requested_size_and_smooth_edges() {
 fn golden_image_2d() {
     let Some(mut r) = renderer() else { return };
     let s: Scene = Scene::load(concat!(
-        env!("CARGO_MANIFEST_DIR"),
+        concat!(env!("CARGO_MANIFEST_DIR"), "/../.."),
         "/scenes/2d-two-rooms.json"
     ))
     .unwrap();
-    let settings = silrrt::planner::PlanSettings {
+    let settings = silrrt_core::planner::PlanSettings {
         max_samples: 60,
         record_events: true,
         ..Default::default()
     };
-    let out = silrrt::planner::plan_uniform(&s, &silrrt::planner::bidir::BiRrtStar, &settings);
+    let out =
+        silrrt_core::planner::plan_uniform(&s, &silrrt_core::planner::bidir::BiRrtStar, &settings);
     let snap = SearchSnapshot::after_all(s.start, s.goal, &out.events);
     let frame = Frame {
         scene: &s,
@@ -204,133 +203,10 @@ fn golden_image_2d() {
         layers: Layers::default(),
     };
     let img = r.render(&frame, &no_msaa(128)).unwrap();
-    common::assert_golden(&img, "tests/golden/2d-two-rooms-128.png");
-}
-
-fn silrrt() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_silrrt"))
-}
-
-fn root(p: &str) -> String {
-    format!("{}/{p}", env!("CARGO_MANIFEST_DIR"))
-}
-
-fn samples_of(scene: &str, planner: &str) -> u64 {
-    let out = silrrt()
-        .args(["plan", "--scene", scene, "--planner", planner, "--json"])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+    let golden = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/golden/2d-two-rooms-128.png"
     );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    v["samples"].as_u64().unwrap()
-}
-
-#[test]
-fn record_writes_an_rrd_with_every_layer_and_one_frame_per_n_samples() {
-    if renderer().is_none() {
-        return;
-    }
-    let dir = tempfile::tempdir().unwrap();
-    for (scene, planner, every, learned) in [
-        ("scenes/2d-forest.json", "sil-rrt-star", 2, true),
-        ("scenes/3d-clutter.json", "birrt-star", 3, false),
-        ("scenes/snake-garden.json", "birrt-star", 10, false),
-    ] {
-        let scene = root(scene);
-        let samples = samples_of(&scene, planner);
-        let rrd = dir.path().join(format!("{planner}.rrd"));
-        let out = silrrt()
-            .args(["record", "--scene", &scene, "--planner", planner])
-            .args(["--every", &every.to_string(), "--size", "96"])
-            .arg("--out")
-            .arg(&rrd)
-            .output()
-            .unwrap();
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        assert!(rrd.with_extension("png").exists());
-        let stats = silrrt::record::readback::read_rrd(&rrd).unwrap();
-        let frames = samples.div_ceil(every) as usize;
-        assert_eq!(stats.rows("render/frame"), frames, "{planner}: {stats:?}");
-        for path in [
-            "scene/bounds",
-            "scene/obstacles/boxes",
-            "scene/start",
-            "scene/goal",
-            "search/forward_tree",
-            "search/backward_tree",
-            "search/sample",
-            "search/path",
-            "metrics/nodes/forward",
-        ] {
-            assert!(stats.has(path), "{planner}: no {path} in {stats:?}");
-        }
-        assert_eq!(stats.has("search/gaussian"), learned, "{planner}");
-    }
-}
-
-#[test]
-fn record_refuses_bad_input_without_writing() {
-    let dir = tempfile::tempdir().unwrap();
-    let rrd = dir.path().join("x.rrd");
-    let out = silrrt()
-        .args(["record", "--scene", &root("tests/data/missing.json")])
-        .arg("--out")
-        .arg(&rrd)
-        .output()
-        .unwrap();
-    assert!(!out.status.success());
-    assert!(String::from_utf8_lossy(&out.stderr).contains("missing.json"));
-    assert!(!rrd.exists());
-    let out = silrrt()
-        .args([
-            "record",
-            "--scene",
-            &root("scenes/2d-forest.json"),
-            "--every",
-            "0",
-        ])
-        .arg("--out")
-        .arg(&rrd)
-        .output()
-        .unwrap();
-    assert!(!out.status.success());
-    assert!(String::from_utf8_lossy(&out.stderr).contains("--every"));
-}
-
-#[test]
-fn record_without_any_adapter_names_the_package_to_install() {
-    // DX12 does not exist on Linux: wgpu then finds no adapter at all.
-    if cfg!(target_os = "windows") {
-        return;
-    }
-    let dir = tempfile::tempdir().unwrap();
-    let rrd = dir.path().join("x.rrd");
-    let out = silrrt()
-        .env("WGPU_BACKEND", "dx12")
-        .args([
-            "record",
-            "--scene",
-            &root("scenes/2d-forest.json"),
-            "--planner",
-            "birrt-star",
-        ])
-        .arg("--out")
-        .arg(&rrd)
-        .output()
-        .unwrap();
-    assert!(!out.status.success());
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert!(
-        err.contains("no GPU adapter") && err.contains("mesa-vulkan-drivers"),
-        "{err}"
-    );
-    assert!(!rrd.exists());
+    let update = std::env::var_os("SILRRT_UPDATE_GOLDEN").is_some();
+    silrrt_render::golden::check_golden(&img, std::path::Path::new(golden), update).unwrap();
 }
