@@ -8,7 +8,7 @@ use std::path::Path;
 /// How far a channel may move before a pixel counts as different.
 pub const CHANNEL_TOLERANCE: u8 = 8;
 
-/// Checks `img` against the golden PNG at `path`: at most 0.5% of its
+/// Checks `img` against the golden PNG at `path`: at most one in 200 of its
 /// pixels may differ by more than [`CHANNEL_TOLERANCE`] in a channel.
 /// With `update`, writes `img` there instead (look at it before
 /// committing). The error says what differs, or why the file did not read.
