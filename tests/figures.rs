@@ -2,6 +2,9 @@
 //! SVG checked element by element and, rendered by `rsvg-convert`, against
 //! the PNG; a golden image of a PNG grid; `silrrt bench --format svg`.
 
+mod common;
+
+use common::has_adapter;
 use std::path::Path;
 use std::process::{Command, Output};
 
@@ -19,18 +22,6 @@ fn expect_success(out: &Output) {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-}
-
-/// Whether wgpu finds an adapter (PNG grids and 3D cells need one).
-fn has_adapter() -> bool {
-    match silrrt::render::Gpu::headless() {
-        Ok(_) => true,
-        Err(e) if silrrt::render::gpu_required() => panic!("{e}"),
-        Err(e) => {
-            eprintln!("skipping: {e}");
-            false
-        }
-    }
 }
 
 /// `silrrt figure` with the classic planners (no model needed).

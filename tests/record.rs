@@ -2,21 +2,10 @@
 //! renderer's own pixel tests are silrrt-render's
 //! (`crates/silrrt-render/tests/pixels.rs`).
 
-use silrrt::render::{Offscreen, gpu_required};
-use std::process::Command;
+mod common;
 
-/// Whether wgpu finds an adapter (`silrrt record` renders); a missing one
-/// fails under `SILRRT_REQUIRE_GPU=1`, as `.ci/run` sets.
-fn has_adapter() -> bool {
-    match Offscreen::headless() {
-        Ok(_) => true,
-        Err(e) if gpu_required() => panic!("SILRRT_REQUIRE_GPU=1 but: {e}"),
-        Err(e) => {
-            eprintln!("skipped: {e}");
-            false
-        }
-    }
-}
+use common::has_adapter;
+use std::process::Command;
 
 fn silrrt() -> Command {
     Command::new(env!("CARGO_BIN_EXE_silrrt"))

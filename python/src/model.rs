@@ -13,10 +13,10 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
 use silrrt_core::generate::Env;
 use silrrt_learn::model::inference_cache::InferenceCache;
-use silrrt_learn::model::learned_sampler::{DrawOptions, LearnedSampler};
+use silrrt_learn::model::learned_sampler::LearnedSampler;
 use silrrt_learn::model::mpnet::Mpnet;
 use silrrt_learn::model::{BackendKind, Models};
-use silrrt_learn::registry::{Learned, ModelRole, PlannerKind, model_folder};
+use silrrt_learn::registry::{Learned, ModelRole, PlannerKind, ResolvedPlan, model_folder};
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex, OnceLock};
@@ -107,9 +107,8 @@ impl LoadedModel {
 
     /// The models as the planner registry takes them (this folder stands
     /// for every learned planner of its kind).
-    pub fn learned(&self, draws: DrawOptions) -> Learned<'_> {
-        let mut learned = Learned::none(&self.device);
-        learned.draws = draws;
+    pub fn learned(&self, plan: &ResolvedPlan) -> Learned<'_> {
+        let mut learned = Learned::for_plan(&self.device, plan);
         learned.inference_cache = Some(&self.cache);
         learned.mpnet = self.mpnet.as_ref();
         match &self.sampler {

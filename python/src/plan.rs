@@ -200,11 +200,7 @@ fn run(
     settings: &PlanSettings,
     loaded: Option<Arc<LoadedModel>>,
 ) -> PyResult<PlanOutcome> {
-    let mut learned = loaded.as_ref().map(|m| m.learned(resolved.draws));
-    if let Some(l) = learned.as_mut() {
-        l.mpnet_limits =
-            registry::MpnetLimits::of_request(resolved.step_limit, resolved.replan_limit);
-    }
+    let learned = loaded.as_ref().map(|m| m.learned(resolved));
     let env = Env::of_robot(&scene.robot);
     if let Some((m, trained)) = loaded.as_ref().and_then(|m| Some((m, m.env()?)))
         && trained != env

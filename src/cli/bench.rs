@@ -189,20 +189,21 @@ pub fn run(a: BenchArgs) -> Result<()> {
             .filter(|r| wanted_keys.contains(&key(r)))
             .cloned()
             .collect();
+        let names: Vec<String> = planners.iter().map(|p| p.name()).collect();
         mine.sort_by_key(|r| {
-            planners
+            names
                 .iter()
-                .position(|p| p.name() == r.planner)
+                .position(|n| *n == r.planner)
                 .unwrap_or(usize::MAX)
         });
         let problems = mine
             .iter()
-            .filter(|r| planners.first().is_some_and(|p| p.name() == r.planner))
+            .filter(|r| names.first() == Some(&r.planner))
             .count()
             / seeds.len();
         if let Some(dir) = &a.ompl_log {
             let path = dir.join(format!("{}.log", env.name()));
-            let log = ompl_log_of(&a, env, planners, &mine, problems, env_started);
+            let log = ompl_log_of(&a, &draws, env, planners, &mine, problems, env_started);
             std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
             silrrt::io::write_atomic(&path, log.as_bytes())
                 .with_context(|| format!("writing {}", path.display()))?;
@@ -311,16 +312,17 @@ fn ratio_table(
         "\nPath length / {what}:\n\n| planner | plans | ratio (mean ± std, median, p90) |\n|---|---|---|\n"
     );
     for p in planners {
+        let name = p.name();
         let r: Vec<f64> = records
             .iter()
-            .filter(|r| r.planner == p.name() && r.solved)
+            .filter(|r| r.planner == name && r.solved)
             .filter_map(|r| refs.get(&(r.workspace, r.scenario)).map(|c| r.cost / c))
             .filter(|x| x.is_finite())
             .collect();
         let st = silrrt::eval::Stats::of(&r);
         s.push_str(&format!(
             "| {} | {} | {:.3} ± {:.3}, {:.3}, {:.3} |\n",
-            p.name(),
+            name,
             r.len(),
             st.mean,
             st.std,
@@ -336,6 +338,7 @@ fn ratio_table(
 /// earlier run took theirs then).
 fn ompl_log_of(
     a: &BenchArgs,
+    draws: &silrrt::planner::DrawOptions,
     env: Env,
     planners: &[Combination],
     records: &[PlanRecord],
@@ -394,7 +397,7 @@ fn ompl_log_of(
                 let folder = a.models.join(model_folder(env, role));
                 settings.push(("model VARCHAR".into(), folder.display().to_string()));
                 if role != ModelRole::Mpnet {
-                    let d = a.draws.options().unwrap_or_default();
+                    let d = draws;
                     settings.push(("draws VARCHAR".into(), a.draws.preset.name().into()));
                     settings.push(("uniform mix REAL".into(), d.uniform_mix.to_string()));
                     settings.push(("stall growth REAL".into(), d.stall_growth.to_string()));
@@ -407,10 +410,11 @@ fn ompl_log_of(
                 }
             }
             settings.push(("anytime BOOLEAN".into(), (a.anytime as u8).to_string()));
+            let name = p.name();
             OmplPlanner {
-                name: p.name(),
+                runs: records.iter().filter(|r| r.planner == name).collect(),
+                name,
                 settings,
-                runs: records.iter().filter(|r| r.planner == p.name()).collect(),
                 progress: a.anytime,
             }
         })

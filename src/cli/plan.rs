@@ -5,7 +5,7 @@ use anyhow::{Context, Result};
 use burn::tensor::Device;
 use silrrt::model::BackendKind;
 use silrrt::planner::{PlanOutcome, PlanRequest, PlanSettings, ResolvedPlan};
-use silrrt::registry::{self, Learned, ModelRole, MpnetLimits, load_mpnet, load_sampler};
+use silrrt::registry::{self, Learned, ModelRole, load_mpnet, load_sampler};
 use silrrt::scene::Scene;
 use std::path::PathBuf;
 
@@ -39,9 +39,7 @@ pub fn run_request(
     settings: &PlanSettings,
     device: &Device,
 ) -> Result<PlanOutcome> {
-    let mut learned = Learned::none(device);
-    learned.draws = resolved.draws;
-    learned.mpnet_limits = MpnetLimits::of_request(resolved.step_limit, resolved.replan_limit);
+    let mut learned = Learned::for_plan(device, resolved);
     let (sampler, mpnet);
     match (resolved.combination.model, &resolved.model_dir) {
         (Some(ModelRole::Mpnet), Some(dir)) => {

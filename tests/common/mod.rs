@@ -7,6 +7,7 @@ use std::path::Path;
 
 /// A 2D train set of 2 workspaces × 3 scenarios in `dir/train`, with
 /// demonstrations (300-sample RRT*).
+#[allow(dead_code)]
 pub fn tiny_train_set(dir: &Path) -> ProblemSet {
     let data = dir.join("train");
     let spec = SetSpec {
@@ -77,4 +78,19 @@ pub fn fine_tune_command(
         .arg("--out")
         .arg(out);
     c
+}
+
+/// Whether wgpu finds an adapter (rendering needs one); without one the
+/// caller skips, unless `SILRRT_REQUIRE_GPU=1` (as `.ci/run` sets) makes
+/// it a failure.
+#[allow(dead_code)]
+pub fn has_adapter() -> bool {
+    match silrrt::render::Gpu::headless() {
+        Ok(_) => true,
+        Err(e) if silrrt::render::gpu_required() => panic!("SILRRT_REQUIRE_GPU=1 but: {e}"),
+        Err(e) => {
+            eprintln!("skipping: {e}");
+            false
+        }
+    }
 }

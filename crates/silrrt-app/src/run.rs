@@ -11,9 +11,7 @@ use silrrt_core::scene::Scene;
 use silrrt_learn::model::inference_cache::InferenceCache;
 use silrrt_learn::model::mpnet::Mpnet;
 use silrrt_learn::model::{BackendKind, ModelError, Models};
-use silrrt_learn::registry::{
-    self, Learned, ModelRole, MpnetLimits, PlanError, PlannerKind, check_mpnet_env,
-};
+use silrrt_learn::registry::{self, Learned, ModelRole, PlanError, PlannerKind, check_mpnet_env};
 use std::path::{Path, PathBuf};
 
 /// The knobs of one plan, set in the panel; [`RunSettings::request`] turns
@@ -116,9 +114,7 @@ pub fn plan(
         ..resolved.settings.clone()
     };
     let device = settings.backend.device();
-    let mut learned = Learned::none(&device);
-    learned.draws = resolved.draws;
-    learned.mpnet_limits = MpnetLimits::of_request(resolved.step_limit, resolved.replan_limit);
+    let mut learned = Learned::for_plan(&device, &resolved);
     if let (Some(role), Some(dir)) = (resolved.combination.model, &resolved.model_dir) {
         match role {
             ModelRole::Mpnet => {

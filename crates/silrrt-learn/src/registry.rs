@@ -148,6 +148,17 @@ impl<'a> Learned<'a> {
         }
     }
 
+    /// No models yet, and the draws and MPNetNR limits of a resolved plan
+    /// request, on `device`: what every front end starts from before it
+    /// loads the request's model.
+    pub fn for_plan(device: &'a Device, plan: &ResolvedPlan) -> Learned<'a> {
+        Learned {
+            draws: plan.draws,
+            mpnet_limits: MpnetLimits::of_request(plan.step_limit, plan.replan_limit),
+            ..Learned::none(device)
+        }
+    }
+
     /// The sampler model of a role, if loaded (`None` for MPNet's role).
     pub fn sampler(&self, role: ModelRole) -> Option<&'a Models> {
         match role {

@@ -104,12 +104,9 @@ impl DrawOptions {
                 format!("must be in [0, 1], got {}", self.uniform_mix),
             );
         }
-        for (key, v) in [
-            (DrawKey::StallGrowth, self.stall_growth),
-            (DrawKey::MaxWidening, self.max_widening),
-            (DrawKey::FreeDrawTries, f64::from(self.free_draw_tries)),
-            (DrawKey::MixtureDraws, f64::from(self.mixture_draws)),
-        ] {
+        // Every other option is a factor or a count of at least one.
+        for &key in DrawKey::ALL.iter().filter(|&&k| k != DrawKey::UniformMix) {
+            let v = key.get(&self);
             if v.is_nan() || v < 1.0 {
                 return bad(key, format!("must be at least 1, got {v}"));
             }
@@ -196,6 +193,31 @@ impl Named for DrawKey {
             DrawKey::MaxWidening => "max-widening",
             DrawKey::FreeDrawTries => "free-draw-tries",
             DrawKey::MixtureDraws => "mixture-draws",
+        }
+    }
+}
+
+impl DrawKey {
+    /// The option's value in `o`.
+    pub fn get(self, o: &DrawOptions) -> f64 {
+        match self {
+            DrawKey::UniformMix => o.uniform_mix,
+            DrawKey::StallGrowth => o.stall_growth,
+            DrawKey::MaxWidening => o.max_widening,
+            DrawKey::FreeDrawTries => f64::from(o.free_draw_tries),
+            DrawKey::MixtureDraws => f64::from(o.mixture_draws),
+        }
+    }
+
+    /// Sets the option in `o` (a whole-number key takes `value`'s integer
+    /// part; [`DrawOverride`]'s parser refuses fractions for them).
+    pub fn set(self, o: &mut DrawOptions, value: f64) {
+        match self {
+            DrawKey::UniformMix => o.uniform_mix = value,
+            DrawKey::StallGrowth => o.stall_growth = value,
+            DrawKey::MaxWidening => o.max_widening = value,
+            DrawKey::FreeDrawTries => o.free_draw_tries = value as u32,
+            DrawKey::MixtureDraws => o.mixture_draws = value as u32,
         }
     }
 }
@@ -310,35 +332,15 @@ impl DrawChoice {
     /// it.
     pub fn of_options(preset: DrawPreset, options: DrawOptions) -> DrawChoice {
         let base = preset.options();
-        let pairs = [
-            (DrawKey::UniformMix, base.uniform_mix, options.uniform_mix),
-            (
-                DrawKey::StallGrowth,
-                base.stall_growth,
-                options.stall_growth,
-            ),
-            (
-                DrawKey::MaxWidening,
-                base.max_widening,
-                options.max_widening,
-            ),
-            (
-                DrawKey::FreeDrawTries,
-                f64::from(base.free_draw_tries),
-                f64::from(options.free_draw_tries),
-            ),
-            (
-                DrawKey::MixtureDraws,
-                f64::from(base.mixture_draws),
-                f64::from(options.mixture_draws),
-            ),
-        ];
         DrawChoice {
             preset,
-            overrides: pairs
-                .into_iter()
-                .filter(|(_, was, now)| was != now)
-                .map(|(key, _, value)| DrawOverride { key, value })
+            overrides: DrawKey::ALL
+                .iter()
+                .filter(|k| k.get(&base) != k.get(&options))
+                .map(|&key| DrawOverride {
+                    key,
+                    value: key.get(&options),
+                })
                 .collect(),
         }
     }
@@ -347,14 +349,7 @@ impl DrawChoice {
     pub fn options(&self) -> Result<DrawOptions, DrawError> {
         let mut o = self.preset.options();
         for change in &self.overrides {
-            // Whole-number keys were checked when parsed.
-            match change.key {
-                DrawKey::UniformMix => o.uniform_mix = change.value,
-                DrawKey::StallGrowth => o.stall_growth = change.value,
-                DrawKey::MaxWidening => o.max_widening = change.value,
-                DrawKey::FreeDrawTries => o.free_draw_tries = change.value as u32,
-                DrawKey::MixtureDraws => o.mixture_draws = change.value as u32,
-            }
+            change.key.set(&mut o, change.value);
         }
         o.checked()
     }

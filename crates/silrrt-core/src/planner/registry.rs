@@ -392,13 +392,9 @@ impl Combination {
     }
 
     /// The combination a name stands for: a preset's name, or
-    /// `algorithm+sampler`.
+    /// `algorithm+sampler` (its parser, [`str::parse`], says why not).
     pub fn from_name(name: &str) -> Option<Combination> {
-        if let Some(p) = PlannerKind::from_name(name) {
-            return Some(p.combination());
-        }
-        let (a, s) = name.split_once('+')?;
-        Combination::new(Algorithm::from_name(a)?, SamplerKind::from_name(s)?).ok()
+        name.parse().ok()
     }
 
     /// The sample cap of `docs/protocol.md` §3 for its algorithm on `robot`.
@@ -408,6 +404,27 @@ impl Combination {
             Robot::Point3d if self.algorithm == Algorithm::RrtStar => 400,
             _ => 200,
         }
+    }
+}
+
+impl std::str::FromStr for Combination {
+    type Err = CombinationError;
+
+    fn from_str(name: &str) -> Result<Combination, CombinationError> {
+        if let Some(p) = PlannerKind::from_name(name) {
+            return Ok(p.combination());
+        }
+        let unknown = || CombinationError::Unknown(name.to_string());
+        let (a, s) = name.split_once('+').ok_or_else(unknown)?;
+        let a = Algorithm::from_name(a).ok_or_else(unknown)?;
+        let s = SamplerKind::from_name(s).ok_or_else(unknown)?;
+        Combination::new(a, s)
+    }
+}
+
+impl std::fmt::Display for Combination {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.name())
     }
 }
 

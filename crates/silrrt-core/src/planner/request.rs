@@ -7,38 +7,12 @@
 
 use super::PlanSettings;
 use super::draws::{DrawChoice, DrawError, DrawOptions};
-use super::registry::{
-    Algorithm, Combination, CombinationError, ModelRole, SamplerKind, default_model_dir,
-};
+use super::registry::{Combination, CombinationError, ModelRole, SamplerKind, default_model_dir};
 use super::sampler::DEFAULT_BRIDGE_SIGMA;
 use crate::generate::Env;
-use crate::named::Named;
 use crate::robot::Robot;
 use serde::{Deserialize, Serialize};
-use std::fmt;
 use std::path::PathBuf;
-use std::str::FromStr;
-
-impl FromStr for Combination {
-    type Err = CombinationError;
-
-    fn from_str(name: &str) -> Result<Combination, CombinationError> {
-        if let Some(c) = Combination::from_name(name) {
-            return Ok(c);
-        }
-        let unknown = || CombinationError::Unknown(name.to_string());
-        let (a, s) = name.split_once('+').ok_or_else(unknown)?;
-        let a = Algorithm::from_name(a).ok_or_else(unknown)?;
-        let s = SamplerKind::from_name(s).ok_or_else(unknown)?;
-        Combination::new(a, s)
-    }
-}
-
-impl fmt::Display for Combination {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.name())
-    }
-}
 
 /// A plan request, as every front end builds it. Defaults: BiRRT\* with
 /// uniform draws, seed 0, the protocol's cap and settings.
@@ -314,7 +288,7 @@ impl PlanRequest {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::planner::registry::PlannerKind;
+    use crate::planner::registry::{Algorithm, PlannerKind};
 
     #[test]
     fn a_preset_resolves_to_the_protocols_settings() {
