@@ -368,8 +368,8 @@ fn a_sampler_replaces_a_planners_own_and_bad_combinations_are_refused() {
     assert_eq!(by_sampler["planner"], "sil-rrt-star");
     assert_eq!(sil["samples"], by_sampler["samples"]);
     assert_eq!(sil["collision_checks"], by_sampler["collision_checks"]);
-    let connect = json(plan(&["--planner", "rrt-connect+learned"]));
-    assert_eq!(connect["planner"], "rrt-connect+learned");
+    let connect = json(plan(&["--planner", "rrt-connect", "--sampler", "learned"]));
+    assert_eq!(connect["planner"], "sil-connect");
     assert_eq!(connect["solved"], true);
     for (args, says) in [
         (&["--planner", "rrt+learned"][..], "rrt grows one"),

@@ -16,7 +16,7 @@ use silrrt_learn::model::inference_cache::InferenceCache;
 use silrrt_learn::model::learned_sampler::LearnedSampler;
 use silrrt_learn::model::mpnet::Mpnet;
 use silrrt_learn::model::{BackendKind, Models};
-use silrrt_learn::registry::{Learned, ModelRole, PlannerKind, ResolvedPlan, model_folder};
+use silrrt_learn::registry::{self, Learned, ModelRole, PlannerKind, ResolvedPlan, model_folder};
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex, OnceLock};
@@ -72,14 +72,18 @@ impl LoadedModel {
                 None,
             )
         };
-        Ok(LoadedModel {
+        let loaded = LoadedModel {
             dir: dir.to_path_buf(),
             backend,
             device,
             sampler,
             mpnet,
             cache: InferenceCache::default(),
-        })
+        };
+        if let Some(m) = &loaded.sampler {
+            registry::warm_up_sampler(m, &loaded.device, Some(&loaded.cache));
+        }
+        Ok(loaded)
     }
 
     /// Loads `dir` once per process and backend; later calls share it.

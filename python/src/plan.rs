@@ -124,7 +124,7 @@ pub fn plan_options(py: Python<'_>) -> PyResult<Bound<'_, PyAny>> {
 /// Plans once on `scene` (a `Scene` or a scene file's path).
 ///
 /// `planner` is a preset (`planners()`) or `ALGORITHM+SAMPLER`
-/// (`"rrt-connect+learned"`). `model` is a `Model`, a model folder, or
+/// (`"birrt-star+bridge"`). `model` is a `Model`, a model folder, or
 /// `None` for the shipped model of the scene's robot. Every other option of
 /// the plan request is a keyword (`plan_options()` lists them with their
 /// defaults): `sampler`, `draws` (`"default"` or `"paper"`), `draw` (a list

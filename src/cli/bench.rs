@@ -60,7 +60,7 @@ pub struct BenchArgs {
     #[arg(long, value_parser = named::<SetKind>(), default_value = "test")]
     set: SetKind,
     /// Planners, comma-separated: presets, or ALGORITHM+SAMPLER (e.g.
-    /// birrt-star+bridge, rrt-connect+learned).
+    /// birrt-star+bridge, rrt-connect+bridge).
     #[arg(
         long,
         value_delimiter = ',',
@@ -101,12 +101,65 @@ pub struct BenchArgs {
     /// (docs/benchmark.md).
     #[arg(long)]
     ompl_log: Option<PathBuf>,
+    /// Run on the clock: every plan stops after this many ms and has no
+    /// sample cap (unless --max-samples gives one), as in OMPL's benchmark.
+    /// The table adds success within 1, 3, 10, 30 and 100 ms, the median
+    /// time to the first solution, and each planner against rrt-connect when
+    /// it is in the line-up. Records go to `records-time-<MS>ms-<QUERY>.csv`.
+    #[arg(long, value_name = "MS")]
+    time_limit_ms: Option<f64>,
+    /// A sample cap for every planner, in place of the protocol's.
+    #[arg(long)]
+    max_samples: Option<usize>,
+    /// Uniform draws before a bidirectional planner's sampler starts, in
+    /// place of each planner's own (sil-connect's rule; for tuning).
+    #[arg(long)]
+    uniform_first: Option<usize>,
+    /// Steps a draw may extend a bidirectional tree, in place of each
+    /// planner's own (for tuning).
+    #[arg(long)]
+    extend_steps: Option<usize>,
+    /// How plans share the encoder's work: `multi` keeps each workspace's
+    /// latents for its other problems and seeds; `single` encodes every
+    /// plan's scene anew, as one query in a process would (the model is
+    /// loaded once either way). Default: single on the clock, multi
+    /// otherwise.
+    #[arg(long, value_enum)]
+    query: Option<QueryMode>,
     /// Let the anytime planners (RRT*, BiRRT*, SIL-RRT*) refine until their
     /// sample cap instead of stopping at the first solution; each run's
     /// best cost over time goes to the records and, as OMPL progress
     /// properties, to the OMPL logs. Records go to `records-anytime.csv`.
     #[arg(long)]
     anytime: bool,
+}
+
+/// `--query`: whether plans on the same workspace share its encoding.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum QueryMode {
+    /// Every plan encodes its own scene.
+    Single,
+    /// Plans on one workspace's obstacles share their encoding.
+    Multi,
+}
+
+impl QueryMode {
+    fn name(self) -> &'static str {
+        match self {
+            QueryMode::Single => "single",
+            QueryMode::Multi => "multi",
+        }
+    }
+}
+
+impl BenchArgs {
+    /// `--query`, or its default: single on the clock, multi otherwise.
+    fn query_mode(&self) -> QueryMode {
+        self.query.unwrap_or(match self.time_limit_ms {
+            Some(_) => QueryMode::Single,
+            None => QueryMode::Multi,
+        })
+    }
 }
 
 fn open_or_generate(dir: &Path, env: Env, kind: SetKind) -> Result<ProblemSet> {
@@ -127,6 +180,15 @@ fn job_key(j: &Job) -> (String, usize, usize, u64) {
 
 pub fn run(a: BenchArgs) -> Result<()> {
     anyhow::ensure!(a.trials > 0, "--trials must be at least 1");
+    let time_limit = match a.time_limit_ms {
+        Some(ms) if ms.is_finite() && ms > 0.0 => {
+            Some(std::time::Duration::from_secs_f64(ms / 1e3))
+        }
+        Some(ms) => anyhow::bail!("--time-limit-ms must be a positive number, got {ms}"),
+        None => None,
+    };
+    anyhow::ensure!(a.max_samples != Some(0), "--max-samples must be at least 1");
+    let query = a.query_mode();
     let draws = a.draws.options()?;
     let started = Instant::now();
     let workspaces = if a.quick { Some(5) } else { a.workspaces };
@@ -145,14 +207,16 @@ pub fn run(a: BenchArgs) -> Result<()> {
         )?;
         let lineup = Lineup::load(&a.planners, env, &a.models, &device);
         let (planners, absent) = (&lineup.planners, &lineup.absent);
-        let inference_cache = silrrt::model::inference_cache::InferenceCache::default();
+        // A cache of no scenes still keeps each network's CPU decoder, which
+        // belongs to the loaded model, not to a plan.
+        let inference_cache = match query {
+            QueryMode::Multi => silrrt::model::inference_cache::InferenceCache::default(),
+            QueryMode::Single => silrrt::model::inference_cache::InferenceCache::new(0),
+        };
         let learned = lineup.learned(&device, draws, Some(&inference_cache));
+        learned.warm_up(env.robot());
         let env_dir = a.out.join(env.name());
-        let csv_path = env_dir.join(if a.anytime {
-            "records-anytime.csv"
-        } else {
-            "records.csv"
-        });
+        let csv_path = env_dir.join(records_name(&a, query));
         let (mut records, bad) = match std::fs::read_to_string(&csv_path) {
             Ok(text) => from_csv(&text),
             Err(_) => (Vec::new(), 0),
@@ -176,7 +240,10 @@ pub fn run(a: BenchArgs) -> Result<()> {
         for chunk in todo.chunks(a.chunk.max(1)) {
             let overrides = silrrt::eval::PlanOverrides {
                 anytime: a.anytime,
-                ..Default::default()
+                max_samples: a.max_samples,
+                time_limit,
+                uniform_first: a.uniform_first,
+                extend_steps: a.extend_steps,
             };
             records.extend(run_jobs(&set, chunk, Some(&learned), overrides)?);
             silrrt::io::write_atomic(&csv_path, to_csv(&records).as_bytes())
@@ -210,7 +277,11 @@ pub fn run(a: BenchArgs) -> Result<()> {
             eprintln!("wrote {}", path.display());
         }
         let refs = references(&set, &env_dir, &wanted)?;
-        let table = markdown_table(&summarize(&mine)) + &ratio_table(planners, &mine, &refs, env);
+        let mut table =
+            markdown_table(&summarize(&mine)) + &ratio_table(planners, &mine, &refs, env);
+        if let Some(ms) = a.time_limit_ms {
+            table.push_str(&clock_report(&mine, ms, query, &names));
+        }
         report.push_str(&format!(
             "## {} ({set_name} set, {problems} problems × {} seeds)\n\n{table}",
             env.name(),
@@ -247,6 +318,42 @@ pub fn run(a: BenchArgs) -> Result<()> {
         wall
     );
     Ok(())
+}
+
+/// Where an environment's records go: one file per way of running, so that
+/// a resumed run never mixes records of another.
+fn records_name(a: &BenchArgs, query: QueryMode) -> String {
+    match a.time_limit_ms {
+        Some(ms) => format!("records-time-{ms}ms-{}.csv", query.name()),
+        None if a.anytime => "records-anytime.csv".into(),
+        None => "records.csv".into(),
+    }
+}
+
+/// The clock's tables: success within each budget and the median time to
+/// the first solution, then every planner against uniform RRT-Connect when
+/// it ran.
+fn clock_report(
+    records: &[PlanRecord],
+    limit_ms: f64,
+    query: QueryMode,
+    names: &[String],
+) -> String {
+    use silrrt::eval::clock::{clock_table, versus_table};
+    let reference = silrrt::registry::PlannerKind::RrtConnect.name();
+    let mut s = format!(
+        "
+On the clock ({limit_ms} ms per plan, {} query, one plan per thread):
+
+{}",
+        query.name(),
+        clock_table(records)
+    );
+    if names.iter().any(|n| n == reference) {
+        s.push('\n');
+        s.push_str(&versus_table(records, reference));
+    }
+    s
 }
 
 /// Reference costs per (workspace, scenario) for the problems of `jobs`:
@@ -347,10 +454,13 @@ fn ompl_log_of(
 ) -> String {
     use silrrt::eval::ompl_log::{OmplExperiment, OmplPlanner, ompl_log};
     let robot = env.robot();
-    let stops = if a.anytime {
+    let stops = if let Some(ms) = a.time_limit_ms {
+        format!("each run stops at its first solution or after {ms} ms (max samples 0: no cap)")
+    } else if a.anytime {
         "the anytime planners refine to their sample cap, the others stop at their first solution"
+            .into()
     } else {
-        "each run stops at its first solution or its sample cap"
+        "each run stops at its first solution or its sample cap".into()
     };
     let experiment = OmplExperiment {
         name: format!("silrrt-{}-{}", env.name(), a.set.name()),
@@ -389,10 +499,12 @@ fn ompl_log_of(
     let ompl_planners: Vec<OmplPlanner> = planners
         .iter()
         .map(|p| {
-            let mut settings = vec![(
-                "max samples INTEGER".to_string(),
-                p.protocol_cap(&robot).to_string(),
-            )];
+            let cap = match (a.max_samples, a.time_limit_ms) {
+                (Some(n), _) => n.to_string(),
+                (None, Some(_)) => "0".into(),
+                (None, None) => p.protocol_cap(&robot).to_string(),
+            };
+            let mut settings = vec![("max samples INTEGER".to_string(), cap)];
             if let Some(role) = p.model {
                 let folder = a.models.join(model_folder(env, role));
                 settings.push(("model VARCHAR".into(), folder.display().to_string()));
@@ -410,6 +522,10 @@ fn ompl_log_of(
                 }
             }
             settings.push(("anytime BOOLEAN".into(), (a.anytime as u8).to_string()));
+            if let Some(ms) = a.time_limit_ms {
+                settings.push(("time limit REAL".into(), (ms / 1e3).to_string()));
+                settings.push(("query VARCHAR".into(), a.query_mode().name().into()));
+            }
             let name = p.name();
             OmplPlanner {
                 runs: records.iter().filter(|r| r.planner == name).collect(),

@@ -90,6 +90,8 @@ pub fn run(a: EvaluateArgs) -> Result<()> {
             extend_steps: a.extend_steps,
             max_samples: a.max_samples,
             anytime: false,
+            time_limit: None,
+            uniform_first: None,
         },
     )?;
     if let Some(p) = &a.records {

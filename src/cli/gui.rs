@@ -19,8 +19,8 @@ pub struct GuiArgs {
     #[arg(long)]
     scene: Option<PathBuf>,
     /// The planner selected at start: a preset (rrt, rrt-star, birrt-star,
-    /// rrt-connect, sil-rrt-star, sil-rrt-star-paper, sil-rrt-star-wsil,
-    /// mpnet-nr) or ALGORITHM+SAMPLER (rrt-connect+learned).
+    /// rrt-connect, sil-connect, sil-rrt-star, sil-rrt-star-paper,
+    /// sil-rrt-star-wsil, mpnet-nr) or ALGORITHM+SAMPLER (birrt-star+bridge).
     #[arg(long)]
     planner: Option<Combination>,
     /// Model folder for the learned planners.

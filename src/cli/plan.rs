@@ -48,6 +48,7 @@ pub fn run_request(
         }
         (Some(_), Some(dir)) => {
             sampler = load_sampler(dir, device, &scene.robot)?;
+            registry::warm_up_sampler(&sampler, device, None);
             learned = learned.with_every_sampler(&sampler);
         }
         _ => {}

@@ -127,7 +127,11 @@ pub fn plan(
             }
             ModelRole::Pretrained | ModelRole::Paper | ModelRole::Wsil => {
                 let (m, latents) = cached(&mut cache.sampler, dir, settings.backend, || {
-                    Models::load(dir, &device).map(|m| (m, InferenceCache::default()))
+                    Models::load(dir, &device).map(|m| {
+                        let latents = InferenceCache::default();
+                        registry::warm_up_sampler(&m, &device, Some(&latents));
+                        (m, latents)
+                    })
                 })?;
                 m.check_env(&scene.robot)?;
                 learned = learned.with_every_sampler(m);

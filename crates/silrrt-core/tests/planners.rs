@@ -258,3 +258,121 @@ proptest! {
         }
     }
 }
+
+#[test]
+fn a_time_limit_stops_a_plan_without_a_sample_cap() {
+    let scene = Scene::load(concat!(
+        concat!(env!("CARGO_MANIFEST_DIR"), "/../.."),
+        "/tests/data/unsolvable-2d.json"
+    ))
+    .unwrap();
+    let limit = std::time::Duration::from_millis(30);
+    for kind in PlannerKind::CLASSIC {
+        let settings = PlanSettings {
+            max_samples: usize::MAX,
+            time_limit: Some(limit),
+            ..PlanSettings::default()
+        };
+        let out = plan_classic(&scene, kind, &settings);
+        assert!(!out.solved, "{kind:?}");
+        // It ran to its limit, drawing samples all along, and stopped.
+        assert!(out.time_ms >= 30.0, "{kind:?}: {} ms", out.time_ms);
+        assert!(out.samples > 100, "{kind:?}: {} samples", out.samples);
+    }
+    // A limit that is not reached changes nothing.
+    let scene = scene_named("2d-forest.json");
+    let plain = PlanSettings::default();
+    let limited = PlanSettings {
+        time_limit: Some(std::time::Duration::from_secs(60)),
+        ..PlanSettings::default()
+    };
+    for kind in PlannerKind::CLASSIC {
+        let (a, b) = (
+            plan_classic(&scene, kind, &plain),
+            plan_classic(&scene, kind, &limited),
+        );
+        assert_eq!((a.path, a.samples), (b.path, b.samples), "{kind:?}");
+    }
+}
+
+/// A sampler that counts its starts and draws, and draws uniformly.
+#[derive(Default)]
+struct Counting {
+    begun: usize,
+    draws: usize,
+    draws_at_begin: Vec<usize>,
+}
+
+impl silrrt_core::planner::Sampler for Counting {
+    fn begin(&mut self, _: &Scene) {
+        self.begun += 1;
+        self.draws_at_begin.push(self.draws);
+    }
+
+    fn sample(
+        &mut self,
+        request: &silrrt_core::planner::SampleRequest<'_>,
+        rng: &mut silrrt_core::planner::PlanRng,
+    ) -> silrrt_core::planner::Sample {
+        self.draws += 1;
+        request.fallback.sample(request.scene, rng)
+    }
+}
+
+#[test]
+fn uniform_draws_come_first_and_the_sampler_starts_only_when_they_are_spent() {
+    use silrrt_core::planner::Planner;
+    use silrrt_core::planner::bidir::{BiRrtStar, RrtConnect, sil_connect_uniform_first};
+    let scene = scene_named("2d-two-rooms.json");
+    let uniform = plan_classic(&scene, PlannerKind::RrtConnect, &PlanSettings::default());
+    for first in [0, 5, 40, 10_000] {
+        let settings = PlanSettings {
+            uniform_first: Some(first),
+            ..PlanSettings::default()
+        };
+        let mut counting = Counting::default();
+        let out = RrtConnect.plan(&scene, &mut counting, &settings);
+        // The sampler draws uniformly too, so the plan is RRT-Connect's.
+        assert_eq!((&out.path, out.samples), (&uniform.path, uniform.samples));
+        if out.samples > first {
+            assert_eq!(counting.begun, 1, "first {first}");
+            assert_eq!(counting.draws_at_begin, vec![0]);
+            assert_eq!(counting.draws, out.samples - first, "first {first}");
+        } else {
+            assert_eq!((counting.begun, counting.draws), (0, 0), "first {first}");
+        }
+    }
+    // RRT-Connect's own default; BiRRT* starts its sampler at once.
+    let mut counting = Counting::default();
+    let hard = scene_named("2d-forest.json");
+    let out = RrtConnect.plan(&hard, &mut counting, &PlanSettings::default());
+    let before = out.samples.min(sil_connect_uniform_first(&hard.robot));
+    assert_eq!(counting.draws, out.samples - before);
+    let mut counting = Counting::default();
+    let out = BiRrtStar.plan(&hard, &mut counting, &PlanSettings::default());
+    assert_eq!((counting.begun, counting.draws), (1, out.samples));
+}
+
+#[test]
+fn an_anytime_rrt_connect_rewires_after_its_first_solution() {
+    let scene = scene_named("2d-forest.json");
+    let settings = |anytime| PlanSettings {
+        max_samples: 3000,
+        anytime,
+        ..PlanSettings::default()
+    };
+    let first = plan_classic(&scene, PlannerKind::RrtConnect, &settings(false));
+    let any = plan_classic(&scene, PlannerKind::RrtConnect, &settings(true));
+    assert!(first.solved && any.solved);
+    assert!(first.samples < 3000);
+    assert_eq!(any.samples, 3000);
+    assert!(
+        any.cost.unwrap() < first.cost.unwrap(),
+        "{} vs {}",
+        any.cost.unwrap(),
+        first.cost.unwrap()
+    );
+    // Its first solution is the first-solution run's, found at the same time.
+    assert!((any.progress[0].1 - first.cost.unwrap()).abs() < 1e-9);
+    audit(&scene, &any.path);
+}

@@ -23,7 +23,7 @@ pub fn success_curve(records: &[PlanRecord], planner: &str, cap: usize) -> Vec<f
 }
 
 /// The wall-clock budgets of the time-to-solution table, ms.
-pub const TIME_BUDGETS_MS: [f64; 6] = [1.0, 2.0, 5.0, 10.0, 20.0, 50.0];
+pub const TIME_BUDGETS_MS: [f64; 5] = [1.0, 3.0, 10.0, 30.0, 100.0];
 
 /// The fraction of `planner`'s plans among `records` that found their first
 /// solution within each budget (ms). A plan stops at its first solution or
@@ -102,10 +102,10 @@ mod tests {
         let recs = [r(0.8, true), r(4.0, true), r(0.5, false), r(60.0, true)];
         let refs: Vec<&PlanRecord> = recs.iter().collect();
         let f = time_success(&refs, "p", &TIME_BUDGETS_MS);
-        assert_eq!(f, vec![0.25, 0.25, 0.5, 0.5, 0.5, 0.5]);
+        assert_eq!(f, vec![0.25, 0.25, 0.5, 0.5, 0.75]);
         let t = time_budget_table(&refs);
         assert!(
-            t.contains("| p | 25.0% | 25.0% | 50.0% | 50.0% | 50.0% | 50.0% |"),
+            t.contains("| p | 25.0% | 25.0% | 50.0% | 50.0% | 75.0% |"),
             "{t}"
         );
     }

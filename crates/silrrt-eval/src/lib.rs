@@ -10,6 +10,7 @@ use silrrt_core::planner::PlanSettings;
 
 pub mod budget;
 pub mod certified;
+pub mod clock;
 pub mod csv;
 pub mod lineup;
 pub mod ompl_log;
@@ -159,6 +160,12 @@ pub struct PlanOverrides {
     /// Keep refining until the cap (the anytime planners: RRT\*, BiRRT\*,
     /// SIL-RRT\*); each record's progress is then its cost over time.
     pub anytime: bool,
+    /// A wall-clock limit per plan, which also lifts the protocol's cap
+    /// unless `max_samples` sets one.
+    pub time_limit: Option<std::time::Duration>,
+    /// Replaces the bidirectional planners' [`PlanSettings::uniform_first`]
+    /// (`None`: each planner's default).
+    pub uniform_first: Option<usize>,
 }
 
 /// Runs every planner on every scenario of `set` with each seed (see
@@ -203,7 +210,12 @@ fn run_job(
     let settings = PlanSettings {
         max_samples: overrides
             .max_samples
-            .unwrap_or_else(|| job.planner.protocol_cap(&scene.robot)),
+            .unwrap_or_else(|| match overrides.time_limit {
+                Some(_) => usize::MAX,
+                None => job.planner.protocol_cap(&scene.robot),
+            }),
+        time_limit: overrides.time_limit,
+        uniform_first: overrides.uniform_first,
         seed: job.seed,
         extend_steps: overrides.extend_steps,
         anytime: overrides.anytime,

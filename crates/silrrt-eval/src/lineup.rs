@@ -146,7 +146,7 @@ mod tests {
             "birrt-star",
             "sil-rrt-star",
             "birrt-star+bridge",
-            "rrt-connect+learned",
+            "sil-connect",
         ]
         .map(String::from)
         .to_vec();

@@ -63,6 +63,16 @@ pub fn load_sampler(dir: &Path, device: &Device, robot: &Robot) -> Result<Models
     Ok(models)
 }
 
+/// Warms a loaded sampler model up for planning ([`Learned::warm_up`] on
+/// its own robot), through `cache` when plans will share one.
+pub fn warm_up_sampler(models: &Models, device: &Device, cache: Option<&InferenceCache>) {
+    let learned = Learned {
+        inference_cache: cache,
+        ..Learned::none(device).with_every_sampler(models)
+    };
+    learned.warm_up(models.meta.env.robot());
+}
+
 /// Loads an MPNet model folder and checks that it fits the robot.
 pub fn load_mpnet(dir: &Path, device: &Device, robot: &Robot) -> Result<Mpnet, ModelError> {
     let m = Mpnet::load(dir, device)?;
@@ -169,6 +179,24 @@ impl<'a> Learned<'a> {
         }
     }
 
+    /// Runs each loaded sampler model once on a small scene of `robot`
+    /// ([`warm_up`](crate::model::learned_sampler::warm_up)), through the
+    /// inference cache when there is one, so that the first plan costs what
+    /// later ones do. Front ends call it once their models are loaded.
+    pub fn warm_up(&self, robot: Robot) {
+        for role in [ModelRole::Pretrained, ModelRole::Paper, ModelRole::Wsil] {
+            if let Some(models) = self.sampler(role) {
+                let net = LearnedNet {
+                    net: &models.sampler,
+                    context_nodes: models.meta.sampler.context_nodes,
+                    device: self.device,
+                };
+                let cache = self.inference_cache.map(|c| (c, role as u8));
+                crate::model::learned_sampler::warm_up(net, robot, cache);
+            }
+        }
+    }
+
     /// Plans every sampler role with `models` (a `--model` folder given by
     /// hand stands for whichever learned planner was asked for).
     pub fn with_every_sampler(mut self, models: &'a Models) -> Learned<'a> {
@@ -254,6 +282,7 @@ pub fn plan_combination(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::time::Duration;
 
     fn open_scene() -> Scene {
         Scene::from_json(
@@ -311,7 +340,43 @@ mod tests {
         let c = Combination::from_name("rrt-connect+learned").unwrap();
         let (out, _) =
             plan_combination(&scene, &c, &PlanSettings::default(), Some(&learned)).unwrap();
-        assert_eq!(out.planner, "rrt-connect+learned");
+        assert_eq!(out.planner, "sil-connect");
         assert!(out.solved);
+    }
+
+    #[test]
+    fn sil_connect_is_rrt_connect_until_its_uniform_draws_are_spent() {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+        let scene = Scene::load(root.join("scenes/2d-forest.json")).unwrap();
+        let device = Device::flex();
+        let m = load_sampler(&root.join("assets/models/2d"), &device, &scene.robot).unwrap();
+        let learned = Learned::none(&device).with_every_sampler(&m);
+        let run = |kind: PlannerKind, uniform_first: Option<usize>, seed: u64| {
+            let settings = PlanSettings {
+                max_samples: 5000,
+                uniform_first,
+                seed,
+                ..PlanSettings::default()
+            };
+            plan(&scene, kind, &settings, Some(&learned)).unwrap()
+        };
+        let mut learned_runs = 0;
+        for seed in 0..6 {
+            let (uniform, _) = run(PlannerKind::RrtConnect, None, seed);
+            assert!(uniform.solved);
+            // With more uniform draws than RRT-Connect needs, it never runs
+            // the network and plans exactly as RRT-Connect.
+            let (same, timing) = run(PlannerKind::SilConnect, Some(uniform.samples + 1), seed);
+            assert_eq!((&same.path, same.samples), (&uniform.path, uniform.samples));
+            assert_eq!((timing.encode, timing.decodes), (Duration::ZERO, 0));
+            // With fewer, the same trees go on with learned draws.
+            let first = uniform.samples / 2;
+            let (switched, timing) = run(PlannerKind::SilConnect, Some(first), seed);
+            if first > 0 && switched.samples > first {
+                learned_runs += 1;
+                assert!(timing.encode > Duration::ZERO && timing.decodes > 0);
+            }
+        }
+        assert!(learned_runs > 0);
     }
 }

@@ -819,6 +819,35 @@ fn plans_on_the_same_obstacles_share_cached_latents_and_plan_as_without() {
 }
 
 #[test]
+fn the_cpu_encoder_gives_burns_latents_within_1e_5() {
+    use silrrt_learn::model::cpu_encoder::CpuEncoder;
+    let dev = cpu();
+    let root = concat!(env!("CARGO_MANIFEST_DIR"), "/../..");
+    let mut nets = fresh_head_variants(&dev);
+    for folder in ["2d", "rigid", "3d", "snake"] {
+        nets.push(Models::load(format!("{root}/assets/models/{folder}"), &dev).unwrap());
+    }
+    for m in &nets {
+        let pd = m.meta.sampler.point_dim;
+        // Clouds of one point, a few, and a full one's size.
+        for n in [1, 40, 1000] {
+            let points = t3([1, n, pd], &dev);
+            let rows: Vec<f32> = points.clone().into_data().try_to_vec().unwrap();
+            let burn: Vec<f32> = m.sampler.encode(points).into_data().try_to_vec().unwrap();
+            let fast = CpuEncoder::of(&m.sampler);
+            let mine = fast.encode(&rows);
+            assert_eq!(burn.len(), mine.len());
+            for (x, y) in burn.iter().zip(&mine) {
+                assert!(
+                    (x - y).abs() <= 1e-5 * (1.0 + x.abs()),
+                    "n={n}: burn {x} vs cpu {y}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
 fn the_cpu_decoder_gives_burns_mixture_within_1e_5() {
     use silrrt_learn::model::cpu_decoder::CpuDecoder;
     use silrrt_learn::model::learned_sampler::read_mixture;

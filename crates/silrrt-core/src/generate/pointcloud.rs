@@ -26,27 +26,44 @@ impl PointCloud {
     /// Samples `n` surface and `n` interior points. Overlapping obstacles are
     /// each sampled whole; with no obstacles both clouds are empty.
     pub fn sample(dims: usize, obstacles: &[Obstacle], n: usize, rng: &mut ChaCha8Rng) -> Self {
-        let mut cloud = PointCloud {
-            dims,
-            surface: Vec::with_capacity(n * dims),
-            interior: Vec::with_capacity(n * dims),
-        };
+        let mut cloud = PointCloud::sample_surface(dims, obstacles, n, rng);
         if obstacles.is_empty() {
             return cloud;
         }
-        let boundary: Vec<f64> = obstacles.iter().map(boundary_measure).collect();
+        cloud.interior.reserve(n * dims);
         let inside: Vec<f64> = obstacles.iter().map(interior_measure).collect();
-        for _ in 0..n {
-            let o = &obstacles[pick(&boundary, rng)];
-            cloud
-                .surface
-                .extend_from_slice(&surface_point(o, rng)[..dims]);
-        }
         for _ in 0..n {
             let o = &obstacles[pick(&inside, rng)];
             cloud
                 .interior
                 .extend_from_slice(&interior_point(o, rng)[..dims]);
+        }
+        cloud
+    }
+
+    /// The surface points of [`PointCloud::sample`] alone, the same points
+    /// from the same generator, with no interior: what the learned sampler
+    /// reads, at half the cost.
+    pub fn sample_surface(
+        dims: usize,
+        obstacles: &[Obstacle],
+        n: usize,
+        rng: &mut ChaCha8Rng,
+    ) -> Self {
+        let mut cloud = PointCloud {
+            dims,
+            surface: Vec::with_capacity(n * dims),
+            interior: Vec::new(),
+        };
+        if obstacles.is_empty() {
+            return cloud;
+        }
+        let boundary: Vec<f64> = obstacles.iter().map(boundary_measure).collect();
+        for _ in 0..n {
+            let o = &obstacles[pick(&boundary, rng)];
+            cloud
+                .surface
+                .extend_from_slice(&surface_point(o, rng)[..dims]);
         }
         cloud
     }
@@ -277,6 +294,11 @@ mod tests {
                 || ((ly.abs() - 1.0).abs() < 1e-9 && lx.abs() <= 3.0 + 1e-9);
             assert!(on_box || (d_ball - 2.0).abs() < 1e-9, "{p:?}");
         }
+        // The surface alone is the same points from the same generator.
+        let mut rng = ChaCha8Rng::seed_from_u64(3);
+        let surface = PointCloud::sample_surface(2, &obstacles, 500, &mut rng);
+        assert_eq!(surface.surface, cloud.surface);
+        assert!(surface.interior.is_empty());
     }
 
     #[test]

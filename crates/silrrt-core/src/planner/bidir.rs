@@ -8,10 +8,11 @@
 //! BiRRT* chooses parents and rewires in both trees; RRT-Connect does not.
 
 use super::events::{SearchEvent, TreeSide};
-use super::sampler::Sampler;
+use super::sampler::{Sampler, UniformSampler};
 use super::search::Search;
 use super::tree::Tree;
 use super::{PlanOutcome, PlanSettings, Planner};
+use crate::robot::Robot;
 use crate::scene::Scene;
 
 /// SIL-RRT\*'s default [`PlanSettings::extend_steps`]: a draw extends the
@@ -24,6 +25,39 @@ use crate::scene::Scene;
 /// paths. On the validation sets two steps solve the most, and more steps
 /// lengthen the paths without solving more (docs/learned-sampler.md).
 pub const SIL_EXTEND_STEPS: usize = 2;
+
+/// RRT-Connect's default [`PlanSettings::uniform_first`] on `robot`: how
+/// many uniform draws a plan makes before it begins its sampler, so that a
+/// learned RRT-Connect (`sil-connect`) encodes the scene only for problems
+/// that uniform draws do not solve soon. Below it, it is uniform
+/// RRT-Connect, draw for draw.
+///
+/// Why so many: a uniform draw costs RRT-Connect a fraction of a
+/// microsecond on the point robots and about a microsecond on the rigid
+/// body and the snake, while a learned draw costs a decoder call of tens of
+/// microseconds, and learned draws save fewer samples than that on the
+/// problems uniform draws solve within some thousands. On the problems
+/// that take uniform draws longer, the learned ones solve sooner and solve
+/// more. In 3D uniform draws solve nearly everything, so they go on longer.
+/// Chosen on the validation-hard sets (docs/learned-sampler.md,
+/// "SIL-Connect").
+pub fn sil_connect_uniform_first(robot: &Robot) -> usize {
+    match robot {
+        Robot::Point2d => SIL_CONNECT_UNIFORM_FIRST_2D,
+        Robot::Rigid2d(_) => SIL_CONNECT_UNIFORM_FIRST_RIGID,
+        Robot::Point3d => SIL_CONNECT_UNIFORM_FIRST_3D,
+        Robot::Snake2d(_) => SIL_CONNECT_UNIFORM_FIRST_SNAKE,
+    }
+}
+
+/// [`sil_connect_uniform_first`] for the 2D point.
+pub const SIL_CONNECT_UNIFORM_FIRST_2D: usize = 10_000;
+/// [`sil_connect_uniform_first`] for the rigid body.
+pub const SIL_CONNECT_UNIFORM_FIRST_RIGID: usize = 10_000;
+/// [`sil_connect_uniform_first`] for the 3D point.
+pub const SIL_CONNECT_UNIFORM_FIRST_3D: usize = 30_000;
+/// [`sil_connect_uniform_first`] for the snake.
+pub const SIL_CONNECT_UNIFORM_FIRST_SNAKE: usize = 10_000;
 
 /// Bidirectional RRT* with rewiring in both trees.
 #[derive(Clone, Copy, Debug, Default)]
@@ -46,18 +80,20 @@ impl Planner for SilRrtStar {
         sampler: &mut dyn Sampler,
         settings: &PlanSettings,
     ) -> PlanOutcome {
-        grow_both(
-            self.name(),
-            scene,
-            sampler,
-            settings,
-            true,
-            SIL_EXTEND_STEPS,
-        )
+        let growth = Growth {
+            star: true,
+            steps: SIL_EXTEND_STEPS,
+            uniform_first: 0,
+        };
+        grow_both(self.name(), scene, sampler, settings, growth)
     }
 }
 
-/// RRT-Connect: a fast feasibility reference.
+/// RRT-Connect: a fast feasibility reference. Its trees grow without
+/// rewiring; an anytime run goes on after the first solution with BiRRT\*'s
+/// parent choice and rewiring in both trees, which shortens the path. With
+/// a learned sampler it is `sil-connect`, which draws uniformly first
+/// ([`sil_connect_uniform_first`]).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct RrtConnect;
 
@@ -72,7 +108,12 @@ impl Planner for BiRrtStar {
         sampler: &mut dyn Sampler,
         settings: &PlanSettings,
     ) -> PlanOutcome {
-        grow_both(self.name(), scene, sampler, settings, true, 1)
+        let growth = Growth {
+            star: true,
+            steps: 1,
+            uniform_first: 0,
+        };
+        grow_both(self.name(), scene, sampler, settings, growth)
     }
 }
 
@@ -87,15 +128,25 @@ impl Planner for RrtConnect {
         sampler: &mut dyn Sampler,
         settings: &PlanSettings,
     ) -> PlanOutcome {
-        grow_both(
-            self.name(),
-            scene,
-            sampler,
-            &settings.first_solution_only(),
-            false,
-            1,
-        )
+        let growth = Growth {
+            star: false,
+            steps: 1,
+            uniform_first: sil_connect_uniform_first(&scene.robot),
+        };
+        grow_both(self.name(), scene, sampler, settings, growth)
     }
+}
+
+/// How a bidirectional planner grows its trees, by its own defaults (a
+/// plan's settings may change the last two).
+#[derive(Clone, Copy)]
+struct Growth {
+    /// RRT\*'s parent choice and rewiring from the first draw.
+    star: bool,
+    /// Steps a draw may extend a tree towards it.
+    steps: usize,
+    /// Draws made by the fallback before the sampler's first.
+    uniform_first: usize,
 }
 
 /// A joining edge: forward-tree node, backward-tree node.
@@ -117,12 +168,17 @@ fn grow_both(
     scene: &Scene,
     sampler: &mut dyn Sampler,
     settings: &PlanSettings,
-    star: bool,
-    default_steps: usize,
+    growth: Growth,
 ) -> PlanOutcome {
-    let steps = settings.extend_steps.unwrap_or(default_steps).max(1);
+    let steps = settings.extend_steps.unwrap_or(growth.steps).max(1);
+    let uniform_first = settings.uniform_first.unwrap_or(growth.uniform_first);
     let mut s = Search::new(scene, settings);
-    sampler.begin(scene);
+    // A sampler starts before the first draw it makes: at once, or when the
+    // uniform draws before it are spent.
+    let mut begun = uniform_first == 0;
+    if begun {
+        sampler.begin(scene);
+    }
     if scene.in_goal(&scene.start) {
         s.record_solution(0.0);
         return s.finish(name, vec![scene.start], 1);
@@ -137,7 +193,7 @@ fn grow_both(
     let mut bwd = s.tree(scene.goal);
     let mut joins: Vec<Join> = Vec::new();
     let mut best = f64::INFINITY;
-    while s.samples < settings.max_samples {
+    while s.may_draw() {
         let side = if s.samples.is_multiple_of(2) {
             TreeSide::Forward
         } else {
@@ -147,7 +203,17 @@ fn grow_both(
             TreeSide::Forward => (&mut fwd, &mut bwd, scene.goal),
             TreeSide::Backward => (&mut bwd, &mut fwd, scene.start),
         };
-        let q = s.draw(sampler, grown, side, &target).config;
+        let q = if s.samples < uniform_first {
+            s.draw(&mut UniformSampler, grown, side, &target).config
+        } else {
+            if !begun {
+                sampler.begin(scene);
+                begun = true;
+            }
+            s.draw(sampler, grown, side, &target).config
+        };
+        // Refinement after a first solution rewires, whatever the growth.
+        let star = growth.star || best.is_finite();
         let Some(new) = s.extend_steps(grown, side, &q, star, steps) else {
             continue;
         };

@@ -31,6 +31,7 @@ pub use registry::{Algorithm, Combination, ModelRole, PlannerKind, SamplerKind};
 pub use request::{PlanRequest, RequestError, ResolvedPlan};
 pub use sampler::{Fallback, PlanRng, Sample, SampleRequest, Sampler, UniformSampler};
 use serde::Serialize;
+use std::time::Duration;
 
 /// Settings shared by every planner (defaults from docs/protocol.md §3).
 #[derive(Clone, Debug, PartialEq)]
@@ -62,11 +63,24 @@ pub struct PlanSettings {
     /// How draws that are not learned ones are made: uniform (the default)
     /// or by a bridge test.
     pub fallback: Fallback,
+    /// A wall-clock limit: the plan stops drawing once it has run this
+    /// long, whatever its sample cap (OMPL's `time_limit`). `None`: only the
+    /// cap stops it.
+    pub time_limit: Option<Duration>,
+    /// Bidirectional planners: how many draws are made by the plan's
+    /// fallback before the first one from its sampler. The sampler is begun
+    /// (a learned one encodes the scene) only when a plan makes that many
+    /// draws without a solution, so a problem that uniform draws solve soon
+    /// never pays for a network. `None` is the planner's own default: 0 for
+    /// BiRRT\* and SIL-RRT\*, [`bidir::sil_connect_uniform_first`] for
+    /// RRT-Connect (a no-op with uniform draws, whose draws are the
+    /// fallback's).
+    pub uniform_first: Option<usize>,
 }
 
 impl PlanSettings {
     /// The same settings with anytime refinement off, for planners that
-    /// always stop at their first solution (RRT, RRT-Connect).
+    /// always stop at their first solution (RRT).
     pub fn first_solution_only(&self) -> PlanSettings {
         PlanSettings {
             anytime: false,
@@ -87,6 +101,8 @@ impl Default for PlanSettings {
             record_events: false,
             extend_steps: None,
             fallback: Fallback::Uniform,
+            time_limit: None,
+            uniform_first: None,
         }
     }
 }

@@ -182,6 +182,10 @@ pub enum PlannerKind {
     SilRrtStarWsil,
     /// MPNet with neural replanning.
     MpnetNr,
+    /// RRT-Connect with the learned sampler and the shipped model, drawing
+    /// uniformly for its first [`bidir::sil_connect_uniform_first`] draws:
+    /// the learned planner to pick when time counts.
+    SilConnect,
 }
 
 impl Named for PlannerKind {
@@ -197,17 +201,19 @@ impl Named for PlannerKind {
             PlannerKind::SilRrtStarPaper => "sil-rrt-star-paper",
             PlannerKind::SilRrtStarWsil => "sil-rrt-star-wsil",
             PlannerKind::MpnetNr => "mpnet-nr",
+            PlannerKind::SilConnect => "sil-connect",
         }
     }
 }
 
 impl PlannerKind {
     /// Every preset, classic ones first.
-    pub const ALL: [PlannerKind; 8] = [
+    pub const ALL: [PlannerKind; 9] = [
         PlannerKind::Rrt,
         PlannerKind::RrtStar,
         PlannerKind::BirrtStar,
         PlannerKind::RrtConnect,
+        PlannerKind::SilConnect,
         PlannerKind::SilRrtStar,
         PlannerKind::SilRrtStarPaper,
         PlannerKind::SilRrtStarWsil,
@@ -238,6 +244,7 @@ impl PlannerKind {
             PlannerKind::SilRrtStarPaper => "SIL-RRT* (paper)",
             PlannerKind::SilRrtStarWsil => "SIL-RRT* (WSIL)",
             PlannerKind::MpnetNr => "MPNetNR",
+            PlannerKind::SilConnect => "SIL-Connect",
         }
     }
 
@@ -272,6 +279,11 @@ impl PlannerKind {
                 Algorithm::MpnetNr,
                 SamplerKind::Uniform,
                 Some(ModelRole::Mpnet),
+            ),
+            PlannerKind::SilConnect => (
+                Algorithm::RrtConnect,
+                SamplerKind::Learned,
+                Some(ModelRole::Pretrained),
             ),
         };
         Combination {
@@ -374,7 +386,7 @@ impl Combination {
     }
 
     /// Its name in outcomes and tables: the preset's (`sil-rrt-star`), else
-    /// `algorithm+sampler` (`rrt-connect+learned`).
+    /// `algorithm+sampler` (`birrt-star+bridge`).
     pub fn name(&self) -> String {
         match self.preset() {
             Some(p) => p.name().to_string(),
@@ -479,10 +491,16 @@ mod tests {
 
     #[test]
     fn combinations_outside_the_presets_have_composite_names() {
-        let c = Combination::from_name("rrt-connect+learned").unwrap();
-        assert_eq!(c.model, Some(ModelRole::Pretrained));
+        let c = Combination::from_name("rrt-connect+bridge").unwrap();
+        assert_eq!(c.model, None);
         assert_eq!(c.preset(), None);
-        assert_eq!(c.name(), "rrt-connect+learned");
+        assert_eq!(c.name(), "rrt-connect+bridge");
+        assert_eq!(
+            Combination::from_name("rrt-connect+learned")
+                .unwrap()
+                .preset(),
+            Some(PlannerKind::SilConnect)
+        );
         assert_eq!(
             Combination::from_name("birrt-star+learned")
                 .unwrap()

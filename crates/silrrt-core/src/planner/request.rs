@@ -21,8 +21,8 @@ use std::path::PathBuf;
 #[cfg_attr(feature = "clap", derive(clap::Args))]
 pub struct PlanRequest {
     /// The planner: a preset (rrt, rrt-star, birrt-star, rrt-connect,
-    /// sil-rrt-star, sil-rrt-star-paper, sil-rrt-star-wsil, mpnet-nr) or
-    /// ALGORITHM+SAMPLER (e.g. rrt-connect+learned, birrt-star+bridge).
+    /// sil-connect, sil-rrt-star, sil-rrt-star-paper, sil-rrt-star-wsil,
+    /// mpnet-nr) or ALGORITHM+SAMPLER (e.g. birrt-star+bridge).
     #[cfg_attr(feature = "clap", arg(long, default_value = "birrt-star"))]
     #[serde(with = "by_name")]
     pub planner: Combination,
@@ -49,8 +49,12 @@ pub struct PlanRequest {
     /// algorithm).
     #[cfg_attr(feature = "clap", arg(long))]
     pub max_samples: Option<usize>,
-    /// Keep refining until the cap instead of stopping at the first
-    /// solution (RRT\*, BiRRT\*).
+    /// A wall-clock limit in ms: the plan stops drawing after it, and has no
+    /// sample cap unless --max-samples gives one.
+    #[cfg_attr(feature = "clap", arg(long, value_name = "MS"))]
+    pub time_limit_ms: Option<f64>,
+    /// Keep refining until the cap (or the time limit) instead of stopping
+    /// at the first solution (RRT\*, BiRRT\*, RRT-Connect).
     #[cfg_attr(feature = "clap", arg(long))]
     pub anytime: bool,
     /// Largest extension per step, in the metric d.
@@ -63,6 +67,12 @@ pub struct PlanRequest {
     /// 2 for BiRRT\* with learned draws, else 1).
     #[cfg_attr(feature = "clap", arg(long))]
     pub extend_steps: Option<usize>,
+    /// Bidirectional planners: uniform draws before the sampler's first, so
+    /// a learned sampler runs only on problems they do not solve soon
+    /// (default: RRT-Connect's per robot, see docs/planners.md; 0 for
+    /// BiRRT\*).
+    #[cfg_attr(feature = "clap", arg(long))]
+    pub uniform_first: Option<usize>,
     /// Bidirectional planners: try the straight motion from the start to
     /// the goal first, as VAMP's RRTC does (off in the benchmark).
     #[cfg_attr(feature = "clap", arg(long))]
@@ -88,10 +98,12 @@ impl Default for PlanRequest {
             bridge_sigma: DEFAULT_BRIDGE_SIGMA,
             seed: 0,
             max_samples: None,
+            time_limit_ms: None,
             anytime: false,
             step_size: s.step_size,
             goal_bias: s.goal_bias,
             extend_steps: None,
+            uniform_first: None,
             straight_line_first: false,
             step_limit: None,
             replan_limit: None,
@@ -256,6 +268,18 @@ impl PlanRequest {
                 format!("must be a positive number, got {}", self.bridge_sigma),
             );
         }
+        let time_limit = match self.time_limit_ms {
+            None => None,
+            Some(ms) if ms.is_finite() && ms > 0.0 => {
+                Some(std::time::Duration::from_secs_f64(ms / 1e3))
+            }
+            Some(ms) => {
+                return bad(
+                    "time-limit-ms",
+                    format!("must be a positive number, got {ms}"),
+                );
+            }
+        };
         let fallback = combination.sampler.fallback(self.bridge_sigma);
         let draws = self.draw_options()?;
         if self.model.is_some() && combination.model.is_none() {
@@ -264,15 +288,19 @@ impl PlanRequest {
         let settings = PlanSettings {
             step_size: self.step_size,
             goal_bias: self.goal_bias,
-            max_samples: self
-                .max_samples
-                .unwrap_or_else(|| combination.protocol_cap(robot)),
+            // A time limit replaces the protocol's cap.
+            max_samples: self.max_samples.unwrap_or_else(|| match time_limit {
+                Some(_) => usize::MAX,
+                None => combination.protocol_cap(robot),
+            }),
             anytime: self.anytime,
             seed: self.seed,
             record_events: false,
             extend_steps: self.extend_steps,
             straight_line_first: self.straight_line_first,
             fallback,
+            time_limit,
+            uniform_first: self.uniform_first,
         };
         Ok(ResolvedPlan {
             combination,
@@ -289,6 +317,28 @@ impl PlanRequest {
 mod tests {
     use super::*;
     use crate::planner::registry::{Algorithm, PlannerKind};
+
+    #[test]
+    fn a_time_limit_lifts_the_cap_unless_one_is_given() {
+        let mut req = PlanRequest::new(PlannerKind::SilConnect.combination());
+        req.time_limit_ms = Some(250.0);
+        let r = req.resolve(&Robot::Point2d).unwrap();
+        assert_eq!(r.settings.max_samples, usize::MAX);
+        assert_eq!(
+            r.settings.time_limit,
+            Some(std::time::Duration::from_millis(250))
+        );
+        req.max_samples = Some(900);
+        req.uniform_first = Some(7);
+        let r = req.resolve(&Robot::Point2d).unwrap();
+        assert_eq!(
+            (r.settings.max_samples, r.settings.uniform_first),
+            (900, Some(7))
+        );
+        let plain = PlanRequest::new(PlannerKind::SilConnect.combination());
+        let r = plain.resolve(&Robot::Point2d).unwrap();
+        assert_eq!((r.settings.max_samples, r.settings.time_limit), (200, None));
+    }
 
     #[test]
     fn a_preset_resolves_to_the_protocols_settings() {
@@ -310,7 +360,7 @@ mod tests {
         let mut req = PlanRequest::new(PlannerKind::RrtConnect.combination());
         req.sampler = Some(SamplerKind::Learned);
         let r = req.resolve(&Robot::Point2d).unwrap();
-        assert_eq!(r.combination.name(), "rrt-connect+learned");
+        assert_eq!(r.combination.name(), "sil-connect");
         req.sampler = Some(SamplerKind::Bridge);
         req.bridge_sigma = 3.0;
         let r = req.resolve(&Robot::Point2d).unwrap();
@@ -344,6 +394,8 @@ mod tests {
         check(&|r| r.goal_bias = 2.0, "--goal-bias");
         check(&|r| r.extend_steps = Some(0), "--extend-steps");
         check(&|r| r.max_samples = Some(0), "--max-samples");
+        check(&|r| r.time_limit_ms = Some(-5.0), "--time-limit-ms");
+        check(&|r| r.time_limit_ms = Some(f64::NAN), "--time-limit-ms");
         check(
             &|r| {
                 r.sampler = Some(SamplerKind::Bridge);
@@ -367,7 +419,7 @@ mod tests {
         req.draws.overrides = vec!["mixture-draws=2".parse().unwrap()];
         req.seed = 7;
         let json = serde_json::to_value(&req).unwrap();
-        assert_eq!(json["planner"], "rrt-connect+learned");
+        assert_eq!(json["planner"], "sil-connect");
         assert_eq!(
             (&json["draws"], &json["draw"][0]),
             (&"paper".into(), &"mixture-draws=2".into())

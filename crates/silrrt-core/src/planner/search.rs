@@ -64,6 +64,16 @@ impl<'s> Search<'s> {
         Tree::new(&self.robot, root, capacity.min(MAX_PREALLOCATED_NODES))
     }
 
+    /// Whether the plan may draw another sample: it is under its sample cap
+    /// and, when it has one, its time limit.
+    pub fn may_draw(&self) -> bool {
+        self.samples < self.settings.max_samples
+            && self
+                .settings
+                .time_limit
+                .is_none_or(|limit| self.started.elapsed() < limit)
+    }
+
     /// Draws one sample for `tree`, counting it and logging it.
     pub fn draw(
         &mut self,

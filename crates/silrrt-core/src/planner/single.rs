@@ -68,7 +68,7 @@ fn grow(
     let mut tree = s.tree(scene.start);
     let mut goal_nodes: Vec<u32> = Vec::new();
     let mut best = f64::INFINITY;
-    while s.samples < settings.max_samples {
+    while s.may_draw() {
         let target = if s.rng.random::<f64>() < settings.goal_bias {
             // A goal-biased draw is a sample too.
             let index = s.samples as u32;

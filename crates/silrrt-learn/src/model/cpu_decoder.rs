@@ -33,14 +33,14 @@ use std::cell::RefCell;
 /// The epsilon of burn's `LayerNormConfig` default, which the blocks use.
 const LAYER_NORM_EPSILON: f32 = 1e-5;
 
-fn values<const D: usize>(t: Tensor<D>) -> Vec<f32> {
+pub(super) fn values<const D: usize>(t: Tensor<D>) -> Vec<f32> {
     t.into_data()
         .convert::<f32>()
         .try_to_vec()
         .unwrap_or_default()
 }
 
-fn param<const D: usize>(p: &Param<Tensor<D>>) -> Vec<f32> {
+pub(super) fn param<const D: usize>(p: &Param<Tensor<D>>) -> Vec<f32> {
     values(p.val())
 }
 
@@ -52,7 +52,7 @@ fn sized(buf: &mut Vec<f32>, n: usize) -> &mut [f32] {
 
 /// `y = x·W + b`, row by row.
 #[derive(Clone, Debug)]
-struct Dense {
+pub(super) struct Dense {
     /// `[d_in][d_out]`, row-major.
     w: Vec<f32>,
     b: Vec<f32>,
@@ -60,7 +60,7 @@ struct Dense {
 }
 
 impl Dense {
-    fn of(l: &Linear) -> Dense {
+    pub(super) fn of(l: &Linear) -> Dense {
         let [d_in, d_out] = l.weight.val().dims();
         Dense {
             w: param(&l.weight),
@@ -73,12 +73,12 @@ impl Dense {
         self.b.len()
     }
 
-    fn floats(&self) -> usize {
+    pub(super) fn floats(&self) -> usize {
         self.w.len() + self.b.len()
     }
 
     /// `y` becomes the rows of `x` (rows of `d_in`) through the layer.
-    fn rows(&self, x: &[f32], y: &mut Vec<f32>) {
+    pub(super) fn rows(&self, x: &[f32], y: &mut Vec<f32>) {
         let n = x.len() / self.d_in.max(1);
         let y = sized(y, n * self.d_out());
         product(x, self.d_in, &self.w, self.d_out(), &self.b, y);
@@ -129,7 +129,7 @@ fn transpose(rows: &[f32], d: usize, out: &mut Vec<f32>) {
 /// transposed), of which the first `n` columns are used; `v` is `n` rows of
 /// `width`.
 #[derive(Clone, Copy)]
-struct Keys<'a> {
+pub(super) struct Keys<'a> {
     kt: &'a [f32],
     stride: usize,
     n: usize,
@@ -150,7 +150,7 @@ struct AttendWork {
 
 /// Which keys each query row may read.
 #[derive(Clone, Copy)]
-enum Reach {
+pub(super) enum Reach {
     /// All of them.
     All,
     /// Row `r` reads keys `0..=first + r` (the rows of a causal block
@@ -267,23 +267,24 @@ impl Attention {
 /// The buffers of one draw, kept per thread so that a draw allocates
 /// nothing once the first has sized them.
 #[derive(Default)]
-struct Work {
+pub(super) struct Work {
     /// The residual stream, `[tokens][width]`.
-    x: Vec<f32>,
-    normed: Vec<f32>,
+    pub(super) x: Vec<f32>,
+    pub(super) normed: Vec<f32>,
     q: Vec<f32>,
     heads: Vec<f32>,
     projected: Vec<f32>,
     hidden: Vec<f32>,
     /// A draw's own keys (the local points', or the tokens' in a causal
     /// block), as rows, transposed, and their values.
-    k_rows: Vec<f32>,
+    pub(super) k_rows: Vec<f32>,
     kt: Vec<f32>,
     v: Vec<f32>,
-    /// The local points: their embedding, and their keys and values.
-    points: Vec<f32>,
-    points_kt: Vec<f32>,
-    points_v: Vec<f32>,
+    /// The local points (or an encoder's cloud): their embedding, and their
+    /// keys and values.
+    pub(super) points: Vec<f32>,
+    pub(super) points_kt: Vec<f32>,
+    pub(super) points_v: Vec<f32>,
     attend: AttendWork,
     /// The rows of a draw that a [`RowCache`] did not hold, gathered, and
     /// where they go.
@@ -421,7 +422,7 @@ impl Head {
 
 /// A cross-attention block: queries attend to context rows.
 #[derive(Clone, Debug)]
-struct Cross {
+pub(super) struct Cross {
     norm_q: Norm,
     norm_kv: Norm,
     attn: Attention,
@@ -429,7 +430,7 @@ struct Cross {
 }
 
 impl Cross {
-    fn of(c: &CrossBlock) -> Cross {
+    pub(super) fn of(c: &CrossBlock) -> Cross {
         let (norm_q, norm_kv, attn, ff) = c.parts();
         Cross {
             norm_q: Norm::of(norm_q),
@@ -439,7 +440,7 @@ impl Cross {
         }
     }
 
-    fn floats(&self) -> usize {
+    pub(super) fn floats(&self) -> usize {
         self.norm_q.floats() + self.norm_kv.floats() + self.attn.floats() + self.ff.floats()
     }
 
@@ -450,7 +451,7 @@ impl Cross {
     }
 
     /// The transposed keys and the values of context rows (`[n][width]`).
-    fn context(
+    pub(super) fn context(
         &self,
         rows: &[f32],
         d: usize,
@@ -466,7 +467,7 @@ impl Cross {
     }
 
     /// Every row of `w.x` attends to `keys`, then through the MLP.
-    fn forward(&self, keys: Keys, w: &mut WorkRows) {
+    pub(super) fn forward(&self, keys: Keys, w: &mut WorkRows) {
         self.norm_q.rows(w.x, w.normed);
         self.attn.q.rows(w.normed, w.q);
         let heads = sized(w.heads, w.x.len());
@@ -479,7 +480,7 @@ impl Cross {
 
 /// The parts of [`Work`] a block's forward pass writes (the rest hold the
 /// keys it reads).
-struct WorkRows<'a> {
+pub(super) struct WorkRows<'a> {
     x: &'a mut [f32],
     normed: &'a mut Vec<f32>,
     q: &'a mut Vec<f32>,
@@ -492,9 +493,9 @@ struct WorkRows<'a> {
 /// A [`Work`] taken apart for a pass: the rows from `first` on, which a
 /// block writes, the local points' keys and values, which it reads, and the
 /// buffers the first block may also use.
-struct Split<'a> {
-    rows: WorkRows<'a>,
-    points: Keys<'a>,
+pub(super) struct Split<'a> {
+    pub(super) rows: WorkRows<'a>,
+    pub(super) points: Keys<'a>,
     kt: &'a mut Vec<f32>,
     v: &'a mut Vec<f32>,
     gathered: &'a mut Vec<f32>,
@@ -504,7 +505,7 @@ struct Split<'a> {
 impl Work {
     /// This draw's buffers as a [`Split`], its rows of `width` from row
     /// `first` on.
-    fn split(&mut self, width: usize, first: usize) -> Split<'_> {
+    pub(super) fn split(&mut self, width: usize, first: usize) -> Split<'_> {
         let n = self.points_v.len() / width.max(1);
         Split {
             rows: WorkRows {
@@ -532,14 +533,14 @@ impl Work {
 
 /// A causal self-attention block.
 #[derive(Clone, Debug)]
-struct Causal {
+pub(super) struct Causal {
     norm: Norm,
     attn: Attention,
     ff: Mlp,
 }
 
 impl Causal {
-    fn of(s: &SelfBlock) -> Causal {
+    pub(super) fn of(s: &SelfBlock) -> Causal {
         let (norm, attn, ff) = s.parts();
         Causal {
             norm: Norm::of(norm),
@@ -555,6 +556,16 @@ impl Causal {
     /// Row `i` attends to rows `0..=i`; only the rows from `first` on are
     /// updated (the last block needs the last row alone).
     fn forward(&self, work: &mut Work, first: usize) {
+        self.forward_reaching(work, first, Reach::Causal { first });
+    }
+
+    /// Every row of `work.x` attends to every row: the encoder's
+    /// self-attention among its latents.
+    pub(super) fn forward_unmasked(&self, work: &mut Work) {
+        self.forward_reaching(work, 0, Reach::All);
+    }
+
+    fn forward_reaching(&self, work: &mut Work, first: usize, reach: Reach) {
         let d = self.norm.gamma.len();
         let t = work.x.len() / d.max(1);
         self.norm.rows(&work.x, &mut work.normed);
@@ -569,13 +580,8 @@ impl Causal {
             n: t,
             v: &work.v,
         };
-        self.attn.attend(
-            &work.q,
-            keys,
-            Reach::Causal { first },
-            &mut work.attend,
-            heads,
-        );
+        self.attn
+            .attend(&work.q, keys, reach, &mut work.attend, heads);
         self.attn.o.rows(heads, &mut work.projected);
         let rows = &mut work.x[first * d..];
         add_into(rows, &work.projected);
@@ -678,11 +684,16 @@ impl CpuDecoder {
 
     /// The latents' keys and values (`latents`: `[1, L, width]`).
     pub fn context(&self, latents: &Tensor<3>) -> CpuContext {
-        let rows = values(latents.clone());
+        self.context_of_rows(&values(latents.clone()))
+    }
+
+    /// The latents' keys and values, from their rows (`[L][width]`, as
+    /// [`super::cpu_encoder::CpuEncoder::encode`] gives them).
+    pub fn context_of_rows(&self, rows: &[f32]) -> CpuContext {
         let (mut normed, mut k_rows, mut kt, mut v) =
             (Vec::new(), Vec::new(), Vec::new(), Vec::new());
         self.cross
-            .context(&rows, self.width, &mut normed, &mut k_rows, &mut kt, &mut v);
+            .context(rows, self.width, &mut normed, &mut k_rows, &mut kt, &mut v);
         CpuContext {
             kt,
             v,

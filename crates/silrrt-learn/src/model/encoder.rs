@@ -40,6 +40,11 @@ impl PerceiverEncoder {
         }
     }
 
+    /// Its layers, for [`super::cpu_encoder::CpuEncoder::of`].
+    pub(crate) fn parts(&self) -> (&Linear, &Param<Tensor<2>>, &CrossBlock, &[SelfBlock]) {
+        (&self.embed, &self.latents, &self.cross, &self.blocks)
+    }
+
     /// `points: [W, N, point_dim]` to latents `[W, latents, width]`.
     pub fn forward(&self, points: Tensor<3>) -> Tensor<3> {
         let [w, _, _] = points.dims();

@@ -2,7 +2,7 @@
 //! the encoder's output by scene content, so that plans on the same
 //! obstacles (the benchmark's scenarios of one workspace, `evaluate`'s
 //! seeds, the workbench's re-plans) encode them once, and the network's
-//! [`CpuDecoder`], copied out of burn once.
+//! [`CpuDecoder`] and [`CpuEncoder`], copied out of burn once.
 //!
 //! The key is everything the encoding depends on: the network (a tag the
 //! owner gives each of its networks), the robot (it fixes the
@@ -14,6 +14,7 @@
 
 use super::cloud_grid::CloudGrid;
 use super::cpu_decoder::{CpuContext, CpuDecoder};
+use super::cpu_encoder::CpuEncoder;
 use super::sampler_net::SamplerNet;
 use burn::tensor::Tensor;
 use silrrt_core::geometry::{Bounds, Obstacle};
@@ -38,6 +39,25 @@ pub struct SceneEncoding {
     pub grid: CloudGrid,
     /// The latents' keys and values for the CPU decoder, when one runs.
     pub cpu: Option<CpuContext>,
+}
+
+/// A network's CPU paths, shared by the plans that run it.
+#[derive(Clone, Debug)]
+pub struct CpuNetwork {
+    /// The decoder, for every learned draw.
+    pub decoder: Arc<CpuDecoder>,
+    /// The encoder, once per scene.
+    pub encoder: Arc<CpuEncoder>,
+}
+
+impl CpuNetwork {
+    /// Both copied out of `net`.
+    pub fn of(net: &SamplerNet) -> CpuNetwork {
+        CpuNetwork {
+            decoder: Arc::new(CpuDecoder::of(net)),
+            encoder: Arc::new(CpuEncoder::of(net)),
+        }
+    }
 }
 
 /// What the encoding of a scene depends on.
@@ -66,7 +86,7 @@ impl SceneKey {
 pub struct InferenceCache {
     capacity: usize,
     entries: Mutex<VecDeque<(SceneKey, Option<Arc<SceneEncoding>>)>>,
-    decoders: Mutex<Vec<(u8, Arc<CpuDecoder>)>>,
+    cpu: Mutex<Vec<(u8, CpuNetwork)>>,
 }
 
 impl Default for InferenceCache {
@@ -81,20 +101,20 @@ impl InferenceCache {
         InferenceCache {
             capacity,
             entries: Mutex::new(VecDeque::new()),
-            decoders: Mutex::new(Vec::new()),
+            cpu: Mutex::new(Vec::new()),
         }
     }
 
-    /// The CPU decoder of the owner's network `network` (`net`), copied out
-    /// on first use.
-    pub fn cpu_decoder(&self, network: u8, net: &SamplerNet) -> Arc<CpuDecoder> {
-        let mut d = self.decoders.lock().unwrap_or_else(|e| e.into_inner());
-        if let Some((_, dec)) = d.iter().find(|(n, _)| *n == network) {
-            return dec.clone();
+    /// The CPU decoder and encoder of the owner's network `network`
+    /// (`net`), copied out on first use.
+    pub fn cpu_network(&self, network: u8, net: &SamplerNet) -> CpuNetwork {
+        let mut d = self.cpu.lock().unwrap_or_else(|e| e.into_inner());
+        if let Some((_, cpu)) = d.iter().find(|(n, _)| *n == network) {
+            return cpu.clone();
         }
-        let dec = Arc::new(CpuDecoder::of(net));
-        d.push((network, dec.clone()));
-        dec
+        let cpu = CpuNetwork::of(net);
+        d.push((network, cpu.clone()));
+        cpu
     }
 
     /// The scene's encoding by the owner's network `network` (`None` for a

@@ -12,19 +12,22 @@
 //! decoder again: the draws, and so the plan, are the same for a seed.
 
 use super::cloud_grid::CloudGrid;
-use super::cpu_decoder::{CpuDecoder, RowCache};
-use super::inference_cache::{InferenceCache, SceneEncoding};
+use super::cpu_decoder::RowCache;
+use super::inference_cache::{CpuNetwork, InferenceCache, SceneEncoding};
 use super::local::push_local_context;
 use super::{DecoderInput, Features, Mixture, SamplerNet};
 use burn::tensor::{Device, Tensor, TensorData};
 use rand::{RngExt, SeedableRng};
 use silrrt_core::config::{Config, MAX_DIMS};
+use silrrt_core::generate::workspace_bounds;
 use silrrt_core::generate::{CLOUD_POINTS, PointCloud};
+use silrrt_core::geometry::Obstacle;
 use silrrt_core::planner::nn::SearchScratch;
 pub use silrrt_core::planner::sampler::standard_normal;
 use silrrt_core::planner::{Gaussian, PlanRng, Sample, SampleRequest, Sampler};
+use silrrt_core::robot::Robot;
 use silrrt_core::robot::{CollisionChecker, ProvenFree};
-use silrrt_core::scene::Scene;
+use silrrt_core::scene::{Scene, SceneParts};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
@@ -105,11 +108,13 @@ pub struct LearnedSampler<'m> {
     /// after the tree's end had moved ([`DrawOptions::mixture_draws`]).
     moved_draws: [u32; 2],
     /// Whether draws on burn's CPU backend run the decoder by
-    /// [`CpuDecoder`] (true) or through burn (false; same mixtures within
-    /// 1e-5, about four times slower).
+    /// [`CpuDecoder`](super::cpu_decoder::CpuDecoder) and its scene by
+    /// [`CpuEncoder`](super::cpu_encoder::CpuEncoder) (true), or both
+    /// through burn (false; same mixtures within 1e-5, several times
+    /// slower).
     pub use_cpu_decoder: bool,
-    /// The CPU decoder of this plan, when it runs.
-    cpu: Option<Arc<CpuDecoder>>,
+    /// The CPU decoder and encoder of this plan, when they run.
+    cpu: Option<CpuNetwork>,
     /// The CPU decoder's first-block rows of this plan, reused across its
     /// draws (the same mixtures to the bit); emptied by `begin`.
     rows: RowCache,
@@ -166,7 +171,7 @@ impl<'m> LearnedSampler<'m> {
 
     /// The scene's normalised surface cloud and its latents, computed now.
     fn encode(&self, scene: &Scene, features: &Features) -> Option<SceneEncoding> {
-        let cloud = scene_cloud(scene);
+        let cloud = scene_surface(scene);
         if cloud.surface.is_empty() {
             return None;
         }
@@ -174,16 +179,29 @@ impl<'m> LearnedSampler<'m> {
         for p in cloud.surface.chunks(cloud.dims) {
             features.push_point(p, &mut pts);
         }
-        let n = cloud.surface_len();
-        let x = Tensor::<3>::from_data(
-            TensorData::new(pts.clone(), [1, n, cloud.dims]),
-            &self.device,
-        );
-        let latents = self.net.encode(x);
-        // Force the computation now, so the encoder's time is counted here.
-        let _ = latents.clone().slice([0..1, 0..1, 0..1]).into_data();
+        let (latents, cpu) = match &self.cpu {
+            Some(cpu) => {
+                let rows = cpu.encoder.encode(&pts);
+                let context = cpu.decoder.context_of_rows(&rows);
+                let width = cpu.encoder.width();
+                let shape = [1, rows.len() / width.max(1), width];
+                let latents = Tensor::<3>::from_data(TensorData::new(rows, shape), &self.device);
+                (latents, Some(context))
+            }
+            None => {
+                let n = cloud.surface_len();
+                let x = Tensor::<3>::from_data(
+                    TensorData::new(pts.clone(), [1, n, cloud.dims]),
+                    &self.device,
+                );
+                let latents = self.net.encode(x);
+                // Force the computation now, so the encoder's time is counted here.
+                let _ = latents.clone().slice([0..1, 0..1, 0..1]).into_data();
+                (latents, None)
+            }
+        };
         Some(SceneEncoding {
-            cpu: self.cpu.as_ref().map(|d| d.context(&latents)),
+            cpu,
             latents,
             // Only a local-points decoder searches the cloud.
             grid: if self.local_points > 0 {
@@ -217,6 +235,7 @@ impl<'m> LearnedSampler<'m> {
         let cpu = self
             .cpu
             .as_ref()
+            .map(|c| &c.decoder)
             .zip(self.encoded.as_ref().and_then(|e| e.cpu.as_ref()));
         let (logits, mean, log_std) = match cpu {
             Some((dec, ctx)) => {
@@ -291,11 +310,22 @@ impl<'m> LearnedSampler<'m> {
     }
 }
 
-/// The surface cloud a plan encodes: sampled from the scene's obstacles with
-/// a fixed seed, so any scene file works and a plan is reproducible.
+/// The seed of a scene's cloud: fixed, so any scene file works and a plan
+/// is reproducible.
+const SCENE_CLOUD_SEED: u64 = 0x5157_2a11;
+
+/// The cloud of a scene's obstacles, surface and interior (MPNet reads the
+/// interior).
 pub fn scene_cloud(scene: &Scene) -> PointCloud {
-    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(0x5157_2a11);
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(SCENE_CLOUD_SEED);
     PointCloud::sample(scene.bounds.dims, &scene.obstacles, CLOUD_POINTS, &mut rng)
+}
+
+/// The surface cloud a plan encodes: [`scene_cloud`]'s surface points, the
+/// same ones, without sampling the interior.
+pub fn scene_surface(scene: &Scene) -> PointCloud {
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(SCENE_CLOUD_SEED);
+    PointCloud::sample_surface(scene.bounds.dims, &scene.obstacles, CLOUD_POINTS, &mut rng)
 }
 
 /// A planner's query for the decoder: the target's token, then those of the
@@ -347,8 +377,8 @@ impl Sampler for LearnedSampler<'_> {
         self.features = Some(features);
         self.cpu = (self.use_cpu_decoder && self.device == Device::flex()).then(|| {
             match self.inference_cache {
-                Some((cache, network)) => cache.cpu_decoder(network, self.net),
-                None => Arc::new(CpuDecoder::of(self.net)),
+                Some((cache, network)) => cache.cpu_network(network, self.net),
+                None => CpuNetwork::of(self.net),
             }
         });
         // No obstacles: nothing to condition on; every draw is uniform.
@@ -645,6 +675,62 @@ pub fn plan_sil_rrt_star(
         settings,
         inference_cache,
     )
+}
+
+/// Runs `net` through one short plan on a small scene of `robot`, so that
+/// what the first plan in a process would otherwise pay once (burn's first
+/// kernels, the CPU network's copy into `cache`, the first growth of the
+/// buffers a draw reuses) is paid when the model is loaded. Front ends call
+/// it after loading a sampler model.
+pub fn warm_up(net: LearnedNet<'_>, robot: Robot, cache: Option<(&InferenceCache, u8)>) {
+    let dims = robot.workspace_dims();
+    let bounds = workspace_bounds(dims);
+    let at = |v: f64| {
+        let mut q = Config::zeros(robot.dims());
+        for i in 0..dims {
+            q[i] = bounds.min[i] + v * (bounds.max[i] - bounds.min[i]);
+        }
+        q
+    };
+    let centre = at(0.5);
+    let radius = 0.05 * (bounds.max[0] - bounds.min[0]);
+    let obstacle = match dims {
+        2 => Obstacle::Ball2d {
+            center: [centre[0], centre[1]],
+            radius,
+        },
+        _ => Obstacle::Ball3d {
+            center: [centre[0], centre[1], centre[2]],
+            radius,
+        },
+    };
+    let parts = SceneParts {
+        name: "warm-up".into(),
+        robot,
+        bounds,
+        obstacles: vec![obstacle],
+        start: at(0.1),
+        goal: at(0.9),
+        goal_radius: silrrt_core::scene::DEFAULT_GOAL_RADIUS,
+        collision_resolution: silrrt_core::scene::DEFAULT_COLLISION_RESOLUTION,
+    };
+    let Ok(scene) = Scene::new(parts) else {
+        return;
+    };
+    let settings = silrrt_core::planner::PlanSettings {
+        max_samples: 8,
+        uniform_first: Some(0),
+        ..Default::default()
+    };
+    let planner = silrrt_core::planner::bidir::RrtConnect;
+    plan_learned(
+        &scene,
+        &planner,
+        net,
+        DrawOptions::default(),
+        &settings,
+        cache,
+    );
 }
 
 /// A sampler network with what a plan needs to run it.

@@ -10,6 +10,7 @@ pub mod backend;
 pub mod blocks;
 pub mod cloud_grid;
 pub mod cpu_decoder;
+pub mod cpu_encoder;
 pub mod cpu_kernels;
 pub mod encoder;
 pub mod estimator_net;

@@ -361,6 +361,11 @@ impl SamplerNet {
         }
     }
 
+    /// The encoder, for [`super::cpu_encoder::CpuEncoder::of`].
+    pub(crate) fn encoder(&self) -> &PerceiverEncoder {
+        &self.encoder
+    }
+
     /// Encodes point clouds `[W, N, point_dim]` into latents `[W, L, width]`.
     pub fn encode(&self, points: Tensor<3>) -> Tensor<3> {
         self.encoder.forward(points)
