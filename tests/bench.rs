@@ -94,6 +94,84 @@ fn bench_resumes_after_a_cut_records_file() {
     assert_eq!((records.len(), bad), (20, 0));
 }
 
+#[test]
+fn bench_on_the_clock_times_every_planner_against_rrt_connect() {
+    let dir = tempfile::tempdir().unwrap();
+    let (sets, out) = (dir.path().join("sets"), dir.path().join("out"));
+    let models = concat!(env!("CARGO_MANIFEST_DIR"), "/assets/models");
+    let run = Command::new(env!("CARGO_BIN_EXE_silrrt"))
+        .args(["bench", "--env", "2d", "--set", "test", "--workspaces", "1"])
+        .args([
+            "--trials",
+            "2",
+            "--planners",
+            "rrt-connect,sil-connect,birrt-star",
+        ])
+        .args([
+            "--time-limit-ms",
+            "200",
+            "--backend",
+            "cpu",
+            "--models",
+            models,
+        ])
+        .arg("--sets")
+        .arg(&sets)
+        .arg("--out")
+        .arg(&out)
+        .arg("--ompl-log")
+        .arg(out.join("ompl"))
+        .output()
+        .unwrap();
+    assert_ran(&run);
+    // Single query by default on the clock, in a file of its own.
+    let csv = std::fs::read_to_string(out.join("2d/records-time-200ms-single.csv")).unwrap();
+    let (records, bad) = from_csv(&csv);
+    assert_eq!((records.len(), bad), (60, 0));
+    // No sample cap: BiRRT* is not stopped at the protocol's 200.
+    assert!(records.iter().all(|r| r.solved || r.time_ms >= 200.0));
+    assert!(records.iter().all(|r| r.time_ms < 10_000.0));
+    let table = std::fs::read_to_string(out.join("table.md")).unwrap();
+    assert!(
+        table.contains("On the clock (200 ms per plan, single query"),
+        "{table}"
+    );
+    assert!(
+        table.contains("| ≤ 1 ms | ≤ 3 ms | ≤ 10 ms | ≤ 30 ms | ≤ 100 ms |"),
+        "{table}"
+    );
+    assert!(table.contains("Against rrt-connect"), "{table}");
+    assert!(table.contains("| sil-connect | "), "{table}");
+    // The random test set's problems are easy: sil-connect plans them as
+    // RRT-Connect does, never reaching its learned draws.
+    let by = |name: &str| {
+        let mut v: Vec<_> = records
+            .iter()
+            .filter(|r| r.planner == name)
+            .map(|r| (r.scenario, r.seed, r.samples, r.cost.to_bits(), r.decodes))
+            .collect();
+        v.sort();
+        v
+    };
+    let strip = |v: Vec<(usize, u64, usize, u64, u32)>| {
+        v.into_iter()
+            .map(|(a, b, c, d, _)| (a, b, c, d))
+            .collect::<Vec<_>>()
+    };
+    assert!(by("sil-connect").iter().all(|r| r.4 == 0));
+    assert_eq!(strip(by("sil-connect")), strip(by("rrt-connect")));
+    let log = std::fs::read_to_string(out.join("ompl/2d.log")).unwrap();
+    assert!(log.contains("time limit REAL"), "{log}");
+    assert!(log.contains("\n0.2 seconds per run\n"), "{log}");
+    // A bad limit is refused by name.
+    let bad = Command::new(env!("CARGO_BIN_EXE_silrrt"))
+        .args(["bench", "--env", "2d", "--time-limit-ms", "-3"])
+        .output()
+        .unwrap();
+    assert!(!bad.status.success());
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("--time-limit-ms"));
+}
+
 /// OMPL's own parser of benchmark logs: `$OMPL_BENCHMARK_STATISTICS`, or
 /// Debian's (`ompl-demos`). `.ci/run` provides it and sets
 /// `SILRRT_REQUIRE_OMPL_STATISTICS`, so that there a missing script fails.

@@ -495,6 +495,7 @@ fn ompl_log_of(
         cpuinfo: machine(),
         seed: 0,
         total_time_s: started.elapsed().as_secs_f64(),
+        time_limit_s: a.time_limit_ms.map_or(0.0, |ms| ms / 1e3),
     };
     let ompl_planners: Vec<OmplPlanner> = planners
         .iter()

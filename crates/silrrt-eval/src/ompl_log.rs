@@ -39,6 +39,9 @@ pub struct OmplExperiment {
     pub seed: u64,
     /// Wall seconds spent on this experiment.
     pub total_time_s: f64,
+    /// Each run's time limit in seconds (0: none, the runs are capped by
+    /// samples).
+    pub time_limit_s: f64,
 }
 
 /// One planner's runs.
@@ -133,8 +136,8 @@ pub fn ompl_log(exp: &OmplExperiment, planners: &[OmplPlanner]) -> String {
     block(&mut s, &exp.setup);
     block(&mut s, &exp.cpuinfo);
     let _ = writeln!(s, "{} is the random seed", exp.seed);
-    // The benchmark caps samples, not time or memory.
-    let _ = writeln!(s, "0 seconds per run");
+    // Samples or time bound a run, never memory.
+    let _ = writeln!(s, "{} seconds per run", exp.time_limit_s);
     let _ = writeln!(s, "0 MB per run");
     let runs = planners.iter().map(|p| p.runs.len()).max().unwrap_or(0);
     let _ = writeln!(s, "{runs} runs per planner");
@@ -193,6 +196,7 @@ mod tests {
             cpuinfo: "2 cores".into(),
             seed: 0,
             total_time_s: 1.5,
+            time_limit_s: 0.0,
         }
     }
 

@@ -683,6 +683,28 @@ pub fn plan_sil_rrt_star(
 /// buffers a draw reuses) is paid when the model is loaded. Front ends call
 /// it after loading a sampler model.
 pub fn warm_up(net: LearnedNet<'_>, robot: Robot, cache: Option<(&InferenceCache, u8)>) {
+    let Some(scene) = warm_up_scene(robot) else {
+        return;
+    };
+    let settings = silrrt_core::planner::PlanSettings {
+        max_samples: 8,
+        uniform_first: Some(0),
+        ..Default::default()
+    };
+    let planner = silrrt_core::planner::bidir::RrtConnect;
+    plan_learned(
+        &scene,
+        &planner,
+        net,
+        DrawOptions::default(),
+        &settings,
+        cache,
+    );
+}
+
+/// [`warm_up`]'s scene: one ball in the middle of the workspace, the start
+/// and the goal on either side of it, the robot's joints straight.
+fn warm_up_scene(robot: Robot) -> Option<Scene> {
     let dims = robot.workspace_dims();
     let bounds = workspace_bounds(dims);
     let at = |v: f64| {
@@ -709,28 +731,12 @@ pub fn warm_up(net: LearnedNet<'_>, robot: Robot, cache: Option<(&InferenceCache
         robot,
         bounds,
         obstacles: vec![obstacle],
-        start: at(0.1),
-        goal: at(0.9),
+        start: at(0.3),
+        goal: at(0.7),
         goal_radius: silrrt_core::scene::DEFAULT_GOAL_RADIUS,
         collision_resolution: silrrt_core::scene::DEFAULT_COLLISION_RESOLUTION,
     };
-    let Ok(scene) = Scene::new(parts) else {
-        return;
-    };
-    let settings = silrrt_core::planner::PlanSettings {
-        max_samples: 8,
-        uniform_first: Some(0),
-        ..Default::default()
-    };
-    let planner = silrrt_core::planner::bidir::RrtConnect;
-    plan_learned(
-        &scene,
-        &planner,
-        net,
-        DrawOptions::default(),
-        &settings,
-        cache,
-    );
+    Scene::new(parts).ok()
 }
 
 /// A sampler network with what a plan needs to run it.
@@ -825,6 +831,13 @@ mod tests {
         assert_eq!(asked.get(), 0);
         assert!(reachable(&mut checker, &scene, from, &q(8.0, 6.0), 2.0).is_some());
         assert_eq!(asked.get(), 1);
+    }
+
+    #[test]
+    fn the_warm_up_scene_is_valid_for_every_robot() {
+        for env in silrrt_core::generate::Env::ALL {
+            assert!(super::warm_up_scene(env.robot()).is_some(), "{env:?}");
+        }
     }
 
     #[test]
