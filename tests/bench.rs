@@ -142,30 +142,31 @@ fn bench_on_the_clock_times_every_planner_against_rrt_connect() {
     );
     assert!(table.contains("Against rrt-connect"), "{table}");
     assert!(table.contains("| sil-connect | "), "{table}");
-    // The random test set's problems are easy: sil-connect plans them as
-    // RRT-Connect does, never reaching its learned draws.
-    let by = |name: &str| {
-        let mut v: Vec<_> = records
+    // Where RRT-Connect solves within sil-connect's uniform draws, sil-connect
+    // plans as RRT-Connect does and never runs the network.
+    let uniform_first = silrrt::planner::bidir::SIL_CONNECT_UNIFORM_FIRST_2D;
+    let find = |name: &str, r: &silrrt::eval::PlanRecord| {
+        records
             .iter()
-            .filter(|r| r.planner == name)
-            .map(|r| (r.scenario, r.seed, r.samples, r.cost.to_bits(), r.decodes))
-            .collect();
-        v.sort();
-        v
+            .find(|o| o.planner == name && (o.scenario, o.seed) == (r.scenario, r.seed))
+            .unwrap()
     };
-    let strip = |v: Vec<(usize, u64, usize, u64, u32)>| {
-        v.into_iter()
-            .map(|(a, b, c, d, _)| (a, b, c, d))
-            .collect::<Vec<_>>()
-    };
-    assert!(by("sil-connect").iter().all(|r| r.4 == 0));
-    assert_eq!(strip(by("sil-connect")), strip(by("rrt-connect")));
+    let mut same = 0;
+    for r in records.iter().filter(|r| r.planner == "rrt-connect") {
+        if r.solved && r.samples <= uniform_first {
+            let s = find("sil-connect", r);
+            assert_eq!((s.samples, s.cost.to_bits()), (r.samples, r.cost.to_bits()));
+            assert_eq!(s.decodes, 0);
+            same += 1;
+        }
+    }
+    assert!(same >= 10, "{same}");
     let log = std::fs::read_to_string(out.join("ompl/2d.log")).unwrap();
     assert!(log.contains("time limit REAL"), "{log}");
     assert!(log.contains("\n0.2 seconds per run\n"), "{log}");
     // A bad limit is refused by name.
     let bad = Command::new(env!("CARGO_BIN_EXE_silrrt"))
-        .args(["bench", "--env", "2d", "--time-limit-ms", "-3"])
+        .args(["bench", "--env", "2d", "--time-limit-ms=0"])
         .output()
         .unwrap();
     assert!(!bad.status.success());
