@@ -46,12 +46,11 @@ def test_the_shipped_model_plans_valid_paths(planner):
 
 def test_sil_connect_plans_on_the_clock():
     s = silrrt.Scene.load(str(ROOT / "scenes" / "snake-gap.json"))
-    # Under its uniform draws it is RRT-Connect, plan for plan.
-    a = silrrt.plan(s, "sil-connect", seed=1, time_limit_ms=5000)
+    # Within its uniform draws it is RRT-Connect, plan for plan.
     b = silrrt.plan(s, "rrt-connect", seed=1, time_limit_ms=5000)
+    a = silrrt.plan(s, "sil-connect", seed=1, time_limit_ms=5000, uniform_first=b.samples)
     assert a.solved and silrrt.validate(s, a.path) is None
-    if b.samples <= 10_000:
-        assert np.array_equal(a.path, b.path) and a.samples == b.samples
+    assert np.array_equal(a.path, b.path) and a.samples == b.samples
     # With no uniform draws first it runs the network from the first draw.
     c = silrrt.plan(s, "sil-connect", seed=1, time_limit_ms=5000, uniform_first=0)
     assert c.solved and silrrt.validate(s, c.path) is None

@@ -322,7 +322,9 @@ impl silrrt_core::planner::Sampler for Counting {
 #[test]
 fn uniform_draws_come_first_and_the_sampler_starts_only_when_they_are_spent() {
     use silrrt_core::planner::Planner;
-    use silrrt_core::planner::bidir::{BiRrtStar, RrtConnect, sil_connect_uniform_first};
+    use silrrt_core::planner::bidir::{
+        BiRrtStar, RrtConnect, SilConnect, sil_connect_uniform_first,
+    };
     let scene = scene_named("2d-two-rooms.json");
     let uniform = plan_classic(&scene, PlannerKind::RrtConnect, &PlanSettings::default());
     for first in [0, 5, 40, 10_000] {
@@ -342,12 +344,29 @@ fn uniform_draws_come_first_and_the_sampler_starts_only_when_they_are_spent() {
             assert_eq!((counting.begun, counting.draws), (0, 0), "first {first}");
         }
     }
-    // RRT-Connect's own default; BiRRT* starts its sampler at once.
-    let mut counting = Counting::default();
+    // SIL-Connect is RRT-Connect while its uniform draws last, and after
+    // them grows as SIL-RRT* does, so the same draws make another plan.
     let hard = scene_named("2d-forest.json");
-    let out = RrtConnect.plan(&hard, &mut counting, &PlanSettings::default());
-    let before = out.samples.min(sil_connect_uniform_first(&hard.robot));
-    assert_eq!(counting.draws, out.samples - before);
+    let first = |n| PlanSettings {
+        uniform_first: Some(n),
+        ..PlanSettings::default()
+    };
+    let rrtc = RrtConnect.plan(&hard, &mut Counting::default(), &PlanSettings::default());
+    let mut counting = Counting::default();
+    let same = SilConnect.plan(&hard, &mut counting, &first(rrtc.samples));
+    assert_eq!((&same.path, same.samples), (&rrtc.path, rrtc.samples));
+    assert_eq!((counting.begun, counting.draws), (0, 0));
+    let mut counting = Counting::default();
+    let other = SilConnect.plan(&hard, &mut counting, &first(rrtc.samples / 2));
+    assert_eq!(counting.begun, 1);
+    assert_eq!(counting.draws, other.samples - rrtc.samples / 2);
+    assert_ne!((&other.path, other.samples), (&rrtc.path, rrtc.samples));
+    // Its own default, on a problem uniform draws solve within it.
+    let mut counting = Counting::default();
+    let default = SilConnect.plan(&hard, &mut counting, &PlanSettings::default());
+    assert!(rrtc.samples <= sil_connect_uniform_first(&hard.robot));
+    assert_eq!((default.path, counting.draws), (rrtc.path, 0));
+    // BiRRT* starts its sampler at once.
     let mut counting = Counting::default();
     let out = BiRrtStar.plan(&hard, &mut counting, &PlanSettings::default());
     assert_eq!((counting.begun, counting.draws), (1, out.samples));

@@ -26,21 +26,19 @@ use crate::scene::Scene;
 /// lengthen the paths without solving more (docs/learned-sampler.md).
 pub const SIL_EXTEND_STEPS: usize = 2;
 
-/// RRT-Connect's default [`PlanSettings::uniform_first`] on `robot`: how
-/// many uniform draws a plan makes before it begins its sampler, so that a
-/// learned RRT-Connect (`sil-connect`) encodes the scene only for problems
-/// that uniform draws do not solve soon. Below it, it is uniform
-/// RRT-Connect, draw for draw.
+/// SIL-Connect's default [`PlanSettings::uniform_first`] on `robot`: how
+/// many draws it makes as uniform RRT-Connect before it begins its learned
+/// sampler and grows as SIL-RRT\* does. A problem that uniform draws solve
+/// within them never pays for the network.
 ///
-/// Why so many: a uniform draw costs RRT-Connect a fraction of a
+/// Why not fewer: a uniform draw costs RRT-Connect a fraction of a
 /// microsecond on the point robots and about a microsecond on the rigid
 /// body and the snake, while a learned draw costs a decoder call of tens of
-/// microseconds, and learned draws save fewer samples than that on the
-/// problems uniform draws solve within some thousands. On the problems
-/// that take uniform draws longer, the learned ones solve sooner and solve
-/// more. In 3D uniform draws solve nearly everything, so they go on longer.
-/// Chosen on the validation-hard sets (docs/learned-sampler.md,
-/// "SIL-Connect").
+/// microseconds and the scene's encoding about half a millisecond. Why not
+/// more: past them, the learned draws with SIL-RRT\*'s growth solve the
+/// problems that uniform draws find hard sooner than uniform draws do. A 2D
+/// point's uniform draw is the cheapest, so they go on longest there.
+/// Chosen on the validation-hard sets (docs/experiments/sil-connect.md).
 pub fn sil_connect_uniform_first(robot: &Robot) -> usize {
     match robot {
         Robot::Point2d => SIL_CONNECT_UNIFORM_FIRST_2D,
@@ -53,11 +51,11 @@ pub fn sil_connect_uniform_first(robot: &Robot) -> usize {
 /// [`sil_connect_uniform_first`] for the 2D point.
 pub const SIL_CONNECT_UNIFORM_FIRST_2D: usize = 10_000;
 /// [`sil_connect_uniform_first`] for the rigid body.
-pub const SIL_CONNECT_UNIFORM_FIRST_RIGID: usize = 10_000;
+pub const SIL_CONNECT_UNIFORM_FIRST_RIGID: usize = 1000;
 /// [`sil_connect_uniform_first`] for the 3D point.
-pub const SIL_CONNECT_UNIFORM_FIRST_3D: usize = 30_000;
+pub const SIL_CONNECT_UNIFORM_FIRST_3D: usize = 3000;
 /// [`sil_connect_uniform_first`] for the snake.
-pub const SIL_CONNECT_UNIFORM_FIRST_SNAKE: usize = 10_000;
+pub const SIL_CONNECT_UNIFORM_FIRST_SNAKE: usize = 3000;
 
 /// Bidirectional RRT* with rewiring in both trees.
 #[derive(Clone, Copy, Debug, Default)]
@@ -84,6 +82,7 @@ impl Planner for SilRrtStar {
             star: true,
             steps: SIL_EXTEND_STEPS,
             uniform_first: 0,
+            after_uniform: None,
         };
         grow_both(self.name(), scene, sampler, settings, growth)
     }
@@ -91,11 +90,42 @@ impl Planner for SilRrtStar {
 
 /// RRT-Connect: a fast feasibility reference. Its trees grow without
 /// rewiring; an anytime run goes on after the first solution with BiRRT\*'s
-/// parent choice and rewiring in both trees, which shortens the path. With
-/// a learned sampler it is `sil-connect`, which draws uniformly first
-/// ([`sil_connect_uniform_first`]).
+/// parent choice and rewiring in both trees, which shortens the path.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct RrtConnect;
+
+/// SIL-Connect: uniform RRT-Connect for its first
+/// [`sil_connect_uniform_first`] draws, then, on the same two trees,
+/// SIL-RRT\*: draws from its sampler (the learned one), parent choice and
+/// rewiring, and [`SIL_EXTEND_STEPS`] steps per draw. A problem solved
+/// within the uniform draws is RRT-Connect's plan, draw for draw; the
+/// sampler is begun (the scene encoded) only for the others.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct SilConnect;
+
+impl Planner for SilConnect {
+    fn name(&self) -> &'static str {
+        "sil-connect"
+    }
+
+    fn plan(
+        &self,
+        scene: &Scene,
+        sampler: &mut dyn Sampler,
+        settings: &PlanSettings,
+    ) -> PlanOutcome {
+        let growth = Growth {
+            star: false,
+            steps: 1,
+            uniform_first: sil_connect_uniform_first(&scene.robot),
+            after_uniform: Some(Phase {
+                star: true,
+                steps: SIL_EXTEND_STEPS,
+            }),
+        };
+        grow_both(self.name(), scene, sampler, settings, growth)
+    }
+}
 
 impl Planner for BiRrtStar {
     fn name(&self) -> &'static str {
@@ -112,6 +142,7 @@ impl Planner for BiRrtStar {
             star: true,
             steps: 1,
             uniform_first: 0,
+            after_uniform: None,
         };
         grow_both(self.name(), scene, sampler, settings, growth)
     }
@@ -131,14 +162,15 @@ impl Planner for RrtConnect {
         let growth = Growth {
             star: false,
             steps: 1,
-            uniform_first: sil_connect_uniform_first(&scene.robot),
+            uniform_first: 0,
+            after_uniform: None,
         };
         grow_both(self.name(), scene, sampler, settings, growth)
     }
 }
 
 /// How a bidirectional planner grows its trees, by its own defaults (a
-/// plan's settings may change the last two).
+/// plan's settings may change the number of steps and of uniform draws).
 #[derive(Clone, Copy)]
 struct Growth {
     /// RRT\*'s parent choice and rewiring from the first draw.
@@ -147,6 +179,16 @@ struct Growth {
     steps: usize,
     /// Draws made by the fallback before the sampler's first.
     uniform_first: usize,
+    /// How the trees grow once the sampler has begun after uniform draws
+    /// (`None`: as before).
+    after_uniform: Option<Phase>,
+}
+
+/// A growth phase: rewiring or not, and the steps per draw.
+#[derive(Clone, Copy)]
+struct Phase {
+    star: bool,
+    steps: usize,
 }
 
 /// A joining edge: forward-tree node, backward-tree node.
@@ -170,8 +212,17 @@ fn grow_both(
     settings: &PlanSettings,
     growth: Growth,
 ) -> PlanOutcome {
-    let steps = settings.extend_steps.unwrap_or(growth.steps).max(1);
     let uniform_first = settings.uniform_first.unwrap_or(growth.uniform_first);
+    // The phase after the uniform draws (the whole plan when there are none).
+    let later = match growth.after_uniform {
+        Some(p) => p,
+        None => Phase {
+            star: growth.star,
+            steps: growth.steps,
+        },
+    };
+    let first_steps = settings.extend_steps.unwrap_or(growth.steps).max(1);
+    let later_steps = settings.extend_steps.unwrap_or(later.steps).max(1);
     let mut s = Search::new(scene, settings);
     // A sampler starts before the first draw it makes: at once, or when the
     // uniform draws before it are spent.
@@ -203,7 +254,8 @@ fn grow_both(
             TreeSide::Forward => (&mut fwd, &mut bwd, scene.goal),
             TreeSide::Backward => (&mut bwd, &mut fwd, scene.start),
         };
-        let q = if s.samples < uniform_first {
+        let uniform = s.samples < uniform_first;
+        let q = if uniform {
             s.draw(&mut UniformSampler, grown, side, &target).config
         } else {
             if !begun {
@@ -212,8 +264,13 @@ fn grow_both(
             }
             s.draw(sampler, grown, side, &target).config
         };
+        let (phase_star, steps) = if uniform {
+            (growth.star, first_steps)
+        } else {
+            (later.star, later_steps)
+        };
         // Refinement after a first solution rewires, whatever the growth.
-        let star = growth.star || best.is_finite();
+        let star = phase_star || best.is_finite();
         let Some(new) = s.extend_steps(grown, side, &q, star, steps) else {
             continue;
         };

@@ -71,9 +71,9 @@ pub struct PlanSettings {
     /// fallback before the first one from its sampler. The sampler is begun
     /// (a learned one encodes the scene) only when a plan makes that many
     /// draws without a solution, so a problem that uniform draws solve soon
-    /// never pays for a network. `None` is the planner's own default: 0 for
-    /// BiRRT\* and SIL-RRT\*, [`bidir::sil_connect_uniform_first`] for
-    /// RRT-Connect (a no-op with uniform draws, whose draws are the
+    /// never pays for a network. `None` is the planner's own default:
+    /// [`bidir::sil_connect_uniform_first`] for SIL-Connect, 0 for the others
+    /// (any number is a no-op with uniform draws, whose draws are the
     /// fallback's).
     pub uniform_first: Option<usize>,
 }

@@ -63,14 +63,15 @@ impl Algorithm {
     }
 
     /// The core's tree planner for a sampler: BiRRT\* with a learned sampler
-    /// is SIL-RRT\*, which extends by [`bidir::SIL_EXTEND_STEPS`] by default.
-    /// `None` for MPNetNR.
+    /// is SIL-RRT\*, which extends by [`bidir::SIL_EXTEND_STEPS`] by default,
+    /// and RRT-Connect with one is SIL-Connect. `None` for MPNetNR.
     pub fn tree_planner(self, sampler: SamplerKind) -> Option<&'static dyn Planner> {
         match (self, sampler) {
             (Algorithm::Rrt, _) => Some(&single::Rrt),
             (Algorithm::RrtStar, _) => Some(&single::RrtStar),
             (Algorithm::BirrtStar, SamplerKind::Learned) => Some(&bidir::SilRrtStar),
             (Algorithm::BirrtStar, _) => Some(&bidir::BiRrtStar),
+            (Algorithm::RrtConnect, SamplerKind::Learned) => Some(&bidir::SilConnect),
             (Algorithm::RrtConnect, _) => Some(&bidir::RrtConnect),
             (Algorithm::MpnetNr, _) => None,
         }
@@ -182,9 +183,10 @@ pub enum PlannerKind {
     SilRrtStarWsil,
     /// MPNet with neural replanning.
     MpnetNr,
-    /// RRT-Connect with the learned sampler and the shipped model, drawing
-    /// uniformly for its first [`bidir::sil_connect_uniform_first`] draws:
-    /// the learned planner to pick when time counts.
+    /// [`bidir::SilConnect`]: uniform RRT-Connect for its first
+    /// [`bidir::sil_connect_uniform_first`] draws, then SIL-RRT\* on the same
+    /// trees with the shipped model: the learned planner to pick when time
+    /// counts.
     SilConnect,
 }
 

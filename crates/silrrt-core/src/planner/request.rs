@@ -69,8 +69,8 @@ pub struct PlanRequest {
     pub extend_steps: Option<usize>,
     /// Bidirectional planners: uniform draws before the sampler's first, so
     /// a learned sampler runs only on problems they do not solve soon
-    /// (default: RRT-Connect's per robot, see docs/planners.md; 0 for
-    /// BiRRT\*).
+    /// (default: sil-connect's per robot, see docs/planners.md; 0 for the
+    /// others).
     #[cfg_attr(feature = "clap", arg(long))]
     pub uniform_first: Option<usize>,
     /// Bidirectional planners: try the straight motion from the start to
