@@ -78,12 +78,7 @@ impl Planner for SilRrtStar {
         sampler: &mut dyn Sampler,
         settings: &PlanSettings,
     ) -> PlanOutcome {
-        let growth = Growth {
-            star: true,
-            steps: SIL_EXTEND_STEPS,
-            uniform_first: 0,
-            after_uniform: None,
-        };
+        let growth = Growth::one_phase(true, SIL_EXTEND_STEPS);
         grow_both(self.name(), scene, sampler, settings, growth)
     }
 }
@@ -138,12 +133,7 @@ impl Planner for BiRrtStar {
         sampler: &mut dyn Sampler,
         settings: &PlanSettings,
     ) -> PlanOutcome {
-        let growth = Growth {
-            star: true,
-            steps: 1,
-            uniform_first: 0,
-            after_uniform: None,
-        };
+        let growth = Growth::one_phase(true, 1);
         grow_both(self.name(), scene, sampler, settings, growth)
     }
 }
@@ -159,12 +149,7 @@ impl Planner for RrtConnect {
         sampler: &mut dyn Sampler,
         settings: &PlanSettings,
     ) -> PlanOutcome {
-        let growth = Growth {
-            star: false,
-            steps: 1,
-            uniform_first: 0,
-            after_uniform: None,
-        };
+        let growth = Growth::one_phase(false, 1);
         grow_both(self.name(), scene, sampler, settings, growth)
     }
 }
@@ -182,6 +167,19 @@ struct Growth {
     /// How the trees grow once the sampler has begun after uniform draws
     /// (`None`: as before).
     after_uniform: Option<Phase>,
+}
+
+impl Growth {
+    /// The same growth from the first draw to the last, the sampler begun
+    /// at once.
+    const fn one_phase(star: bool, steps: usize) -> Growth {
+        Growth {
+            star,
+            steps,
+            uniform_first: 0,
+            after_uniform: None,
+        }
+    }
 }
 
 /// A growth phase: rewiring or not, and the steps per draw.
