@@ -180,13 +180,7 @@ fn job_key(j: &Job) -> (String, usize, usize, u64) {
 
 pub fn run(a: BenchArgs) -> Result<()> {
     anyhow::ensure!(a.trials > 0, "--trials must be at least 1");
-    let time_limit = match a.time_limit_ms {
-        Some(ms) if ms.is_finite() && ms > 0.0 => {
-            Some(std::time::Duration::from_secs_f64(ms / 1e3))
-        }
-        Some(ms) => anyhow::bail!("--time-limit-ms must be a positive number, got {ms}"),
-        None => None,
-    };
+    let time_limit = silrrt::planner::request::time_limit_of_ms(a.time_limit_ms)?;
     anyhow::ensure!(a.max_samples != Some(0), "--max-samples must be at least 1");
     let query = a.query_mode();
     let draws = a.draws.options()?;

@@ -139,7 +139,16 @@ pub fn versus(
     keep: impl Fn(&ProblemTime) -> bool,
 ) -> Option<Versus> {
     let theirs = problem_times(records, reference);
-    let mine = problem_times(records, planner);
+    versus_times(&problem_times(records, planner), &theirs, keep)
+}
+
+/// [`versus`] on problem times already gathered: the planner's (`mine`)
+/// and the reference's (`theirs`).
+fn versus_times(
+    mine: &BTreeMap<(usize, usize), ProblemTime>,
+    theirs: &BTreeMap<(usize, usize), ProblemTime>,
+    keep: impl Fn(&ProblemTime) -> bool,
+) -> Option<Versus> {
     let pairs: Vec<(f64, f64)> = theirs
         .iter()
         .filter(|(_, r)| r.all_solved && keep(r))
@@ -184,14 +193,14 @@ pub fn versus_table(records: &[PlanRecord], reference: &str) -> String {
          median times | median of ratios |\n|---|---|---|---|---|---|---|\n",
         HARD_FOR_REFERENCE_SAMPLES
     );
+    let theirs = problem_times(records, reference);
     for name in super::planner_names(records) {
         if name == reference {
             continue;
         }
-        let all = versus(records, name, reference, |_| true);
-        let hard = versus(records, name, reference, |p| {
-            p.samples > HARD_FOR_REFERENCE_SAMPLES
-        });
+        let mine = problem_times(records, name);
+        let all = versus_times(&mine, &theirs, |_| true);
+        let hard = versus_times(&mine, &theirs, |p| p.samples > HARD_FOR_REFERENCE_SAMPLES);
         s.push_str(&format!("| {name} | {} | {} |\n", cell(all), cell(hard)));
     }
     s

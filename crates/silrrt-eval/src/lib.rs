@@ -210,10 +210,7 @@ fn run_job(
     let settings = PlanSettings {
         max_samples: overrides
             .max_samples
-            .unwrap_or_else(|| match overrides.time_limit {
-                Some(_) => usize::MAX,
-                None => job.planner.protocol_cap(&scene.robot),
-            }),
+            .unwrap_or_else(|| job.planner.default_cap(&scene.robot, overrides.time_limit)),
         time_limit: overrides.time_limit,
         uniform_first: overrides.uniform_first,
         seed: job.seed,

@@ -411,6 +411,16 @@ impl Combination {
         name.parse().ok()
     }
 
+    /// The sample cap of a plan that sets none: none at all under a time
+    /// limit (the clock replaces the protocol's cap), else
+    /// [`Combination::protocol_cap`].
+    pub fn default_cap(&self, robot: &Robot, time_limit: Option<std::time::Duration>) -> usize {
+        match time_limit {
+            Some(_) => usize::MAX,
+            None => self.protocol_cap(robot),
+        }
+    }
+
     /// The sample cap of `docs/protocol.md` §3 for its algorithm on `robot`.
     pub fn protocol_cap(&self, robot: &Robot) -> usize {
         match robot {

@@ -154,6 +154,22 @@ pub enum RequestError {
     },
 }
 
+/// A time limit in ms (`--time-limit-ms`) as a duration, checked: `None`
+/// stays none, and anything but a positive number is refused by the
+/// option's name. The benchmark's limit is checked by the same rule.
+pub fn time_limit_of_ms(ms: Option<f64>) -> Result<Option<std::time::Duration>, RequestError> {
+    match ms {
+        None => Ok(None),
+        Some(ms) if ms.is_finite() && ms > 0.0 => {
+            Ok(Some(std::time::Duration::from_secs_f64(ms / 1e3)))
+        }
+        Some(ms) => Err(RequestError::Value {
+            option: "time-limit-ms",
+            problem: format!("must be a positive number, got {ms}"),
+        }),
+    }
+}
+
 /// A request resolved for one robot: what the registry plans with.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ResolvedPlan {
@@ -268,18 +284,7 @@ impl PlanRequest {
                 format!("must be a positive number, got {}", self.bridge_sigma),
             );
         }
-        let time_limit = match self.time_limit_ms {
-            None => None,
-            Some(ms) if ms.is_finite() && ms > 0.0 => {
-                Some(std::time::Duration::from_secs_f64(ms / 1e3))
-            }
-            Some(ms) => {
-                return bad(
-                    "time-limit-ms",
-                    format!("must be a positive number, got {ms}"),
-                );
-            }
-        };
+        let time_limit = time_limit_of_ms(self.time_limit_ms)?;
         let fallback = combination.sampler.fallback(self.bridge_sigma);
         let draws = self.draw_options()?;
         if self.model.is_some() && combination.model.is_none() {
@@ -288,11 +293,9 @@ impl PlanRequest {
         let settings = PlanSettings {
             step_size: self.step_size,
             goal_bias: self.goal_bias,
-            // A time limit replaces the protocol's cap.
-            max_samples: self.max_samples.unwrap_or_else(|| match time_limit {
-                Some(_) => usize::MAX,
-                None => combination.protocol_cap(robot),
-            }),
+            max_samples: self
+                .max_samples
+                .unwrap_or_else(|| combination.default_cap(robot, time_limit)),
             anytime: self.anytime,
             seed: self.seed,
             record_events: false,
