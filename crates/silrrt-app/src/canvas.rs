@@ -18,6 +18,9 @@ pub enum Handle {
     Resize,
     /// The knob beyond the box's top edge: drag to rotate.
     Rotate,
+    /// A polygon's vertex, by index: drag to move it (the polygon stays
+    /// convex, or the move is refused).
+    Vertex(usize),
 }
 
 /// A drag in progress on the canvas: what it grabbed and where.
@@ -75,6 +78,11 @@ pub fn handles(o: &Obstacle) -> Vec<(Handle, [f64; 2])> {
         Obstacle::Ball2d { center, radius } => {
             vec![(Handle::Resize, [center[0] + radius, center[1]])]
         }
+        Obstacle::Polygon2d { ref vertices } => vertices
+            .iter()
+            .enumerate()
+            .map(|(k, v)| (Handle::Vertex(k), *v))
+            .collect(),
         _ => Vec::new(),
     }
 }
@@ -91,6 +99,8 @@ pub fn contains(o: &Obstacle, p: [f64; 2]) -> bool {
             lx.abs() <= h[0] && ly.abs() <= h[1]
         }
         Obstacle::Ball2d { center, radius } => (p[0] - center[0]).hypot(p[1] - center[1]) <= radius,
+        Obstacle::Polygon2d { ref vertices } => silrrt_core::geometry::polygon::edges(vertices)
+            .all(|(a, b)| silrrt_core::geometry::polygon::cross(a, b, p) >= 0.0),
         _ => false,
     }
 }
@@ -200,7 +210,7 @@ pub fn pick3(
 /// The edit that dragging a resize or rotate handle of 3D obstacle `i`
 /// makes, the pointer at `p` in the handle's horizontal plane.
 pub fn handle_edit3(parts: &SceneParts, i: usize, handle: Handle, p: [f64; 2]) -> Option<Edit> {
-    let o = *parts.obstacles.get(i)?;
+    let o = parts.obstacles.get(i)?.clone();
     let edited = match (o, handle) {
         (
             Obstacle::Box3d {
@@ -272,11 +282,12 @@ pub fn drag_edit(
             })
         }
         Selection::Obstacle(i) => {
-            let o = *parts.obstacles.get(i)?;
+            let o = parts.obstacles.get(i)?;
             match handle {
                 Handle::Body => Some(Edit::MoveObstacle(i, moved(grabbed_at))),
-                Handle::Resize => Some(Edit::SetObstacle(i, resized(&o, p))),
-                Handle::Rotate => Some(Edit::SetObstacle(i, rotated(&o, p))),
+                Handle::Vertex(k) => Some(Edit::MoveVertex(i, k, p)),
+                Handle::Resize => Some(Edit::SetObstacle(i, resized(o, p))),
+                Handle::Rotate => Some(Edit::SetObstacle(i, rotated(o, p))),
             }
         }
     }
@@ -285,7 +296,7 @@ pub fn drag_edit(
 /// The obstacle with its corner (box, in its own frame) or rim at `p`.
 fn resized(o: &Obstacle, p: [f64; 2]) -> Obstacle {
     let c = center_of(o);
-    match *o {
+    match o.clone() {
         Obstacle::Box2d { center, angle, .. } => {
             let [lx, ly] = to_frame(center, angle, p);
             Obstacle::Box2d {
@@ -304,7 +315,7 @@ fn resized(o: &Obstacle, p: [f64; 2]) -> Obstacle {
 
 /// The box turned so that its rotate knob points at `p`.
 fn rotated(o: &Obstacle, p: [f64; 2]) -> Obstacle {
-    match *o {
+    match o.clone() {
         Obstacle::Box2d {
             center,
             half_extents,
@@ -381,6 +392,26 @@ mod tests {
             }
             other => panic!("{other:?}"),
         }
+    }
+
+    #[test]
+    fn polygon_vertices_are_handles_and_drags_move_them() {
+        let mut p = parts();
+        p.obstacles = vec![Obstacle::Polygon2d {
+            vertices: vec![[10.0, 10.0], [14.0, 10.0], [12.0, 14.0]],
+        }];
+        let sel = Selection::Obstacle(0);
+        assert_eq!(
+            pick(&p, Selection::None, [12.0, 11.0], 0.3),
+            Some((sel, Handle::Body))
+        );
+        assert_eq!(pick(&p, Selection::None, [10.5, 13.0], 0.3), None);
+        assert_eq!(
+            pick(&p, sel, [14.1, 10.1], 0.3),
+            Some((sel, Handle::Vertex(1)))
+        );
+        let e = drag_edit(&p, sel, Handle::Vertex(2), [0.0; 2], [12.0, 16.0], [0.0; 3]);
+        assert_eq!(e, Some(Edit::MoveVertex(0, 2, [12.0, 16.0])));
     }
 
     #[test]

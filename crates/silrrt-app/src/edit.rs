@@ -33,6 +33,12 @@ pub enum Edit {
     AddBox([f64; 3]),
     /// A new ball at a workspace point.
     AddBall([f64; 3]),
+    /// A new convex polygon (a hexagon) around a workspace point, 2D only.
+    AddPolygon([f64; 3]),
+    /// Moves one vertex of a polygon: obstacle index, vertex index, the
+    /// vertex's new position. Refused when the polygon would stop being
+    /// convex.
+    MoveVertex(usize, usize, [f64; 2]),
     /// Removes an obstacle.
     Delete(usize),
     /// Moves an obstacle's centre.
@@ -80,6 +86,15 @@ pub enum EditError {
         /// Coordinates the robot has.
         want: usize,
     },
+    /// The obstacle is not a polygon, or has no such vertex.
+    #[error("obstacle {0} has no vertex {1}")]
+    NoVertex(usize, usize),
+    /// Polygons are 2D obstacles.
+    #[error("polygons are for 2D workspaces")]
+    PolygonIn3d,
+    /// The edit would leave a polygon that is not strictly convex.
+    #[error("obstacle {0}: {1}")]
+    NotConvex(usize, silrrt_core::geometry::polygon::PolygonFault),
     /// A number that must be positive and finite is not.
     #[error("the {0} must be a positive number, got {1}")]
     NotPositive(&'static str, f64),
@@ -91,6 +106,24 @@ pub fn apply(parts: &mut SceneParts, edit: &Edit) -> Result<(), EditError> {
     match edit {
         Edit::AddBox(c) => parts.obstacles.push(new_box(dims, *c)),
         Edit::AddBall(c) => parts.obstacles.push(new_ball(dims, *c)),
+        Edit::AddPolygon(c) => {
+            if dims != 2 {
+                return Err(EditError::PolygonIn3d);
+            }
+            parts.obstacles.push(new_polygon(*c));
+        }
+        Edit::MoveVertex(i, k, to) => {
+            check_index(parts, *i)?;
+            let Obstacle::Polygon2d { vertices } = &parts.obstacles[*i] else {
+                return Err(EditError::NoVertex(*i, *k));
+            };
+            let mut moved = vertices.clone();
+            let v = moved.get_mut(*k).ok_or(EditError::NoVertex(*i, *k))?;
+            *v = *to;
+            silrrt_core::geometry::polygon::check_convex(&moved)
+                .map_err(|fault| EditError::NotConvex(*i, fault))?;
+            parts.obstacles[*i] = Obstacle::Polygon2d { vertices: moved };
+        }
         Edit::Delete(i) => {
             check_index(parts, *i)?;
             parts.obstacles.remove(*i);
@@ -108,7 +141,11 @@ pub fn apply(parts: &mut SceneParts, edit: &Edit) -> Result<(), EditError> {
                     want: dims,
                 });
             }
-            parts.obstacles[*i] = clamp_sizes(*o);
+            if let Obstacle::Polygon2d { vertices } = o {
+                silrrt_core::geometry::polygon::check_convex(vertices)
+                    .map_err(|fault| EditError::NotConvex(*i, fault))?;
+            }
+            parts.obstacles[*i] = clamp_sizes(o.clone());
         }
         Edit::SetStart(q) => parts.start = check_config(parts, "start", q)?,
         Edit::SetGoal(q) => parts.goal = check_config(parts, "goal", q)?,
@@ -184,20 +221,48 @@ fn new_ball(dims: usize, c: [f64; 3]) -> Obstacle {
     }
 }
 
-/// The centre of an obstacle as three numbers (z = 0 in 2D).
+/// Half the width of the hexagon [`Edit::AddPolygon`] adds.
+const NEW_POLYGON_RADIUS: f64 = 2.0;
+
+fn new_polygon(c: [f64; 3]) -> Obstacle {
+    let vertices = (0..6)
+        .map(|k| {
+            let a = std::f64::consts::TAU * k as f64 / 6.0;
+            [
+                c[0] + NEW_POLYGON_RADIUS * a.cos(),
+                c[1] + NEW_POLYGON_RADIUS * a.sin(),
+            ]
+        })
+        .collect();
+    Obstacle::Polygon2d { vertices }
+}
+
+/// The centre of an obstacle as three numbers (z = 0 in 2D); a polygon's
+/// is the mean of its vertices.
 pub fn center_of(o: &Obstacle) -> [f64; 3] {
     match *o {
         Obstacle::Box2d { center, .. } | Obstacle::Ball2d { center, .. } => {
             [center[0], center[1], 0.0]
+        }
+        Obstacle::Polygon2d { ref vertices } => {
+            let [x, y] = silrrt_core::geometry::polygon::vertex_mean(vertices);
+            [x, y, 0.0]
         }
         Obstacle::Box3d { center, .. } | Obstacle::Ball3d { center, .. } => center,
     }
 }
 
 fn set_center(o: &mut Obstacle, to: [f64; 3]) {
+    let from = center_of(o);
     match o {
         Obstacle::Box2d { center, .. } | Obstacle::Ball2d { center, .. } => {
             *center = [to[0], to[1]];
+        }
+        Obstacle::Polygon2d { vertices } => {
+            for v in vertices {
+                v[0] += to[0] - from[0];
+                v[1] += to[1] - from[1];
+            }
         }
         Obstacle::Box3d { center, .. } | Obstacle::Ball3d { center, .. } => *center = to,
     }
@@ -239,6 +304,7 @@ fn clamp_sizes(o: Obstacle) -> Obstacle {
             center,
             radius: c(radius),
         },
+        polygon @ Obstacle::Polygon2d { .. } => polygon,
     }
 }
 
@@ -287,7 +353,18 @@ fn convert_robot(parts: &mut SceneParts, robot: Robot) {
 }
 
 fn change_dims(o: &Obstacle, dims: usize, mid: f64) -> Obstacle {
-    match (*o, dims) {
+    match (o.clone(), dims) {
+        // A 3D workspace has no polygons: the polygon's bounding box,
+        // extruded.
+        (Obstacle::Polygon2d { vertices }, 3) => {
+            let (lo, hi) = silrrt_core::geometry::polygon::bounding_box(&vertices);
+            let half = [0.5 * (hi[0] - lo[0]), 0.5 * (hi[1] - lo[1])];
+            Obstacle::Box3d {
+                center: [0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]), mid],
+                half_extents: [half[0], half[1], half[0].max(1.0)],
+                rotation: [0.0; 3],
+            }
+        }
         (
             Obstacle::Box2d {
                 center,

@@ -29,7 +29,10 @@ pub const SHORTCUTS: &[(&str, &str)] = &[
     ("F", "finish the replay"),
     ("Ctrl+Z / Ctrl+Y", "undo / redo"),
     ("Delete", "delete the selected obstacle"),
-    ("B / O", "add a box / a ball at the canvas centre"),
+    (
+        "B / O / G",
+        "add a box / a ball / a polygon at the canvas centre",
+    ),
     ("Ctrl+S", "save the scene"),
     ("P", "screenshot to screenshots/"),
     ("0", "reset the view"),

@@ -215,7 +215,7 @@ impl Workbench {
                 s => s,
             };
         }
-        if let Edit::AddBox(_) | Edit::AddBall(_) = edit {
+        if let Edit::AddBox(_) | Edit::AddBall(_) | Edit::AddPolygon(_) = edit {
             self.selection = Selection::Obstacle(self.parts.obstacles.len() - 1);
         }
         if matches!(edit, Edit::Replace(_) | Edit::SetRobot(_)) {

@@ -279,3 +279,66 @@ fn every_shipped_scene_loads_and_round_trips() {
         assert_eq!(again.obstacles, s.obstacles, "{}", p.display());
     }
 }
+
+#[test]
+fn polygons_load_and_bad_ones_name_their_field() {
+    let with = |vertices: serde_json::Value| {
+        edit(|v| {
+            v["obstacles"]
+                .as_array_mut()
+                .unwrap()
+                .push(serde_json::json!({ "polygon": { "vertices": vertices } }))
+        })
+    };
+    let s = Scene::from_json(
+        "good.json",
+        &with(serde_json::json!([[25, 20], [29, 21], [27, 26]])),
+    )
+    .unwrap();
+    assert_eq!(s.obstacles.len(), 3);
+    // Planning respects it: a point inside the triangle is in collision.
+    let mut checker = s.checker();
+    let inside = silrrt_core::config::Config::from_slice(&[27.0, 22.0]).unwrap();
+    assert!(!checker.config_valid(&inside));
+    let path = "obstacles[2].polygon.vertices";
+    expect(
+        &with(serde_json::json!([[25, 20], [29, 21]])),
+        path,
+        "at least 3 vertices, got 2",
+    );
+    expect(
+        &with(serde_json::json!([[27, 26], [29, 21], [25, 20]])),
+        path,
+        "counter-clockwise",
+    );
+    expect(
+        &with(serde_json::json!([[20, 20], [28, 20], [21, 21], [20, 28]])),
+        path,
+        "does not turn left at vertex 2",
+    );
+    expect(
+        &with(serde_json::json!([[25, 20], [29, 21], [29, 21], [27, 26]])),
+        path,
+        "vertices 1 and 2 coincide",
+    );
+    expect(
+        &with(serde_json::json!([[25, 20], [29], [27, 26]])),
+        "obstacles[2].polygon.vertices[1]",
+        "must have 2 numbers",
+    );
+    expect(
+        &with(serde_json::json!([[25, 20], [29, 1e300], [27, 26]])),
+        "obstacles[2].polygon.vertices[1][1]",
+        "within",
+    );
+    // Polygons are 2D obstacles.
+    let three_d = edit(|v| {
+        v["robot"] = serde_json::json!({"kind": "point3d"});
+        v["bounds"] = serde_json::json!({"min": [0, 0, 0], "max": [32, 32, 32]});
+        v["obstacles"] =
+            serde_json::json!([{ "polygon": { "vertices": [[1, 1], [2, 1], [1, 2]] } }]);
+        v["start"] = serde_json::json!([5, 5, 5]);
+        v["goal"] = serde_json::json!([30, 30, 30]);
+    });
+    expect(&three_d, "obstacles[0].polygon", "2D workspaces");
+}

@@ -45,6 +45,26 @@ fn inflated_outline(o: &Obstacle) -> Vec<[f64; 2]> {
                 })
                 .collect()
         }
+        Obstacle::Polygon2d { ref vertices } => {
+            // Each side pushed out by MARGIN: a corner moves to where its two
+            // sides' offset lines meet, `v + MARGIN (n1 + n2) / (1 + n1·n2)`
+            // for the sides' unit outward normals.
+            let n = vertices.len();
+            let normal = |a: [f64; 2], b: [f64; 2]| {
+                let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+                let len = dx.hypot(dy);
+                [dy / len, -dx / len]
+            };
+            (0..n)
+                .map(|i| {
+                    let v = vertices[i];
+                    let n1 = normal(vertices[(i + n - 1) % n], v);
+                    let n2 = normal(v, vertices[(i + 1) % n]);
+                    let k = MARGIN / (1.0 + n1[0] * n2[0] + n1[1] * n2[1]);
+                    [v[0] + k * (n1[0] + n2[0]), v[1] + k * (n1[1] + n2[1])]
+                })
+                .collect()
+        }
         _ => Vec::new(),
     }
 }
@@ -125,6 +145,22 @@ mod tests {
             "start":[1,1],"goal":[4,5]}"#,
         );
         assert!((shortest_path_2d(&s).unwrap() - 5.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn around_a_polygon_by_its_corners() {
+        // A triangle with its apex at (5, 7) and base from (3, 3) to (7, 3):
+        // from (5, 1) to (5, 9) the way round goes by a base corner, from
+        // which the goal is in sight (the side to the apex is steeper).
+        let s = scene(
+            r#"{"version":1,"name":"p","robot":{"kind":"point2d"},
+            "bounds":{"min":[0,0],"max":[10,10]},
+            "obstacles":[{"polygon":{"vertices":[[3,3],[7,3],[5,7]]}}],
+            "start":[5,1],"goal":[5,9]}"#,
+        );
+        let want = 8f64.sqrt() + 40f64.sqrt();
+        let got = shortest_path_2d(&s).unwrap();
+        assert!((got - want).abs() < 1e-4, "{got} vs {want}");
     }
 
     #[test]

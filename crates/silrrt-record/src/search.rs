@@ -62,7 +62,8 @@ pub fn log_scene(rec: &Recorder, base: &str, scene: &Scene, timeless: bool) {
                 br.push([radius as f32, radius as f32]);
             }
         }
-        // Rerun's Boxes2D are axis-aligned: rotated boxes go in as closed strips.
+        // Rerun's Boxes2D are axis-aligned: rotated boxes and polygons go
+        // in as closed strips.
         let strips: Vec<Vec<[f32; 2]>> = scene
             .obstacles
             .iter()
@@ -73,13 +74,9 @@ pub fn log_scene(rec: &Recorder, base: &str, scene: &Scene, timeless: bool) {
                     angle,
                 } => {
                     let c = rect_corners(center, half_extents, angle);
-                    Some(
-                        [c[0], c[1], c[2], c[3], c[0]]
-                            .iter()
-                            .map(|p| [p[0] as f32, p[1] as f32])
-                            .collect(),
-                    )
+                    Some(closed_strip(&c))
                 }
+                Obstacle::Polygon2d { ref vertices } => Some(closed_strip(vertices)),
                 _ => None,
             })
             .collect();
@@ -282,4 +279,13 @@ pub fn log_path(rec: &Recorder, base: &str, scene: &Scene, path: &[Config]) {
                 .with_colors([color(palette::PATH)]),
         );
     }
+}
+
+/// A closed outline as a line strip: the corners, then the first again.
+fn closed_strip(corners: &[[f64; 2]]) -> Vec<[f32; 2]> {
+    corners
+        .iter()
+        .chain(corners.first())
+        .map(|p| [p[0] as f32, p[1] as f32])
+        .collect()
 }

@@ -73,10 +73,11 @@ impl Part {
 /// One painted shape, in world coordinates; widths are in world units.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Shape2 {
-    /// A filled convex quad.
-    Quad {
+    /// A filled convex polygon (a box, a body's rectangle, a polygon
+    /// obstacle).
+    Convex {
         /// Corners, in order.
-        corners: [Vec2; 4],
+        corners: Vec<Vec2>,
         /// Fill.
         fill: Rgba,
     },
@@ -188,8 +189,8 @@ pub fn shapes(frame: &Frame, world_per_px: f32) -> Vec<(Part, Shape2)> {
     let corners = [lo, Vec2::new(hi.x, lo.y), hi, Vec2::new(lo.x, hi.y)];
     out.push((
         Part::Workspace,
-        Shape2::Quad {
-            corners,
+        Shape2::Convex {
+            corners: corners.to_vec(),
             fill: palette::BACKGROUND,
         },
     ));
@@ -212,13 +213,17 @@ pub fn shapes(frame: &Frame, world_per_px: f32) -> Vec<(Part, Shape2)> {
                 center,
                 half_extents,
                 angle,
-            } => Shape2::Quad {
-                corners: rect_corners(center, half_extents, angle).map(v2),
+            } => Shape2::Convex {
+                corners: rect_corners(center, half_extents, angle).map(v2).to_vec(),
                 fill: palette::OBSTACLE,
             },
             Obstacle::Ball2d { center, radius } => {
                 disc(v2(center), radius as f32, palette::OBSTACLE)
             }
+            Obstacle::Polygon2d { ref vertices } => Shape2::Convex {
+                corners: vertices.iter().map(|&v| v2(v)).collect(),
+                fill: palette::OBSTACLE,
+            },
             _ => continue,
         };
         out.push((Part::Obstacle, shape));
@@ -255,8 +260,8 @@ pub fn shapes(frame: &Frame, world_per_px: f32) -> Vec<(Part, Shape2)> {
                     let c = r.corners().map(v2);
                     out.push((
                         Part::Body,
-                        Shape2::Quad {
-                            corners: c,
+                        Shape2::Convex {
+                            corners: c.to_vec(),
                             fill: palette::BODY_FILL,
                         },
                     ));
@@ -302,7 +307,7 @@ pub fn shapes(frame: &Frame, world_per_px: f32) -> Vec<(Part, Shape2)> {
 /// Tessellates one shape into `m`.
 fn tessellate(m: &mut Mesh, shape: &Shape2) {
     match shape {
-        Shape2::Quad { corners, fill } => m.quad2(*corners, *fill),
+        Shape2::Convex { corners, fill } => m.convex2(corners, *fill),
         Shape2::Discs {
             centers,
             radius,

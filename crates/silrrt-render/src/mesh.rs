@@ -106,9 +106,10 @@ impl Mesh {
         self.polyline2(&pts, w, color);
     }
 
-    /// A filled convex quad given by its corners, in z = 0.
-    pub fn quad2(&mut self, corners: [Vec2; 4], color: Rgba) {
-        self.convex(Layer::Scene, &corners.map(|p| p.extend(0.0)), color);
+    /// A filled convex polygon given by its corners, in z = 0.
+    pub fn convex2(&mut self, corners: &[Vec2], color: Rgba) {
+        let corners: Vec<Vec3> = corners.iter().map(|p| p.extend(0.0)).collect();
+        self.convex(Layer::Scene, &corners, color);
     }
 
     /// The closed outline of a polygon, `w` wide.

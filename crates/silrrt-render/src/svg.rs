@@ -74,7 +74,7 @@ fn element(
     px_per_world: f32,
 ) -> Box<dyn svg::Node> {
     match shape {
-        Shape2::Quad { corners, fill } => Box::new(filled(
+        Shape2::Convex { corners, fill } => Box::new(filled(
             Polygon::new().set("points", points(corners.iter().map(|&p| to_px(p)))),
             *fill,
         )),

@@ -161,10 +161,17 @@ pub(super) fn endpoints_section(app: &mut App, ui: &mut Ui) {
 pub(super) fn obstacles_section(app: &mut App, ui: &mut Ui) {
     ui.horizontal(|ui| {
         if ui.button("+ box").clicked() {
-            add_at_centre(app, false);
+            add_at_centre(app, Edit::AddBox);
         }
         if ui.button("+ ball").clicked() {
-            add_at_centre(app, true);
+            add_at_centre(app, Edit::AddBall);
+        }
+        let planar = app.workbench.parts().robot.workspace_dims() == 2;
+        if ui
+            .add_enabled(planar, egui::Button::new("+ polygon"))
+            .clicked()
+        {
+            add_at_centre(app, Edit::AddPolygon);
         }
         let has = matches!(app.workbench.selection, Selection::Obstacle(_));
         if ui.add_enabled(has, egui::Button::new("delete")).clicked() {
@@ -180,6 +187,7 @@ pub(super) fn obstacles_section(app: &mut App, ui: &mut Ui) {
                 let c = center_of(o);
                 let kind = match o {
                     Obstacle::Box2d { .. } | Obstacle::Box3d { .. } => "box",
+                    Obstacle::Polygon2d { .. } => "polygon",
                     _ => "ball",
                 };
                 let selected = app.workbench.selection == Selection::Obstacle(i);
@@ -209,7 +217,7 @@ fn obstacle_details(app: &mut App, ui: &mut Ui, obstacles: &[Obstacle]) {
     };
     if let Some(o) = obstacles.get(i) {
         ui.label(format!("obstacle {i}"));
-        let mut edited = *o;
+        let mut edited = o.clone();
         let changed = match &mut edited {
             Obstacle::Box2d {
                 center,
@@ -234,6 +242,13 @@ fn obstacle_details(app: &mut App, ui: &mut Ui, obstacles: &[Obstacle]) {
             }
             Obstacle::Ball3d { center, radius } => {
                 drag_row(ui, "centre", center, 0.1) | drag1(ui, "radius", radius, 0.05)
+            }
+            Obstacle::Polygon2d { vertices } => {
+                ui.label(format!(
+                    "{} vertices: drag one on the canvas",
+                    vertices.len()
+                ));
+                false
             }
         };
         if changed {

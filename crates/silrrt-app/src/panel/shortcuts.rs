@@ -25,6 +25,7 @@ pub(super) fn shortcuts(app: &mut App, ctx: &egui::Context) {
             Key::Delete,
             Key::B,
             Key::O,
+            Key::G,
             Key::P,
             Key::Num0,
             Key::F1,
@@ -53,8 +54,9 @@ pub(super) fn shortcuts(app: &mut App, ctx: &egui::Context) {
             Key::R => w.reset(),
             Key::F => finish(app),
             Key::Delete => w.delete_selected(),
-            Key::B => add_at_centre(app, false),
-            Key::O => add_at_centre(app, true),
+            Key::B => add_at_centre(app, Edit::AddBox),
+            Key::O => add_at_centre(app, Edit::AddBall),
+            Key::G => add_at_centre(app, Edit::AddPolygon),
             Key::P => app.requests.screenshot = true,
             Key::Num0 => {
                 w.view = Default::default();
@@ -72,19 +74,17 @@ pub(super) fn finish(app: &mut App) {
     }
 }
 
-pub(super) fn add_at_centre(app: &mut App, ball: bool) {
+/// Adds the obstacle `add` makes at the workspace's centre.
+pub(super) fn add_at_centre(app: &mut App, add: fn([f64; 3]) -> Edit) {
     let b = app.workbench.parts().bounds;
     let c = [
         0.5 * (b.min[0] + b.max[0]),
         0.5 * (b.min[1] + b.max[1]),
         0.5 * (b.min[2] + b.max[2]),
     ];
-    let e = if ball {
-        Edit::AddBall(c)
-    } else {
-        Edit::AddBox(c)
-    };
-    let _ = app.workbench.apply(&e);
+    if let Err(e) = app.workbench.apply(&add(c)) {
+        app.workbench.say(e.to_string(), true);
+    }
 }
 
 pub(super) fn save_scene(app: &mut App) {

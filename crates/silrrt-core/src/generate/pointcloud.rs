@@ -4,6 +4,7 @@
 //! on every machine.
 
 use crate::geometry::Obstacle;
+use crate::geometry::polygon;
 use rand::RngExt;
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
@@ -97,6 +98,7 @@ fn boundary_measure(o: &Obstacle) -> f64 {
             half_extents: h, ..
         } => 4.0 * (h[0] + h[1]),
         Obstacle::Ball2d { radius, .. } => TAU * radius,
+        Obstacle::Polygon2d { ref vertices } => polygon::perimeter(vertices),
         Obstacle::Box3d {
             half_extents: h, ..
         } => 8.0 * (h[0] * h[1] + h[1] * h[2] + h[0] * h[2]),
@@ -110,6 +112,7 @@ fn interior_measure(o: &Obstacle) -> f64 {
             half_extents: h, ..
         } => 4.0 * h[0] * h[1],
         Obstacle::Ball2d { radius, .. } => PI * radius * radius,
+        Obstacle::Polygon2d { ref vertices } => polygon::signed_area(vertices),
         Obstacle::Box3d {
             half_extents: h, ..
         } => 8.0 * h[0] * h[1] * h[2],
@@ -172,6 +175,10 @@ fn surface_point(o: &Obstacle, rng: &mut ChaCha8Rng) -> [f64; 3] {
                 0.0,
             ]
         }
+        Obstacle::Polygon2d { ref vertices } => {
+            let [x, y] = polygon::boundary_point(vertices, u() * polygon::perimeter(vertices));
+            [x, y, 0.0]
+        }
         Obstacle::Box3d {
             center,
             half_extents: h,
@@ -233,6 +240,10 @@ fn interior_point(o: &Obstacle, rng: &mut ChaCha8Rng) -> [f64; 3] {
                 0.0,
             ]
         }
+        Obstacle::Polygon2d { ref vertices } => {
+            let [x, y] = polygon::interior_point(vertices, u(), u(), u());
+            [x, y, 0.0]
+        }
         Obstacle::Box3d {
             center,
             half_extents: h,
@@ -276,11 +287,20 @@ mod tests {
                 center: [20.0, 20.0],
                 radius: 2.0,
             },
+            Obstacle::Polygon2d {
+                vertices: vec![[25.0, 2.0], [30.0, 3.0], [28.0, 7.0]],
+            },
         ];
         let world = CollisionWorld::build(2, &obstacles);
         let mut rng = ChaCha8Rng::seed_from_u64(3);
         let cloud = PointCloud::sample(2, &obstacles, 500, &mut rng);
         use crate::geometry::world::Vec2;
+        // The polygon, a sixth of the boundary, gets its share of points.
+        let on_polygon = cloud
+            .surface
+            .chunks(2)
+            .filter(|p| p[0] > 24.0 && p[1] < 8.0);
+        assert!(on_polygon.count() > 20);
         for p in cloud.interior.chunks(2) {
             assert!(!world.point2_free(Vec2::new(p[0], p[1])));
         }
@@ -292,7 +312,16 @@ mod tests {
             let (lx, ly) = (c * dx + s * dy, -s * dx + c * dy);
             let on_box = ((lx.abs() - 3.0).abs() < 1e-9 && ly.abs() <= 1.0 + 1e-9)
                 || ((ly.abs() - 1.0).abs() < 1e-9 && lx.abs() <= 3.0 + 1e-9);
-            assert!(on_box || (d_ball - 2.0).abs() < 1e-9, "{p:?}");
+            let Obstacle::Polygon2d { vertices } = &obstacles[2] else {
+                unreachable!()
+            };
+            let on_polygon = polygon::edges(vertices).any(|(a, b)| {
+                let len = ((b[0] - a[0]).powi(2) + (b[1] - a[1]).powi(2)).sqrt();
+                polygon::cross(a, b, [p[0], p[1]]).abs() < 1e-9 * len
+                    && p[0] >= a[0].min(b[0]) - 1e-9
+                    && p[0] <= a[0].max(b[0]) + 1e-9
+            });
+            assert!(on_box || on_polygon || (d_ball - 2.0).abs() < 1e-9, "{p:?}");
         }
         // The surface alone is the same points from the same generator.
         let mut rng = ChaCha8Rng::seed_from_u64(3);

@@ -18,6 +18,9 @@
 //! A rectangle is tested by separating axes against a box (the four axes of
 //! the two), and by its point nearest the centre against a ball.
 //!
+//! Convex polygons (2D) are tested one at a time by separating axes: their
+//! edge normals, then the segment's normal or the rectangle's two axes.
+//!
 //! Touching counts as a hit. Points have their own, cheaper tests, which
 //! the segment tests reduce to when both ends coincide.
 
@@ -102,6 +105,109 @@ struct BallChunk<const D: usize> {
 pub struct ObstacleLanes<const D: usize> {
     boxes: Vec<BoxChunk<D>>,
     balls: Vec<BallChunk<D>>,
+    /// 2D only: convex polygons, tested one at a time (their vertex counts
+    /// differ, so they do not share lanes).
+    polygons: Vec<LanePolygon>,
+}
+
+/// One convex polygon for the exact tests: its inflated bounding box, its
+/// vertices, and per edge the outward normal `n` and offset `n · v`, so a
+/// point `p` is inside when `n · p <= offset` for every edge.
+#[derive(Clone, Debug)]
+struct LanePolygon {
+    lo: [f64; 2],
+    hi: [f64; 2],
+    vertices: Vec<[f64; 2]>,
+    normals: Vec<[f64; 2]>,
+    offsets: Vec<f64>,
+}
+
+impl LanePolygon {
+    /// Lays out a counter-clockwise convex polygon.
+    fn new(vertices: &[[f64; 2]]) -> Self {
+        let (mut lo, mut hi) = super::polygon::bounding_box(vertices);
+        for j in 0..2 {
+            let margin = 1e-9 * (1.0 + lo[j].abs().max(hi[j].abs()) + (hi[j] - lo[j]));
+            lo[j] -= margin;
+            hi[j] += margin;
+        }
+        let (normals, offsets) = super::polygon::edges(vertices)
+            .map(|(a, b)| {
+                // Counter-clockwise, so outward is to the right of a → b.
+                let n = [b[1] - a[1], a[0] - b[0]];
+                (n, n[0] * a[0] + n[1] * a[1])
+            })
+            .unzip();
+        LanePolygon {
+            lo,
+            hi,
+            vertices: vertices.to_vec(),
+            normals,
+            offsets,
+        }
+    }
+
+    #[inline(always)]
+    fn meets_box(&self, lo: [f64; 2], hi: [f64; 2]) -> bool {
+        lo[0] <= self.hi[0] && hi[0] >= self.lo[0] && lo[1] <= self.hi[1] && hi[1] >= self.lo[1]
+    }
+
+    /// Whether the polygon contains `p`, boundary included.
+    #[inline(always)]
+    fn contains(&self, p: [f64; 2]) -> bool {
+        let mut inside = true;
+        for (n, off) in self.normals.iter().zip(&self.offsets) {
+            inside &= n[0] * p[0] + n[1] * p[1] <= *off;
+        }
+        inside
+    }
+
+    /// Whether the segment `a`–`b` meets the polygon: separating axes, the
+    /// polygon's edge normals and the segment's own normal.
+    #[inline(always)]
+    fn meets_segment(&self, a: [f64; 2], b: [f64; 2]) -> bool {
+        for (n, off) in self.normals.iter().zip(&self.offsets) {
+            let (pa, pb) = (n[0] * a[0] + n[1] * a[1], n[0] * b[0] + n[1] * b[1]);
+            if pa.min(pb) > *off {
+                return false;
+            }
+        }
+        let m = [a[1] - b[1], b[0] - a[0]];
+        let at = m[0] * a[0] + m[1] * a[1];
+        let (mut above, mut below) = (true, true);
+        for v in &self.vertices {
+            let pv = m[0] * v[0] + m[1] * v[1];
+            above &= pv > at;
+            below &= pv < at;
+        }
+        !(above | below)
+    }
+
+    /// Whether the rectangle meets the polygon: separating axes, the
+    /// polygon's edge normals and the rectangle's two axes.
+    #[inline(always)]
+    fn meets_rect(&self, r: &LaneRect) -> bool {
+        for (n, off) in self.normals.iter().zip(&self.offsets) {
+            let centre = n[0] * r.center[0] + n[1] * r.center[1];
+            let reach = (n[0] * r.u[0] + n[1] * r.u[1]).abs() * r.half[0]
+                + (n[0] * r.v[0] + n[1] * r.v[1]).abs() * r.half[1];
+            if centre - reach > *off {
+                return false;
+            }
+        }
+        for (axis, half) in [(r.u, r.half[0]), (r.v, r.half[1])] {
+            let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+            for v in &self.vertices {
+                let p = axis[0] * (v[0] - r.center[0]) + axis[1] * (v[1] - r.center[1]);
+                lo = lo.min(p);
+                hi = hi.max(p);
+            }
+            if lo > half || hi < -half {
+                return false;
+            }
+        }
+        true
+    }
 }
 
 /// One box in its own frame: centre, rotation rows, half extents.
@@ -113,8 +219,9 @@ impl<const D: usize> ObstacleLanes<D> {
     pub fn build(obstacles: &[Obstacle]) -> Self {
         let mut boxes: Vec<LocalBox<D>> = Vec::new();
         let mut balls: Vec<([f64; D], f64)> = Vec::new();
+        let mut polygons = Vec::new();
         for o in obstacles {
-            match (*o, D) {
+            match (o, D) {
                 (
                     Obstacle::Box2d {
                         center,
@@ -135,6 +242,7 @@ impl<const D: usize> ObstacleLanes<D> {
                 (Obstacle::Ball2d { center, radius }, 2) => {
                     balls.push((take(&[center[0], center[1], 0.0]), radius * radius));
                 }
+                (Obstacle::Polygon2d { vertices }, 2) => polygons.push(LanePolygon::new(vertices)),
                 (
                     Obstacle::Box3d {
                         center,
@@ -143,17 +251,17 @@ impl<const D: usize> ObstacleLanes<D> {
                     },
                     3,
                 ) => {
-                    let m = glam::DMat3::from_quat(box3d_rotation(rotation));
+                    let m = glam::DMat3::from_quat(box3d_rotation(*rotation));
                     // Columns of the rotation are the box's axes in the world.
                     let rows = [
                         m.x_axis.to_array(),
                         m.y_axis.to_array(),
                         m.z_axis.to_array(),
                     ];
-                    boxes.push((take(&center), take_rows(&rows), take(&half_extents)));
+                    boxes.push((take(center), take_rows(&rows), take(half_extents)));
                 }
                 (Obstacle::Ball3d { center, radius }, 3) => {
-                    balls.push((take(&center), radius * radius));
+                    balls.push((take(center), radius * radius));
                 }
                 _ => {}
             }
@@ -161,6 +269,7 @@ impl<const D: usize> ObstacleLanes<D> {
         ObstacleLanes {
             boxes: boxes.chunks(LANES).map(box_chunk).collect(),
             balls: balls.chunks(LANES).map(ball_chunk).collect(),
+            polygons,
         }
     }
 
@@ -190,6 +299,12 @@ impl<const D: usize> ObstacleLanes<D> {
                 return false;
             }
         }
+        for poly in &self.polygons {
+            let q = [p[0], p[1]];
+            if poly.meets_box(q, q) && poly.contains(q) {
+                return false;
+            }
+        }
         true
     }
 
@@ -212,6 +327,13 @@ impl<const D: usize> ObstacleLanes<D> {
         }
         for c in &self.boxes {
             if c.reach.meets(&lo, &hi) && box_chunk_hit(c, &a, &dir) {
+                return false;
+            }
+        }
+        for poly in &self.polygons {
+            if poly.meets_box([lo[0], lo[1]], [hi[0], hi[1]])
+                && poly.meets_segment([a[0], a[1]], [b[0], b[1]])
+            {
                 return false;
             }
         }
@@ -253,6 +375,11 @@ impl ObstacleLanes<2> {
         }
         for c in &self.boxes {
             if c.reach.meets(&lo, &hi) && box_chunk_meets_rect(c, &rect) {
+                return false;
+            }
+        }
+        for poly in &self.polygons {
+            if poly.meets_box(lo, hi) && poly.meets_rect(&rect) {
                 return false;
             }
         }
@@ -563,6 +690,8 @@ mod tests {
                         center: [32.0 * next(), 32.0 * next()],
                         radius: 0.3 + 3.0 * next(),
                     }
+                } else if i % 3 == 1 {
+                    random_polygon(&mut next)
                 } else {
                     Obstacle::Box2d {
                         center: [32.0 * next(), 32.0 * next()],
@@ -572,6 +701,29 @@ mod tests {
                 }
             })
             .collect()
+    }
+
+    /// A convex polygon of 3 to 8 vertices: points at increasing angles
+    /// around a centre, each at its own radius, kept only where the outline
+    /// stays strictly convex.
+    fn random_polygon(next: &mut impl FnMut() -> f64) -> Obstacle {
+        let centre = [32.0 * next(), 32.0 * next()];
+        let count = 3 + (6.0 * next()) as usize;
+        let turn = 6.3 * next();
+        let mut vertices: Vec<[f64; 2]> = Vec::new();
+        for k in 0..count {
+            let a = turn + std::f64::consts::TAU * (k as f64 + 0.8 * next()) / count as f64;
+            let r = 0.5 + 3.5 * next();
+            vertices.push([centre[0] + r * a.cos(), centre[1] + r * a.sin()]);
+        }
+        while crate::geometry::polygon::check_convex(&vertices).is_err() && vertices.len() > 3 {
+            vertices.remove(vertices.len() / 2);
+        }
+        if crate::geometry::polygon::check_convex(&vertices).is_err() {
+            let [x, y] = centre;
+            vertices = vec![[x, y], [x + 2.0, y], [x, y + 1.5]];
+        }
+        Obstacle::Polygon2d { vertices }
     }
 
     fn obstacles3(n: usize, seed: u64) -> Vec<Obstacle> {

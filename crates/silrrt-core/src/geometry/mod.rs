@@ -5,6 +5,7 @@
 pub mod angle;
 pub mod lanes;
 pub mod obstacle;
+pub mod polygon;
 pub mod world;
 
 pub use obstacle::{Bounds, Obstacle};

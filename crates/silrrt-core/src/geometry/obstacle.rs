@@ -51,8 +51,9 @@ impl Bounds {
     }
 }
 
-/// A box or ball obstacle. Boxes rotate about their centre.
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// A box, ball or (in 2D) convex polygon obstacle. Boxes rotate about
+/// their centre.
+#[derive(Clone, Debug, PartialEq)]
 pub enum Obstacle {
     /// A rectangle rotated by `angle` radians.
     Box2d {
@@ -69,6 +70,12 @@ pub enum Obstacle {
         center: [f64; 2],
         /// Radius, > 0.
         radius: f64,
+    },
+    /// A strictly convex polygon, its vertices counter-clockwise
+    /// ([`super::polygon::check_convex`] holds).
+    Polygon2d {
+        /// The corners, counter-clockwise; the last joins the first.
+        vertices: Vec<[f64; 2]>,
     },
     /// A cuboid rotated by XYZ Euler angles.
     Box3d {
@@ -117,7 +124,7 @@ impl Obstacle {
     /// The workspace dimension this obstacle lives in.
     pub fn dims(&self) -> usize {
         match self {
-            Obstacle::Box2d { .. } | Obstacle::Ball2d { .. } => 2,
+            Obstacle::Box2d { .. } | Obstacle::Ball2d { .. } | Obstacle::Polygon2d { .. } => 2,
             Obstacle::Box3d { .. } | Obstacle::Ball3d { .. } => 3,
         }
     }

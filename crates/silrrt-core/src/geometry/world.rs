@@ -204,6 +204,13 @@ fn part2(o: &Obstacle) -> Option<(Pose2, Shared2)> {
             Pose2::translation(center[0], center[1]),
             Shared2::ball(radius),
         )),
+        Obstacle::Polygon2d { ref vertices } => {
+            let points = vertices.iter().map(|v| Vec2::new(v[0], v[1])).collect();
+            // The scene loader has checked convexity, so parry's build
+            // succeeds; a degenerate outline would fall back to a point.
+            let shape = Shared2::convex_polyline(points).unwrap_or_else(|| Shared2::ball(0.0));
+            Some((Pose2::identity(), shape))
+        }
         _ => None,
     }
 }

@@ -85,7 +85,8 @@ pub struct BoundsSpec {
     pub max: Vec<f64>,
 }
 
-/// One obstacle: `{"box": {...}}` or `{"ball": {...}}`.
+/// One obstacle: `{"box": {...}}`, `{"ball": {...}}` or (2D)
+/// `{"polygon": {...}}`.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase", deny_unknown_fields)]
 pub enum ObstacleSpec {
@@ -93,6 +94,16 @@ pub enum ObstacleSpec {
     Box(BoxSpec),
     /// A ball.
     Ball(BallSpec),
+    /// A convex polygon (2D only).
+    Polygon(PolygonSpec),
+}
+
+/// A convex polygon obstacle.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PolygonSpec {
+    /// Corners `[x, y]`, counter-clockwise, at least 3, strictly convex.
+    pub vertices: Vec<Vec<f64>>,
 }
 
 /// A box obstacle.
@@ -319,6 +330,24 @@ impl ObstacleSpec {
                     })
                 }
             }
+            ObstacleSpec::Polygon(poly) => {
+                let p = format!("{path}.polygon.vertices");
+                if dims != 2 {
+                    return Err(FieldError::new(
+                        format!("{path}.polygon"),
+                        "polygons are for 2D workspaces; a 3D scene takes boxes and balls",
+                    ));
+                }
+                let vertices = poly
+                    .vertices
+                    .iter()
+                    .enumerate()
+                    .map(|(i, v)| numbers(&format!("{p}[{i}]"), v, 2).map(|v| [v[0], v[1]]))
+                    .collect::<Result<Vec<_>, _>>()?;
+                crate::geometry::polygon::check_convex(&vertices)
+                    .map_err(|fault| FieldError::new(p, fault.to_string()))?;
+                Ok(Obstacle::Polygon2d { vertices })
+            }
             ObstacleSpec::Ball(b) => {
                 let p = format!("{path}.ball");
                 let center = numbers(&format!("{p}.center"), &b.center, dims)?;
@@ -341,6 +370,9 @@ impl ObstacleSpec {
 
     fn from_obstacle(o: &Obstacle) -> ObstacleSpec {
         match *o {
+            Obstacle::Polygon2d { ref vertices } => ObstacleSpec::Polygon(PolygonSpec {
+                vertices: vertices.iter().map(|v| v.to_vec()).collect(),
+            }),
             Obstacle::Box2d {
                 center,
                 half_extents,

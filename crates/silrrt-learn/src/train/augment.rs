@@ -159,7 +159,7 @@ mod tests {
     /// The image of a 2D obstacle under `s` (tests only: training maps
     /// clouds, not obstacles).
     fn map_obstacle(s: &Symmetry, bounds: &Bounds, o: &Obstacle) -> Obstacle {
-        match *o {
+        match o.clone() {
             Obstacle::Box2d {
                 center,
                 half_extents,
