@@ -461,6 +461,7 @@ impl Workbench {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use silrrt_core::geometry::Obstacle;
 
     fn bench() -> Workbench {
         Workbench::open(Path::new(concat!(
@@ -521,6 +522,53 @@ mod tests {
         assert_eq!(w.selection, Selection::None);
         w.redo();
         assert_eq!(w.parts().obstacles.len(), i + 1);
+    }
+
+    #[test]
+    fn a_polygon_is_added_moved_reshaped_and_each_step_undone() {
+        let mut w = bench();
+        let n = w.parts().obstacles.len();
+        w.apply(&Edit::AddPolygon([20.0, 8.0, 0.0])).unwrap();
+        assert_eq!(w.selection, Selection::Obstacle(n));
+        let vertices = |w: &Workbench| match &w.parts().obstacles[n] {
+            Obstacle::Polygon2d { vertices } => vertices.clone(),
+            other => panic!("{other:?}"),
+        };
+        let added = vertices(&w);
+        assert_eq!(added.len(), 6);
+        // Drag the whole polygon: one undo step, every vertex moved.
+        w.begin_gesture();
+        w.apply(&Edit::MoveObstacle(n, [21.0, 9.0, 0.0])).unwrap();
+        w.apply(&Edit::MoveObstacle(n, [22.0, 10.0, 0.0])).unwrap();
+        w.end_gesture();
+        let moved = vertices(&w);
+        for (a, b) in added.iter().zip(&moved) {
+            assert!((b[0] - a[0] - 2.0).abs() < 1e-12 && (b[1] - a[1] - 2.0).abs() < 1e-12);
+        }
+        // Pull vertex 0 outwards; pushing it inside the outline is refused
+        // and changes nothing.
+        let out = [moved[0][0] + 1.0, moved[0][1]];
+        w.apply(&Edit::MoveVertex(n, 0, out)).unwrap();
+        assert_eq!(vertices(&w)[0], out);
+        let dent = [22.0, 10.0];
+        let err = w.apply(&Edit::MoveVertex(n, 0, dent)).unwrap_err();
+        assert!(err.to_string().contains("not turn left"), "{err}");
+        assert_eq!(vertices(&w)[0], out);
+        assert!(w.apply(&Edit::MoveVertex(n, 9, out)).is_err());
+        // The scene saved with it loads back as the same polygon.
+        let dir = tempfile::tempdir().unwrap();
+        let f = dir.path().join("p.json");
+        w.save(&f).unwrap();
+        assert_eq!(Workbench::open(&f).unwrap().parts(), w.parts());
+        // Undo walks back: the vertex, the drag, the addition.
+        w.undo();
+        assert_eq!(vertices(&w), moved);
+        w.undo();
+        assert_eq!(vertices(&w), added);
+        w.undo();
+        assert_eq!(w.parts().obstacles.len(), n);
+        w.redo();
+        assert_eq!(vertices(&w), added);
     }
 
     #[test]

@@ -201,14 +201,20 @@ pub(super) fn canvas_ui(app: &mut App, ui: &mut Ui, scene_texture: Option<egui::
 }
 
 /// Draws a handle at `at`: a knob on a stalk from `centre` for rotation, a
-/// square for resizing.
+/// ring on a polygon's vertex, a square for resizing.
 fn draw_handle(painter: &egui::Painter, centre: Pos2, handle: Handle, at: Pos2) {
     let stroke = Stroke::new(2.0, HANDLE);
-    if handle == Handle::Rotate {
-        painter.line_segment([centre, at], stroke);
-        painter.circle_filled(at, 6.0, HANDLE);
-    } else {
-        painter.rect_filled(Rect::from_center_size(at, Vec2::splat(10.0)), 1.0, HANDLE);
+    match handle {
+        Handle::Rotate => {
+            painter.line_segment([centre, at], stroke);
+            painter.circle_filled(at, 6.0, HANDLE);
+        }
+        Handle::Vertex(_) => {
+            painter.circle_stroke(at, 5.0, stroke);
+        }
+        Handle::Resize | Handle::Body => {
+            painter.rect_filled(Rect::from_center_size(at, Vec2::splat(10.0)), 1.0, HANDLE);
+        }
     }
 }
 
