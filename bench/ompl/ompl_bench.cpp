@@ -1,6 +1,6 @@
 // OMPL side of the side-by-side benchmark: reads a silrrt scene file (any of
-// the four robots, box and ball obstacles), plans with one OMPL planner until
-// its first solution, and prints one CSV line per seed:
+// the four robots; box, ball and convex polygon obstacles), plans with one
+// OMPL planner until its first solution, and prints one CSV line per seed:
 //   scene,planner,seed,solved,time_ms,cost,checks
 // (checks: configurations tested, all links of a snake counting as one, plus
 // exact segment tests for the point robots: silrrt's collision_checks.)
@@ -10,7 +10,7 @@
 //   every obstacle;
 // - rigid2d and snake2d: a configuration is valid when every body corner is
 //   inside the bounds, no link touches an obstacle (separating-axis tests for
-//   rectangles, clamped distance for balls), the joints are within their
+//   rectangles and polygons, clamped distance for balls), the joints are within their
 //   limits and snake links 1 and 3 do not overlap; a motion is valid when
 //   every pose interpolated at steps of at most collision_resolution / 2
 //   (silrrt's MOTION_SUBDIVISION) is valid, the end pose included.
@@ -51,10 +51,44 @@ namespace ob = ompl::base;
 namespace og = ompl::geometric;
 using Vec = std::array<double, 3>;
 
+// Whether the projections [amin, amax] and [bmin, bmax] are apart on the axis
+// (ax, ay), for the corners of two convex outlines; touching is not apart.
+static bool apart_on(double ax, double ay, const std::vector<std::array<double, 2>> &a,
+                     const std::vector<std::array<double, 2>> &b) {
+    double amin = INFINITY, amax = -INFINITY, bmin = INFINITY, bmax = -INFINITY;
+    for (const auto &p : a) {
+        double d = p[0] * ax + p[1] * ay;
+        amin = std::min(amin, d), amax = std::max(amax, d);
+    }
+    for (const auto &p : b) {
+        double d = p[0] * ax + p[1] * ay;
+        bmin = std::min(bmin, d), bmax = std::max(bmax, d);
+    }
+    return amax < bmin || bmax < amin;
+}
+
+// Separating-axis test of two convex outlines (a segment is an outline of
+// two points): the edge normals of both; touching counts as overlap.
+static bool convex_overlap(const std::vector<std::array<double, 2>> &a,
+                           const std::vector<std::array<double, 2>> &b) {
+    for (const auto *poly : {&a, &b}) {
+        size_t n = poly->size();
+        for (size_t i = 0; i < n; ++i) {
+            const auto &p = (*poly)[i], &q = (*poly)[(i + 1) % n];
+            double ax = q[1] - p[1], ay = p[0] - q[0];
+            if (ax == 0 && ay == 0) continue;
+            if (apart_on(ax, ay, a, b)) return false;
+        }
+    }
+    return true;
+}
+
 // One obstacle in its own frame: a box (half extents, rotation R so that
-// world = c + R * local) or a ball.
+// world = c + R * local), a ball, or (2D) a convex polygon in world
+// coordinates.
 struct Obstacle {
     bool ball = false;
+    std::vector<std::array<double, 2>> polygon;
     Vec c{0, 0, 0};
     Vec h{0, 0, 0};
     double r = 0;
@@ -70,6 +104,7 @@ struct Obstacle {
 
     // Whether the segment a-b touches the obstacle (touching counts).
     bool hits_segment(const Vec &a, const Vec &b, int dims) const {
+        if (!polygon.empty()) return convex_overlap(polygon, {{a[0], a[1]}, {b[0], b[1]}});
         if (ball) {
             Vec d{b[0] - a[0], b[1] - a[1], b[2] - a[2]};
             Vec m{a[0] - c[0], a[1] - c[1], a[2] - c[2]};
@@ -165,6 +200,12 @@ static bool rects_overlap(const Rect &a, const Rect &b) {
 
 // Whether a rectangle touches one 2D obstacle.
 static bool rect_hits(const Rect &r, const Obstacle &o) {
+    if (!o.polygon.empty()) {
+        double cs[4][2];
+        r.corners(cs);
+        return convex_overlap(o.polygon, {{cs[0][0], cs[0][1]}, {cs[1][0], cs[1][1]},
+                                          {cs[2][0], cs[2][1]}, {cs[3][0], cs[3][1]}});
+    }
     if (o.ball) {
         double dx = o.c[0] - r.cx, dy = o.c[1] - r.cy;
         double c = cos(r.angle), s = sin(r.angle);
@@ -375,7 +416,9 @@ int main(int argc, char **argv) {
     }
     for (const auto &o : scene["obstacles"]) {
         Obstacle ob_;
-        if (o.contains("ball")) {
+        if (o.contains("polygon")) {
+            for (const auto &v : o["polygon"]["vertices"]) ob_.polygon.push_back({v[0], v[1]});
+        } else if (o.contains("ball")) {
             ob_.ball = true;
             for (int i = 0; i < work_dims; ++i) ob_.c[i] = o["ball"]["center"][i];
             ob_.r = o["ball"]["radius"];

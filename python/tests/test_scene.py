@@ -51,6 +51,26 @@ def test_a_motion_through_a_wall_is_invalid():
     assert silrrt.validate(s, [[1, 5], [9, 5]]).startswith("edge 0")
 
 
+def test_a_polygon_blocks_points_and_motions_and_a_bad_one_is_named():
+    scene = {
+        "version": 1,
+        "name": "triangle",
+        "robot": {"kind": "point2d"},
+        "bounds": {"min": [0, 0], "max": [10, 10]},
+        "obstacles": [{"polygon": {"vertices": [[3, 2], [7, 2], [5, 8]]}}],
+        "start": [1, 5],
+        "goal": [9, 5],
+    }
+    s = silrrt.Scene.from_dict(scene)
+    assert not s.check([5, 4]) and s.check([3.5, 7])
+    assert not s.check_motion([1, 5], [9, 5])
+    assert s.check_motion([1, 9], [9, 9])
+    assert s.to_dict()["obstacles"][0]["polygon"]["vertices"] == [[3, 2], [7, 2], [5, 8]]
+    scene["obstacles"][0]["polygon"]["vertices"] = [[3, 2], [5, 8], [7, 2]]
+    with pytest.raises(silrrt.SceneError, match=r"obstacles\[0\]\.polygon\.vertices: .*counter-clockwise"):
+        silrrt.Scene.from_dict(scene)
+
+
 def test_errors_carry_the_loaders_message(tmp_path):
     bad = tmp_path / "bad.json"
     bad.write_text('{"version": 1, "name": "x", "robot": {"kind": "point2d"},'
