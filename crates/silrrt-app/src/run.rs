@@ -26,8 +26,8 @@ pub struct RunSettings {
     pub model: Option<PathBuf>,
     /// Backend for the model.
     pub backend: BackendKind,
-    /// Largest extension.
-    pub step_size: f64,
+    /// Largest extension; `None` is the scene's.
+    pub step_size: Option<f64>,
     /// Sample cap.
     pub max_samples: usize,
     /// Seed.
@@ -48,7 +48,7 @@ impl Default for RunSettings {
             sampler: None,
             model: None,
             backend: BackendKind::Auto,
-            step_size: PlanSettings::default().step_size,
+            step_size: None,
             max_samples: 500,
             seed: 0,
             draw_preset: DrawPreset::Default,

@@ -395,3 +395,76 @@ fn an_anytime_rrt_connect_rewires_after_its_first_solution() {
     assert!((any.progress[0].1 - first.cost.unwrap()).abs() < 1e-9);
     audit(&scene, &any.path);
 }
+
+/// A scene and the same scene `k` times larger plan alike: the same
+/// success and, draw for draw, nearly the same samples (the defaults that
+/// carry lengths follow the scene's size; rounding may part a few plans).
+#[test]
+fn a_scene_scaled_by_k_plans_alike() {
+    for (file, scene) in scenes() {
+        for k in [0.05, 110.0 / 32.0, 40.0] {
+            let big = Scene::new(scene.parts().scaled(k)).unwrap();
+            assert!((big.step_size - k * scene.step_size).abs() < 1e-9 * k);
+            for kind in PlannerKind::CLASSIC {
+                let (mut solved, mut samples) = ([0usize; 2], [0usize; 2]);
+                for seed in 0..8 {
+                    let settings = PlanSettings {
+                        max_samples: 2000,
+                        seed,
+                        ..PlanSettings::default()
+                    };
+                    for (i, s) in [&scene, &big].into_iter().enumerate() {
+                        let out = plan_classic(s, kind, &settings);
+                        solved[i] += out.solved as usize;
+                        samples[i] += out.samples;
+                        if out.solved {
+                            audit(s, &out.path);
+                        }
+                    }
+                }
+                assert!(
+                    solved[0].abs_diff(solved[1]) <= 1,
+                    "{kind:?} on {file} ×{k}: {solved:?}"
+                );
+                let (a, b) = (samples[0] as f64, samples[1] as f64);
+                assert!(
+                    (a - b).abs() <= 0.2 * a.max(b) + 16.0,
+                    "{kind:?} on {file} ×{k}: {samples:?} samples"
+                );
+            }
+        }
+    }
+}
+
+/// A file that leaves out its lengths gets them in proportion to its size.
+#[test]
+fn default_lengths_follow_the_scene_size() {
+    let text = |side: f64| {
+        format!(
+            r#"{{"version":1,"name":"s","robot":{{"kind":"point2d"}},
+            "bounds":{{"min":[0,0],"max":[{side},{}]}},"obstacles":[],
+            "start":[1,1],"goal":[{},{}]}}"#,
+            side / 2.0,
+            side - 1.0,
+            side / 2.0 - 1.0
+        )
+    };
+    let small = Scene::from_json("s.json", &text(32.0)).unwrap();
+    assert_eq!(
+        (
+            small.step_size,
+            small.goal_radius,
+            small.collision_resolution
+        ),
+        (2.0, 1.0, 0.1)
+    );
+    let big = Scene::from_json("b.json", &text(320.0)).unwrap();
+    assert!((big.step_size - 20.0).abs() < 1e-12 && (big.goal_radius - 10.0).abs() < 1e-12);
+    assert!((big.collision_resolution - 1.0).abs() < 1e-12);
+    // A step size in the file wins, and a bad one names its field.
+    let own = text(320.0).replace(r#""obstacles""#, r#""step_size": 3.5, "obstacles""#);
+    assert_eq!(Scene::from_json("o.json", &own).unwrap().step_size, 3.5);
+    let bad = text(32.0).replace(r#""obstacles""#, r#""step_size": -1, "obstacles""#);
+    let e = Scene::from_json("bad.json", &bad).unwrap_err().to_string();
+    assert!(e.contains("bad.json: step_size: must be > 0"), "{e}");
+}

@@ -1022,7 +1022,7 @@ fn forward_request<'a>(
         target: &scene.goal,
         branch,
         fallback: silrrt_core::planner::Fallback::Uniform,
-        step_size: PlanSettings::default().step_size,
+        step_size: scene.step_size,
         tree,
     }
 }
@@ -1135,4 +1135,44 @@ fn a_mixture_query_gives_the_gaussians_a_draw_samples_from() {
     // No branch to extend: every draw is uniform.
     let none = LearnedSampler::new(&m.sampler, k, dev, 0.0).mixture(&scene, &scene.goal, &[]);
     assert!(none.is_empty());
+}
+
+/// SIL-RRT\* on a shipped scene and on the same scene at OMPL.app's scale
+/// (110 wide) and at a tenth: the network reads positions relative to the
+/// bounds, and every length the plan uses follows the scene, so the plans
+/// succeed alike and take samples within noise (40 seeds each).
+#[test]
+fn sil_rrt_star_plans_a_scaled_scene_alike() {
+    for (scene, folder) in [
+        ("2d-forest", "2d"),
+        ("rigid-slot", "rigid"),
+        ("snake-gap", "snake"),
+    ] {
+        let (_, scene, m) = shipped(scene, folder);
+        for k in [110.0 / 32.0, 0.1] {
+            let big = Scene::new(scene.parts().scaled(k)).unwrap();
+            let (mut solved, mut samples) = ([0usize; 2], [0usize; 2]);
+            for seed in 0..40 {
+                for (i, s) in [&scene, &big].into_iter().enumerate() {
+                    let (out, _) = plan_learned(&m, s, seed, |_| {});
+                    solved[i] += out.solved as usize;
+                    samples[i] += out.samples;
+                }
+            }
+            // Most plans are the same draw for draw; in a narrow slot the
+            // last bits of rounding part some, which then differ as two
+            // seeds do.
+            assert!(
+                solved[0].abs_diff(solved[1]) <= 4,
+                "{} ×{k}: {solved:?}",
+                scene.name
+            );
+            let (a, b) = (samples[0] as f64, samples[1] as f64);
+            assert!(
+                (a - b).abs() <= 0.3 * a.max(b) + 40.0,
+                "{} ×{k}: {samples:?} samples",
+                scene.name
+            );
+        }
+    }
 }

@@ -258,6 +258,7 @@ fn obstacle_details(app: &mut App, ui: &mut Ui, obstacles: &[Obstacle]) {
 }
 
 pub(super) fn planner_section(app: &mut App, ui: &mut Ui) {
+    let scene_step = app.workbench.parts().step_size;
     let run = &mut app.workbench.run;
     egui::ComboBox::from_label("planner")
         .selected_text(run.planner.name())
@@ -320,8 +321,18 @@ pub(super) fn planner_section(app: &mut App, ui: &mut Ui) {
                 .on_hover_text("learned draws a tree may take from one decoded mixture while its branch goes on (1: a decoder call per changed input)");
         });
     }
-    drag1(ui, "step size", &mut run.step_size, 0.05);
-    run.step_size = run.step_size.max(0.01);
+    ui.horizontal(|ui| {
+        let mut own = run.step_size.is_some();
+        ui.checkbox(&mut own, "own step size");
+        if own {
+            let mut step = run.step_size.unwrap_or(scene_step);
+            ui.add(egui::DragValue::new(&mut step).speed(0.05));
+            run.step_size = Some(step.max(0.01));
+        } else {
+            ui.weak(format!("the scene's, {scene_step:.2}"));
+            run.step_size = None;
+        }
+    });
     ui.horizontal(|ui| {
         ui.label("sample cap");
         ui.add(egui::DragValue::new(&mut run.max_samples).range(1..=1_000_000));

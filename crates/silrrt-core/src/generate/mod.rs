@@ -488,6 +488,7 @@ fn base_scene(env: Env, obstacles: Vec<Obstacle>) -> Result<Scene, FieldError> {
         goal: Config::zeros(robot.dims()),
         goal_radius: DEFAULT_GOAL_RADIUS,
         collision_resolution: DEFAULT_COLLISION_RESOLUTION,
+        step_size: crate::scene::DEFAULT_STEP_SIZE,
     })
 }
 

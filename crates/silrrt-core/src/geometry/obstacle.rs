@@ -121,6 +121,41 @@ pub fn rect_corners_turned(center: [f64; 2], half: [f64; 2], (s, c): (f64, f64))
 }
 
 impl Obstacle {
+    /// The obstacle `k` times larger about the origin (angles kept).
+    pub fn scaled(&self, k: f64) -> Obstacle {
+        match self.clone() {
+            Obstacle::Box2d {
+                center,
+                half_extents,
+                angle,
+            } => Obstacle::Box2d {
+                center: center.map(|x| x * k),
+                half_extents: half_extents.map(|x| x * k),
+                angle,
+            },
+            Obstacle::Ball2d { center, radius } => Obstacle::Ball2d {
+                center: center.map(|x| x * k),
+                radius: radius * k,
+            },
+            Obstacle::Polygon2d { vertices } => Obstacle::Polygon2d {
+                vertices: vertices.iter().map(|v| [v[0] * k, v[1] * k]).collect(),
+            },
+            Obstacle::Box3d {
+                center,
+                half_extents,
+                rotation,
+            } => Obstacle::Box3d {
+                center: center.map(|x| x * k),
+                half_extents: half_extents.map(|x| x * k),
+                rotation,
+            },
+            Obstacle::Ball3d { center, radius } => Obstacle::Ball3d {
+                center: center.map(|x| x * k),
+                radius: radius * k,
+            },
+        }
+    }
+
     /// The workspace dimension this obstacle lives in.
     pub fn dims(&self) -> usize {
         match self {

@@ -36,8 +36,10 @@ use std::time::Duration;
 /// Settings shared by every planner (defaults from docs/protocol.md §3).
 #[derive(Clone, Debug, PartialEq)]
 pub struct PlanSettings {
-    /// Largest extension, in the metric `d`.
-    pub step_size: f64,
+    /// Largest extension, in the metric `d`; `None` is the scene's own
+    /// ([`Scene::step_size`](crate::scene::Scene::step_size), which follows
+    /// the scene's size).
+    pub step_size: Option<f64>,
     /// Probability of sampling the goal (RRT and RRT* only).
     pub goal_bias: f64,
     /// The sample cap.
@@ -92,7 +94,7 @@ impl PlanSettings {
 impl Default for PlanSettings {
     fn default() -> Self {
         PlanSettings {
-            step_size: 2.0,
+            step_size: None,
             goal_bias: 0.05,
             max_samples: 200,
             anytime: false,

@@ -57,9 +57,11 @@ pub struct PlanRequest {
     /// at the first solution (RRT\*, BiRRT\*, RRT-Connect).
     #[cfg_attr(feature = "clap", arg(long))]
     pub anytime: bool,
-    /// Largest extension per step, in the metric d.
-    #[cfg_attr(feature = "clap", arg(long, default_value_t = PlanSettings::default().step_size))]
-    pub step_size: f64,
+    /// Largest extension per step, in the metric d (default: the scene's
+    /// `step_size`, 2.0 in the protocol's 32-wide workspaces and in
+    /// proportion elsewhere).
+    #[cfg_attr(feature = "clap", arg(long))]
+    pub step_size: Option<f64>,
     /// Probability of drawing the goal (RRT and RRT\*).
     #[cfg_attr(feature = "clap", arg(long, default_value_t = PlanSettings::default().goal_bias))]
     pub goal_bias: f64,
@@ -254,10 +256,12 @@ impl PlanRequest {
     pub fn resolve(&self, robot: &Robot) -> Result<ResolvedPlan, RequestError> {
         let combination = self.combination()?;
         let bad = |option, problem| Err(RequestError::Value { option, problem });
-        if !(self.step_size.is_finite() && self.step_size > 0.0) {
+        if let Some(step) = self.step_size
+            && !(step.is_finite() && step > 0.0)
+        {
             return bad(
                 "step-size",
-                format!("must be a positive number, got {}", self.step_size),
+                format!("must be a positive number, got {step}"),
             );
         }
         if !(0.0..=1.0).contains(&self.goal_bias) {
@@ -392,8 +396,8 @@ mod tests {
             let e = req.resolve(&robot).unwrap_err().to_string();
             assert!(e.starts_with(option), "{option}: {e}");
         };
-        check(&|r| r.step_size = -1.0, "--step-size");
-        check(&|r| r.step_size = f64::NAN, "--step-size");
+        check(&|r| r.step_size = Some(-1.0), "--step-size");
+        check(&|r| r.step_size = Some(f64::NAN), "--step-size");
         check(&|r| r.goal_bias = 2.0, "--goal-bias");
         check(&|r| r.extend_steps = Some(0), "--extend-steps");
         check(&|r| r.max_samples = Some(0), "--max-samples");

@@ -87,9 +87,11 @@ impl Sampler for UniformSampler {
     }
 }
 
-/// The default std of a bridge test's second configuration, in workspace
-/// units of position: about a step, the width of the gaps the hard sets
-/// cut (docs/experiments/hard-sets.md has the sweep).
+/// The default std of a bridge test's second configuration, in units of
+/// the protocol's 32-wide workspace (scaled by the scene's
+/// [`length_scale`](crate::scene::length_scale)): about a step, the width
+/// of the gaps the hard sets cut (docs/experiments/hard-sets.md has the
+/// sweep).
 pub const DEFAULT_BRIDGE_SIGMA: f64 = 2.0;
 
 /// How many tries a bridge test makes before it falls back to a uniform
@@ -110,7 +112,8 @@ pub enum Fallback {
     /// kept), in collision too, and their midpoint when it is valid; after
     /// [`BRIDGE_TRIES`] tries, a uniform configuration.
     Bridge {
-        /// The offset's std in workspace units.
+        /// The offset's std in units of the protocol's workspace: a scene
+        /// `k` times larger uses `k` times this.
         sigma: f64,
     },
 }
@@ -150,7 +153,11 @@ impl Fallback {
             Fallback::Uniform => {
                 Sample::unchecked(scene.robot.sample_uniform(&scene.bounds, rng), None)
             }
-            Fallback::Bridge { sigma } => bridge_test(scene, sigma, rng),
+            Fallback::Bridge { sigma } => bridge_test(
+                scene,
+                sigma * crate::scene::length_scale(&scene.bounds),
+                rng,
+            ),
         }
     }
 }

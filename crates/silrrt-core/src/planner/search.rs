@@ -23,6 +23,8 @@ pub(crate) struct Search<'s> {
     pub scene: &'s Scene,
     pub robot: Robot,
     pub settings: &'s PlanSettings,
+    /// The largest extension: the settings' step size, else the scene's.
+    pub step: f64,
     pub checker: CollisionChecker<'s>,
     pub rng: PlanRng,
     pub log: EventLog,
@@ -41,6 +43,7 @@ impl<'s> Search<'s> {
             scene,
             robot: scene.robot,
             settings,
+            step: settings.step_size.unwrap_or(scene.step_size),
             checker: scene.checker(),
             rng: PlanRng::seed_from_u64(settings.seed),
             log: EventLog::new(settings.record_events),
@@ -89,7 +92,7 @@ impl<'s> Search<'s> {
             target,
             branch: &self.branch[..len],
             fallback: self.settings.fallback,
-            step_size: self.settings.step_size,
+            step_size: self.step,
             tree: Some(tree),
         };
         let mut s = sampler.sample(&request, &mut self.rng);
@@ -119,9 +122,7 @@ impl<'s> Search<'s> {
         star: bool,
     ) -> Option<u32> {
         let (nearest, _) = tree.nearest(target);
-        let q = self
-            .robot
-            .steer(tree.config(nearest), target, self.settings.step_size);
+        let q = self.robot.steer(tree.config(nearest), target, self.step);
         self.add_from(tree, side, nearest, q, star)
     }
 
@@ -143,7 +144,7 @@ impl<'s> Search<'s> {
             if self.robot.distance(&at, target) <= 1e-12 {
                 break;
             }
-            let next = self.robot.steer(&at, target, self.settings.step_size);
+            let next = self.robot.steer(&at, target, self.step);
             match self.add_from(tree, side, last, next, star) {
                 Some(n) => last = n,
                 None => break,
@@ -242,7 +243,7 @@ impl<'s> Search<'s> {
         q: &Config,
         star: bool,
     ) -> Option<u32> {
-        let step = self.settings.step_size;
+        let step = self.step;
         let (mut cur, mut d) = tree.nearest(q);
         while d > step {
             let next = self.robot.steer(tree.config(cur), q, step);

@@ -82,6 +82,24 @@ pub enum CoordKind {
 }
 
 impl Robot {
+    /// The robot `k` times larger: its sizes and its angle weight (a length
+    /// per radian) times `k`, its joint limit kept.
+    pub fn scaled(&self, k: f64) -> Robot {
+        match *self {
+            Robot::Rigid2d(r) => Robot::Rigid2d(Rigid2d {
+                half_extents: r.half_extents.map(|h| h * k),
+                angle_weight: r.angle_weight * k,
+            }),
+            Robot::Snake2d(s) => Robot::Snake2d(Snake2d {
+                link_length: s.link_length * k,
+                link_width: s.link_width * k,
+                angle_weight: s.angle_weight * k,
+                ..s
+            }),
+            point => point,
+        }
+    }
+
     /// The scene-file name of the robot kind.
     pub fn kind_name(&self) -> &'static str {
         match self {

@@ -5,7 +5,8 @@
 //! the JSON path; the value checks here add paths of their own.
 
 use super::{
-    DEFAULT_COLLISION_RESOLUTION, DEFAULT_GOAL_RADIUS, FieldError, MAX_ABS_COORD, Scene, SceneParts,
+    DEFAULT_COLLISION_RESOLUTION, DEFAULT_GOAL_RADIUS, DEFAULT_STEP_SIZE, FieldError,
+    MAX_ABS_COORD, Scene, SceneParts, length_scale,
 };
 use crate::config::Config;
 use crate::geometry::{Bounds, Obstacle};
@@ -33,12 +34,16 @@ pub struct SceneFile {
     pub start: Vec<f64>,
     /// Goal configuration.
     pub goal: Vec<f64>,
-    /// Default 1.0.
+    /// Default 1.0 times the scene's [`length_scale`].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub goal_radius: Option<f64>,
-    /// Default 0.1.
+    /// Default 0.1 times the scene's [`length_scale`].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub collision_resolution: Option<f64>,
+    /// The planners' largest extension; default 2.0 times the scene's
+    /// [`length_scale`].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub step_size: Option<f64>,
 }
 
 /// The `robot` object.
@@ -170,6 +175,10 @@ impl SceneFile {
             .ok_or_else(|| FieldError::new("start", "empty"))?;
         let goal = Config::from_slice(&numbers("goal", &self.goal, cdims)?)
             .ok_or_else(|| FieldError::new("goal", "empty"))?;
+        let scale = length_scale(&bounds);
+        let length = |path: &str, v: Option<f64>, default: f64| {
+            v.map_or(Ok(default * scale), |v| positive(path, v))
+        };
         Ok(SceneParts {
             name: self.name.clone(),
             robot,
@@ -177,10 +186,13 @@ impl SceneFile {
             obstacles,
             start,
             goal,
-            goal_radius: self.goal_radius.unwrap_or(DEFAULT_GOAL_RADIUS),
-            collision_resolution: self
-                .collision_resolution
-                .unwrap_or(DEFAULT_COLLISION_RESOLUTION),
+            goal_radius: length("goal_radius", self.goal_radius, DEFAULT_GOAL_RADIUS)?,
+            collision_resolution: length(
+                "collision_resolution",
+                self.collision_resolution,
+                DEFAULT_COLLISION_RESOLUTION,
+            )?,
+            step_size: length("step_size", self.step_size, DEFAULT_STEP_SIZE)?,
         })
     }
 
@@ -204,6 +216,13 @@ impl SceneFile {
             goal: scene.goal.to_vec(),
             goal_radius: Some(scene.goal_radius),
             collision_resolution: Some(scene.collision_resolution),
+            // Written only where it is not the default for the scene's size,
+            // so the protocol's scene files (and their sets' checksums) stay
+            // as they were.
+            step_size: {
+                let default = DEFAULT_STEP_SIZE * length_scale(&scene.bounds);
+                ((scene.step_size - default).abs() > 1e-12 * default).then_some(scene.step_size)
+            },
         }
     }
 }

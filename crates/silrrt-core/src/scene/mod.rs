@@ -14,10 +14,29 @@ use crate::robot::{CollisionChecker, Robot};
 use std::path::Path;
 use std::sync::Arc;
 
-/// The default goal radius (docs/protocol.md §1).
+/// The default goal radius in a workspace of side [`REFERENCE_SIDE`]
+/// (docs/protocol.md §1).
 pub const DEFAULT_GOAL_RADIUS: f64 = 1.0;
-/// The default collision resolution (docs/protocol.md §1).
+/// The default collision resolution in a workspace of side
+/// [`REFERENCE_SIDE`] (docs/protocol.md §1).
 pub const DEFAULT_COLLISION_RESOLUTION: f64 = 0.1;
+/// The default step size (the planners' largest extension, in the metric
+/// `d`) in a workspace of side [`REFERENCE_SIDE`] (docs/protocol.md §3).
+pub const DEFAULT_STEP_SIZE: f64 = 2.0;
+/// The side of the protocol's workspaces. A scene's lengths are measured
+/// against it: a file that leaves out its goal radius, collision resolution
+/// or step size gets the default times [`length_scale`], so a scene and the
+/// same scene scaled by `k` plan alike.
+pub const REFERENCE_SIDE: f64 = 32.0;
+
+/// How many times larger than the protocol's workspace these bounds are:
+/// the largest side over [`REFERENCE_SIDE`].
+pub fn length_scale(bounds: &Bounds) -> f64 {
+    (0..bounds.dims)
+        .map(|i| bounds.extent(i))
+        .fold(0.0, f64::max)
+        / REFERENCE_SIDE
+}
 /// The largest magnitude accepted for any number in a scene, so that no
 /// geometry query overflows.
 pub const MAX_ABS_COORD: f64 = 1e6;
@@ -41,6 +60,9 @@ pub struct Scene {
     pub goal_radius: f64,
     /// Rigid and snake edges are checked at steps of at most this.
     pub collision_resolution: f64,
+    /// The planners' largest extension, in the metric `d`, unless a plan's
+    /// settings give their own.
+    pub step_size: f64,
     world: Arc<CollisionWorld>,
 }
 
@@ -75,6 +97,41 @@ pub struct SceneParts {
     pub goal_radius: f64,
     /// See [`Scene::collision_resolution`].
     pub collision_resolution: f64,
+    /// See [`Scene::step_size`].
+    pub step_size: f64,
+}
+
+impl SceneParts {
+    /// The same scene `k` times larger: every length (bounds, obstacles,
+    /// the robot's sizes and angle weight, start and goal positions, goal
+    /// radius, collision resolution, step size) times `k`, angles kept.
+    /// Planning on it draws the same samples, scaled.
+    pub fn scaled(&self, k: f64) -> SceneParts {
+        let mut b = self.bounds;
+        for i in 0..b.dims {
+            b.min[i] *= k;
+            b.max[i] *= k;
+        }
+        let positions = self.robot.workspace_dims();
+        let scale_config = |q: &Config| {
+            let mut v = q.as_slice().to_vec();
+            for x in &mut v[..positions] {
+                *x *= k;
+            }
+            Config::from_slice(&v).unwrap_or(*q)
+        };
+        SceneParts {
+            name: self.name.clone(),
+            robot: self.robot.scaled(k),
+            bounds: b,
+            obstacles: self.obstacles.iter().map(|o| o.scaled(k)).collect(),
+            start: scale_config(&self.start),
+            goal: scale_config(&self.goal),
+            goal_radius: self.goal_radius * k,
+            collision_resolution: self.collision_resolution * k,
+            step_size: self.step_size * k,
+        }
+    }
 }
 
 impl Scene {
@@ -133,6 +190,7 @@ impl Scene {
         }
         positive("goal_radius", parts.goal_radius)?;
         positive("collision_resolution", parts.collision_resolution)?;
+        positive("step_size", parts.step_size)?;
         let robot = parts.robot;
         let world = CollisionWorld::build(dims, &parts.obstacles);
         let start = robot.normalize(&parts.start);
@@ -159,6 +217,7 @@ impl Scene {
             goal,
             goal_radius: parts.goal_radius,
             collision_resolution: parts.collision_resolution,
+            step_size: parts.step_size,
             world: Arc::new(world),
         })
     }
@@ -213,6 +272,7 @@ impl Scene {
             goal: self.goal,
             goal_radius: self.goal_radius,
             collision_resolution: self.collision_resolution,
+            step_size: self.step_size,
         }
     }
 

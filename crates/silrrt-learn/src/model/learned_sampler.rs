@@ -735,6 +735,7 @@ fn warm_up_scene(robot: Robot) -> Option<Scene> {
         goal: at(0.7),
         goal_radius: silrrt_core::scene::DEFAULT_GOAL_RADIUS,
         collision_resolution: silrrt_core::scene::DEFAULT_COLLISION_RESOLUTION,
+        step_size: silrrt_core::scene::DEFAULT_STEP_SIZE,
     };
     Scene::new(parts).ok()
 }

@@ -194,6 +194,7 @@ mod tests {
             goal: start,
             goal_radius: 1.0,
             collision_resolution: 0.1,
+            step_size: 2.0,
         })
         .unwrap()
     }
