@@ -9,7 +9,7 @@
 //! - `silrrt-learn`: [`model`], [`train`], [`checkpoint`], [`registry`];
 //! - `silrrt-eval`: [`eval`] (the benchmark);
 //! - `silrrt-render`: [`render`]; `silrrt-record`: [`record`];
-//! - `silrrt-app`: [`app`].
+//! - `silrrt-app`: [`app`]; `silrrt-import`: [`import`].
 
 pub use silrrt_core::{
     Config, Scene, certify, config, demos, generate, geometry, io, named, planner, progress, robot,
@@ -21,6 +21,8 @@ pub use silrrt_learn::{checkpoint, model, registry, train};
 pub use silrrt_app as app;
 /// The benchmark (`silrrt-eval`).
 pub use silrrt_eval as eval;
+/// Scene importers (`silrrt-import`).
+pub use silrrt_import as import;
 /// Rerun recordings (`silrrt-record`).
 pub use silrrt_record as record;
 /// The renderer (`silrrt-render`).

@@ -149,6 +149,7 @@ static int work_dims = 2;  // workspace dimensions
 enum class Kind { Point2d, Point3d, Rigid2d, Snake2d };
 static Kind kind = Kind::Point2d;
 static double half_x = 1.5, half_y = 0.5;  // rigid2d
+static double offset_x = 0, offset_y = 0;  // rigid2d: the rectangle's centre in the robot frame
 static double link_length = 2.0, link_width = 0.4, joint_limit = M_PI / 4;  // snake2d
 static double angle_weight = 1.0;
 static double resolution = 0.1;
@@ -221,7 +222,9 @@ static bool rect_hits(const Rect &r, const Obstacle &o) {
 // The body of the rigid rectangle or the snake at configuration q.
 static int body(const double *q, Rect out[3]) {
     if (kind == Kind::Rigid2d) {
-        out[0] = Rect{q[0], q[1], q[2], half_x, half_y};
+        double c = cos(q[2]), s = sin(q[2]);
+        out[0] = Rect{q[0] + c * offset_x - s * offset_y, q[1] + s * offset_x + c * offset_y, q[2],
+                      half_x, half_y};
         return 1;
     }
     double x = q[0], y = q[1], phi = q[2], h = link_length * 0.5;
@@ -397,6 +400,10 @@ int main(int argc, char **argv) {
         if (robot.contains("half_extents")) {
             half_x = robot["half_extents"][0];
             half_y = robot["half_extents"][1];
+        }
+        if (robot.contains("offset")) {
+            offset_x = robot["offset"][0];
+            offset_y = robot["offset"][1];
         }
     } else if (kind_name == "snake2d") {
         kind = Kind::Snake2d, dims = 5, work_dims = 2;

@@ -11,6 +11,7 @@ mod figure;
 mod figures;
 mod generate;
 mod gui;
+mod import;
 mod loss_log;
 mod plan;
 mod record;
@@ -42,6 +43,8 @@ enum Command {
     Certify(certify::CertifyArgs),
     /// Validate scene files and report the first problem in each.
     Check(plan::CheckArgs),
+    /// Make a scene from an OMPL.app planar problem or a ROS occupancy map.
+    Import(import::ImportArgs),
     /// Train the sampler and the estimator on demonstrations.
     Train(train::TrainArgs),
     /// Failure-driven data: rounds of SIL-RRT* on train problems, expert labels for the hard ones, fine-tuning (resumable).
@@ -86,6 +89,7 @@ pub fn run() -> ExitCode {
         Command::Demos(a) => demos::run(a),
         Command::Certify(a) => certify::run(a),
         Command::Check(a) => plan::check(a),
+        Command::Import(a) => import::run(a),
         Command::Train(a) => train::run(a),
         Command::Dagger(a) => dagger::run(a),
         Command::Evaluate(a) => evaluate::run(a),

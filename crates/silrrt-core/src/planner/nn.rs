@@ -403,7 +403,7 @@ mod tests {
             let robot = [
                 Robot::Point2d,
                 Robot::Point3d,
-                Robot::Rigid2d(Rigid2d { half_extents: [1.0, 1.0], angle_weight: 3.0 }),
+                Robot::Rigid2d(Rigid2d { half_extents: [1.0, 1.0], angle_weight: 3.0, ..Rigid2d::default() }),
                 Robot::Snake2d(Snake2d::default()),
             ][which];
             check_against_brute(robot, n, seed, k);
@@ -415,6 +415,7 @@ mod tests {
         let robot = Robot::Rigid2d(Rigid2d {
             half_extents: [1.0, 1.0],
             angle_weight: 10.0,
+            ..Rigid2d::default()
         });
         let mut t = KdTree::new(robot.coord_kinds(), 3, 4);
         let far_in_linear_terms = Config::from_slice(&[5.0, 5.0, 3.1]).unwrap();

@@ -140,7 +140,15 @@ impl Robot {
                 false
             }
             Robot::Rigid2d(r) => {
-                body.rects[0] = Rect::new(q[0], q[1], q[2], r.half_extents[0], r.half_extents[1]);
+                let [hx, hy] = r.half_extents;
+                body.rects[0] = if r.offset == [0.0, 0.0] {
+                    Rect::new(q[0], q[1], q[2], hx, hy)
+                } else {
+                    let (sn, cs) = q[2].sin_cos();
+                    let [ox, oy] = r.offset;
+                    let (x, y) = (q[0] + cs * ox - sn * oy, q[1] + sn * ox + cs * oy);
+                    Rect::turned(x, y, q[2], (sn, cs), hx, hy)
+                };
                 body.len = 1;
                 true
             }
@@ -204,6 +212,19 @@ mod tests {
             let ([cx, cy], [hx, hy]) = (l.center(), l.half_extents());
             assert_eq!(*l, Rect::new(cx, cy, l.angle(), hx, hy));
         }
+    }
+
+    #[test]
+    fn an_offset_rectangle_turns_about_the_configurations_point() {
+        use crate::robot::Rigid2d;
+        let r = Robot::Rigid2d(Rigid2d {
+            offset: [2.0, 0.0],
+            ..Rigid2d::default()
+        });
+        let q = Config::from_slice(&[1.0, 1.0, std::f64::consts::FRAC_PI_2]).unwrap();
+        let rect = r.body(&q).unwrap().rects()[0];
+        assert!((rect.cx - 1.0).abs() < 1e-12 && (rect.cy - 3.0).abs() < 1e-12);
+        assert!((rect.angle() - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
     }
 
     #[test]

@@ -22,6 +22,11 @@ pub struct Rigid2d {
     pub half_extents: [f64; 2],
     /// Weight of the heading in the metric.
     pub angle_weight: f64,
+    /// The rectangle's centre in the robot's frame, from the point the
+    /// configuration places (zero by default): an imported robot whose
+    /// reference point is not the middle of its outline.
+    #[serde(default)]
+    pub offset: [f64; 2],
 }
 
 impl Default for Rigid2d {
@@ -29,6 +34,7 @@ impl Default for Rigid2d {
         Rigid2d {
             half_extents: [1.5, 0.5],
             angle_weight: 1.0,
+            offset: [0.0, 0.0],
         }
     }
 }
@@ -89,6 +95,7 @@ impl Robot {
             Robot::Rigid2d(r) => Robot::Rigid2d(Rigid2d {
                 half_extents: r.half_extents.map(|h| h * k),
                 angle_weight: r.angle_weight * k,
+                offset: r.offset.map(|o| o * k),
             }),
             Robot::Snake2d(s) => Robot::Snake2d(Snake2d {
                 link_length: s.link_length * k,
@@ -278,6 +285,7 @@ mod tests {
         let r = Robot::Rigid2d(Rigid2d {
             half_extents: [1.0, 1.0],
             angle_weight: 2.0,
+            ..Rigid2d::default()
         });
         let a = c(&[0.0, 0.0, 3.0]);
         let b = c(&[3.0, 4.0, -3.0]);

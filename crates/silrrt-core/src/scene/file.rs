@@ -62,6 +62,9 @@ pub enum RobotSpec {
         /// Default 1.0.
         #[serde(default, skip_serializing_if = "Option::is_none")]
         angle_weight: Option<f64>,
+        /// The rectangle's centre in the robot's frame; default [0, 0].
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        offset: Option<Vec<f64>>,
     },
     /// `{"kind": "snake2d", "link_length": 2.0, ...}`
     Snake2d {
@@ -228,13 +231,15 @@ impl SceneFile {
 }
 
 impl RobotSpec {
-    fn to_robot(&self) -> Result<Robot, FieldError> {
+    /// The robot this spec describes, checked; errors name the `robot.` field.
+    pub fn to_robot(&self) -> Result<Robot, FieldError> {
         Ok(match self {
             RobotSpec::Point2d {} => Robot::Point2d,
             RobotSpec::Point3d {} => Robot::Point3d,
             RobotSpec::Rigid2d {
                 half_extents,
                 angle_weight,
+                offset,
             } => {
                 let d = Rigid2d::default();
                 let half = match half_extents {
@@ -247,6 +252,13 @@ impl RobotSpec {
                     }
                     None => d.half_extents,
                 };
+                let offset = match offset {
+                    Some(o) => {
+                        let v = numbers("robot.offset", o, 2)?;
+                        [v[0], v[1]]
+                    }
+                    None => d.offset,
+                };
                 Robot::Rigid2d(Rigid2d {
                     half_extents: half,
                     angle_weight: opt_positive(
@@ -254,6 +266,7 @@ impl RobotSpec {
                         *angle_weight,
                         d.angle_weight,
                     )?,
+                    offset,
                 })
             }
             RobotSpec::Snake2d {
@@ -291,6 +304,7 @@ impl RobotSpec {
             Robot::Rigid2d(r) => RobotSpec::Rigid2d {
                 half_extents: Some(r.half_extents.to_vec()),
                 angle_weight: Some(r.angle_weight),
+                offset: (r.offset != [0.0, 0.0]).then(|| r.offset.to_vec()),
             },
             Robot::Snake2d(s) => RobotSpec::Snake2d {
                 link_length: Some(s.link_length),
