@@ -243,7 +243,10 @@ mod tests {
         ];
         let cover = convex_cover(&tris, 4.0);
         assert!(cover.polygons.is_empty());
-        assert_eq!(cover.walls, vec![[[0.0, 0.0], [4.0, 0.0]]]);
+        assert_eq!(cover.walls.len(), 1);
+        let mut ends = cover.walls[0];
+        ends.sort_by(|a, b| a.partial_cmp(b).unwrap());
+        assert_eq!(ends, [[0.0, 0.0], [4.0, 0.0]]);
     }
 
     #[test]

@@ -152,7 +152,7 @@ pub fn import(cfg: &Path) -> Result<Imported, ImportError> {
     }
     if offset != [0.0, 0.0] {
         notes.push(format!(
-            "the robot's centre (the mean of its vertices, which OMPL.app places at the pose) is off its rectangle's middle by ({:.3}, {:.3})",
+            "the middle of the robot's rectangle is ({:.3}, {:.3}) from its centre (the mean of its vertices, which OMPL.app places at the pose), in the robot's frame",
             offset[0], offset[1]
         ));
     }
