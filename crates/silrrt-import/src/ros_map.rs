@@ -21,6 +21,9 @@ use silrrt_core::scene::{
 };
 use std::path::Path;
 
+/// The largest map side, in cells, that an import reads.
+pub const MAX_MAP_SIDE: u32 = 8192;
+
 /// The fields of a `map.yaml` that the map server reads.
 #[derive(Clone, Debug, Deserialize)]
 pub struct MapYaml {
@@ -89,7 +92,15 @@ pub fn import(yaml: &Path, options: &RosMapOptions) -> Result<Imported, ImportEr
             format!("cannot read {}: {e}", image_path.display()),
         )
     })?;
-    let image = image::load_from_memory(&bytes)
+    let mut reader = image::ImageReader::new(std::io::Cursor::new(&bytes))
+        .with_guessed_format()
+        .map_err(|e| ImportError::field(&file, "image", e.to_string()))?;
+    let mut limits = image::Limits::default();
+    limits.max_image_width = Some(MAX_MAP_SIDE);
+    limits.max_image_height = Some(MAX_MAP_SIDE);
+    reader.limits(limits);
+    let image = reader
+        .decode()
         .map_err(|e| {
             ImportError::field(
                 &file,

@@ -394,6 +394,20 @@ fn bad_model_files_give_clear_errors() {
     let e = Models::load(dir.path(), &dev).unwrap_err();
     assert!(e.to_string().contains("model.json: env"), "{e}");
 
+    // Sizes that would ask for a huge network are refused before any
+    // allocation, naming the field.
+    for (field, from, to) in [
+        ("sampler.latents", "\"latents\": 32", "\"latents\": 4294967296"),
+        ("estimator.token_blocks", "\"token_blocks\": 1", "\"token_blocks\": 99999"),
+    ] {
+        m.save(dir.path()).unwrap();
+        let text = std::fs::read_to_string(&meta).unwrap();
+        assert!(text.contains(from), "{text}");
+        std::fs::write(&meta, text.replacen(from, to, 1)).unwrap();
+        let e = Models::load(dir.path(), &dev).unwrap_err().to_string();
+        assert!(e.contains(field), "{e}");
+    }
+
     // A 2D model on a snake scene.
     m.save(dir.path()).unwrap();
     let loaded = Models::load(dir.path(), &dev).unwrap();

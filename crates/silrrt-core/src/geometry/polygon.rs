@@ -13,6 +13,9 @@ use thiserror::Error;
 /// Why a list of vertices is not a valid convex polygon.
 #[derive(Clone, Debug, PartialEq, Error)]
 pub enum PolygonFault {
+    /// A coordinate is NaN or infinite.
+    #[error("vertex {0} is not finite")]
+    NonFinite(usize),
     /// Fewer than three vertices.
     #[error("a polygon needs at least 3 vertices, got {0}")]
     TooFew(usize),
@@ -39,6 +42,12 @@ pub fn check_convex(vertices: &[[f64; 2]]) -> Result<(), PolygonFault> {
     let n = vertices.len();
     if n < 3 {
         return Err(PolygonFault::TooFew(n));
+    }
+    if let Some(i) = vertices
+        .iter()
+        .position(|v| !(v[0].is_finite() && v[1].is_finite()))
+    {
+        return Err(PolygonFault::NonFinite(i));
     }
     let (lo, hi) = bounding_box(vertices);
     let size = (hi[0] - lo[0]).max(hi[1] - lo[1]);
@@ -190,6 +199,9 @@ mod tests {
     #[test]
     fn each_fault_is_named() {
         assert_eq!(check_convex(&SQUARE[..2]), Err(PolygonFault::TooFew(2)));
+        let mut nan = SQUARE;
+        nan[3][1] = f64::NAN;
+        assert_eq!(check_convex(&nan), Err(PolygonFault::NonFinite(3)));
         let mut clockwise = SQUARE;
         clockwise.reverse();
         assert_eq!(check_convex(&clockwise), Err(PolygonFault::Clockwise));

@@ -296,12 +296,12 @@ impl<'a, 'input> Reader<'a, 'input> {
                     };
                     let mut at = 0;
                     for n in counts {
-                        let n = n as usize;
-                        let next = idx
-                            .get(at..at + n)
+                        let end = (n >= 0.0 && n.fract() == 0.0)
+                            .then(|| at + n.min(idx.len() as f64 + 1.0) as usize)
+                            .filter(|end| *end <= idx.len())
                             .ok_or_else(|| self.bad(&field, "<vcount> runs past <p>"))?;
-                        polys.push(next.to_vec());
-                        at += n;
+                        polys.push(idx[at..end].to_vec());
+                        at = end;
                     }
                 }
                 "polygons" | "trifans" => {

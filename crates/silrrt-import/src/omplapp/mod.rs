@@ -141,7 +141,13 @@ pub fn import(cfg: &Path) -> Result<Imported, ImportError> {
         ));
     }
     let filled = coverage(&robot_shadow, lo, hi);
-    if filled < 0.98 {
+    if filled.is_none() {
+        notes.push(format!(
+            "the robot {} has more than {MAX_COVERAGE_TRIANGLES} triangles: how much of its rectangle it fills is not measured",
+            problem.robot
+        ));
+    }
+    if let Some(filled) = filled.filter(|f| *f < 0.98) {
         notes.push(format!(
             "the robot {} is not a rectangle: its shadow fills {:.0}% of the {:.3} × {:.3} rectangle silrrt plans for (a pose valid for silrrt is valid for OMPL.app, not always the reverse)",
             problem.robot,
@@ -250,10 +256,16 @@ fn wall([a, b]: [[f64; 2]; 2], thickness: f64) -> Vec<[f64; 2]> {
 /// Cells along each side of the grid that [`coverage`] counts on.
 const COVERAGE_CELLS: usize = 200;
 
+/// Robots with more triangles than this are not measured by [`coverage`].
+pub const MAX_COVERAGE_TRIANGLES: usize = 5000;
+
 /// The share of the box `lo`–`hi` that the triangles cover, counted on a
-/// grid of cell centres.
-fn coverage(triangles: &[[[f64; 2]; 3]], lo: [f64; 2], hi: [f64; 2]) -> f64 {
+/// grid of cell centres; `None` for more than [`MAX_COVERAGE_TRIANGLES`].
+fn coverage(triangles: &[[[f64; 2]; 3]], lo: [f64; 2], hi: [f64; 2]) -> Option<f64> {
     use silrrt_core::geometry::polygon::cross;
+    if triangles.len() > MAX_COVERAGE_TRIANGLES {
+        return None;
+    }
     let n = COVERAGE_CELLS;
     let inside = |t: &[[f64; 2]; 3], p: [f64; 2]| {
         let (a, b, c) = (
@@ -277,7 +289,7 @@ fn coverage(triangles: &[[[f64; 2]; 3]], lo: [f64; 2], hi: [f64; 2]) -> f64 {
             );
         }
     }
-    covered as f64 / (n * n) as f64
+    Some(covered as f64 / (n * n) as f64)
 }
 
 fn mean(points: &[[f64; 3]]) -> [f64; 3] {

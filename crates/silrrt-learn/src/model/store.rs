@@ -27,6 +27,12 @@ pub const MAX_CONTEXT_NODES: usize = 32;
 /// The widest sampler a model may have (the paper's is 64): the same kind
 /// of bound.
 pub const MAX_WIDTH: usize = 512;
+/// The most latent tokens an encoder may have (the paper's has 32), and the
+/// most blocks of any other stack (encoder, estimator tokens): the same
+/// kind of bound.
+pub const MAX_LATENTS: usize = 1024;
+/// See [`MAX_LATENTS`].
+pub const MAX_BLOCKS: usize = 8;
 
 /// `"{name} must be {lo}–{hi}, got {value}"` when `value` is outside
 /// `range`: the one wording of a size bound, for `model.json`'s fields
@@ -205,7 +211,40 @@ impl ModelMeta {
                     1..=MAX_CONTEXT_NODES,
                 )
             })
-            .or_else(|| width_problem(s.width, s.heads).map(|m| format!("sampler.{m}")));
+            .or_else(|| width_problem(s.width, s.heads).map(|m| format!("sampler.{m}")))
+            .or_else(|| range_problem("sampler.latents", s.latents, 1..=MAX_LATENTS))
+            .or_else(|| {
+                range_problem(
+                    "sampler.encoder_blocks",
+                    s.encoder_blocks,
+                    1..=MAX_BLOCKS,
+                )
+            })
+            .or_else(|| {
+                let finite = s.log_std_min.is_finite() && s.log_std_max.is_finite();
+                (!(finite && s.log_std_min < s.log_std_max)).then(|| {
+                    format!(
+                        "sampler.log_std_min must be below sampler.log_std_max, both finite, got {} and {}",
+                        s.log_std_min, s.log_std_max
+                    )
+                })
+            })
+            .or_else(|| {
+                let e = &meta.estimator;
+                width_problem(e.width, e.heads)
+                    .map(|m| format!("estimator.{m}"))
+                    .or_else(|| range_problem("estimator.latents", e.latents, 1..=MAX_LATENTS))
+                    .or_else(|| {
+                        range_problem(
+                            "estimator.encoder_blocks",
+                            e.encoder_blocks,
+                            1..=MAX_BLOCKS,
+                        )
+                    })
+                    .or_else(|| {
+                        range_problem("estimator.token_blocks", e.token_blocks, 1..=MAX_BLOCKS)
+                    })
+            });
         match bad {
             Some(message) => Err(refuse(message)),
             None => Ok(meta),
