@@ -132,6 +132,13 @@ pub struct BenchArgs {
     /// properties, to the OMPL logs. Records go to `records-anytime.csv`.
     #[arg(long)]
     anytime: bool,
+    /// Benchmark scene files instead of the test sets: files or folders of
+    /// them (every `*.json` inside), comma-separated, such as the imported
+    /// public problems `scenes/omplapp,scenes/maps`. Each scene is one
+    /// problem; each planner uses the model of the scene's robot. Writes
+    /// `records-scenes.csv` and `table.md`.
+    #[arg(long, value_delimiter = ',')]
+    scenes: Option<Vec<PathBuf>>,
 }
 
 /// `--query`: whether plans on the same workspace share its encoding.
@@ -180,6 +187,9 @@ fn job_key(j: &Job) -> (String, usize, usize, u64) {
 
 pub fn run(a: BenchArgs) -> Result<()> {
     anyhow::ensure!(a.trials > 0, "--trials must be at least 1");
+    if let Some(paths) = &a.scenes {
+        return run_scenes(&a, paths);
+    }
     let time_limit = silrrt::planner::request::time_limit_of_ms(a.time_limit_ms)?;
     anyhow::ensure!(a.max_samples != Some(0), "--max-samples must be at least 1");
     let query = a.query_mode();
@@ -311,6 +321,129 @@ pub fn run(a: BenchArgs) -> Result<()> {
         by_time.display(),
         wall
     );
+    Ok(())
+}
+
+/// The scene files named by `--scenes`: files as given, folders as their
+/// `*.json` files in name order.
+fn scene_files(paths: &[PathBuf]) -> Result<Vec<PathBuf>> {
+    let mut files = Vec::new();
+    for p in paths {
+        if p.is_dir() {
+            let mut inside: Vec<PathBuf> = std::fs::read_dir(p)
+                .with_context(|| format!("reading {}", p.display()))?
+                .filter_map(|e| e.ok().map(|e| e.path()))
+                .filter(|f| f.extension().is_some_and(|x| x == "json"))
+                .collect();
+            inside.sort();
+            files.extend(inside);
+        } else {
+            files.push(p.clone());
+        }
+    }
+    anyhow::ensure!(!files.is_empty(), "--scenes names no scene files");
+    Ok(files)
+}
+
+/// `silrrt bench --scenes`: every planner on every scene file, grouped by
+/// the robot's environment (for the models), on the clock when
+/// `--time-limit-ms` is given.
+fn run_scenes(a: &BenchArgs, paths: &[PathBuf]) -> Result<()> {
+    use silrrt::eval::scenes::scene_table;
+    let started = Instant::now();
+    let time_limit = silrrt::planner::request::time_limit_of_ms(a.time_limit_ms)?;
+    let draws = a.draws.options()?;
+    let seeds: Vec<u64> = (0..a.trials).collect();
+    let files = scene_files(paths)?;
+    let scenes: Vec<silrrt::Scene> = files
+        .iter()
+        .map(silrrt::Scene::load)
+        .collect::<Result<_, _>>()?;
+    let names: Vec<String> = files
+        .iter()
+        .map(|f| {
+            f.file_stem()
+                .map_or(String::new(), |s| s.to_string_lossy().into_owned())
+        })
+        .collect();
+    super::common::log_backend(a.backend, silrrt::model::probe::Workload::Planning);
+    let device = a.backend.device();
+    let overrides = silrrt::eval::PlanOverrides {
+        anytime: a.anytime,
+        max_samples: a.max_samples,
+        time_limit,
+        uniform_first: a.uniform_first,
+        extend_steps: a.extend_steps,
+    };
+    let mut records = Vec::new();
+    let mut absent = String::new();
+    for env in Env::ALL {
+        let mine: Vec<usize> = (0..scenes.len())
+            .filter(|&i| Env::of_robot(&scenes[i].robot) == env)
+            .collect();
+        if mine.is_empty() {
+            continue;
+        }
+        let lineup = Lineup::load(&a.planners, env, &a.models, &device);
+        for ab in &lineup.absent {
+            absent.push_str(&format!(
+                "- {} ({}): absent: {}\n",
+                ab.name,
+                env.name(),
+                ab.why
+            ));
+        }
+        let cache = silrrt::model::inference_cache::InferenceCache::new(0);
+        let learned = lineup.learned(&device, draws, Some(&cache));
+        learned.warm_up(env.robot());
+        let mut jobs = Vec::new();
+        for &workspace in &mine {
+            for &planner in &lineup.planners {
+                for &seed in &seeds {
+                    jobs.push(Job {
+                        workspace,
+                        scenario: 0,
+                        planner,
+                        seed,
+                    });
+                }
+            }
+        }
+        eprintln!(
+            "{}: {} plans on {} scenes",
+            env.name(),
+            jobs.len(),
+            mine.len()
+        );
+        records.extend(
+            silrrt::eval::run_scene_jobs(&scenes, &jobs, Some(&learned), overrides)
+                .map_err(anyhow::Error::msg)?,
+        );
+    }
+    std::fs::create_dir_all(&a.out).with_context(|| format!("creating {}", a.out.display()))?;
+    let csv_path = a.out.join("records-scenes.csv");
+    silrrt::io::write_atomic(&csv_path, to_csv(&records).as_bytes())
+        .with_context(|| format!("writing {}", csv_path.display()))?;
+    let invalid = records.iter().filter(|r| r.correct == Some(false)).count();
+    let limit = a
+        .time_limit_ms
+        .map_or("the protocol's sample caps".to_string(), |ms| {
+            format!("{ms} ms per plan")
+        });
+    let report = format!(
+        "# silrrt bench --scenes\n\n`{}`\n\nwall time {:.1} s; {}\n\n{} scenes × {} seeds, {limit}, one plan per thread; {invalid} solved paths rejected by the independent validator.\n\n{}\n{absent}",
+        super::common::command_line(),
+        started.elapsed().as_secs_f64(),
+        machine(),
+        scenes.len(),
+        seeds.len(),
+        scene_table(&records, &names)
+    );
+    let table_path = a.out.join("table.md");
+    silrrt::io::write_atomic(&table_path, report.as_bytes())
+        .with_context(|| format!("writing {}", table_path.display()))?;
+    println!("{report}");
+    eprintln!("wrote {} and {}", table_path.display(), csv_path.display());
     Ok(())
 }
 

@@ -20,10 +20,9 @@ fn scenes() -> Vec<(String, Scene)> {
     let dir = concat!(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."), "/scenes");
     let mut v: Vec<_> = std::fs::read_dir(dir)
         .unwrap()
-        .map(|e| {
-            let p = e.unwrap().path();
-            (p.display().to_string(), Scene::load(&p).unwrap())
-        })
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "json"))
+        .map(|p| (p.display().to_string(), Scene::load(&p).unwrap()))
         .collect();
     v.sort_by(|a, b| a.0.cmp(&b.0));
     v

@@ -274,6 +274,9 @@ fn every_shipped_scene_loads_and_round_trips() {
     .unwrap()
     {
         let p = entry.unwrap().path();
+        if p.extension().is_none_or(|x| x != "json") {
+            continue;
+        }
         let s = Scene::load(&p).unwrap_or_else(|e| panic!("{e}"));
         let again = Scene::from_json("again", &s.to_json()).unwrap();
         assert_eq!(again.obstacles, s.obstacles, "{}", p.display());

@@ -9,8 +9,10 @@ fn shipped() -> Vec<Value> {
     let dir = concat!(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."), "/scenes");
     let mut v: Vec<_> = std::fs::read_dir(dir)
         .unwrap()
-        .map(|e| {
-            let text = std::fs::read_to_string(e.unwrap().path()).unwrap();
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "json"))
+        .map(|p| {
+            let text = std::fs::read_to_string(p).unwrap();
             serde_json::from_str(&text).unwrap()
         })
         .collect();

@@ -26,7 +26,7 @@ pub fn median_time(times: &mut [f64]) -> f64 {
 }
 
 /// A plan's time to its first solution, infinite when it found none.
-fn first_solution_ms(r: &PlanRecord) -> f64 {
+pub(crate) fn first_solution_ms(r: &PlanRecord) -> f64 {
     if r.solved {
         r.progress.first().map_or(r.time_ms, |&(ms, _)| ms)
     } else {
@@ -36,7 +36,7 @@ fn first_solution_ms(r: &PlanRecord) -> f64 {
 
 /// Formats a time in ms for a table: `∞` for infinite, three significant
 /// digits otherwise.
-fn ms(t: f64) -> String {
+pub(crate) fn ms(t: f64) -> String {
     if t.is_infinite() {
         "∞".into()
     } else if t >= 10.0 {

@@ -17,6 +17,7 @@ pub mod ompl_log;
 pub mod optimum;
 pub mod paired;
 pub mod paper;
+pub mod scenes;
 
 pub use silrrt_learn::registry::{Combination, Learned, PlannerKind};
 
@@ -207,6 +208,41 @@ fn run_job(
     overrides: PlanOverrides,
 ) -> Result<PlanRecord, SetError> {
     let scene = set.scene(job.workspace, job.scenario)?;
+    plan_record(&scene, job, learned, overrides).map_err(|message| SetError::Format {
+        path: set.dir.display().to_string(),
+        message,
+    })
+}
+
+/// Runs `jobs` on scene files instead of a set: a job's workspace is the
+/// index of its scene in `scenes` (its scenario is 0). In parallel, each
+/// plan single-threaded, records in the jobs' order; an error names the
+/// scene.
+pub fn run_scene_jobs(
+    scenes: &[silrrt_core::Scene],
+    jobs: &[Job],
+    learned: Option<&Learned>,
+    overrides: PlanOverrides,
+) -> Result<Vec<PlanRecord>, String> {
+    let progress = silrrt_core::progress::start("plans", jobs.len());
+    jobs.par_iter()
+        .map(|job| {
+            let _tick = progress.tick_on_drop();
+            let scene = scenes
+                .get(job.workspace)
+                .ok_or_else(|| format!("no scene {}", job.workspace))?;
+            plan_record(scene, job, learned, overrides).map_err(|e| format!("{}: {e}", scene.name))
+        })
+        .collect()
+}
+
+/// One plan of `job` on `scene`, audited by the independent validator.
+fn plan_record(
+    scene: &silrrt_core::Scene,
+    job: &Job,
+    learned: Option<&Learned>,
+    overrides: PlanOverrides,
+) -> Result<PlanRecord, String> {
     let settings = PlanSettings {
         max_samples: overrides
             .max_samples
@@ -223,16 +259,13 @@ fn run_job(
         ..PlanSettings::default()
     };
     let (out, timing) =
-        silrrt_learn::registry::plan_combination(&scene, &job.planner, &settings, learned)
-            .map_err(|e| SetError::Format {
-                path: set.dir.display().to_string(),
-                message: e.to_string(),
-            })?;
+        silrrt_learn::registry::plan_combination(scene, &job.planner, &settings, learned)
+            .map_err(|e| e.to_string())?;
     let mut record = PlanRecord::of(job, &out, timing);
     // Audited after the plan, so the time above does not include it.
     record.correct = out.solved.then(|| {
         use silrrt_core::planner::validate::{planner_resolution, validate_path};
-        validate_path(&scene, &out.path, planner_resolution(&scene)).is_ok()
+        validate_path(scene, &out.path, planner_resolution(scene)).is_ok()
     });
     Ok(record)
 }

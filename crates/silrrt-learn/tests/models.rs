@@ -397,8 +397,16 @@ fn bad_model_files_give_clear_errors() {
     // Sizes that would ask for a huge network are refused before any
     // allocation, naming the field.
     for (field, from, to) in [
-        ("sampler.latents", "\"latents\": 32", "\"latents\": 4294967296"),
-        ("estimator.token_blocks", "\"token_blocks\": 1", "\"token_blocks\": 99999"),
+        (
+            "sampler.latents",
+            "\"latents\": 32",
+            "\"latents\": 4294967296",
+        ),
+        (
+            "estimator.token_blocks",
+            "\"token_blocks\": 1",
+            "\"token_blocks\": 99999",
+        ),
     ] {
         m.save(dir.path()).unwrap();
         let text = std::fs::read_to_string(&meta).unwrap();
@@ -470,7 +478,11 @@ fn sil_rrt_star_paths_are_valid_on_shipped_scenes() {
         ..PlanSettings::default()
     };
     for entry in std::fs::read_dir(dir).unwrap() {
-        let scene = Scene::load(entry.unwrap().path()).unwrap();
+        let path = entry.unwrap().path();
+        if path.extension().is_none_or(|x| x != "json") {
+            continue;
+        }
+        let scene = Scene::load(path).unwrap();
         let env = Env::of_robot(&scene.robot);
         // The shipped models, the default and the paper-faithful one: fixed
         // weights, so the plans are reproducible.
