@@ -205,11 +205,14 @@ fn part2(o: &Obstacle) -> Option<(Pose2, Shared2)> {
             Shared2::ball(radius),
         )),
         Obstacle::Polygon2d { ref vertices } => {
-            let points = vertices.iter().map(|v| Vec2::new(v[0], v[1])).collect();
-            // The scene loader has checked convexity, so parry's build
-            // succeeds; a degenerate outline would fall back to a point.
-            let shape = Shared2::convex_polyline(points).unwrap_or_else(|| Shared2::ball(0.0));
-            Some((Pose2::identity(), shape))
+            // The fan of triangles from vertex 0: parry's convex polygon
+            // drops or refuses the thin slivers an imported mesh has, and a
+            // triangle is taken as it is.
+            let v = |i: usize| Vec2::new(vertices[i][0], vertices[i][1]);
+            let fan = (1..vertices.len() - 1)
+                .map(|i| (Pose2::identity(), Shared2::triangle(v(0), v(i), v(i + 1))))
+                .collect();
+            Some((Pose2::identity(), Shared2::compound(fan)))
         }
         _ => None,
     }
@@ -301,6 +304,32 @@ mod tests {
         // No obstacles: every rectangle is free.
         let empty = CollisionWorld::build(2, &[]);
         assert!(empty.cuboid2_free(&Pose2::new(Vec2::new(1.0, 1.0), 0.3), Vec2::new(1.0, 1.0)));
+    }
+
+    #[test]
+    fn a_thin_sliver_is_where_it_is_on_both_paths() {
+        // A sliver an imported mesh had, far from the origin.
+        let w = CollisionWorld::build(
+            2,
+            &[Obstacle::Polygon2d {
+                vertices: vec![
+                    [2.5626, -29.9888315],
+                    [1.0105, -21.7820915],
+                    [2.6188, -30.2859915],
+                ],
+            }],
+        );
+        for p in [Vec2::new(0.0, 0.0), Vec2::new(1.8, -0.9)] {
+            assert!(w.point2_free(p) && w.first_hit_point2(p).is_none(), "{p:?}");
+            let pose = Pose2::new(p, 0.3);
+            let half = Vec2::new(2.0, 2.0);
+            assert!(w.cuboid2_free(&pose, half));
+            assert_eq!(w.first_hit_cuboid2(&pose, half), None);
+        }
+        let on = Vec2::new(2.0, -27.0);
+        let pose = Pose2::new(on, 0.0);
+        assert!(!w.cuboid2_free(&pose, Vec2::new(1.0, 1.0)));
+        assert_eq!(w.first_hit_cuboid2(&pose, Vec2::new(1.0, 1.0)), Some(0));
     }
 
     #[test]
