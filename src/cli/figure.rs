@@ -46,6 +46,10 @@ pub struct FigureArgs {
     /// Seed of every plan.
     #[arg(long, default_value_t = 0)]
     seed: u64,
+    /// The sample cap of every plan (default: the protocol's, per planner
+    /// and robot).
+    #[arg(long)]
+    max_samples: Option<usize>,
     #[command(flatten)]
     backend: BackendArgs,
     #[command(flatten)]
@@ -154,6 +158,7 @@ pub fn run(a: FigureArgs) -> Result<()> {
             let request = PlanRequest {
                 draws: a.draws.clone(),
                 seed: a.seed,
+                max_samples: a.max_samples,
                 ..PlanRequest::new(*col)
             };
             let resolved = request.resolve(&scene.robot)?;
