@@ -39,10 +39,11 @@ fn record_writes_an_rrd_with_every_layer_and_one_frame_per_n_samples() {
         ("scenes/2d-forest.json", "sil-rrt-star", 2, true),
         ("scenes/3d-clutter.json", "birrt-star", 3, false),
         ("scenes/snake-garden.json", "birrt-star", 10, false),
+        ("scenes/rigid-polygons.json", "birrt-star", 5, false),
     ] {
         let scene = root(scene);
         let samples = samples_of(&scene, planner);
-        let rrd = dir.path().join(format!("{planner}.rrd"));
+        let rrd = dir.path().join(format!("{planner}-{every}.rrd"));
         let out = silrrt()
             .args(["record", "--scene", &scene, "--planner", planner])
             .args(["--every", &every.to_string(), "--size", "96"])
@@ -73,6 +74,8 @@ fn record_writes_an_rrd_with_every_layer_and_one_frame_per_n_samples() {
             assert!(stats.has(path), "{planner}: no {path} in {stats:?}");
         }
         assert_eq!(stats.has("search/gaussian"), learned, "{planner}");
+        let polygons = scene.ends_with("polygons.json");
+        assert_eq!(stats.has("scene/obstacles/polygons"), polygons, "{scene}");
     }
 }
 

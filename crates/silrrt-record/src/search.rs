@@ -62,8 +62,8 @@ pub fn log_scene(rec: &Recorder, base: &str, scene: &Scene, timeless: bool) {
                 br.push([radius as f32, radius as f32]);
             }
         }
-        // Rerun's Boxes2D are axis-aligned: rotated boxes and polygons go
-        // in as closed strips.
+        // Rerun's Boxes2D are axis-aligned: rotated boxes go in as closed
+        // strips, and so do polygons.
         let strips: Vec<Vec<[f32; 2]>> = scene
             .obstacles
             .iter()
@@ -76,10 +76,23 @@ pub fn log_scene(rec: &Recorder, base: &str, scene: &Scene, timeless: bool) {
                     let c = rect_corners(center, half_extents, angle);
                     Some(closed_strip(&c))
                 }
-                Obstacle::Polygon2d { ref vertices } => Some(closed_strip(vertices)),
                 _ => None,
             })
             .collect();
+        let polygons: Vec<Vec<[f32; 2]>> = scene
+            .obstacles
+            .iter()
+            .filter_map(|o| match o {
+                Obstacle::Polygon2d { vertices } => Some(closed_strip(vertices)),
+                _ => None,
+            })
+            .collect();
+        if !polygons.is_empty() {
+            log(
+                "obstacles/polygons",
+                &rerun::LineStrips2D::new(polygons).with_colors([color(palette::OBSTACLE)]),
+            );
+        }
         log(
             "bounds",
             &rerun::Boxes2D::from_mins_and_sizes(

@@ -261,6 +261,51 @@ mod tests {
     use silrrt_core::scene::Scene;
 
     #[test]
+    fn polygon_obstacles_are_svg_polygons_with_their_corners() {
+        let scene = Scene::load(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../scenes/2d-polygons.json"
+        ))
+        .unwrap();
+        let f = Frame {
+            scene: &scene,
+            search: None,
+            path: &[],
+            bodies: &[],
+            layers: Layers::default(),
+        };
+        let style = Style {
+            width: 200,
+            height: 200,
+            ..Style::default()
+        };
+        let text = Document::new()
+            .add(frame(&f, &style, 0.0, 0.0, "p"))
+            .to_string();
+        let doc = roxmltree::Document::parse(&text).unwrap();
+        let layer = doc
+            .descendants()
+            .find(|n| n.attribute("class") == Some("obstacle"))
+            .unwrap();
+        let corners: Vec<usize> = layer
+            .children()
+            .filter(|n| n.has_tag_name("polygon"))
+            .map(|n| n.attribute("points").unwrap().split_whitespace().count())
+            .collect();
+        // Five polygons (4, 5, 3, 6 and 4 corners) and the box; the ball is a path.
+        let want: Vec<usize> = scene
+            .obstacles
+            .iter()
+            .filter_map(|o| match o {
+                silrrt_core::geometry::Obstacle::Polygon2d { vertices } => Some(vertices.len()),
+                silrrt_core::geometry::Obstacle::Box2d { .. } => Some(4),
+                _ => None,
+            })
+            .collect();
+        assert_eq!(corners, want);
+    }
+
+    #[test]
     fn a_frame_is_one_group_per_layer_in_the_meshs_order() {
         let scene = Scene::load(concat!(
             env!("CARGO_MANIFEST_DIR"),
