@@ -415,12 +415,17 @@ int main(int argc, char **argv) {
         return 3;
     }
     angle_weight = robot.value("angle_weight", angle_weight);
-    resolution = scene.value("collision_resolution", resolution);
     const bool planar_body = kind == Kind::Rigid2d || kind == Kind::Snake2d;
     for (int i = 0; i < work_dims; ++i) {
         bounds_lo[i] = scene["bounds"]["min"][i];
         bounds_hi[i] = scene["bounds"]["max"][i];
     }
+    // silrrt's defaults follow the scene's size: k = its largest side / 32
+    // (docs/protocol.md section 1, "Any scale").
+    double k = 0;
+    for (int i = 0; i < work_dims; ++i) k = std::max(k, (bounds_hi[i] - bounds_lo[i]) / 32.0);
+    resolution = scene.value("collision_resolution", 0.1 * k);
+    const double step = scene.value("step_size", 2.0 * k);
     for (const auto &o : scene["obstacles"]) {
         Obstacle ob_;
         if (o.contains("polygon")) {
@@ -444,7 +449,7 @@ int main(int argc, char **argv) {
         }
         obstacles.push_back(ob_);
     }
-    double goal_radius = scene.value("goal_radius", 1.0);
+    double goal_radius = scene.value("goal_radius", 1.0 * k);
     std::string planner_name = argv[2];
     int seeds = std::stoi(argv[3]);
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
@@ -499,16 +504,16 @@ int main(int argc, char **argv) {
         ob::PlannerPtr planner;
         if (planner_name == "RRTstar") {
             auto p = std::make_shared<og::RRTstar>(si);
-            p->setRange(2.0);
+            p->setRange(step);
             p->setGoalBias(0.05);
             planner = p;
         } else if (planner_name == "RRTConnect") {
             auto p = std::make_shared<og::RRTConnect>(si);
-            p->setRange(2.0);
+            p->setRange(step);
             planner = p;
         } else if (planner_name == "InformedRRTstar") {
             auto p = std::make_shared<og::InformedRRTstar>(si);
-            p->setRange(2.0);
+            p->setRange(step);
             planner = p;
         } else if (planner_name == "BITstar") {
             planner = std::make_shared<og::BITstar>(si);
