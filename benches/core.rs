@@ -1,4 +1,5 @@
-//! Planning-core micro-benchmarks: collision checks per robot, point-robot
+//! Planning-core micro-benchmarks: collision checks per robot (and in 2D
+//! with the boxes as polygons), point-robot
 //! motion checks, nearest
 //! neighbour query + insert, and time to first solution of RRT-Connect and
 //! RRT* on a 2D and a 3D shipped scene, and of RRT-Connect and BiRRT* on a
@@ -28,18 +29,45 @@ fn collision_checks(c: &mut Criterion) {
         let configs: Vec<_> = (0..N)
             .map(|_| scene.robot.sample_uniform(&scene.bounds, &mut rng))
             .collect();
-        g.bench_function(env.name(), |b| {
-            b.iter(|| {
-                let mut checker = scene.checker();
-                let mut free = 0;
-                for q in &configs {
-                    free += checker.config_valid(black_box(q)) as usize;
-                }
-                free
-            })
-        });
+        let check_all = |scene: &Scene| {
+            let mut checker = scene.checker();
+            let mut free = 0;
+            for q in &configs {
+                free += checker.config_valid(black_box(q)) as usize;
+            }
+            free
+        };
+        g.bench_function(env.name(), |b| b.iter(|| check_all(scene)));
+        // The same geometry with every box as the polygon of its corners:
+        // what a polygon costs against the box lanes.
+        if scene.bounds.dims == 2 {
+            let as_polygons = boxes_as_polygons(scene);
+            assert_eq!(check_all(&as_polygons), check_all(scene), "{}", env.name());
+            g.bench_function(format!("{}/boxes-as-polygons", env.name()), |b| {
+                b.iter(|| check_all(&as_polygons))
+            });
+        }
     }
     g.finish();
+}
+
+/// `scene` with each 2D box replaced by the convex polygon of its corners.
+fn boxes_as_polygons(scene: &Scene) -> Scene {
+    use silrrt::geometry::Obstacle;
+    use silrrt::geometry::obstacle::rect_corners;
+    let mut parts = scene.parts();
+    for o in &mut parts.obstacles {
+        if let Obstacle::Box2d {
+            center,
+            half_extents,
+            angle,
+        } = *o
+        {
+            let vertices = rect_corners(center, half_extents, angle).to_vec();
+            *o = Obstacle::Polygon2d { vertices };
+        }
+    }
+    Scene::draft(parts).expect("the same geometry")
 }
 
 /// Motion checks of the point robots: segments of at most one step (2.0)

@@ -263,7 +263,7 @@ fn fuzz_model_folder_loader() {
         let mut rng = ChaCha8Rng::seed_from_u64(n);
         for (name, bytes) in &weights {
             let mut b = bytes.clone();
-            if n % 4 == 0 {
+            if n.is_multiple_of(4) {
                 match rng.random_range(0..3) {
                     0 => b.truncate(rng.random_range(0..b.len())),
                     1 => {

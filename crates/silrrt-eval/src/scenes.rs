@@ -36,12 +36,7 @@ pub fn scene_table(records: &[PlanRecord], scene_names: &[String]) -> String {
             let mut times: Vec<f64> = mine.iter().map(|r| first_solution_ms(r)).collect();
             let within: String = TIME_BUDGETS_MS
                 .iter()
-                .map(|b| {
-                    format!(
-                        " {} |",
-                        pct(times.iter().filter(|t| **t <= *b as f64).count())
-                    )
-                })
+                .map(|b| format!(" {} |", pct(times.iter().filter(|t| **t <= *b).count())))
                 .collect();
             let mut samples: Vec<f64> = mine
                 .iter()

@@ -108,6 +108,6 @@ mod tests {
             .collect();
         let rects = merge_cells(&occupied, w, h);
         assert_eq!(rects.len(), 5, "{rects:?}");
-        assert_eq!(merge_cells(&vec![false; 12], 4, 3), Vec::new());
+        assert_eq!(merge_cells(&[false; 12], 4, 3), Vec::new());
     }
 }
