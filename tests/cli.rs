@@ -812,3 +812,83 @@ fn the_paper_faithful_planner_plans_with_its_shipped_model_under_its_own_name() 
     assert_eq!(v["planner"], "sil-rrt-star-paper");
     assert_eq!(v["solved"], true);
 }
+
+/// `silrrt import` as a user runs it: both importers write a scene that
+/// loads, plans and passes `silrrt check`; bad input exits non-zero naming
+/// the file and field, and writes nothing.
+#[test]
+fn import_writes_scenes_that_plan_and_refuses_bad_input() {
+    let dir = tempfile::tempdir().unwrap();
+    let tiny = dir.path().join("tiny.json");
+    let out = silrrt()
+        .args(["import", "omplapp"])
+        .arg(root("crates/silrrt-import/tests/data/tiny.cfg"))
+        .arg("--out")
+        .arg(&tiny)
+        .output()
+        .unwrap();
+    expect_success(&out);
+    let notes = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        notes.contains("note: the robot tiny_robot.dae is not a rectangle"),
+        "{notes}"
+    );
+    let office = dir.path().join("office.json");
+    let out = silrrt()
+        .args(["import", "ros-map"])
+        .arg(root("scenes/maps/office/map.yaml"))
+        .args(["--robot", "rigid2d", "--out"])
+        .arg(&office)
+        .output()
+        .unwrap();
+    expect_success(&out);
+    assert!(String::from_utf8_lossy(&out.stderr).contains("merged exactly"));
+    for scene in [&tiny, &office] {
+        let out = silrrt()
+            .args([
+                "plan",
+                "--planner",
+                "rrt-connect",
+                "--max-samples",
+                "100000",
+                "--scene",
+            ])
+            .arg(scene)
+            .output()
+            .unwrap();
+        expect_success(&out);
+        let said = String::from_utf8_lossy(&out.stdout);
+        assert!(
+            said.contains(": solved, cost"),
+            "{}: {said}",
+            scene.display()
+        );
+        expect_success(&silrrt().arg("check").arg(scene).output().unwrap());
+    }
+    // A robot spec that is not one, and a map without its image.
+    let bad = dir.path().join("bad.json");
+    let out = silrrt()
+        .args(["import", "ros-map"])
+        .arg(root("scenes/maps/office/map.yaml"))
+        .args(["--robot", "tank", "--out"])
+        .arg(&bad)
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--robot"));
+    std::fs::write(dir.path().join("map.yaml"), "image: gone.pgm\nresolution: 0.1\norigin: [0, 0, 0]\noccupied_thresh: 0.65\nfree_thresh: 0.2\n").unwrap();
+    let out = silrrt()
+        .args(["import", "ros-map"])
+        .arg(dir.path().join("map.yaml"))
+        .arg("--out")
+        .arg(&bad)
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    let e = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        e.contains("map.yaml: image: cannot read") && e.contains("gone.pgm"),
+        "{e}"
+    );
+    assert!(!bad.exists());
+}
