@@ -837,7 +837,7 @@ fn import_writes_scenes_that_plan_and_refuses_bad_input() {
     let out = silrrt()
         .args(["import", "ros-map"])
         .arg(root("scenes/maps/office/map.yaml"))
-        .args(["--robot", "rigid2d", "--out"])
+        .arg("--out")
         .arg(&office)
         .output()
         .unwrap();
