@@ -22,6 +22,7 @@ mod px {
     pub const NODE: f32 = 3.0;
     pub const GAUSSIAN: f32 = 2.0;
     pub const BODY_EDGE: f32 = 1.4;
+    pub const POLYGON_EDGE: f32 = 1.5;
     pub const PATH: f32 = 5.0;
     pub const START: f32 = 6.0;
     pub const SAMPLE: f32 = 4.0;
@@ -34,7 +35,7 @@ pub enum Part {
     Workspace,
     /// The goal region.
     Goal,
-    /// A box or a ball.
+    /// A box, a ball or a polygon.
     Obstacle,
     /// The forward tree (rooted at the start).
     ForwardTree,
@@ -208,6 +209,18 @@ pub fn shapes(frame: &Frame, world_per_px: f32) -> Vec<(Part, Shape2)> {
         disc(goal, scene.goal_radius as f32, palette::GOAL),
     ));
     for o in &scene.obstacles {
+        // A polygon also gets an outline a pixel and a half wide, so that
+        // an imported wall thinner than a pixel still shows.
+        if let Obstacle::Polygon2d { vertices } = o {
+            out.push((
+                Part::Obstacle,
+                Shape2::Outline {
+                    corners: vertices.iter().map(|&v| v2(v)).collect(),
+                    width: px::POLYGON_EDGE * k,
+                    color: palette::OBSTACLE,
+                },
+            ));
+        }
         let shape = match *o {
             Obstacle::Box2d {
                 center,

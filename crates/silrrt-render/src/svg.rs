@@ -287,12 +287,17 @@ mod tests {
             .descendants()
             .find(|n| n.attribute("class") == Some("obstacle"))
             .unwrap();
-        let corners: Vec<usize> = layer
-            .children()
-            .filter(|n| n.has_tag_name("polygon"))
-            .map(|n| n.attribute("points").unwrap().split_whitespace().count())
-            .collect();
-        // Five polygons (4, 5, 3, 6 and 4 corners) and the box; the ball is a path.
+        let corners = |fill: bool| -> Vec<usize> {
+            layer
+                .children()
+                .filter(|n| n.has_tag_name("polygon"))
+                .filter(|n| (n.attribute("fill") != Some("none")) == fill)
+                .map(|n| n.attribute("points").unwrap().split_whitespace().count())
+                .collect()
+        };
+        // Five polygons (4, 5, 3, 6 and 4 corners) and the box are filled;
+        // the ball is a path; each polygon also has its outline, so that a
+        // wall thinner than a pixel shows.
         let want: Vec<usize> = scene
             .obstacles
             .iter()
@@ -302,7 +307,16 @@ mod tests {
                 _ => None,
             })
             .collect();
-        assert_eq!(corners, want);
+        assert_eq!(corners(true), want);
+        let polygons: Vec<usize> = scene
+            .obstacles
+            .iter()
+            .filter_map(|o| match o {
+                silrrt_core::geometry::Obstacle::Polygon2d { vertices } => Some(vertices.len()),
+                _ => None,
+            })
+            .collect();
+        assert_eq!(corners(false), polygons);
     }
 
     #[test]
