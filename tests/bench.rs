@@ -334,3 +334,50 @@ print(json.dumps({
         }
     }
 }
+
+/// `silrrt bench --scenes`: scene files, a folder of them, on the clock;
+/// one row per scene and planner, the validator's count, and a clear error
+/// for a path that is not there.
+#[test]
+fn bench_on_scene_files_reports_each_scene() {
+    let dir = tempfile::tempdir().unwrap();
+    let root = env!("CARGO_MANIFEST_DIR");
+    let run = Command::new(env!("CARGO_BIN_EXE_silrrt"))
+        .arg("bench")
+        .arg("--scenes")
+        .arg(format!("{root}/scenes/maps,{root}/scenes/2d-polygons.json"))
+        .args(["--planners", "rrt-connect,birrt-star", "--trials", "2"])
+        .args(["--time-limit-ms", "500", "--backend", "cpu", "--out"])
+        .arg(dir.path())
+        .output()
+        .unwrap();
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let table = std::fs::read_to_string(dir.path().join("table.md")).unwrap();
+    assert!(
+        table.contains("3 scenes × 2 seeds, 500 ms per plan"),
+        "{table}"
+    );
+    assert!(table.contains("0 solved paths rejected"), "{table}");
+    for scene in ["office", "warehouse", "2d-polygons"] {
+        for planner in ["rrt-connect", "birrt-star"] {
+            let row = format!("| {scene} | {planner} | 2 |");
+            assert!(table.contains(&row), "no {row} in\n{table}");
+        }
+    }
+    let records = std::fs::read_to_string(dir.path().join("records-scenes.csv")).unwrap();
+    let (records, bad) = from_csv(&records);
+    assert_eq!((records.len(), bad), (12, 0));
+    let missing = Command::new(env!("CARGO_BIN_EXE_silrrt"))
+        .args(["bench", "--scenes", "no/such/folder", "--out"])
+        .arg(dir.path())
+        .output()
+        .unwrap();
+    assert!(!missing.status.success());
+    assert!(
+        String::from_utf8_lossy(&missing.stderr).contains("no/such/folder is no file or folder")
+    );
+}

@@ -337,8 +337,13 @@ fn scene_files(paths: &[PathBuf]) -> Result<Vec<PathBuf>> {
                 .collect();
             inside.sort();
             files.extend(inside);
-        } else {
+        } else if p.is_file() {
             files.push(p.clone());
+        } else {
+            anyhow::bail!(
+                "--scenes: {} is no file or folder (scenes/omplapp is made by scripts/import-omplapp.sh)",
+                p.display()
+            );
         }
     }
     anyhow::ensure!(!files.is_empty(), "--scenes names no scene files");
