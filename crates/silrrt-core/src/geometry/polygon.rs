@@ -4,9 +4,11 @@
 //!
 //! A polygon is its vertices in counter-clockwise order, the last joined
 //! to the first. It must be strictly convex: every vertex lies strictly to
-//! the left of every edge it is not on. That rules out a repeated vertex,
-//! three collinear vertices, a clockwise order and a self-crossing outline
-//! in one test, with a tolerance relative to the polygon's size.
+//! the left of every edge it is not on, with a tolerance relative to the
+//! polygon's size. [`check_convex`] tests the cheap faults first (too few
+//! or repeated vertices, a clockwise order, a vertex where the outline does
+//! not turn left), so the error names the commonest mistake, then the
+//! every-vertex rule, which alone catches an outline that winds twice.
 
 use thiserror::Error;
 
