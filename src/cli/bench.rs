@@ -160,6 +160,18 @@ impl QueryMode {
 }
 
 impl BenchArgs {
+    /// The departures from the protocol's settings that the flags ask for
+    /// (the time limit checked).
+    fn overrides(&self) -> Result<silrrt::eval::PlanOverrides> {
+        Ok(silrrt::eval::PlanOverrides {
+            anytime: self.anytime,
+            max_samples: self.max_samples,
+            time_limit: silrrt::planner::request::time_limit_of_ms(self.time_limit_ms)?,
+            uniform_first: self.uniform_first,
+            extend_steps: self.extend_steps,
+        })
+    }
+
     /// `--query`, or its default: single on the clock, multi otherwise.
     fn query_mode(&self) -> QueryMode {
         self.query.unwrap_or(match self.time_limit_ms {
@@ -190,7 +202,7 @@ pub fn run(a: BenchArgs) -> Result<()> {
     if let Some(paths) = &a.scenes {
         return run_scenes(&a, paths);
     }
-    let time_limit = silrrt::planner::request::time_limit_of_ms(a.time_limit_ms)?;
+    let overrides = a.overrides()?;
     anyhow::ensure!(a.max_samples != Some(0), "--max-samples must be at least 1");
     let query = a.query_mode();
     let draws = a.draws.options()?;
@@ -242,13 +254,6 @@ pub fn run(a: BenchArgs) -> Result<()> {
             wanted.len() - todo.len()
         );
         for chunk in todo.chunks(a.chunk.max(1)) {
-            let overrides = silrrt::eval::PlanOverrides {
-                anytime: a.anytime,
-                max_samples: a.max_samples,
-                time_limit,
-                uniform_first: a.uniform_first,
-                extend_steps: a.extend_steps,
-            };
             records.extend(run_jobs(&set, chunk, Some(&learned), overrides)?);
             silrrt::io::write_atomic(&csv_path, to_csv(&records).as_bytes())
                 .with_context(|| format!("writing {}", csv_path.display()))?;
@@ -356,7 +361,7 @@ fn scene_files(paths: &[PathBuf]) -> Result<Vec<PathBuf>> {
 fn run_scenes(a: &BenchArgs, paths: &[PathBuf]) -> Result<()> {
     use silrrt::eval::scenes::scene_table;
     let started = Instant::now();
-    let time_limit = silrrt::planner::request::time_limit_of_ms(a.time_limit_ms)?;
+    let overrides = a.overrides()?;
     let draws = a.draws.options()?;
     let seeds: Vec<u64> = (0..a.trials).collect();
     let files = scene_files(paths)?;
@@ -373,13 +378,6 @@ fn run_scenes(a: &BenchArgs, paths: &[PathBuf]) -> Result<()> {
         .collect();
     super::common::log_backend(a.backend, silrrt::model::probe::Workload::Planning);
     let device = a.backend.device();
-    let overrides = silrrt::eval::PlanOverrides {
-        anytime: a.anytime,
-        max_samples: a.max_samples,
-        time_limit,
-        uniform_first: a.uniform_first,
-        extend_steps: a.extend_steps,
-    };
     let mut records = Vec::new();
     let mut absent = String::new();
     for env in Env::ALL {

@@ -66,22 +66,13 @@ pub struct Imported {
     pub notes: Vec<String>,
 }
 
-/// Reads a whole file, naming it in the error.
-fn read(path: &std::path::Path) -> Result<Vec<u8>, ImportError> {
-    std::fs::read(path).map_err(|error| ImportError::Io {
-        file: path.display().to_string(),
-        error,
-    })
-}
-
 /// Reads a whole text file, naming it in the error.
 fn read_text(path: &std::path::Path) -> Result<String, ImportError> {
-    let bytes = read(path)?;
-    String::from_utf8(bytes).map_err(|e| {
-        ImportError::field(
-            &path.display().to_string(),
-            "text",
-            format!("is not UTF-8: {e}"),
-        )
-    })
+    let file = path.display().to_string();
+    let bytes = std::fs::read(path).map_err(|error| ImportError::Io {
+        file: file.clone(),
+        error,
+    })?;
+    String::from_utf8(bytes)
+        .map_err(|e| ImportError::field(&file, "text", format!("is not UTF-8: {e}")))
 }

@@ -15,10 +15,7 @@ use serde::Deserialize;
 use silrrt_core::config::Config;
 use silrrt_core::geometry::{Bounds, Obstacle};
 use silrrt_core::robot::Robot;
-use silrrt_core::scene::{
-    DEFAULT_COLLISION_RESOLUTION, DEFAULT_GOAL_RADIUS, DEFAULT_STEP_SIZE, Scene, SceneParts,
-    length_scale,
-};
+use silrrt_core::scene::{Scene, SceneLengths, SceneParts};
 use std::path::Path;
 
 /// The largest map side, in cells, that an import reads.
@@ -158,7 +155,7 @@ pub fn import(yaml: &Path, options: &RosMapOptions) -> Result<Imported, ImportEr
         })
         .collect();
     let bounds = Bounds::new(&[ox, oy], &[ox + w as f64 * res, oy + h as f64 * res]);
-    let scale = length_scale(&bounds);
+    let lengths = SceneLengths::default_for(&bounds);
     let name = Path::new(&map.image)
         .file_stem()
         .map_or("map".into(), |s| s.to_string_lossy().into_owned());
@@ -169,9 +166,9 @@ pub fn import(yaml: &Path, options: &RosMapOptions) -> Result<Imported, ImportEr
         obstacles,
         start: Config::zeros(options.robot.dims()),
         goal: Config::zeros(options.robot.dims()),
-        goal_radius: DEFAULT_GOAL_RADIUS * scale,
-        collision_resolution: DEFAULT_COLLISION_RESOLUTION * scale,
-        step_size: DEFAULT_STEP_SIZE * scale,
+        goal_radius: lengths.goal_radius,
+        collision_resolution: lengths.collision_resolution,
+        step_size: lengths.step_size,
     };
     let draft = Scene::draft(parts.clone()).map_err(|error| ImportError::Scene {
         file: file.clone(),
@@ -296,38 +293,44 @@ fn pick_endpoints(
         Config::from_slice(&q)
     };
     let valid = |i: usize| !occupied[i] && at(i).is_some_and(|q| scene.diagnose(&q).is_ok());
-    let corner = |i: usize| (i % w) + (h - 1 - i / w);
-    let first = (0..w * h)
-        .filter(|&i| valid(i))
-        .min_by_key(|&i| corner(i))?;
+    // Cells in order of their distance (in cells) from the lower-left
+    // corner, so that the robot is fitted only until one fits: diagonal
+    // `d` holds column `c` of row `h - 1 - (d - c)`.
+    let first = (0..w + h - 1)
+        .flat_map(|d| {
+            // Right to left, so that a tie goes to the upper cell, the first
+            // in the image's order.
+            (d.saturating_sub(h - 1)..=d.min(w - 1))
+                .rev()
+                .map(move |c| (h - 1 - (d - c)) * w + c)
+        })
+        .find(|&i| valid(i))?;
     let mut seen = vec![false; w * h];
-    let mut queue = std::collections::VecDeque::from([first]);
+    let mut order = vec![first];
     seen[first] = true;
-    let mut last_valid = first;
-    while let Some(i) = queue.pop_front() {
-        if valid(i) {
-            last_valid = i;
-        }
+    let mut head = 0;
+    while let Some(&i) = order.get(head) {
+        head += 1;
         let (c, r) = (i % w, i / w);
-        let mut next = Vec::with_capacity(4);
-        if c > 0 {
-            next.push(i - 1);
-        }
-        if c + 1 < w {
-            next.push(i + 1);
-        }
-        if r > 0 {
-            next.push(i - w);
-        }
-        if r + 1 < h {
-            next.push(i + w);
-        }
-        for j in next {
+        let neighbours = [
+            (c > 0).then(|| i - 1),
+            (c + 1 < w).then(|| i + 1),
+            (r > 0).then(|| i - w),
+            (r + 1 < h).then(|| i + w),
+        ];
+        for j in neighbours.into_iter().flatten() {
             if !seen[j] && !occupied[j] {
                 seen[j] = true;
-                queue.push_back(j);
+                order.push(j);
             }
         }
     }
+    // The last reached cell the robot fits in.
+    let last_valid = order
+        .iter()
+        .rev()
+        .copied()
+        .find(|&i| valid(i))
+        .unwrap_or(first);
     Some((at(first)?, at(last_valid)?))
 }

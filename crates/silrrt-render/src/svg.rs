@@ -260,6 +260,16 @@ mod tests {
     use silrrt_core::planner::{PlanSettings, bidir::BiRrtStar, plan_uniform};
     use silrrt_core::scene::Scene;
 
+    /// The SVG text of one 200 × 200 cell drawing `f` at (`x`, `y`).
+    fn svg_of(f: &Frame, x: f32, y: f32, id: &str) -> String {
+        let style = Style {
+            width: 200,
+            height: 200,
+            ..Style::default()
+        };
+        Document::new().add(frame(f, &style, x, y, id)).to_string()
+    }
+
     #[test]
     fn polygon_obstacles_are_svg_polygons_with_their_corners() {
         let scene = Scene::load(concat!(
@@ -274,14 +284,7 @@ mod tests {
             bodies: &[],
             layers: Layers::default(),
         };
-        let style = Style {
-            width: 200,
-            height: 200,
-            ..Style::default()
-        };
-        let text = Document::new()
-            .add(frame(&f, &style, 0.0, 0.0, "p"))
-            .to_string();
+        let text = svg_of(&f, 0.0, 0.0, "p");
         let doc = roxmltree::Document::parse(&text).unwrap();
         let layer = doc
             .descendants()
@@ -348,14 +351,7 @@ mod tests {
             bodies: &[],
             layers: Layers::default(),
         };
-        let style = Style {
-            width: 200,
-            height: 200,
-            ..Style::default()
-        };
-        let text = Document::new()
-            .add(frame(&f, &style, 10.0, 20.0, "c1"))
-            .to_string();
+        let text = svg_of(&f, 10.0, 20.0, "c1");
         let doc = roxmltree::Document::parse(&text).unwrap();
         let layers: Vec<&str> = doc
             .root_element()

@@ -4,10 +4,7 @@
 //! Parsing goes through `serde_path_to_error`, so syntax and type errors carry
 //! the JSON path; the value checks here add paths of their own.
 
-use super::{
-    DEFAULT_COLLISION_RESOLUTION, DEFAULT_GOAL_RADIUS, DEFAULT_STEP_SIZE, FieldError,
-    MAX_ABS_COORD, Scene, SceneParts, length_scale,
-};
+use super::{FieldError, MAX_ABS_COORD, Scene, SceneLengths, SceneParts};
 use crate::config::Config;
 use crate::geometry::{Bounds, Obstacle};
 use crate::robot::{Rigid2d, Robot, Snake2d};
@@ -178,10 +175,9 @@ impl SceneFile {
             .ok_or_else(|| FieldError::new("start", "empty"))?;
         let goal = Config::from_slice(&numbers("goal", &self.goal, cdims)?)
             .ok_or_else(|| FieldError::new("goal", "empty"))?;
-        let scale = length_scale(&bounds);
-        let length = |path: &str, v: Option<f64>, default: f64| {
-            v.map_or(Ok(default * scale), |v| positive(path, v))
-        };
+        let default = SceneLengths::default_for(&bounds);
+        let length =
+            |path: &str, v: Option<f64>, default: f64| v.map_or(Ok(default), |v| positive(path, v));
         Ok(SceneParts {
             name: self.name.clone(),
             robot,
@@ -189,13 +185,13 @@ impl SceneFile {
             obstacles,
             start,
             goal,
-            goal_radius: length("goal_radius", self.goal_radius, DEFAULT_GOAL_RADIUS)?,
+            goal_radius: length("goal_radius", self.goal_radius, default.goal_radius)?,
             collision_resolution: length(
                 "collision_resolution",
                 self.collision_resolution,
-                DEFAULT_COLLISION_RESOLUTION,
+                default.collision_resolution,
             )?,
-            step_size: length("step_size", self.step_size, DEFAULT_STEP_SIZE)?,
+            step_size: length("step_size", self.step_size, default.step_size)?,
         })
     }
 
@@ -223,7 +219,7 @@ impl SceneFile {
             // so the protocol's scene files (and their sets' checksums) stay
             // as they were.
             step_size: {
-                let default = DEFAULT_STEP_SIZE * length_scale(&scene.bounds);
+                let default = SceneLengths::default_for(&scene.bounds).step_size;
                 ((scene.step_size - default).abs() > 1e-12 * default).then_some(scene.step_size)
             },
         }

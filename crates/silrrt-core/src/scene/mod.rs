@@ -37,6 +37,30 @@ pub fn length_scale(bounds: &Bounds) -> f64 {
         .fold(0.0, f64::max)
         / REFERENCE_SIDE
 }
+
+/// The lengths a scene file may leave out, which follow the scene's size.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SceneLengths {
+    /// See [`Scene::goal_radius`].
+    pub goal_radius: f64,
+    /// See [`Scene::collision_resolution`].
+    pub collision_resolution: f64,
+    /// See [`Scene::step_size`].
+    pub step_size: f64,
+}
+
+impl SceneLengths {
+    /// The defaults for a scene of these bounds: the protocol's values
+    /// times [`length_scale`].
+    pub fn default_for(bounds: &Bounds) -> SceneLengths {
+        let k = length_scale(bounds);
+        SceneLengths {
+            goal_radius: DEFAULT_GOAL_RADIUS * k,
+            collision_resolution: DEFAULT_COLLISION_RESOLUTION * k,
+            step_size: DEFAULT_STEP_SIZE * k,
+        }
+    }
+}
 /// The largest magnitude accepted for any number in a scene, so that no
 /// geometry query overflows.
 pub const MAX_ABS_COORD: f64 = 1e6;

@@ -118,10 +118,7 @@ impl<'a, 'input> Reader<'a, 'input> {
 
     /// The element a `url="#id"` attribute points at.
     fn target(&self, n: Node) -> Option<Node<'a, 'input>> {
-        let url = n.attribute("url")?;
-        self.by_id
-            .get(url.strip_prefix('#').unwrap_or(url))
-            .copied()
+        self.target_of(n, "url")
     }
 
     fn node(
@@ -371,6 +368,7 @@ impl<'a, 'input> Reader<'a, 'input> {
             .collect())
     }
 
+    /// The element that `n`'s `attribute` (`"#id"`) points at.
     fn target_of(&self, n: Node, attribute: &str) -> Option<Node<'a, 'input>> {
         let url = n.attribute(attribute)?;
         self.by_id

@@ -20,10 +20,7 @@ use silrrt_core::config::Config;
 use silrrt_core::geometry::polygon::signed_area;
 use silrrt_core::geometry::{Bounds, Obstacle};
 use silrrt_core::robot::{Rigid2d, Robot};
-use silrrt_core::scene::{
-    DEFAULT_COLLISION_RESOLUTION, DEFAULT_GOAL_RADIUS, DEFAULT_STEP_SIZE, Scene, SceneParts,
-    length_scale,
-};
+use silrrt_core::scene::{Scene, SceneLengths, SceneParts};
 use std::path::Path;
 
 /// The heading's weight in OMPL's SE(2) distance.
@@ -210,7 +207,7 @@ pub fn import(cfg: &Path) -> Result<Imported, ImportError> {
     ));
 
     let bounds = Bounds::new(&problem.volume_min, &problem.volume_max);
-    let scale = length_scale(&bounds);
+    let lengths = SceneLengths::default_for(&bounds);
     let parts = SceneParts {
         name: format!("OMPL.app {}", problem.name),
         robot: Robot::Rigid2d(Rigid2d {
@@ -227,9 +224,9 @@ pub fn import(cfg: &Path) -> Result<Imported, ImportError> {
             .collect(),
         start: Config::from_slice(&problem.start).unwrap_or_else(|| Config::zeros(3)),
         goal: Config::from_slice(&problem.goal).unwrap_or_else(|| Config::zeros(3)),
-        goal_radius: DEFAULT_GOAL_RADIUS * scale,
-        collision_resolution: DEFAULT_COLLISION_RESOLUTION * scale,
-        step_size: DEFAULT_STEP_SIZE * scale,
+        goal_radius: lengths.goal_radius,
+        collision_resolution: lengths.collision_resolution,
+        step_size: lengths.step_size,
     };
     let scene = Scene::new(parts).map_err(|error| ImportError::Scene { file, error })?;
     Ok(Imported { scene, notes })
@@ -275,6 +272,10 @@ fn coverage(triangles: &[[[f64; 2]; 3]], lo: [f64; 2], hi: [f64; 2]) -> Option<f
         );
         (a >= 0.0 && b >= 0.0 && c >= 0.0) || (a <= 0.0 && b <= 0.0 && c <= 0.0)
     };
+    let solid: Vec<&[[f64; 2]; 3]> = triangles
+        .iter()
+        .filter(|t| signed_area(*t) != 0.0)
+        .collect();
     let mut covered = 0;
     for i in 0..n {
         for j in 0..n {
@@ -282,11 +283,7 @@ fn coverage(triangles: &[[[f64; 2]; 3]], lo: [f64; 2], hi: [f64; 2]) -> Option<f
                 lo[0] + (i as f64 + 0.5) / n as f64 * (hi[0] - lo[0]),
                 lo[1] + (j as f64 + 0.5) / n as f64 * (hi[1] - lo[1]),
             ];
-            covered += usize::from(
-                triangles
-                    .iter()
-                    .any(|t| signed_area(t) != 0.0 && inside(t, p)),
-            );
+            covered += usize::from(solid.iter().any(|t| inside(t, p)));
         }
     }
     Some(covered as f64 / (n * n) as f64)
