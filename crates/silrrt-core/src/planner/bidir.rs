@@ -36,9 +36,11 @@ pub const SIL_EXTEND_STEPS: usize = 2;
 /// body and the snake, while a learned draw costs a decoder call of tens of
 /// microseconds and the scene's encoding about half a millisecond. Why not
 /// more: past them, the learned draws with SIL-RRT\*'s growth solve the
-/// problems that uniform draws find hard sooner than uniform draws do. A 2D
-/// point's uniform draw is the cheapest, so they go on longest there.
-/// Chosen on the validation-hard sets (docs/experiments/sil-connect.md).
+/// problems that uniform draws find hard sooner than uniform draws do. A
+/// point's uniform draw is the cheapest, so they go on longest there; in 3D
+/// the learned growth pays only on the few problems uniform draws need tens
+/// of thousands for. Chosen on the validation-hard sets by the clock's
+/// targets (docs/experiments/sil-connect.md).
 pub fn sil_connect_uniform_first(robot: &Robot) -> usize {
     match robot {
         Robot::Point2d => SIL_CONNECT_UNIFORM_FIRST_2D,
@@ -51,11 +53,11 @@ pub fn sil_connect_uniform_first(robot: &Robot) -> usize {
 /// [`sil_connect_uniform_first`] for the 2D point.
 pub const SIL_CONNECT_UNIFORM_FIRST_2D: usize = 10_000;
 /// [`sil_connect_uniform_first`] for the rigid body.
-pub const SIL_CONNECT_UNIFORM_FIRST_RIGID: usize = 1000;
+pub const SIL_CONNECT_UNIFORM_FIRST_RIGID: usize = 3000;
 /// [`sil_connect_uniform_first`] for the 3D point.
-pub const SIL_CONNECT_UNIFORM_FIRST_3D: usize = 3000;
+pub const SIL_CONNECT_UNIFORM_FIRST_3D: usize = 30_000;
 /// [`sil_connect_uniform_first`] for the snake.
-pub const SIL_CONNECT_UNIFORM_FIRST_SNAKE: usize = 3000;
+pub const SIL_CONNECT_UNIFORM_FIRST_SNAKE: usize = 2000;
 
 /// Bidirectional RRT* with rewiring in both trees.
 #[derive(Clone, Copy, Debug, Default)]
