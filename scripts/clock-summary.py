@@ -1,6 +1,6 @@
 """One line per set, env and planner from a clock run's records: the targets' numbers.
 
-    python3 summary.py RUN_DIR > summary.csv   (RUN_DIR holds test-hard/ and test/)
+    python3 scripts/clock-summary.py RUN_DIR > summary.csv   (RUN_DIR holds test-hard/ and test/)
 """
 import csv
 import glob
