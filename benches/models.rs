@@ -124,7 +124,8 @@ fn decoder_heads(c: &mut Criterion) {
     // The last is the rigid body's design, with the positions added after
     // the cross-attention to the latents (`late`). One Gaussian with 8 joint
     // points is the snake's design (its two context nodes make the three
-    // tokens here).
+    // tokens here). The rigid body's design at half the width is last: what
+    // a leaner decoder would save a learned draw on the clock.
     for (components, k, how, blocks, width, padded, late) in [
         (1, 0, Joint, two, wide, true, false),
         (1, 0, Joint, two, wide, false, false),
@@ -139,6 +140,7 @@ fn decoder_heads(c: &mut Criterion) {
         (4, 16, Separate, 1, 48, false, false),
         (8, 16, Joint, two, wide, false, false),
         (4, 8, Separate, 1, wide, false, true),
+        (4, 8, Separate, 1, 32, false, true),
     ] {
         let mut meta = ModelMeta::for_env(silrrt::generate::Env::TwoD);
         meta.sampler.late_positions = late;
