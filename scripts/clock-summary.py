@@ -1,11 +1,21 @@
-"""One line per set, env and planner from a clock run's records: the targets' numbers.
+"""A clock run's tables from its records (`silrrt bench --time-limit-ms`).
 
-    python3 scripts/clock-summary.py RUN_DIR > summary.csv   (RUN_DIR holds test-hard/ and test/)
+    python3 scripts/clock-summary.py RUN_DIR > summary.csv
+        one CSV line per set, env and planner with the targets' numbers
+        (RUN_DIR holds test-hard/ and test/)
+    python3 scripts/clock-summary.py --buckets SET_DIR > buckets.md
+        per env, SIL-Connect's and RRT-Connect's median time (ms) over the plans (problem and
+        seed) whose RRT-Connect plan took a bucket's samples, and RRT-Connect's failed plans
+        that SIL-Connect's plan of the same problem and seed solves
 """
 import csv
 import glob
 import os
 import sys
+
+ENVS = ["2d", "rigid", "3d", "snake"]
+BUCKETS = [(0, 1000, "≤ 1000"), (1000, 3000, "1000–3000"), (3000, 10000, "3000–10 000"),
+           (10000, 30000, "10 000–30 000"), (30000, float("inf"), "> 30 000")]
 
 
 def first_ms(r):
@@ -16,6 +26,11 @@ def median(v):
     v = sorted(v)
     n = len(v)
     return v[n // 2] if n % 2 else 0.5 * (v[n // 2 - 1] + v[n // 2])
+
+
+def records(set_dir, env):
+    f = glob.glob(os.path.join(set_dir, env, "records-time-*.csv"))[0]
+    return list(csv.DictReader(open(f)))
 
 
 def per_problem(rows, planner):
@@ -29,23 +44,50 @@ def per_problem(rows, planner):
     }
 
 
-out = csv.writer(sys.stdout)
-out.writerow(["set", "env", "planner", "plans", "solved", "le_10ms", "le_100ms", "median_ms",
-              "problems", "ratio_of_medians", "hard_problems", "hard_ratio_of_medians"])
-for s in ["test-hard", "test"]:
-    for env in ["2d", "rigid", "3d", "snake"]:
-        f = glob.glob(os.path.join(sys.argv[1], s, env, "records-time-*.csv"))[0]
-        rows = list(csv.DictReader(open(f)))
-        ref = per_problem(rows, "rrt-connect")
-        keys = [k for k, v in ref.items() if v[2]]
-        hard = [k for k in keys if ref[k][1] > 1000]
-        for p in ["rrt-connect", "sil-connect"]:
-            mine = [r for r in rows if r["planner"] == p]
-            pp = per_problem(rows, p)
-            ratio = lambda ks: median([pp[k][0] for k in ks]) / median([ref[k][0] for k in ks]) if ks else float("nan")
-            n = len(mine)
-            out.writerow([s, env, p, n, f"{sum(r['solved'] == '1' for r in mine) / n:.4f}",
-                          f"{sum(first_ms(r) <= 10 for r in mine) / n:.4f}",
-                          f"{sum(first_ms(r) <= 100 for r in mine) / n:.4f}",
-                          f"{median([first_ms(r) for r in mine]):.4g}",
-                          len(keys), f"{ratio(keys):.3f}", len(hard), f"{ratio(hard):.3f}"])
+def summary(run_dir):
+    out = csv.writer(sys.stdout)
+    out.writerow(["set", "env", "planner", "plans", "solved", "le_10ms", "le_100ms", "median_ms",
+                  "problems", "ratio_of_medians", "hard_problems", "hard_ratio_of_medians"])
+    for s in ["test-hard", "test"]:
+        for env in ENVS:
+            rows = records(os.path.join(run_dir, s), env)
+            ref = per_problem(rows, "rrt-connect")
+            keys = [k for k, v in ref.items() if v[2]]
+            hard = [k for k in keys if ref[k][1] > 1000]
+            for p in ["rrt-connect", "sil-connect"]:
+                mine = [r for r in rows if r["planner"] == p]
+                pp = per_problem(rows, p)
+                ratio = lambda ks: median([pp[k][0] for k in ks]) / median([ref[k][0] for k in ks]) if ks else float("nan")
+                n = len(mine)
+                out.writerow([s, env, p, n, f"{sum(r['solved'] == '1' for r in mine) / n:.4f}",
+                              f"{sum(first_ms(r) <= 10 for r in mine) / n:.4f}",
+                              f"{sum(first_ms(r) <= 100 for r in mine) / n:.4f}",
+                              f"{median([first_ms(r) for r in mine]):.4g}",
+                              len(keys), f"{ratio(keys):.3f}", len(hard), f"{ratio(hard):.3f}"])
+
+
+def buckets(set_dir):
+    fmt = lambda x: "∞" if x == float("inf") else f"{x:.3g}"
+    print("| env | " + " | ".join(b[2] for b in BUCKETS) + " | RRT-Connect's failures that SIL-Connect solves |")
+    print("|---" * (len(BUCKETS) + 2) + "|")
+    for env in ENVS:
+        plans = {}
+        for r in records(set_dir, env):
+            plans.setdefault(r["planner"], {}).setdefault((r["workspace"], r["scenario"], r["seed"]), r)
+        ref, sil = plans["rrt-connect"], plans["sil-connect"]
+        cells = []
+        for lo, hi, _ in BUCKETS:
+            ks = [k for k, r in ref.items() if r["solved"] == "1" and lo < int(r["samples"]) <= hi and k in sil]
+            cells.append(f"{fmt(median([first_ms(sil[k]) for k in ks]))} / {fmt(median([first_ms(ref[k]) for k in ks]))}"
+                         if ks else "–")
+        failed = [k for k, r in ref.items() if r["solved"] != "1" and k in sil]
+        solved = sum(sil[k]["solved"] == "1" for k in failed)
+        name = {"2d": "2D", "3d": "3D"}.get(env, env)
+        print(f"| {name} | " + " | ".join(cells) + f" | {solved} of {len(failed)} |")
+
+
+if __name__ == "__main__":
+    if sys.argv[1] == "--buckets":
+        buckets(sys.argv[2])
+    else:
+        summary(sys.argv[1])

@@ -380,4 +380,15 @@ fn bench_on_scene_files_reports_each_scene() {
     assert!(
         String::from_utf8_lossy(&missing.stderr).contains("no/such/folder is no file or folder")
     );
+    // The flags are checked as they are for the test sets.
+    let zero_cap = Command::new(env!("CARGO_BIN_EXE_silrrt"))
+        .arg("bench")
+        .arg("--scenes")
+        .arg(format!("{root}/scenes/2d-polygons.json"))
+        .args(["--max-samples", "0", "--out"])
+        .arg(dir.path())
+        .output()
+        .unwrap();
+    assert!(!zero_cap.status.success());
+    assert!(String::from_utf8_lossy(&zero_cap.stderr).contains("--max-samples must be at least 1"));
 }

@@ -163,6 +163,10 @@ impl BenchArgs {
     /// The departures from the protocol's settings that the flags ask for
     /// (the time limit checked).
     fn overrides(&self) -> Result<silrrt::eval::PlanOverrides> {
+        anyhow::ensure!(
+            self.max_samples != Some(0),
+            "--max-samples must be at least 1"
+        );
         Ok(silrrt::eval::PlanOverrides {
             anytime: self.anytime,
             max_samples: self.max_samples,
@@ -203,7 +207,6 @@ pub fn run(a: BenchArgs) -> Result<()> {
         return run_scenes(&a, paths);
     }
     let overrides = a.overrides()?;
-    anyhow::ensure!(a.max_samples != Some(0), "--max-samples must be at least 1");
     let query = a.query_mode();
     let draws = a.draws.options()?;
     let started = Instant::now();
@@ -255,8 +258,7 @@ pub fn run(a: BenchArgs) -> Result<()> {
         );
         for chunk in todo.chunks(a.chunk.max(1)) {
             records.extend(run_jobs(&set, chunk, Some(&learned), overrides)?);
-            silrrt::io::write_atomic(&csv_path, to_csv(&records).as_bytes())
-                .with_context(|| format!("writing {}", csv_path.display()))?;
+            write_text(&csv_path, &to_csv(&records))?;
         }
         // Summarise exactly the requested plans, in the requested order.
         let wanted_keys: HashSet<_> = wanted.iter().map(job_key).collect();
@@ -280,9 +282,7 @@ pub fn run(a: BenchArgs) -> Result<()> {
         if let Some(dir) = &a.ompl_log {
             let path = dir.join(format!("{}.log", env.name()));
             let log = ompl_log_of(&a, &draws, env, planners, &mine, problems, env_started);
-            std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
-            silrrt::io::write_atomic(&path, log.as_bytes())
-                .with_context(|| format!("writing {}", path.display()))?;
+            write_text(&path, &log)?;
             eprintln!("wrote {}", path.display());
         }
         let refs = references(&set, &env_dir, &wanted)?;
@@ -312,8 +312,7 @@ pub fn run(a: BenchArgs) -> Result<()> {
         machine()
     );
     let table_path = a.out.join("table.md");
-    silrrt::io::write_atomic(&table_path, format!("{header}{report}").as_bytes())
-        .with_context(|| format!("writing {}", table_path.display()))?;
+    write_text(&table_path, &format!("{header}{report}"))?;
     let budget = super::figures::budget_chart(budget_panels, a.set);
     let by_samples = super::figures::write(&budget, &a.out, "success-vs-budget", a.format)?;
     let time = super::figures::time_chart(time_panels);
@@ -423,10 +422,8 @@ fn run_scenes(a: &BenchArgs, paths: &[PathBuf]) -> Result<()> {
                 .map_err(anyhow::Error::msg)?,
         );
     }
-    std::fs::create_dir_all(&a.out).with_context(|| format!("creating {}", a.out.display()))?;
     let csv_path = a.out.join("records-scenes.csv");
-    silrrt::io::write_atomic(&csv_path, to_csv(&records).as_bytes())
-        .with_context(|| format!("writing {}", csv_path.display()))?;
+    write_text(&csv_path, &to_csv(&records))?;
     let invalid = records.iter().filter(|r| r.correct == Some(false)).count();
     let limit = a
         .time_limit_ms
@@ -443,8 +440,7 @@ fn run_scenes(a: &BenchArgs, paths: &[PathBuf]) -> Result<()> {
         scene_table(&records, &names)
     );
     let table_path = a.out.join("table.md");
-    silrrt::io::write_atomic(&table_path, report.as_bytes())
-        .with_context(|| format!("writing {}", table_path.display()))?;
+    write_text(&table_path, &report)?;
     println!("{report}");
     eprintln!("wrote {} and {}", table_path.display(), csv_path.display());
     Ok(())
@@ -528,8 +524,7 @@ fn references(set: &ProblemSet, dir: &Path, jobs: &[Job]) -> Result<HashMap<(usi
     for ((w, s), c) in rows {
         text.push_str(&format!("{w},{s},{c}\n"));
     }
-    silrrt::io::write_atomic(&path, text.as_bytes())
-        .with_context(|| format!("writing {}", path.display()))?;
+    write_text(&path, &text)?;
     Ok(refs)
 }
 
@@ -682,4 +677,11 @@ fn machine() -> String {
         .unwrap_or_else(|| "unknown CPU".into());
     let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
     format!("{cores} cores, {cpu}")
+}
+
+/// Writes `text` to `path` through a temporary file, so that a killed run
+/// leaves the last complete file; the error names the path.
+fn write_text(path: &Path, text: &str) -> Result<()> {
+    silrrt::io::write_atomic(path, text.as_bytes())
+        .with_context(|| format!("writing {}", path.display()))
 }

@@ -138,11 +138,11 @@ impl SceneParts {
         }
         let positions = self.robot.workspace_dims();
         let scale_config = |q: &Config| {
-            let mut v = q.as_slice().to_vec();
-            for x in &mut v[..positions] {
-                *x *= k;
+            let mut q = *q;
+            for i in 0..positions {
+                q[i] *= k;
             }
-            Config::from_slice(&v).unwrap_or(*q)
+            q
         };
         SceneParts {
             name: self.name.clone(),
