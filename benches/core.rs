@@ -1,7 +1,7 @@
 //! Planning-core micro-benchmarks: collision checks per robot (and in 2D
 //! with the boxes as polygons), point-robot
 //! motion checks, nearest
-//! neighbour query + insert, and time to first solution of RRT-Connect and
+//! neighbour query + insert, RRT*'s k-nearest query, and time to first solution of RRT-Connect and
 //! RRT* on a 2D and a 3D shipped scene, and of RRT-Connect and BiRRT* on a
 //! rigid-body and a snake scene. Run with `cargo bench --bench core`.
 
@@ -113,22 +113,31 @@ fn nearest_neighbour(c: &mut Criterion) {
         (Env::ThreeD, 300),
         (Env::TwoD, 1000),
         (Env::TwoD, 10_000),
+        (Env::Rigid, 3000),
         (Env::Snake, 1000),
         (Env::Snake, 10_000),
     ] {
         let robot = env.robot();
         let bounds = silrrt::generate::workspace_bounds(robot.workspace_dims());
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(2);
-        let mut tree = KdTree::new(robot.coord_kinds(), robot.dims(), size + BATCH);
-        for _ in 0..size {
-            tree.insert(robot.sample_uniform(&bounds, &mut rng));
-        }
+        let points: Vec<_> = (0..size)
+            .map(|_| robot.sample_uniform(&bounds, &mut rng))
+            .collect();
         let queries: Vec<_> = (0..BATCH)
             .map(|_| robot.sample_uniform(&bounds, &mut rng))
             .collect();
+        // A tree grown as a planner grows one (a clone would hold no room
+        // to grow, and the first insert would pay for copying it).
+        let grown = || {
+            let mut tree = KdTree::new(robot.coord_kinds(), robot.dims(), size + BATCH);
+            for p in &points {
+                tree.insert(*p);
+            }
+            tree
+        };
         g.bench_function(format!("{}/{size}", env.name()), |b| {
             b.iter_batched(
-                || tree.clone(),
+                grown,
                 |mut t| {
                     for q in &queries {
                         black_box(t.nearest(q));
@@ -138,6 +147,42 @@ fn nearest_neighbour(c: &mut Criterion) {
                 },
                 BatchSize::LargeInput,
             )
+        });
+    }
+    g.finish();
+}
+
+/// RRT*'s neighbour query: the `rewire_k` nearest of a tree of uniform
+/// samples, per robot (the rigid body's and the snake's headings wrap).
+fn k_nearest_neighbours(c: &mut Criterion) {
+    let mut g = c.benchmark_group("k_nearest");
+    const BATCH: usize = 100;
+    g.throughput(Throughput::Elements(BATCH as u64));
+    for (env, size) in [
+        (Env::TwoD, 3000),
+        (Env::Rigid, 3000),
+        (Env::ThreeD, 3000),
+        (Env::Snake, 3000),
+    ] {
+        let robot = env.robot();
+        let bounds = silrrt::generate::workspace_bounds(robot.workspace_dims());
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
+        let mut tree = KdTree::new(robot.coord_kinds(), robot.dims(), size);
+        for _ in 0..size {
+            tree.insert(robot.sample_uniform(&bounds, &mut rng));
+        }
+        let queries: Vec<_> = (0..BATCH)
+            .map(|_| robot.sample_uniform(&bounds, &mut rng))
+            .collect();
+        let k = silrrt::planner::rewire_k(size, robot.dims());
+        let mut out = Vec::with_capacity(k);
+        g.bench_function(format!("{}/{size}", env.name()), |b| {
+            b.iter(|| {
+                for q in &queries {
+                    tree.k_nearest(q, k, &mut out);
+                    black_box(&out);
+                }
+            })
         });
     }
     g.finish();
@@ -184,6 +229,7 @@ criterion_group!(
     collision_checks,
     motion_checks,
     nearest_neighbour,
+    k_nearest_neighbours,
     first_solution
 );
 criterion_main!(benches);
