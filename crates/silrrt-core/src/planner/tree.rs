@@ -4,6 +4,7 @@
 use super::nn::{KdTree, SearchScratch};
 use crate::config::Config;
 use crate::robot::Robot;
+use std::cell::Cell;
 
 /// "No node" in parent and child links.
 pub const NO_NODE: u32 = u32::MAX;
@@ -21,6 +22,19 @@ pub struct Tree {
     next_sibling: Vec<u32>,
     newest: u32,
     stack: Vec<u32>,
+    /// The last nearest-node answer, for the query that asks it again: a
+    /// learned draw finds its nearest node to test the first step, and the
+    /// extension towards it asks the same (the tree unchanged, the answer
+    /// too).
+    last_nearest: Cell<Option<NearestAnswer>>,
+}
+
+/// A nearest-node query and its answer on a tree of `len` nodes.
+#[derive(Clone, Copy, Debug)]
+struct NearestAnswer {
+    q: Config,
+    len: usize,
+    found: (u32, f64),
 }
 
 impl Tree {
@@ -35,6 +49,7 @@ impl Tree {
             next_sibling: Vec::with_capacity(capacity),
             newest: 0,
             stack: Vec::with_capacity(64),
+            last_nearest: Cell::new(None),
         };
         t.push(root, NO_NODE, 0.0);
         t
@@ -140,16 +155,39 @@ impl Tree {
 
     /// The nearest node and its distance.
     pub fn nearest(&mut self, q: &Config) -> (u32, f64) {
+        if let Some(found) = self.answered(q) {
+            return found;
+        }
         let (i, d2) = self.nn.nearest(q).unwrap_or((0, 0.0));
-        (i, d2.sqrt())
+        self.remember(q, (i, d2.sqrt()))
     }
 
     /// [`nearest`](Self::nearest) for a reader that holds the tree shared,
     /// with its own search buffers: the same node (see
     /// [`KdTree::nearest_shared`]).
     pub fn nearest_shared(&self, q: &Config, scratch: &mut SearchScratch) -> (u32, f64) {
+        if let Some(found) = self.answered(q) {
+            return found;
+        }
         let (i, d2) = self.nn.nearest_shared(q, scratch).unwrap_or((0, 0.0));
-        (i, d2.sqrt())
+        self.remember(q, (i, d2.sqrt()))
+    }
+
+    /// The remembered answer, when `q` is the last query and no node came since.
+    fn answered(&self, q: &Config) -> Option<(u32, f64)> {
+        self.last_nearest
+            .get()
+            .filter(|a| a.len == self.len() && a.q == *q)
+            .map(|a| a.found)
+    }
+
+    fn remember(&self, q: &Config, found: (u32, f64)) -> (u32, f64) {
+        self.last_nearest.set(Some(NearestAnswer {
+            q: *q,
+            len: self.len(),
+            found,
+        }));
+        found
     }
 
     /// The `k` nearest nodes as (squared distance, node), closest first.
