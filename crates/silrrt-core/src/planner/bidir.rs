@@ -55,9 +55,9 @@ pub const SIL_CONNECT_UNIFORM_FIRST_2D: usize = 10_000;
 /// [`sil_connect_uniform_first`] for the rigid body.
 pub const SIL_CONNECT_UNIFORM_FIRST_RIGID: usize = 3000;
 /// [`sil_connect_uniform_first`] for the 3D point.
-pub const SIL_CONNECT_UNIFORM_FIRST_3D: usize = 30_000;
+pub const SIL_CONNECT_UNIFORM_FIRST_3D: usize = 3000;
 /// [`sil_connect_uniform_first`] for the snake.
-pub const SIL_CONNECT_UNIFORM_FIRST_SNAKE: usize = 2000;
+pub const SIL_CONNECT_UNIFORM_FIRST_SNAKE: usize = 5000;
 
 /// Bidirectional RRT* with rewiring in both trees.
 #[derive(Clone, Copy, Debug, Default)]
