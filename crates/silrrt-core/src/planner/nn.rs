@@ -4,11 +4,11 @@
 //!
 //! No crate on the allowed list offers a k-d tree with a circular coordinate,
 //! so this one is written here. Points live in buckets of up to
-//! [`BUCKET`] at the leaves, each a contiguous run of configurations, and a
+//! eight at the leaves, each a contiguous run of configurations, and a
 //! full bucket splits at its median along its widest coordinate. A query
 //! walks the splits by branch and bound and scans the buckets it cannot
-//! rule out: the scans are short loops the processor predicts, where a tree
-//! of one point per node spent most of a query on mispredicted branches.
+//! rule out: a scan is a short loop over adjacent memory that the processor
+//! predicts, where a walk through single points branches at every one.
 //! Answers are exact and independent of the tree's shape: the nearest
 //! points by distance, the lower index first among equal distances, as a
 //! linear scan would give. The search uses an explicit stack and reusable
@@ -23,7 +23,7 @@ use std::f64::consts::PI;
 const LINEAR_SCAN_BELOW: usize = 96;
 
 /// The most points a bucket holds before it splits.
-pub const BUCKET: usize = 8;
+const BUCKET: usize = 8;
 
 /// An incremental k-d tree; point `i` is the `i`-th inserted.
 #[derive(Clone, Debug)]
@@ -59,7 +59,7 @@ enum Node {
 }
 
 /// A leaf's points, their configurations side by side for the scan,
-/// inline up to one past [`BUCKET`] (the point that makes it split).
+/// inline up to one past `BUCKET` (the point that makes it split).
 #[derive(Clone, Debug)]
 struct Bucket {
     len: usize,
