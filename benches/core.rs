@@ -7,10 +7,10 @@
 
 use criterion::{BatchSize, Criterion, Throughput, criterion_group, criterion_main};
 use rand::SeedableRng;
-use silrrt::Scene;
 use silrrt::generate::{Env, SetKind, generate_workspace};
 use silrrt::planner::nn::KdTree;
 use silrrt::planner::{PlanSettings, bidir, plan_uniform, single};
+use silrrt::{Config, Scene};
 use std::hint::black_box;
 
 fn scene(name: &str) -> Scene {
@@ -104,9 +104,38 @@ fn motion_checks(c: &mut Criterion) {
     g.finish();
 }
 
+/// `size` uniform configurations of `env`'s robot to insert, then `BATCH`
+/// to query, from one seeded stream.
+fn uniform_configs(env: Env, size: usize, seed: u64) -> (Vec<Config>, Vec<Config>) {
+    let robot = env.robot();
+    let bounds = silrrt::generate::workspace_bounds(robot.workspace_dims());
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+    let mut draw = |n| -> Vec<Config> {
+        (0..n)
+            .map(|_| robot.sample_uniform(&bounds, &mut rng))
+            .collect()
+    };
+    let points = draw(size);
+    (points, draw(BATCH))
+}
+
+/// A tree of `points` grown by inserts, as a planner grows one (a clone
+/// would hold no room to grow, and its first insert would pay for copying
+/// it), with room for `BATCH` more.
+fn grown_tree(env: Env, points: &[Config]) -> KdTree {
+    let robot = env.robot();
+    let mut tree = KdTree::new(robot.coord_kinds(), robot.dims(), points.len() + BATCH);
+    for p in points {
+        tree.insert(*p);
+    }
+    tree
+}
+
+/// Queries per nearest-neighbour benchmark iteration.
+const BATCH: usize = 100;
+
 fn nearest_neighbour(c: &mut Criterion) {
     let mut g = c.benchmark_group("nearest_plus_insert");
-    const BATCH: usize = 100;
     g.throughput(Throughput::Elements(BATCH as u64));
     for (env, size) in [
         (Env::ThreeD, 30),
@@ -117,27 +146,10 @@ fn nearest_neighbour(c: &mut Criterion) {
         (Env::Snake, 1000),
         (Env::Snake, 10_000),
     ] {
-        let robot = env.robot();
-        let bounds = silrrt::generate::workspace_bounds(robot.workspace_dims());
-        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(2);
-        let points: Vec<_> = (0..size)
-            .map(|_| robot.sample_uniform(&bounds, &mut rng))
-            .collect();
-        let queries: Vec<_> = (0..BATCH)
-            .map(|_| robot.sample_uniform(&bounds, &mut rng))
-            .collect();
-        // A tree grown as a planner grows one (a clone would hold no room
-        // to grow, and the first insert would pay for copying it).
-        let grown = || {
-            let mut tree = KdTree::new(robot.coord_kinds(), robot.dims(), size + BATCH);
-            for p in &points {
-                tree.insert(*p);
-            }
-            tree
-        };
+        let (points, queries) = uniform_configs(env, size, 2);
         g.bench_function(format!("{}/{size}", env.name()), |b| {
             b.iter_batched(
-                grown,
+                || grown_tree(env, &points),
                 |mut t| {
                     for q in &queries {
                         black_box(t.nearest(q));
@@ -156,25 +168,12 @@ fn nearest_neighbour(c: &mut Criterion) {
 /// samples, per robot (the rigid body's and the snake's headings wrap).
 fn k_nearest_neighbours(c: &mut Criterion) {
     let mut g = c.benchmark_group("k_nearest");
-    const BATCH: usize = 100;
     g.throughput(Throughput::Elements(BATCH as u64));
-    for (env, size) in [
-        (Env::TwoD, 3000),
-        (Env::Rigid, 3000),
-        (Env::ThreeD, 3000),
-        (Env::Snake, 3000),
-    ] {
-        let robot = env.robot();
-        let bounds = silrrt::generate::workspace_bounds(robot.workspace_dims());
-        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
-        let mut tree = KdTree::new(robot.coord_kinds(), robot.dims(), size);
-        for _ in 0..size {
-            tree.insert(robot.sample_uniform(&bounds, &mut rng));
-        }
-        let queries: Vec<_> = (0..BATCH)
-            .map(|_| robot.sample_uniform(&bounds, &mut rng))
-            .collect();
-        let k = silrrt::planner::rewire_k(size, robot.dims());
+    for env in [Env::TwoD, Env::Rigid, Env::ThreeD, Env::Snake] {
+        let size = 3000;
+        let (points, queries) = uniform_configs(env, size, 3);
+        let mut tree = grown_tree(env, &points);
+        let k = silrrt::planner::rewire_k(size, env.robot().dims());
         let mut out = Vec::with_capacity(k);
         g.bench_function(format!("{}/{size}", env.name()), |b| {
             b.iter(|| {
