@@ -352,22 +352,28 @@ impl KdTree {
         if self.points.is_empty() || best.is_empty() {
             return;
         }
-        if self.points.len() < LINEAR_SCAN_BELOW {
-            match self.dims {
-                1 => self.scan::<1>(q, best, len),
-                2 => self.scan::<2>(q, best, len),
-                3 => self.scan::<3>(q, best, len),
-                4 => self.scan::<4>(q, best, len),
-                _ => self.scan::<MAX_DIMS>(q, best, len),
-            }
-            return;
-        }
         match self.dims {
-            1 => self.walk(q, best, len, &mut scratch.d1),
-            2 => self.walk(q, best, len, &mut scratch.d2),
-            3 => self.walk(q, best, len, &mut scratch.d3),
-            4 => self.walk(q, best, len, &mut scratch.d4),
-            _ => self.walk(q, best, len, &mut scratch.d5),
+            1 => self.search_of(q, best, len, &mut scratch.d1),
+            2 => self.search_of(q, best, len, &mut scratch.d2),
+            3 => self.search_of(q, best, len, &mut scratch.d3),
+            4 => self.search_of(q, best, len, &mut scratch.d4),
+            _ => self.search_of(q, best, len, &mut scratch.d5),
+        }
+    }
+
+    /// [`search_in`](Self::search_in) for `D` coordinates: a scan of a
+    /// small tree, else the walk.
+    fn search_of<const D: usize>(
+        &self,
+        q: &Config,
+        best: &mut [(f64, u32)],
+        len: &mut usize,
+        stack: &mut Vec<Frame<D>>,
+    ) {
+        if self.points.len() < LINEAR_SCAN_BELOW {
+            self.scan::<D>(q, best, len);
+        } else {
+            self.walk(q, best, len, stack);
         }
     }
 
@@ -454,22 +460,14 @@ impl KdTree {
                 };
                 let kind = self.kinds[axis];
                 let x = q[axis];
+                let below = x < value;
                 let before = axis_gap(kind, x, f.lo[axis], f.hi[axis]);
-                let (near, far) = if x < value {
-                    (left, right)
+                let left_gap = axis_gap(kind, x, f.lo[axis], value);
+                let right_gap = axis_gap(kind, x, value, f.hi[axis]);
+                let (near, near_gap, far, far_gap) = if below {
+                    (left, left_gap, right, right_gap)
                 } else {
-                    (right, left)
-                };
-                let (near_gap, far_gap) = if x < value {
-                    (
-                        axis_gap(kind, x, f.lo[axis], value),
-                        axis_gap(kind, x, value, f.hi[axis]),
-                    )
-                } else {
-                    (
-                        axis_gap(kind, x, value, f.hi[axis]),
-                        axis_gap(kind, x, f.lo[axis], value),
-                    )
+                    (right, right_gap, left, left_gap)
                 };
                 let base = f.bound - before * before;
                 let far_bound = base + far_gap * far_gap;
@@ -477,23 +475,16 @@ impl KdTree {
                     let mut cell = Frame {
                         node: far,
                         bound: far_bound,
-                        lo: f.lo,
-                        hi: f.hi,
+                        ..f
                     };
-                    if x < value {
-                        cell.lo[axis] = value;
-                    } else {
-                        cell.hi[axis] = value;
-                    }
+                    let side = if below { &mut cell.lo } else { &mut cell.hi };
+                    side[axis] = value;
                     stack.push(cell);
                 }
                 f.node = near;
                 f.bound = base + near_gap * near_gap;
-                if x < value {
-                    f.hi[axis] = value;
-                } else {
-                    f.lo[axis] = value;
-                }
+                let side = if below { &mut f.hi } else { &mut f.lo };
+                side[axis] = value;
             }
         }
     }
