@@ -2,8 +2,10 @@
 # The problem sets of one environment, as the experiments use them: each set
 # generated unless it exists, RRT* demonstrations on the train sets, and
 # solvability certificates on the others. Every step resumes where it was
-# killed, and a set is the same bytes wherever it is made, so a fresh machine
-# gets the sets (and checksums) the shipped models were trained on.
+# killed, and a set is the same bytes wherever the same build makes it. The
+# demonstrations of a build since the bucketed nearest-neighbour search differ
+# from those the shipped models were trained on in a few paths with a repeated
+# waypoint (docs/experiments/speed.md), so their checksums differ too.
 #
 #   scripts/make-sets.sh ENV [SET ...]
 #
