@@ -1,7 +1,7 @@
 //! The arithmetic of the CPU decoder ([`super::cpu_decoder`]): a
 //! row-times-matrix product, layer norm, GELU and softmax, each compiled
-//! for AVX2 with FMA, for AVX, for SSE4.1 and for NEON beside the portable
-//! build, and chosen at run time by `multiversion`.
+//! for AVX-512, for AVX2 with FMA, for AVX, for SSE4.1 and for NEON beside
+//! the portable build, and chosen at run time by `multiversion`.
 //!
 //! Why: the decoder's layers are 64 wide, so a general matrix library
 //! spends more on packing than on arithmetic, and `libm`'s `erff` and
@@ -57,7 +57,7 @@ fn tile<const R: usize, const N: usize, const FUSED: bool>(
     }
 }
 
-/// All output columns of `R` rows: tiles `N` wide, then 16 and 8 (a
+/// All output columns of `R` rows: tiles `N` wide, then 32, 16 and 8 (a
 /// head's 16 values, or 32 or 48 scores, stay in whole AVX registers),
 /// then 4, then 1. Each output's sum runs over `d_in` in the same order
 /// whatever the tile, so the width changes no result.
@@ -75,6 +75,12 @@ fn row_block<const R: usize, const N: usize, const FUSED: bool>(
     while col + N <= d_out {
         tile::<R, N, FUSED>(x, d_in, w, stride, col, bias, y, d_out);
         col += N;
+    }
+    if N > 32 {
+        while col + 32 <= d_out {
+            tile::<R, 32, FUSED>(x, d_in, w, stride, col, bias, y, d_out);
+            col += 32;
+        }
     }
     if N > 16 {
         while col + 16 <= d_out {
@@ -98,8 +104,11 @@ fn row_block<const R: usize, const N: usize, const FUSED: bool>(
     }
 }
 
+/// [`product`] with tiles `N6` wide for blocks of six and four rows, `N2`
+/// for two and `N1` for one: twelve, eight and four 256-bit accumulators
+/// at 16, 32 and 64, as many 512-bit ones at twice that (64 at most).
 #[inline(always)]
-fn product_rows<const FUSED: bool>(
+fn product_rows<const FUSED: bool, const N6: usize, const N2: usize, const N1: usize>(
     x: &[f32],
     d_in: usize,
     w: &[f32],
@@ -114,26 +123,26 @@ fn product_rows<const FUSED: bool>(
     let n = (x.len() / d_in).min(y.len() / d_out);
     let mut r = 0;
     // Six rows (a full decoder query: the target and five nodes) in twelve
-    // AVX accumulators read each weight once, where four then two read it
+    // accumulators read each weight once, where four then two read it
     // twice.
     while r + 6 <= n {
         let (xs, ys) = (&x[r * d_in..], &mut y[r * d_out..]);
-        row_block::<6, 16, FUSED>(xs, d_in, w, stride, bias, ys);
+        row_block::<6, N6, FUSED>(xs, d_in, w, stride, bias, ys);
         r += 6;
     }
     while r + 4 <= n {
         let (xs, ys) = (&x[r * d_in..], &mut y[r * d_out..]);
-        row_block::<4, 16, FUSED>(xs, d_in, w, stride, bias, ys);
+        row_block::<4, N6, FUSED>(xs, d_in, w, stride, bias, ys);
         r += 4;
     }
     while r + 2 <= n {
         let (xs, ys) = (&x[r * d_in..], &mut y[r * d_out..]);
-        row_block::<2, 32, FUSED>(xs, d_in, w, stride, bias, ys);
+        row_block::<2, N2, FUSED>(xs, d_in, w, stride, bias, ys);
         r += 2;
     }
     if r < n {
         let (xs, ys) = (&x[r * d_in..], &mut y[r * d_out..]);
-        row_block::<1, 64, FUSED>(xs, d_in, w, stride, bias, ys);
+        row_block::<1, N1, FUSED>(xs, d_in, w, stride, bias, ys);
     }
 }
 
@@ -141,13 +150,23 @@ fn product_rows<const FUSED: bool>(
 ///
 /// `x` holds rows of `d_in` and `y` rows of `bias.len()`; row `i` of `W`
 /// starts at `w[i * stride]` and its first `bias.len()` values are used
-/// (so a slice of `W`'s columns is passed by offsetting `w`).
-#[multiversion(targets("x86_64+avx2+fma", "x86_64+avx", "x86_64+sse4.1", "aarch64+neon"))]
+/// (so a slice of `W`'s columns is passed by offsetting `w`). Every target
+/// gives the same values to the bit: each output's sum runs over `d_in` in
+/// the same order whatever the tile.
+#[multiversion(targets(
+    "x86_64+avx512f+avx512vl+avx2+fma",
+    "x86_64+avx2+fma",
+    "x86_64+avx",
+    "x86_64+sse4.1",
+    "aarch64+neon"
+))]
 pub fn product(x: &[f32], d_in: usize, w: &[f32], stride: usize, bias: &[f32], y: &mut [f32]) {
-    if target_cfg_f!(target_feature = "fma") {
-        product_rows::<true>(x, d_in, w, stride, bias, y)
-    } else {
-        product_rows::<false>(x, d_in, w, stride, bias, y)
+    let wide = target_cfg_f!(target_feature = "avx512f");
+    let fused = target_cfg_f!(target_feature = "fma");
+    match (wide, fused) {
+        (true, _) => product_rows::<true, 32, 64, 64>(x, d_in, w, stride, bias, y),
+        (false, true) => product_rows::<true, 16, 32, 64>(x, d_in, w, stride, bias, y),
+        (false, false) => product_rows::<false, 16, 32, 64>(x, d_in, w, stride, bias, y),
     }
 }
 
@@ -173,7 +192,13 @@ fn lanes(v: &[f32], init: f32, f: impl Fn(f32) -> f32, op: impl Fn(f32, f32) -> 
 
 /// Layer norm of every row of `x` (rows of `gamma.len()`) into `y`, with
 /// burn's biased variance and `epsilon`.
-#[multiversion(targets("x86_64+avx2+fma", "x86_64+avx", "x86_64+sse4.1", "aarch64+neon"))]
+#[multiversion(targets(
+    "x86_64+avx512f+avx512vl+avx2+fma",
+    "x86_64+avx2+fma",
+    "x86_64+avx",
+    "x86_64+sse4.1",
+    "aarch64+neon"
+))]
 pub fn layer_norm(x: &[f32], gamma: &[f32], beta: &[f32], epsilon: f32, y: &mut [f32]) {
     let d = gamma.len();
     if d == 0 {
@@ -243,7 +268,13 @@ fn erf(x: f32) -> f32 {
 }
 
 /// GELU in the erf form, `x·(1 + erf(x/√2))/2`, in place.
-#[multiversion(targets("x86_64+avx2+fma", "x86_64+avx", "x86_64+sse4.1", "aarch64+neon"))]
+#[multiversion(targets(
+    "x86_64+avx512f+avx512vl+avx2+fma",
+    "x86_64+avx2+fma",
+    "x86_64+avx",
+    "x86_64+sse4.1",
+    "aarch64+neon"
+))]
 pub fn gelu(x: &mut [f32]) {
     for v in x.iter_mut() {
         *v = 0.5 * *v * (1.0 + erf(*v * std::f32::consts::FRAC_1_SQRT_2));
@@ -270,7 +301,13 @@ fn softmax_in(x: &mut [f32], scale: f32) {
 /// causal attention from row `first` on (`first = n` for whole rows). One
 /// call for all the rows of a head, where a call per row spent more on the
 /// call than on its 16 or 32 values.
-#[multiversion(targets("x86_64+avx2+fma", "x86_64+avx", "x86_64+sse4.1", "aarch64+neon"))]
+#[multiversion(targets(
+    "x86_64+avx512f+avx512vl+avx2+fma",
+    "x86_64+avx2+fma",
+    "x86_64+avx",
+    "x86_64+sse4.1",
+    "aarch64+neon"
+))]
 pub fn softmax_rows(x: &mut [f32], n: usize, first: usize, scale: f32) {
     if n == 0 {
         return;
@@ -348,6 +385,32 @@ mod tests {
                             .sum::<f32>();
                     assert!((y[r * d_out + j] - want).abs() < 1e-4, "row {r} col {j}");
                 }
+            }
+        }
+    }
+
+    #[test]
+    fn the_wide_tiles_give_the_narrow_tiles_values_to_the_bit() {
+        // What lets the AVX-512 build plan as the AVX2 build does: the
+        // 512-bit tile widths change no value, for any column count.
+        let d_in = 37;
+        for d_out in [1, 5, 16, 31, 48, 64, 95, 130, 256] {
+            let w: Vec<f32> = (0..d_in * d_out)
+                .map(|i| ((i * 31 % 97) as f32 - 48.0) / 17.0)
+                .collect();
+            let bias: Vec<f32> = (0..d_out).map(|j| (j as f32).sin()).collect();
+            for rows in [1, 2, 3, 4, 6, 7, 11] {
+                let x: Vec<f32> = (0..rows * d_in)
+                    .map(|i| ((i as f32) * 0.713).cos())
+                    .collect();
+                let mut narrow = vec![0.0; rows * d_out];
+                let mut wide = vec![0.0; rows * d_out];
+                product_rows::<true, 16, 32, 64>(&x, d_in, &w, d_out, &bias, &mut narrow);
+                product_rows::<true, 32, 64, 64>(&x, d_in, &w, d_out, &bias, &mut wide);
+                assert_eq!(narrow, wide, "{rows} rows of {d_out}");
+                let mut chosen = vec![0.0; rows * d_out];
+                product(&x, d_in, &w, d_out, &bias, &mut chosen);
+                assert_eq!(narrow, chosen, "{rows} rows of {d_out}, dispatched");
             }
         }
     }
