@@ -38,8 +38,8 @@ pub const SIL_EXTEND_STEPS: usize = 2;
 /// more: past them, the learned draws with SIL-RRT\*'s growth solve the
 /// problems that uniform draws find hard sooner than uniform draws do. A
 /// point's uniform draw is the cheapest, so they go on longest there; in 3D
-/// the learned growth pays only on the few problems uniform draws need tens
-/// of thousands for. Chosen on the validation-hard sets by the clock's
+/// and on the snake the learned growth pays only on the problems uniform
+/// draws need many thousands for. Chosen on the validation-hard sets by the clock's
 /// targets (docs/experiments/sil-connect.md).
 pub fn sil_connect_uniform_first(robot: &Robot) -> usize {
     match robot {
@@ -55,9 +55,9 @@ pub const SIL_CONNECT_UNIFORM_FIRST_2D: usize = 10_000;
 /// [`sil_connect_uniform_first`] for the rigid body.
 pub const SIL_CONNECT_UNIFORM_FIRST_RIGID: usize = 3000;
 /// [`sil_connect_uniform_first`] for the 3D point.
-pub const SIL_CONNECT_UNIFORM_FIRST_3D: usize = 3000;
+pub const SIL_CONNECT_UNIFORM_FIRST_3D: usize = 5000;
 /// [`sil_connect_uniform_first`] for the snake.
-pub const SIL_CONNECT_UNIFORM_FIRST_SNAKE: usize = 5000;
+pub const SIL_CONNECT_UNIFORM_FIRST_SNAKE: usize = 10_000;
 
 /// Bidirectional RRT* with rewiring in both trees.
 #[derive(Clone, Copy, Debug, Default)]
