@@ -2,7 +2,7 @@
 
     python3 scripts/clock-summary.py RUN_DIR > summary.csv
         one CSV line per set, env and planner with the targets' numbers
-        (RUN_DIR holds test-hard/ and test/)
+        (RUN_DIR holds test-hard/ and test/, or one of them)
     python3 scripts/clock-summary.py --buckets SET_DIR > buckets.md
         per env, SIL-Connect's and RRT-Connect's median time (ms) over the plans (problem and
         seed) whose RRT-Connect plan took a bucket's samples, and RRT-Connect's failed plans
@@ -48,7 +48,8 @@ def summary(run_dir):
     out = csv.writer(sys.stdout)
     out.writerow(["set", "env", "planner", "plans", "solved", "le_10ms", "le_100ms", "median_ms",
                   "problems", "ratio_of_medians", "hard_problems", "hard_ratio_of_medians"])
-    for s in ["test-hard", "test"]:
+    # The sets the run has (a multi-query run is test-hard alone).
+    for s in [s for s in ["test-hard", "test"] if os.path.isdir(os.path.join(run_dir, s))]:
         for env in ENVS:
             rows = records(os.path.join(run_dir, s), env)
             ref = per_problem(rows, "rrt-connect")
