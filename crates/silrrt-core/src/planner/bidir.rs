@@ -39,8 +39,8 @@ pub const SIL_EXTEND_STEPS: usize = 2;
 /// problems that uniform draws find hard sooner than uniform draws do. A
 /// point's uniform draw is the cheapest, so they go on longest there; in 3D
 /// and on the snake the learned growth pays only on the problems uniform
-/// draws need many thousands for. Chosen on the validation-hard sets by the clock's
-/// targets (docs/experiments/sil-connect.md).
+/// draws need many thousands for. Chosen on the validation-hard sets by the
+/// clock's targets (docs/experiments/sil-connect.md).
 pub fn sil_connect_uniform_first(robot: &Robot) -> usize {
     match robot {
         Robot::Point2d => SIL_CONNECT_UNIFORM_FIRST_2D,

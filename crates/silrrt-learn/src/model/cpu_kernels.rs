@@ -15,6 +15,22 @@
 use multiversion::multiversion;
 use multiversion::target::target_cfg_f;
 
+/// Compiles a kernel for AVX-512, AVX2 with FMA, AVX, SSE4.1 and NEON
+/// beside the portable build, picked once at run time: the one list of
+/// targets every kernel here shares.
+macro_rules! kernel {
+    ($kernel:item) => {
+        #[multiversion(targets(
+            "x86_64+avx512f+avx512vl+avx2+fma",
+            "x86_64+avx2+fma",
+            "x86_64+avx",
+            "x86_64+sse4.1",
+            "aarch64+neon"
+        ))]
+        $kernel
+    };
+}
+
 /// `a·b + c`, fused where the selected target has FMA (one rounding, and
 /// one instruction), else a multiply and an add: `f32::mul_add` without
 /// hardware FMA is a slow software routine.
@@ -146,27 +162,22 @@ fn product_rows<const FUSED: bool, const N6: usize, const N2: usize, const N1: u
     }
 }
 
-/// `y[r] = x[r]·W + bias` for every row `r`.
-///
-/// `x` holds rows of `d_in` and `y` rows of `bias.len()`; row `i` of `W`
-/// starts at `w[i * stride]` and its first `bias.len()` values are used
-/// (so a slice of `W`'s columns is passed by offsetting `w`). Every target
-/// gives the same values to the bit: each output's sum runs over `d_in` in
-/// the same order whatever the tile.
-#[multiversion(targets(
-    "x86_64+avx512f+avx512vl+avx2+fma",
-    "x86_64+avx2+fma",
-    "x86_64+avx",
-    "x86_64+sse4.1",
-    "aarch64+neon"
-))]
-pub fn product(x: &[f32], d_in: usize, w: &[f32], stride: usize, bias: &[f32], y: &mut [f32]) {
-    let wide = target_cfg_f!(target_feature = "avx512f");
-    let fused = target_cfg_f!(target_feature = "fma");
-    match (wide, fused) {
-        (true, _) => product_rows::<true, 32, 64, 64>(x, d_in, w, stride, bias, y),
-        (false, true) => product_rows::<true, 16, 32, 64>(x, d_in, w, stride, bias, y),
-        (false, false) => product_rows::<false, 16, 32, 64>(x, d_in, w, stride, bias, y),
+kernel! {
+    /// `y[r] = x[r]·W + bias` for every row `r`.
+    ///
+    /// `x` holds rows of `d_in` and `y` rows of `bias.len()`; row `i` of `W`
+    /// starts at `w[i * stride]` and its first `bias.len()` values are used
+    /// (so a slice of `W`'s columns is passed by offsetting `w`). Every target
+    /// gives the same values to the bit: each output's sum runs over `d_in` in
+    /// the same order whatever the tile.
+    pub fn product(x: &[f32], d_in: usize, w: &[f32], stride: usize, bias: &[f32], y: &mut [f32]) {
+        let wide = target_cfg_f!(target_feature = "avx512f");
+        let fused = target_cfg_f!(target_feature = "fma");
+        match (wide, fused) {
+            (true, _) => product_rows::<true, 32, 64, 64>(x, d_in, w, stride, bias, y),
+            (false, true) => product_rows::<true, 16, 32, 64>(x, d_in, w, stride, bias, y),
+            (false, false) => product_rows::<false, 16, 32, 64>(x, d_in, w, stride, bias, y),
+        }
     }
 }
 
@@ -190,27 +201,22 @@ fn lanes(v: &[f32], init: f32, f: impl Fn(f32) -> f32, op: impl Fn(f32, f32) -> 
     op(all, tail)
 }
 
-/// Layer norm of every row of `x` (rows of `gamma.len()`) into `y`, with
-/// burn's biased variance and `epsilon`.
-#[multiversion(targets(
-    "x86_64+avx512f+avx512vl+avx2+fma",
-    "x86_64+avx2+fma",
-    "x86_64+avx",
-    "x86_64+sse4.1",
-    "aarch64+neon"
-))]
-pub fn layer_norm(x: &[f32], gamma: &[f32], beta: &[f32], epsilon: f32, y: &mut [f32]) {
-    let d = gamma.len();
-    if d == 0 {
-        return;
-    }
-    let add = |a: f32, b: f32| a + b;
-    for (xr, yr) in x.chunks_exact(d).zip(y.chunks_exact_mut(d)) {
-        let mean = lanes(xr, 0.0, |v| v, add) / d as f32;
-        let var = lanes(xr, 0.0, |v| (v - mean) * (v - mean), add) / d as f32;
-        let inv = 1.0 / (var + epsilon).sqrt();
-        for (o, (&v, (&g, &b))) in yr.iter_mut().zip(xr.iter().zip(gamma.iter().zip(beta))) {
-            *o = (v - mean) * inv * g + b;
+kernel! {
+    /// Layer norm of every row of `x` (rows of `gamma.len()`) into `y`, with
+    /// burn's biased variance and `epsilon`.
+    pub fn layer_norm(x: &[f32], gamma: &[f32], beta: &[f32], epsilon: f32, y: &mut [f32]) {
+        let d = gamma.len();
+        if d == 0 {
+            return;
+        }
+        let add = |a: f32, b: f32| a + b;
+        for (xr, yr) in x.chunks_exact(d).zip(y.chunks_exact_mut(d)) {
+            let mean = lanes(xr, 0.0, |v| v, add) / d as f32;
+            let var = lanes(xr, 0.0, |v| (v - mean) * (v - mean), add) / d as f32;
+            let inv = 1.0 / (var + epsilon).sqrt();
+            for (o, (&v, (&g, &b))) in yr.iter_mut().zip(xr.iter().zip(gamma.iter().zip(beta))) {
+                *o = (v - mean) * inv * g + b;
+            }
         }
     }
 }
@@ -267,17 +273,12 @@ fn erf(x: f32) -> f32 {
     y.copysign(x)
 }
 
-/// GELU in the erf form, `x·(1 + erf(x/√2))/2`, in place.
-#[multiversion(targets(
-    "x86_64+avx512f+avx512vl+avx2+fma",
-    "x86_64+avx2+fma",
-    "x86_64+avx",
-    "x86_64+sse4.1",
-    "aarch64+neon"
-))]
-pub fn gelu(x: &mut [f32]) {
-    for v in x.iter_mut() {
-        *v = 0.5 * *v * (1.0 + erf(*v * std::f32::consts::FRAC_1_SQRT_2));
+kernel! {
+    /// GELU in the erf form, `x·(1 + erf(x/√2))/2`, in place.
+    pub fn gelu(x: &mut [f32]) {
+        for v in x.iter_mut() {
+            *v = 0.5 * *v * (1.0 + erf(*v * std::f32::consts::FRAC_1_SQRT_2));
+        }
     }
 }
 
@@ -295,28 +296,23 @@ fn softmax_in(x: &mut [f32], scale: f32) {
     }
 }
 
-/// The softmax of each row of `x` (rows of `n`) in place, the values first
-/// multiplied by `scale`. Row `r` takes the softmax of its first
-/// `min(first + r + 1, n)` values and the rest become 0: the rows of a
-/// causal attention from row `first` on (`first = n` for whole rows). One
-/// call for all the rows of a head, where a call per row spent more on the
-/// call than on its 16 or 32 values.
-#[multiversion(targets(
-    "x86_64+avx512f+avx512vl+avx2+fma",
-    "x86_64+avx2+fma",
-    "x86_64+avx",
-    "x86_64+sse4.1",
-    "aarch64+neon"
-))]
-pub fn softmax_rows(x: &mut [f32], n: usize, first: usize, scale: f32) {
-    if n == 0 {
-        return;
-    }
-    for (r, row) in x.chunks_exact_mut(n).enumerate() {
-        let reach = first.saturating_add(r + 1).min(n);
-        let (live, masked) = row.split_at_mut(reach);
-        softmax_in(live, scale);
-        masked.fill(0.0);
+kernel! {
+    /// The softmax of each row of `x` (rows of `n`) in place, the values first
+    /// multiplied by `scale`. Row `r` takes the softmax of its first
+    /// `min(first + r + 1, n)` values and the rest become 0: the rows of a
+    /// causal attention from row `first` on (`first = n` for whole rows). One
+    /// call for all the rows of a head, where a call per row spent more on the
+    /// call than on its 16 or 32 values.
+    pub fn softmax_rows(x: &mut [f32], n: usize, first: usize, scale: f32) {
+        if n == 0 {
+            return;
+        }
+        for (r, row) in x.chunks_exact_mut(n).enumerate() {
+            let reach = first.saturating_add(r + 1).min(n);
+            let (live, masked) = row.split_at_mut(reach);
+            softmax_in(live, scale);
+            masked.fill(0.0);
+        }
     }
 }
 
