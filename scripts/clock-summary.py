@@ -7,6 +7,11 @@
         per env, SIL-Connect's and RRT-Connect's median time (ms) over the plans (problem and
         seed) whose RRT-Connect plan took a bucket's samples, and RRT-Connect's failed plans
         that SIL-Connect's plan of the same problem and seed solves
+    python3 scripts/clock-summary.py --bound ENV_DIR...
+        per run of both planners, what SIL-Connect's plans would cost if the network were
+        free: the ratio of median times where RRT-Connect needs > 1000 samples, as run, with
+        each plan's encoding and decoder calls taken out, and with each of its draws costing
+        what RRT-Connect's draws cost on that problem (the ratio of samples)
 """
 import csv
 import glob
@@ -87,8 +92,29 @@ def buckets(set_dir):
         print(f"| {name} | " + " | ".join(cells) + f" | {solved} of {len(failed)} |")
 
 
+def bound(env_dirs):
+    print("| run | problems | as run | network free | draws at RRT-Connect's cost |")
+    print("|---|---|---|---|---|")
+    for d in env_dirs:
+        f = glob.glob(os.path.join(d, "records-time-*.csv"))[0]
+        plans = {}
+        for r in csv.DictReader(open(f)):
+            plans.setdefault(r["planner"], {})[(r["workspace"], r["scenario"], r["seed"])] = r
+        ref, sil = plans["rrt-connect"], plans["sil-connect"]
+        ks = [k for k, r in ref.items() if r["solved"] == "1" and int(r["samples"]) > 1000 and k in sil]
+        base = median([first_ms(ref[k]) for k in ks])
+        as_run = median([first_ms(sil[k]) for k in ks])
+        free = median([first_ms(sil[k]) - float(sil[k]["encode_ms"]) - float(sil[k]["decode_ms"]) for k in ks])
+        per_draw = [first_ms(ref[k]) / int(ref[k]["samples"]) for k in ks]
+        parity = median([int(sil[k]["samples"]) * c if sil[k]["solved"] == "1" else float("inf")
+                         for k, c in zip(ks, per_draw)])
+        print(f"| {os.path.normpath(d)} | {len(ks)} | {as_run / base:.2f} | {free / base:.2f} | {parity / base:.2f} |")
+
+
 if __name__ == "__main__":
     if sys.argv[1] == "--buckets":
         buckets(sys.argv[2])
+    elif sys.argv[1] == "--bound":
+        bound(sys.argv[2:])
     else:
         summary(sys.argv[1])
