@@ -10,7 +10,7 @@ use silrrt::certify::certified_problems;
 use silrrt::eval::certified::certified_report;
 use silrrt::eval::csv::{from_csv, to_csv};
 use silrrt::eval::lineup::Lineup;
-use silrrt::eval::{Job, PlanRecord, jobs, markdown_table, run_jobs, summarize};
+use silrrt::eval::{Job, PlanRecord, jobs, markdown_table, problem_jobs, run_jobs, summarize};
 use silrrt::generate::{Env, ProblemSet, SetKind};
 use silrrt::model::BackendKind;
 use silrrt::named::Named;
@@ -398,19 +398,7 @@ fn run_scenes(a: &BenchArgs, paths: &[PathBuf]) -> Result<()> {
         let cache = silrrt::model::inference_cache::InferenceCache::new(0);
         let learned = lineup.learned(&device, draws, Some(&cache));
         learned.warm_up(env.robot());
-        let mut jobs = Vec::new();
-        for &workspace in &mine {
-            for &planner in &lineup.planners {
-                for &seed in &seeds {
-                    jobs.push(Job {
-                        workspace,
-                        scenario: 0,
-                        planner,
-                        seed,
-                    });
-                }
-            }
-        }
+        let jobs = problem_jobs(mine.iter().map(|&w| (w, 0)), &lineup.planners, &seeds);
         eprintln!(
             "{}: {} plans on {} scenes",
             env.name(),

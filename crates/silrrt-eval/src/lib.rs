@@ -34,8 +34,9 @@ pub struct Job {
     pub seed: u64,
 }
 
-/// Every (workspace, scenario, planner, seed) of `set`, workspace-major;
-/// `workspaces` limits them to the first N workspaces present.
+/// Every (workspace, scenario, planner, seed) of `set`, problem by problem
+/// ([`problem_jobs`]); `workspaces` limits them to the first N workspaces
+/// present.
 pub fn jobs(
     set: &ProblemSet,
     planners: &[Combination],
@@ -46,18 +47,38 @@ pub fn jobs(
     if let Some(n) = workspaces {
         present.truncate(n);
     }
+    let scenarios = set.manifest.spec.scenarios;
+    let problems = present
+        .iter()
+        .flat_map(|&w| (0..scenarios).map(move |s| (w, s)));
+    problem_jobs(problems, planners, seeds)
+}
+
+/// The jobs of `problems` (workspace, scenario), problem by problem: each
+/// planner's seeds in turn, the planners' order turned by one from each
+/// problem to the next.
+///
+/// Why turned: a plan that follows another on the same problem finds its
+/// memory warm and runs a few percent faster, most on short plans, so a
+/// fixed order would favour the planners listed later in every
+/// problem-by-problem comparison. Turning it lets each planner go first on
+/// an equal share of the problems.
+pub fn problem_jobs(
+    problems: impl IntoIterator<Item = (usize, usize)>,
+    planners: &[Combination],
+    seeds: &[u64],
+) -> Vec<Job> {
     let mut out = Vec::new();
-    for &workspace in &present {
-        for scenario in 0..set.manifest.spec.scenarios {
-            for &planner in planners {
-                for &seed in seeds {
-                    out.push(Job {
-                        workspace,
-                        scenario,
-                        planner,
-                        seed,
-                    });
-                }
+    for (i, (workspace, scenario)) in problems.into_iter().enumerate() {
+        for k in 0..planners.len() {
+            let planner = planners[(i + k) % planners.len()];
+            for &seed in seeds {
+                out.push(Job {
+                    workspace,
+                    scenario,
+                    planner,
+                    seed,
+                });
             }
         }
     }
@@ -444,5 +465,33 @@ mod tests {
         assert_eq!(s.p90, 10.0);
         assert!((s.std - 10f64.sqrt()).abs() < 1e-12);
         assert_eq!(Stats::of(&[]), Stats::default());
+    }
+
+    #[test]
+    fn each_planner_goes_first_on_an_equal_share_of_the_problems() {
+        let planners: Vec<Combination> = ["rrt-connect", "sil-connect", "birrt-star"]
+            .iter()
+            .map(|n| Combination::from_name(n).unwrap())
+            .collect();
+        let problems: Vec<(usize, usize)> = (0..6).map(|i| (i / 2, i % 2)).collect();
+        let jobs = problem_jobs(problems.iter().copied(), &planners, &[0, 1]);
+        assert_eq!(jobs.len(), 6 * 3 * 2);
+        for (i, &(workspace, scenario)) in problems.iter().enumerate() {
+            let mine = &jobs[i * 6..(i + 1) * 6];
+            assert!(
+                mine.iter()
+                    .all(|j| (j.workspace, j.scenario) == (workspace, scenario))
+            );
+            // Each planner's seeds in turn, the order turned by one per problem.
+            for (k, pair) in mine.chunks(2).enumerate() {
+                assert_eq!(pair[0].planner, planners[(i + k) % 3]);
+                assert_eq!(pair[1].planner, pair[0].planner);
+                assert_eq!((pair[0].seed, pair[1].seed), (0, 1));
+            }
+        }
+        for p in &planners {
+            let first = (0..6).filter(|i| jobs[i * 6].planner == *p).count();
+            assert_eq!(first, 2, "{}", p.name());
+        }
     }
 }

@@ -774,7 +774,13 @@ pub fn plan_learned(
     if let Some((cache, network)) = inference_cache {
         sampler = sampler.with_inference_cache(cache, network);
     }
-    let out = planner.plan(scene, &mut sampler, settings);
+    // On the heap, so that the planner's stack frames lie as deep as a
+    // classic plan's: with the sampler (about 900 bytes) on this frame, a
+    // `sil-connect` plan that never begins its sampler, the same as
+    // RRT-Connect's draw for draw, was measurably slower than it
+    // (docs/experiments/sil-connect.md).
+    let mut sampler = Box::new(sampler);
+    let out = planner.plan(scene, sampler.as_mut(), settings);
     (out, sampler.timing)
 }
 
