@@ -49,6 +49,14 @@ def per_problem(rows, planner):
     }
 
 
+def both_planners(rows):
+    """RRT-Connect's and SIL-Connect's plans, each by (workspace, scenario, seed)."""
+    plans = {}
+    for r in rows:
+        plans.setdefault(r["planner"], {}).setdefault((r["workspace"], r["scenario"], r["seed"]), r)
+    return plans["rrt-connect"], plans["sil-connect"]
+
+
 def summary(run_dir):
     out = csv.writer(sys.stdout)
     out.writerow(["set", "env", "planner", "plans", "solved", "le_10ms", "le_100ms", "median_ms",
@@ -77,10 +85,7 @@ def buckets(set_dir):
     print("| env | " + " | ".join(b[2] for b in BUCKETS) + " | RRT-Connect's failures that SIL-Connect solves |")
     print("|---" * (len(BUCKETS) + 2) + "|")
     for env in ENVS:
-        plans = {}
-        for r in records(set_dir, env):
-            plans.setdefault(r["planner"], {}).setdefault((r["workspace"], r["scenario"], r["seed"]), r)
-        ref, sil = plans["rrt-connect"], plans["sil-connect"]
+        ref, sil = both_planners(records(set_dir, env))
         cells = []
         for lo, hi, _ in BUCKETS:
             ks = [k for k, r in ref.items() if r["solved"] == "1" and lo < int(r["samples"]) <= hi and k in sil]
@@ -96,11 +101,8 @@ def bound(env_dirs):
     print("| run | problems | as run | network free | draws at RRT-Connect's cost |")
     print("|---|---|---|---|---|")
     for d in env_dirs:
-        f = glob.glob(os.path.join(d, "records-time-*.csv"))[0]
-        plans = {}
-        for r in csv.DictReader(open(f)):
-            plans.setdefault(r["planner"], {})[(r["workspace"], r["scenario"], r["seed"])] = r
-        ref, sil = plans["rrt-connect"], plans["sil-connect"]
+        d = os.path.normpath(d)
+        ref, sil = both_planners(records(os.path.dirname(d), os.path.basename(d)))
         ks = [k for k, r in ref.items() if r["solved"] == "1" and int(r["samples"]) > 1000 and k in sil]
         base = median([first_ms(ref[k]) for k in ks])
         as_run = median([first_ms(sil[k]) for k in ks])
@@ -108,7 +110,7 @@ def bound(env_dirs):
         per_draw = [first_ms(ref[k]) / int(ref[k]["samples"]) for k in ks]
         parity = median([int(sil[k]["samples"]) * c if sil[k]["solved"] == "1" else float("inf")
                          for k, c in zip(ks, per_draw)])
-        print(f"| {os.path.normpath(d)} | {len(ks)} | {as_run / base:.2f} | {free / base:.2f} | {parity / base:.2f} |")
+        print(f"| {d} | {len(ks)} | {as_run / base:.2f} | {free / base:.2f} | {parity / base:.2f} |")
 
 
 if __name__ == "__main__":
